@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(rsec VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 probes with a C compiler
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(RSEC_SANITIZE "Build with the given sanitizers (address,undefined or thread)" "")
+option(RSEC_BUILD_PERF "Build the Google Benchmark suites under perf/" ON)
+
+add_compile_options(-Wall -Wextra)
+if(RSEC_SANITIZE)
+  add_compile_options(-fsanitize=${RSEC_SANITIZE} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${RSEC_SANITIZE})
+endif()
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(fcl REQUIRED)
+find_package(ompl REQUIRED)
+find_package(TBB REQUIRED)
+find_package(assimp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# OMPL 1.5 exports variables, not a target.
+add_library(ompl_imported INTERFACE)
+target_include_directories(ompl_imported SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(ompl_imported INTERFACE ${OMPL_LIBRARIES})
+
+add_compile_definitions(RSEC_VERSION="${PROJECT_VERSION}"
+                        RSEC_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+add_subdirectory(core)
+add_subdirectory(parallel)
+add_subdirectory(io)
+add_subdirectory(apps)
+add_subdirectory(data)
+
+enable_testing()
+add_subdirectory(tests)
+if(RSEC_BUILD_PERF)
+  add_subdirectory(perf)
+endif()

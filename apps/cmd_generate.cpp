@@ -1,0 +1,78 @@
+// rsec generate: a PRM* roadmap of a scenario, in parallel, to HDF5.
+#include <cstdio>
+#include <memory>
+
+#include "commands.h"
+#include "console.h"
+#include "pipeline.h"
+#include "scenario_file.h"
+#include "tbb_executor.h"
+
+namespace rsec::app {
+
+namespace {
+
+struct Options {
+  std::string scenario, output, preset = "normal";
+  std::optional<std::size_t> vertices;
+  std::optional<unsigned> k;
+  std::optional<double> radius;
+  std::uint64_t seed = 1;
+  bool quiet = false;
+};
+
+int generate(const Options& o) {
+  PrmSettings settings = PrmSettings::preset(o.preset);
+  if (o.vertices) {
+    settings.vertices = *o.vertices;
+    if (!o.k) settings.k.reset();  // the PRM* default for the new size
+  }
+  if (o.k) settings.k = o.k;
+  if (o.radius) {
+    settings.radius = o.radius;
+    settings.k.reset();
+  }
+  settings.seed = o.seed;
+  settings.validate();
+  const Scenario scenario = loadScenario(o.scenario);
+  const TbbExecutor executor;
+  PrmStar prm(scenario, settings, executor);
+  ProgressPrinter progress(o.quiet);
+  const Roadmap g = prm.build(progress.fn());
+  progress.finish();
+  saveRoadmap(o.output, g, {o.scenario, scenario.hash, "prm_star", toJson(settings).dump(), settings.seed});
+  const auto& st = prm.stats();
+  const auto sum = summarize(g);
+  std::printf(
+      "generated %s: %zu vertices, %zu edges (of %zu candidates), average degree %.1f, %llu collision checks, "
+      "%.2f s (nearest neighbours %.2f s), %.0f checks/s, %d threads -> %s\n",
+      scenario.name.c_str(), sum.vertices, sum.edges, st.candidate_edges, sum.average_degree,
+      static_cast<unsigned long long>(st.collision_checks), st.seconds, st.nearest_seconds,
+      static_cast<double>(st.collision_checks) / st.seconds, executor.concurrency(), o.output.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void addGenerateCommand(CLI::App& app, Run& run) {
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("generate", "Build a k-nearest PRM* roadmap in parallel and store it as HDF5");
+  cmd->add_option("--scenario,-s", o->scenario, "Built-in name (easy, cubicles, bugtrap, alpha) or path to a .cfg")
+      ->required();
+  cmd->add_option("--output,-o", o->output, "Output roadmap file (.h5)")->required();
+  cmd->add_option("--preset", o->preset,
+                  "normal: 5,000 vertices, PRM* k; dense: 20,000 vertices, k = 100 (~1.2M edges on cubicles); "
+                  "quick: 1,000 vertices")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"normal", "dense", "quick"}));
+  cmd->add_option("--vertices,-n", o->vertices, "Number of vertices (overrides the preset)");
+  cmd->add_option("--k", o->k, "Nearest neighbours per vertex (default: ceil(e(1+1/6) ln n) as OMPL's PRMstar)");
+  cmd->add_option("--radius", o->radius, "Connect all pairs within this SE(3) distance instead of k-nearest")
+      ->excludes("--k");
+  cmd->add_option("--seed", o->seed, "Random seed: the same seed gives the same roadmap with any thread count")
+      ->capture_default_str();
+  cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
+  cmd->callback([&run, o] { run = [o] { return generate(*o); }; });
+}
+
+}  // namespace rsec::app

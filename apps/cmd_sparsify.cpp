@@ -1,0 +1,86 @@
+// rsec sparsify IN -o OUT: RSEC (or a spanner baseline) on a stored roadmap.
+#include <cstdio>
+#include <memory>
+
+#include "commands.h"
+#include "console.h"
+#include "pipeline.h"
+#include "tbb_executor.h"
+
+namespace rsec::app {
+
+namespace {
+
+struct Options {
+  std::string input, output;
+  std::optional<std::string> scenario;
+  RsecSettings rsec;
+  std::string point = "random", heuristic = "deg_sum", reinsert = "on";
+  bool quiet = false;
+};
+
+int sparsify(Options o) {
+  o.rsec.point = parseContractionPoint(o.point);
+  o.rsec.heuristic = parseEdgeOrder(o.heuristic);
+  o.rsec.reinsert = o.reinsert == "on";
+  o.rsec.validate();
+  StoredRoadmap stored = loadRoadmap(o.input);
+  const Scenario scenario = scenarioOf(stored, o.input, o.scenario);
+  const auto before = summarize(stored.roadmap);
+  const double size_before = roadmapSize(stored.roadmap);
+  const TbbExecutor executor;
+  Rsec rsec(scenario, o.rsec, executor);
+  ProgressPrinter progress(o.quiet);
+  const Roadmap sparse = rsec.run(std::move(stored.roadmap), progress.fn());
+  progress.finish();
+  auto params = toJson(o.rsec);
+  params["input"] = o.input;
+  params["input_generator"] = stored.info.generator;
+  saveRoadmap(o.output, sparse, {stored.info.scenario, scenario.hash, "rsec", params.dump(), o.rsec.seed});
+  const auto after = summarize(sparse);
+  const auto& st = rsec.stats();
+  std::printf(
+      "sparsified %s with rsec (drift %g, %s, %s): |V| %zu -> %zu, |E| %zu -> %zu, compression %.2f, "
+      "%llu attempts, %llu contractions, %llu reinsertions, %llu local-planner calls (%llu skipped), "
+      "%llu collision checks, %.2f s, %d threads%s -> %s\n",
+      o.input.c_str(), o.rsec.drift, o.heuristic.c_str(), o.point.c_str(), before.vertices, after.vertices,
+      before.edges, after.edges, size_before / roadmapSize(sparse), static_cast<unsigned long long>(st.attempts),
+      static_cast<unsigned long long>(st.contractions), static_cast<unsigned long long>(st.reinsertions),
+      static_cast<unsigned long long>(st.local_planner_calls),
+      static_cast<unsigned long long>(st.checks.motions_skipped), static_cast<unsigned long long>(st.collision_checks),
+      st.seconds, executor.concurrency(), st.stopped_early ? ", stopped early" : "", o.output.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void addSparsifyCommand(CLI::App& app, Run& run) {
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("sparsify", "Sparsify a stored roadmap with RSEC");
+  cmd->add_option("input", o->input, "Input roadmap (.h5)")->required();
+  cmd->add_option("--output,-o", o->output, "Output roadmap (.h5), keeping provenance")->required();
+  cmd->add_option("--scenario,-s", o->scenario, "Scenario (default: the one the input names)");
+  cmd->add_option("--drift,-d", o->rsec.drift,
+                  "Drift bound as a share of the workspace bounding-box diagonal (paper: 0.1 ... 1.6)")
+      ->capture_default_str();
+  cmd->add_option("--heuristic", o->heuristic,
+                  "Edge order: deg_sum (low degree sum first), fifo, compressibility (|N∩N|/|N∪N|, high first), "
+                  "clearance (high first)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"deg_sum", "fifo", "compressibility", "clearance"}));
+  cmd->add_option("--point", o->point,
+                  "Contraction point: random (along the edge), midpoint, endpoint (the busier end: fewer checks)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"random", "midpoint", "endpoint"}));
+  cmd->add_option("--reinsert", o->reinsert,
+                  "Retry a failed edge after a contraction changes its endpoints' neighbours")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--seed", o->rsec.seed, "Seed of the random contraction points")->capture_default_str();
+  cmd->add_option("--target-compression", o->rsec.target_compression, "Stop once this compression factor is reached");
+  cmd->add_option("--max-seconds", o->rsec.max_seconds, "Stop after this many seconds");
+  cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
+  cmd->callback([&run, o] { run = [o] { return sparsify(*o); }; });
+}
+
+}  // namespace rsec::app

@@ -1,0 +1,17 @@
+#pragma once
+// Each subcommand of `rsec` registers itself on the CLI11 app. A command
+// returns the process exit code: 0 success, 1 a check or run failed,
+// 2 bad input (InputError or std::invalid_argument, mapped in main).
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace rsec::app {
+
+using Run = std::function<int()>;
+// Each adds its subcommand and stores, in `run`, what to do when it is chosen.
+void addScenarioCommand(CLI::App& app, Run& run);
+void addGenerateCommand(CLI::App& app, Run& run);
+void addRoadmapCommand(CLI::App& app, Run& run);
+void addSparsifyCommand(CLI::App& app, Run& run);
+
+}  // namespace rsec::app

@@ -1,0 +1,52 @@
+#include "console.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace rsec::app {
+
+std::string formatSeconds(double s) {
+  char buf[32];
+  if (s < 120) std::snprintf(buf, sizeof buf, "%.1f s", s);
+  else if (s < 7200) std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
+  else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  return buf;
+}
+
+void ProgressPrinter::operator()(const Progress& p) {
+  if (quiet_) return;
+  const auto now = Clock::now();
+  if (p.stage != stage_) {
+    finish();
+    stage_ = p.stage;
+    stage_start_ = now;
+  } else if (now - last_ < std::chrono::milliseconds(500) && p.done != p.total) {
+    return;
+  }
+  last_ = now;
+  const double elapsed = std::chrono::duration<double>(now - stage_start_).count();
+  std::string line = p.stage + ": " + std::to_string(p.done);
+  if (p.total) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "/%zu (%zu%%)", p.total, 100 * p.done / p.total);
+    line += buf;
+    if (p.done > 0 && p.done < p.total) {
+      line += ", ETA ";
+      line += formatSeconds(elapsed * static_cast<double>(p.total - p.done) / static_cast<double>(p.done));
+    }
+  }
+  if (!p.detail.empty()) line += ", " + p.detail;
+  // On a terminal the line is redrawn in place; in a log, one line each time.
+  const bool tty = ::isatty(STDERR_FILENO);
+  std::fprintf(stderr, tty ? "\r\033[K%s" : "%s\n", line.c_str());
+  std::fflush(stderr);
+  open_ = tty;
+}
+
+void ProgressPrinter::finish() {
+  if (open_) std::fputc('\n', stderr);
+  open_ = false;
+}
+
+}  // namespace rsec::app

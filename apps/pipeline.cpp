@@ -1,0 +1,41 @@
+#include "pipeline.h"
+
+#include "input_error.h"
+#include "scenario_file.h"
+
+namespace rsec::app {
+
+nlohmann::json toJson(const PrmSettings& s) {
+  nlohmann::json j{{"vertices", s.vertices}, {"seed", s.seed}};
+  if (s.radius) j["radius"] = *s.radius;
+  else j["k"] = s.effectiveK();
+  return j;
+}
+
+nlohmann::json toJson(const RsecSettings& s) {
+  nlohmann::json j{{"method", "rsec"},
+                   {"drift", s.drift},
+                   {"point", toString(s.point)},
+                   {"heuristic", toString(s.heuristic)},
+                   {"reinsert", s.reinsert},
+                   {"seed", s.seed}};
+  if (s.target_compression) j["target_compression"] = *s.target_compression;
+  if (s.max_seconds) j["max_seconds"] = *s.max_seconds;
+  return j;
+}
+
+Scenario scenarioOf(const StoredRoadmap& stored, const std::string& roadmap_path,
+                    const std::optional<std::string>& override) {
+  Scenario s = loadScenario(override.value_or(stored.info.scenario));
+  if (s.hash != stored.info.scenario_hash)
+    throw InputError(roadmap_path, "attribute scenario_hash",
+                     "roadmap was built for another scenario than '" + s.source + "' (or its files changed)");
+  return s;
+}
+
+RoadmapSummary summarize(const Roadmap& g) {
+  const double n = static_cast<double>(g.vertexCount());
+  return {g.vertexCount(), g.edgeCount(), n > 0 ? 2.0 * static_cast<double>(g.edgeCount()) / n : 0.0};
+}
+
+}  // namespace rsec::app

@@ -1,0 +1,33 @@
+#pragma once
+// The seam between the algorithms (core/) and how their independent pieces
+// run. core/ holds the serial executor; parallel/ holds the TBB one. An
+// algorithm written against Executor gives the same result with either,
+// because every piece writes only its own output slot.
+#include <atomic>
+#include <cstddef>
+#include <functional>
+
+namespace rsec {
+
+class Executor {
+ public:
+  virtual ~Executor() = default;
+  // Calls body(i) once for every i in [0, n), in any order.
+  virtual void forEach(std::size_t n, const std::function<void(std::size_t)>& body) const = 0;
+  // True when pred(i) holds for every i in [0, n). Stops at the first false;
+  // pieces already running see `cancelled` set and may return false early.
+  // Returns how many pieces were started through `started` (for statistics).
+  virtual bool allOf(std::size_t n, const std::function<bool(std::size_t, const std::atomic<bool>& cancelled)>& pred,
+                     std::size_t* started = nullptr) const = 0;
+  virtual int concurrency() const = 0;
+};
+
+class SerialExecutor final : public Executor {
+ public:
+  void forEach(std::size_t n, const std::function<void(std::size_t)>& body) const override;
+  bool allOf(std::size_t n, const std::function<bool(std::size_t, const std::atomic<bool>&)>& pred,
+             std::size_t* started = nullptr) const override;
+  int concurrency() const override { return 1; }
+};
+
+}  // namespace rsec

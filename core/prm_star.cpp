@@ -1,0 +1,138 @@
+#include "prm_star.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "nearest.h"
+
+namespace rsec {
+
+namespace {
+
+constexpr std::uint64_t kSampleSalt = 0x5a4d;  // streams of PRM* samples
+constexpr std::size_t kChunk = 2048;           // pieces between progress reports
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Runs body over [0, n) in chunks so that progress can be reported between them.
+void chunked(const Executor& ex, std::size_t n, const std::string& stage, const ProgressFn& progress,
+             const std::function<void(std::size_t)>& body) {
+  for (std::size_t begin = 0; begin < n; begin += kChunk) {
+    const std::size_t count = std::min(kChunk, n - begin);
+    ex.forEach(count, [&](std::size_t i) { body(begin + i); });
+    if (progress) progress(Progress{stage, begin + count, n, {}});
+  }
+}
+
+}  // namespace
+
+unsigned prmStarK(std::size_t n, int dof) {
+  const double k = std::numbers::e * (1.0 + 1.0 / dof) * std::log(static_cast<double>(std::max<std::size_t>(n, 2)));
+  return static_cast<unsigned>(std::ceil(k));
+}
+
+void PrmSettings::validate() const {
+  if (vertices < 2) throw std::invalid_argument("vertices: must be at least 2");
+  if (k && *k == 0) throw std::invalid_argument("k: must be at least 1");
+  if (k && radius) throw std::invalid_argument("k, radius: give one of them, not both");
+  if (radius && !(*radius > 0.0)) throw std::invalid_argument("radius: must be positive");
+  if (max_attempts_per_sample == 0) throw std::invalid_argument("max_attempts_per_sample: must be positive");
+}
+
+PrmSettings PrmSettings::preset(const std::string& name) {
+  PrmSettings s;
+  if (name == "normal") {
+    s.vertices = 5000;
+  } else if (name == "dense") {
+    s.vertices = 20000;
+    s.k = 100;  // calibrated on cubicles for about 1.2 million edges: see docs/ARCHITECTURE.md
+  } else if (name == "quick") {
+    s.vertices = 1000;
+  } else {
+    throw std::invalid_argument("preset: unknown '" + name + "' (normal, dense, quick)");
+  }
+  return s;
+}
+
+State sampleValidState(const Scenario& scenario, std::uint64_t seed, std::uint64_t salt, std::uint64_t index,
+                       std::size_t max_attempts) {
+  Rng rng = indexedStream(seed, salt, index);
+  for (std::size_t attempt = 0; attempt < max_attempts; ++attempt) {
+    State s = scenario.space.sampleUniform(rng);
+    if (scenario.world->isValid(s)) return s;
+  }
+  throw std::runtime_error("no valid state found in " + std::to_string(max_attempts) +
+                           " samples: is the free space of scenario '" + scenario.name + "' empty?");
+}
+
+PrmStar::PrmStar(const Scenario& scenario, PrmSettings settings, const Executor& executor)
+    : scenario_(scenario), settings_(settings), executor_(executor), planner_(scenario.space, *scenario.world) {
+  settings_.validate();
+}
+
+std::vector<State> PrmStar::sample(const ProgressFn& progress) const {
+  std::vector<State> states(settings_.vertices);
+  chunked(executor_, states.size(), "sampling", progress, [&](std::size_t i) {
+    states[i] = sampleValidState(scenario_, settings_.seed, kSampleSalt, i, settings_.max_attempts_per_sample);
+  });
+  return states;
+}
+
+std::vector<std::vector<VertexId>> PrmStar::nearest(const std::vector<State>& states) const {
+  std::vector<std::vector<VertexId>> nn(states.size());
+  const unsigned k = settings_.effectiveK();
+  executor_.forEach(states.size(), [&](std::size_t i) {
+    const auto self = static_cast<std::uint32_t>(i);
+    const auto found = settings_.radius ? withinRadius(states, states[i], *settings_.radius, self)
+                                        : kNearest(states, states[i], k, self);
+    nn[i].reserve(found.size());
+    for (const auto& c : found) nn[i].push_back(c.index);
+  });
+  return nn;
+}
+
+std::vector<std::pair<VertexId, VertexId>> PrmStar::candidateEdges(const std::vector<std::vector<VertexId>>& nn) {
+  std::vector<std::pair<VertexId, VertexId>> edges;
+  for (VertexId i = 0; i < nn.size(); ++i)
+    for (VertexId j : nn[i]) edges.emplace_back(std::min(i, j), std::max(i, j));
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+std::vector<char> PrmStar::validate(const std::vector<State>& states,
+                                    const std::vector<std::pair<VertexId, VertexId>>& edges,
+                                    const ProgressFn& progress) const {
+  std::vector<char> valid(edges.size(), 0);
+  chunked(executor_, edges.size(), "validating edges", progress, [&](std::size_t e) {
+    valid[e] = planner_.motionValid(states[edges[e].first], states[edges[e].second]) ? 1 : 0;
+  });
+  return valid;
+}
+
+Roadmap PrmStar::build(const ProgressFn& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::uint64_t checks0 = scenario_.world->checkCount();
+  const auto states = sample(progress);
+  const auto t_nn = std::chrono::steady_clock::now();
+  const auto nn = nearest(states);
+  stats_.nearest_seconds = secondsSince(t_nn);
+  const auto edges = candidateEdges(nn);
+  const auto valid = validate(states, edges, progress);
+
+  Roadmap g;
+  for (const auto& s : states) g.addVertex(s);
+  for (std::size_t e = 0; e < edges.size(); ++e)
+    if (valid[e]) g.addEdge(edges[e].first, edges[e].second);
+  stats_.candidate_edges = edges.size();
+  stats_.collision_checks = scenario_.world->checkCount() - checks0;
+  stats_.seconds = secondsSince(t0);
+  return g;
+}
+
+}  // namespace rsec

@@ -1,0 +1,72 @@
+#pragma once
+// k-nearest PRM* in batch form: sample N valid states, find each one's k
+// nearest neighbours (or all within a radius) under the SE(3) metric, collect
+// the undirected candidate edges once each, validate them with the local
+// planner, keep the valid ones. Every stage is a loop of independent pieces
+// run by an Executor; sample i draws from its own stream (seed, i), so the
+// roadmap is the same with any number of threads.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "executor.h"
+#include "local_planner.h"
+#include "progress.h"
+#include "roadmap.h"
+#include "scenario.h"
+
+namespace rsec {
+
+// OMPL PRMstar's k: ceil(e·(1 + 1/dof)·ln n).
+unsigned prmStarK(std::size_t n, int dof = SE3Space::kDof);
+
+struct PrmSettings {
+  std::size_t vertices = 5000;
+  std::optional<unsigned> k;        // nearest neighbours; default prmStarK(vertices)
+  std::optional<double> radius;     // connect all within this SE(3) distance instead of k-nearest
+  std::uint64_t seed = 1;
+  std::size_t max_attempts_per_sample = 100000;
+
+  unsigned effectiveK() const { return k.value_or(prmStarK(vertices)); }
+  // Throws std::invalid_argument naming the field.
+  void validate() const;
+  // "normal": 5,000 vertices, default k; "dense": 20,000 vertices, k calibrated
+  // for about 1.2 million edges on cubicles; "quick": 1,000 vertices.
+  static PrmSettings preset(const std::string& name);
+};
+
+struct PrmStats {
+  std::size_t candidate_edges = 0;
+  std::uint64_t collision_checks = 0;
+  double seconds = 0;
+  double nearest_seconds = 0;  // spent in nearest-neighbour search
+};
+
+class PrmStar {
+ public:
+  PrmStar(const Scenario& scenario, PrmSettings settings, const Executor& executor);
+  Roadmap build(const ProgressFn& progress = {});
+  const PrmStats& stats() const { return stats_; }
+  const PrmSettings& settings() const { return settings_; }
+
+  // The stages, public for tests and benchmarks.
+  std::vector<State> sample(const ProgressFn& progress = {}) const;
+  std::vector<std::vector<VertexId>> nearest(const std::vector<State>& states) const;
+  static std::vector<std::pair<VertexId, VertexId>> candidateEdges(const std::vector<std::vector<VertexId>>& nn);
+  std::vector<char> validate(const std::vector<State>& states, const std::vector<std::pair<VertexId, VertexId>>& edges,
+                             const ProgressFn& progress = {}) const;
+
+ private:
+  const Scenario& scenario_;
+  PrmSettings settings_;
+  const Executor& executor_;
+  LocalPlanner planner_;
+  PrmStats stats_;
+};
+
+// Draws a valid state from stream (seed, salt, index); throws after max_attempts.
+State sampleValidState(const Scenario& scenario, std::uint64_t seed, std::uint64_t salt, std::uint64_t index,
+                       std::size_t max_attempts = 100000);
+
+}  // namespace rsec

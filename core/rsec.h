@@ -1,0 +1,61 @@
+#pragma once
+// RSEC, Roadmap Sparsification by Edge Contraction (paper, Algorithm 3).
+//
+// The loop is serial and deterministic: it pops the best edge, draws a
+// contraction point, asks the ContractibilityChecker, contracts, updates the
+// queue. Queue rules, precisely:
+//  - Every edge has at most one live queue entry, told by a ticket (the
+//    sequence number of its latest push); entries with an older ticket, or of
+//    an edge that is gone, are dropped when popped.
+//  - Keys that depend on neighbourhoods (deg_sum, compressibility) are
+//    recomputed when an entry is popped; if the key changed the edge is pushed
+//    again with the new key instead of being processed (lazy update).
+//  - After a contraction to p, every edge of p is pushed.
+//  - With re-insertion, an edge whose contraction failed is parked; it is
+//    pushed again when a later contraction changes the neighbour set of one
+//    of its endpoints (an endpoint is adjacent to the new vertex), because
+//    only then can the same check answer differently (paper, Fig. 3).
+// Termination: a contraction removes a vertex, so there are fewer than |V| of
+// them; between two contractions an edge is processed at most once (a failed
+// edge stays parked until the next contraction) and re-keyed at most once.
+#include <chrono>
+#include <cstdint>
+
+#include "contractibility.h"
+#include "executor.h"
+#include "progress.h"
+#include "roadmap.h"
+#include "rsec_settings.h"
+#include "scenario.h"
+
+namespace rsec {
+
+struct RsecStats {
+  std::uint64_t attempts = 0;          // edges popped and checked
+  std::uint64_t contractions = 0;      // successful ones
+  std::uint64_t invalid_points = 0;    // contraction point in collision
+  std::uint64_t reinsertions = 0;      // parked edges pushed again
+  std::uint64_t rekeys = 0;            // entries pushed again with a changed key
+  std::uint64_t local_planner_calls = 0;
+  std::uint64_t collision_checks = 0;
+  CheckStats checks;
+  double seconds = 0;
+  bool stopped_early = false;          // by target compression or time limit
+};
+
+class Rsec {
+ public:
+  Rsec(const Scenario& scenario, RsecSettings settings, const Executor& executor);
+  Roadmap run(Roadmap g, const ProgressFn& progress = {});
+  const RsecStats& stats() const { return stats_; }
+  const RsecSettings& settings() const { return settings_; }
+
+ private:
+  struct Loop;
+  const Scenario& scenario_;
+  RsecSettings settings_;
+  const Executor& executor_;
+  RsecStats stats_;
+};
+
+}  // namespace rsec

@@ -1,0 +1,32 @@
+#pragma once
+// Every parameter of RSEC in one place, with its default and its check
+// (paper, Sections II and III). The CLI fills it; the output file records it.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace rsec {
+
+enum class ContractionPoint { Random, Midpoint, Endpoint };
+enum class EdgeOrder { DegSum, Fifo, Compressibility, Clearance };
+
+struct RsecSettings {
+  double drift = 0.1;  // drift bound, as a share of the workspace bounding-box diagonal
+  ContractionPoint point = ContractionPoint::Random;
+  EdgeOrder heuristic = EdgeOrder::DegSum;
+  bool reinsert = true;  // retry a failed edge once a contraction changed its endpoints' neighbours
+  std::uint64_t seed = 1;
+  std::optional<double> target_compression;  // stop once size(original)/size(current) reaches it
+  std::optional<double> max_seconds;         // stop after this much time
+
+  // Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+std::string toString(ContractionPoint p);
+std::string toString(EdgeOrder h);
+// Throw std::invalid_argument listing the accepted names.
+ContractionPoint parseContractionPoint(const std::string& s);
+EdgeOrder parseEdgeOrder(const std::string& s);
+
+}  // namespace rsec

@@ -1,0 +1,153 @@
+#include "scenario_file.h"
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "input_error.h"
+#include "mesh_loader.h"
+
+namespace rsec {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The keys of [problem]; other sections are skipped.
+std::map<std::string, std::string> problemSection(const std::string& path) {
+  std::istringstream in(readFile(path));
+  std::map<std::string, std::string> keys;
+  std::string line, section;
+  bool seen = false;
+  for (int number = 1; std::getline(in, line); ++number) {
+    line = trim(line);
+    if (line.empty() || line[0] == '#' || line[0] == ';') continue;
+    if (line.front() == '[') {
+      if (line.back() != ']') throw InputError(path, "line " + std::to_string(number), "malformed section header");
+      section = trim(line.substr(1, line.size() - 2));
+      seen = seen || section == "problem";
+      continue;
+    }
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) throw InputError(path, "line " + std::to_string(number), "expected key=value");
+    if (section == "problem") keys[trim(line.substr(0, eq))] = trim(line.substr(eq + 1));
+  }
+  if (!seen) throw InputError(path, "[problem]", "section missing");
+  return keys;
+}
+
+class Keys {
+ public:
+  Keys(std::string path, std::map<std::string, std::string> keys) : path_(std::move(path)), keys_(std::move(keys)) {}
+
+  std::string text(const std::string& key) const {
+    const auto it = keys_.find(key);
+    if (it == keys_.end() || it->second.empty()) throw InputError(path_, key, "required key missing");
+    return it->second;
+  }
+  std::string text(const std::string& key, const std::string& fallback) const {
+    return keys_.contains(key) ? text(key) : fallback;
+  }
+  double number(const std::string& key) const { return toNumber(key, text(key)); }
+  double number(const std::string& key, double fallback) const {
+    return keys_.contains(key) ? number(key) : fallback;
+  }
+
+  State pose(const std::string& prefix) const {
+    State s;
+    s.t = {number(prefix + ".x"), number(prefix + ".y"), number(prefix + ".z")};
+    const double theta = number(prefix + ".theta", 0.0);
+    const Eigen::Vector3d axis(number(prefix + ".axis.x", 0.0), number(prefix + ".axis.y", 0.0),
+                               number(prefix + ".axis.z", 0.0));
+    if (axis.norm() > 0) {
+      s.q = Eigen::Quaterniond(Eigen::AngleAxisd(theta, axis.normalized()));
+    } else if (theta != 0.0) {
+      throw InputError(path_, prefix + ".axis", "zero rotation axis with non-zero theta");
+    }
+    return s;
+  }
+
+ private:
+  double toNumber(const std::string& key, const std::string& value) const {
+    double out = 0;
+    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), out);
+    if (ec != std::errc() || end != value.data() + value.size() || !std::isfinite(out))
+      throw InputError(path_, key, "not a number: '" + value + "'");
+    return out;
+  }
+
+  std::string path_;
+  std::map<std::string, std::string> keys_;
+};
+
+std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h) {
+  for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+
+}  // namespace
+
+ScenarioFile parseScenarioFile(const std::string& path) {
+  const Keys keys(path, problemSection(path));
+  ScenarioFile f;
+  f.path = path;
+  f.name = keys.text("name", fs::path(path).stem().string());
+  const fs::path dir = fs::path(path).parent_path();
+  f.robot_mesh = (dir / keys.text("robot")).string();
+  f.world_mesh = (dir / keys.text("world")).string();
+  f.start = keys.pose("start");
+  f.goal = keys.pose("goal");
+  for (int i = 0; i < 3; ++i) {
+    const std::string axis(1, "xyz"[i]);
+    f.volume.min[i] = keys.number("volume.min." + axis);
+    f.volume.max[i] = keys.number("volume.max." + axis);
+    if (!(f.volume.max[i] > f.volume.min[i]))
+      throw InputError(path, "volume.max." + axis, "empty or inverted volume (max must exceed min)");
+  }
+  return f;
+}
+
+std::string resolveScenarioPath(const std::string& name_or_path) {
+  const fs::path builtin = fs::path(RSEC_DATA_DIR) / "scenarios" / (name_or_path + ".cfg");
+  if (name_or_path.find('/') == std::string::npos && !name_or_path.ends_with(".cfg") && fs::exists(builtin))
+    return builtin.string();
+  return name_or_path;
+}
+
+Scenario loadScenario(const std::string& name_or_path, EndpointCheck check) {
+  const ScenarioFile f = parseScenarioFile(resolveScenarioPath(name_or_path));
+  TriangleMesh robot = loadMesh(f.robot_mesh);
+  const TriangleMesh world = loadMesh(f.world_mesh);
+  robot.translate(-robot.vertexMean());  // as OMPL.app: a state places the robot's vertex mean
+  Scenario s{f.name,
+             f.path,
+             fnv1a(readFile(f.world_mesh), fnv1a(readFile(f.robot_mesh), fnv1a(readFile(f.path), 0xcbf29ce484222325ULL))),
+             SE3Space(f.volume),
+             std::make_unique<CollisionWorld>(robot, world, f.volume),
+             f.start,
+             f.goal};
+  if (check == EndpointCheck::Require) {
+    if (!s.world->isValid(s.start)) throw InputError(f.path, "start", "start pose is in collision or out of bounds");
+    if (!s.world->isValid(s.goal)) throw InputError(f.path, "goal", "goal pose is in collision or out of bounds");
+  }
+  return s;
+}
+
+}  // namespace rsec

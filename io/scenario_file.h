@@ -1,0 +1,33 @@
+#pragma once
+// OMPL.app-style scenario files: an ini file whose [problem] section names
+// the robot and world meshes (relative to the .cfg), the start and goal poses
+// (position and axis-angle rotation, radians) and the translation bounds.
+// Other sections and keys are ignored.
+#include <string>
+
+#include "scenario.h"
+
+namespace rsec {
+
+struct ScenarioFile {
+  std::string path;
+  std::string name;
+  std::string robot_mesh;  // resolved paths
+  std::string world_mesh;
+  State start;
+  State goal;
+  Bounds volume;
+};
+
+// Throws InputError naming the file and the key.
+ScenarioFile parseScenarioFile(const std::string& path);
+
+// A built-in name (easy, cubicles, bugtrap, alpha) or a path to a .cfg.
+std::string resolveScenarioPath(const std::string& name_or_path);
+
+enum class EndpointCheck { Require, Skip };
+// Loads meshes and builds the collision world; with Require, a start or goal
+// that is invalid is an InputError.
+Scenario loadScenario(const std::string& name_or_path, EndpointCheck check = EndpointCheck::Require);
+
+}  // namespace rsec

@@ -1,0 +1,17 @@
+#pragma once
+// The TBB implementation of core's Executor seam: pieces run as tasks of the
+// current arena; allOf runs them speculatively and cancels the rest at the
+// first failure.
+#include "executor.h"
+
+namespace rsec {
+
+class TbbExecutor final : public Executor {
+ public:
+  void forEach(std::size_t n, const std::function<void(std::size_t)>& body) const override;
+  bool allOf(std::size_t n, const std::function<bool(std::size_t, const std::atomic<bool>&)>& pred,
+             std::size_t* started = nullptr) const override;
+  int concurrency() const override;
+};
+
+}  // namespace rsec

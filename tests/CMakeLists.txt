@@ -1,0 +1,6 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(core)
+add_subdirectory(io)
+add_subdirectory(parallel)
+add_subdirectory(apps)
