@@ -16,4 +16,7 @@ struct TriangleMesh {
   void append(const TriangleMesh& other);
 };
 
+// An axis-aligned box [lo, hi] as 12 triangles, outward-facing.
+TriangleMesh makeBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+
 }  // namespace rsec

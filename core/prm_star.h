@@ -46,6 +46,7 @@ struct PrmStats {
 class PrmStar {
  public:
   PrmStar(const Scenario& scenario, PrmSettings settings, const Executor& executor);
+  PrmStar(const Scenario&, PrmSettings, const Executor&&) = delete;  // the executor must outlive it
   Roadmap build(const ProgressFn& progress = {});
   const PrmStats& stats() const { return stats_; }
   const PrmSettings& settings() const { return settings_; }

@@ -73,6 +73,7 @@ struct Rsec::Loop {
   void push(VertexId u, VertexId v) {
     const std::uint64_t t = next_ticket++;
     tickets[edgeKey(u, v)] = t;
+    ++stats.queued;
     queue.push(Entry{keyOf(u, v, t), t, u, v});
   }
 
@@ -172,6 +173,7 @@ Roadmap Rsec::run(Roadmap g, const ProgressFn& progress) {
     if (loop.dynamicKey() && loop.keyOf(e.u, e.v, e.ticket) != e.key) {
       loop.push(e.u, e.v);
       ++stats_.rekeys;
+      --stats_.queued;
       continue;
     }
     loop.attempt(e.u, e.v);

@@ -36,6 +36,7 @@ struct RsecStats {
   std::uint64_t invalid_points = 0;    // contraction point in collision
   std::uint64_t reinsertions = 0;      // parked edges pushed again
   std::uint64_t rekeys = 0;            // entries pushed again with a changed key
+  std::uint64_t queued = 0;            // pushes other than re-keys: bounds the attempts
   std::uint64_t local_planner_calls = 0;
   std::uint64_t collision_checks = 0;
   CheckStats checks;
@@ -46,6 +47,7 @@ struct RsecStats {
 class Rsec {
  public:
   Rsec(const Scenario& scenario, RsecSettings settings, const Executor& executor);
+  Rsec(const Scenario&, RsecSettings, const Executor&&) = delete;  // the executor must outlive it
   Roadmap run(Roadmap g, const ProgressFn& progress = {});
   const RsecStats& stats() const { return stats_; }
   const RsecSettings& settings() const { return settings_; }

@@ -1,0 +1,85 @@
+// The collision world and the local planner on a tiny hand-made world.
+#include <gtest/gtest.h>
+
+#include "local_planner.h"
+#include "worlds.h"
+
+namespace rsec {
+namespace {
+
+using test::at;
+
+// A thin wall across x = 0, from y = -5 to 5 (the world's bounds are ±10).
+Scenario wallWorld() { return test::flatWorld({{{-0.1, -5, -1}, {0.1, 5, 1}}}); }
+
+TEST(CollisionWorld, KnownFreeAndCollidingPoses) {
+  const Scenario s = wallWorld();
+  EXPECT_TRUE(s.world->isValid(at(-3, 0)));
+  EXPECT_TRUE(s.world->isValid(at(0, 7)));
+  EXPECT_FALSE(s.world->isValid(at(0, 0)));
+  EXPECT_FALSE(s.world->isValid(at(0.35, 0)));  // robot half-size 0.3 reaches the wall
+  EXPECT_FALSE(s.world->isValid(at(11, 0)));     // out of bounds
+}
+
+TEST(CollisionWorld, RotationMovesTheRobot) {
+  // A long robot (half length 1) next to the wall: it collides only when turned towards it.
+  TriangleMesh rod = makeBox({-1, -0.05, -0.05}, {1, 0.05, 0.05});
+  const Bounds b{{-10, -10, -1}, {10, 10, 1}};
+  const CollisionWorld world(rod, makeBox({-0.1, -5, -1}, {0.1, 5, 1}), b);
+  State s = at(0, 6);
+  EXPECT_TRUE(world.isValid(s));
+  s.t.y() = 5.5;
+  EXPECT_TRUE(world.isValid(s));
+  s.q = Eigen::Quaterniond(Eigen::AngleAxisd(EIGEN_PI / 2, Eigen::Vector3d::UnitZ()));
+  EXPECT_FALSE(world.isValid(s));
+}
+
+TEST(CollisionWorld, CountsChecksAndMeasuresClearance) {
+  const Scenario s = wallWorld();
+  const auto before = s.world->checkCount();
+  s.world->isValid(at(-3, 0));
+  s.world->isValid(at(3, 0));
+  EXPECT_EQ(s.world->checkCount() - before, 2u);
+  EXPECT_NEAR(s.world->clearance(at(-3, 0)), 3 - 0.1 - 0.3, 1e-6);
+  EXPECT_DOUBLE_EQ(s.world->clearance(at(0, 0)), 0.0);
+}
+
+TEST(CollisionWorld, RefusesAMeshWithoutTriangles) {
+  const Bounds b{{-1, -1, -1}, {1, 1, 1}};
+  EXPECT_THROW(CollisionWorld(TriangleMesh{}, makeBox({0, 0, 0}, {1, 1, 1}), b), std::invalid_argument);
+}
+
+TEST(LocalPlanner, MotionThroughAThinWallFailsAndAClearOnePasses) {
+  const Scenario s = wallWorld();
+  const LocalPlanner planner(s.space, *s.world);
+  EXPECT_FALSE(planner.motionValid(at(-3, 0), at(3, 0)));
+  EXPECT_TRUE(planner.motionValid(at(-3, 6), at(3, 6)));
+  EXPECT_TRUE(planner.motionValid(at(-3, 0), at(-3, 4)));
+}
+
+TEST(LocalPlanner, ChecksEveryInteriorStateOfAClearMotion) {
+  const Scenario s = wallWorld();
+  const LocalPlanner planner(s.space, *s.world);
+  const State a = at(-3, 6), b = at(3, 6);
+  const auto before = s.world->checkCount();
+  ASSERT_TRUE(planner.motionValid(a, b));
+  EXPECT_EQ(s.world->checkCount() - before, s.space.validSegmentCount(a, b) - 1);
+}
+
+TEST(LocalPlanner, BisectionFindsAWallInTheMiddleAtOnce) {
+  const Scenario s = wallWorld();
+  const LocalPlanner planner(s.space, *s.world);
+  const auto before = s.world->checkCount();
+  EXPECT_FALSE(planner.motionValid(at(-3, 0), at(3, 0)));
+  EXPECT_EQ(s.world->checkCount() - before, 1u);  // the midpoint is in the wall
+}
+
+TEST(LocalPlanner, StopsWhenCancelled) {
+  const Scenario s = wallWorld();
+  const LocalPlanner planner(s.space, *s.world);
+  const std::atomic<bool> cancelled{true};
+  EXPECT_FALSE(planner.motionValid(at(-3, 6), at(3, 6), &cancelled));
+}
+
+}  // namespace
+}  // namespace rsec

@@ -1,0 +1,78 @@
+// Serial PRM* on a small world: the reference the parallel builder must match.
+#include <gtest/gtest.h>
+
+#include "prm_star.h"
+#include "roadmap_check.h"
+#include "worlds.h"
+
+namespace rsec {
+namespace {
+
+const SerialExecutor kSerial;
+
+TEST(PrmStar, DefaultKIsOmplsPrmStarK) {
+  EXPECT_EQ(prmStarK(5000), 28u);   // ceil(e * 7/6 * ln 5000) = ceil(27.01)
+  EXPECT_EQ(prmStarK(20000), 32u);
+}
+
+TEST(PrmStar, BuildsAValidRoadmapWithoutDuplicates) {
+  const Scenario s = test::flatWorld({{{-0.5, -10, -1}, {0.5, 6, 1}}});
+  PrmSettings settings;
+  settings.vertices = 300;
+  PrmStar prm(s, settings, kSerial);
+  const Roadmap g = prm.build();
+  EXPECT_EQ(g.vertexCount(), 300u);
+  EXPECT_GT(g.edgeCount(), 300u * settings.effectiveK() / 4);
+  EXPECT_LE(g.edgeCount(), prm.stats().candidate_edges);
+  EXPECT_LT(g.edgeCount(), prm.stats().candidate_edges);  // the wall blocks some
+  EXPECT_TRUE(checkRoadmap(s, g, kSerial).empty());
+}
+
+TEST(PrmStar, EveryVertexHasItsKNearestAsCandidates) {
+  const Scenario s = test::flatWorld({});
+  PrmSettings settings;
+  settings.vertices = 100;
+  settings.k = 5;
+  const PrmStar prm(s, settings, kSerial);
+  const auto states = prm.sample();
+  const auto nn = prm.nearest(states);
+  for (std::size_t i = 0; i < nn.size(); ++i) {
+    ASSERT_EQ(nn[i].size(), 5u);
+    double kth = 0;
+    for (VertexId j : nn[i]) kth = std::max(kth, SE3Space::distance(states[i], states[j]));
+    for (std::size_t j = 0; j < states.size(); ++j) {
+      if (j != i && std::find(nn[i].begin(), nn[i].end(), j) == nn[i].end()) {
+        EXPECT_GE(SE3Space::distance(states[i], states[j]), kth);
+      }
+    }
+  }
+}
+
+TEST(PrmStar, SameSeedSameRoadmapOtherSeedOther) {
+  const Scenario s = test::flatWorld({});
+  PrmSettings settings;
+  settings.vertices = 50;
+  const auto build = [&](std::uint64_t seed) {
+    settings.seed = seed;
+    return PrmStar(s, settings, kSerial).build();
+  };
+  const Roadmap a = build(1), b = build(1), c = build(2);
+  EXPECT_EQ(a.state(7).t, b.state(7).t);
+  EXPECT_NE(a.state(7).t, c.state(7).t);
+}
+
+TEST(PrmSettings, RejectsNonsense) {
+  PrmSettings s;
+  s.vertices = 1;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = {};
+  s.k = 0;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = {};
+  s.radius = -1;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  EXPECT_THROW(PrmSettings::preset("huge"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rsec

@@ -1,0 +1,84 @@
+// The roadmap graph and its contraction primitive.
+#include <gtest/gtest.h>
+
+#include "roadmap.h"
+#include "roadmap_check.h"
+#include "worlds.h"
+
+namespace rsec {
+namespace {
+
+const SerialExecutor kSerial;
+
+using test::at;
+
+// u=0, v=1, w=2 (common neighbour), x=3 (only u's), y=4 (only v's).
+Roadmap triangleWithTails() {
+  Roadmap g;
+  for (double x : {0.0, 1.0, 0.5, -1.0, 2.0}) g.addVertex(at(x, x == 0.5 ? 1.0 : 0.0));
+  for (auto [a, b] : {std::pair{0, 1}, {0, 2}, {1, 2}, {0, 3}, {1, 4}}) g.addEdge(a, b);
+  return g;
+}
+
+TEST(Roadmap, AddEdgeRejectsSelfLoopsAndDuplicates) {
+  Roadmap g = triangleWithTails();
+  EXPECT_FALSE(g.addEdge(0, 0));
+  EXPECT_FALSE(g.addEdge(1, 0));
+  EXPECT_EQ(g.edgeCount(), 5u);
+  EXPECT_DOUBLE_EQ(g.neighbors(0)[0].weight, 1.0);
+}
+
+TEST(Roadmap, UnionAndIntersectionOfNeighbourSets) {
+  const Roadmap g = triangleWithTails();
+  EXPECT_EQ(g.neighborUnion(0, 1), (std::vector<VertexId>{2, 3, 4}));
+  EXPECT_EQ(g.commonNeighborCount(0, 1), 1u);
+}
+
+TEST(Roadmap, ContractionOfATriangleMergesTheCommonNeighboursEdges) {
+  Roadmap g = triangleWithTails();
+  const VertexId p = g.contract(0, 1, at(0.5, 0));
+  EXPECT_FALSE(g.alive(0));
+  EXPECT_FALSE(g.alive(1));
+  EXPECT_EQ(g.vertexCount(), 4u);
+  // (0,1) removed; (0,2) and (1,2) merged into (p,2); (0,3), (1,4) became (p,3), (p,4).
+  EXPECT_EQ(g.edgeCount(), 3u);
+  EXPECT_TRUE(g.hasEdge(p, 2) && g.hasEdge(p, 3) && g.hasEdge(p, 4));
+  EXPECT_EQ(g.degree(2), 1u);
+  EXPECT_DOUBLE_EQ(g.neighbors(2)[0].weight, 1.0);  // recomputed from p
+  EXPECT_EQ(std::vector<VertexId>(g.ancestors(p).begin(), g.ancestors(p).end()), (std::vector<VertexId>{0, 1}));
+}
+
+TEST(Roadmap, CompactionRenumbersDenselyAndKeepsProvenance) {
+  Roadmap g = triangleWithTails();
+  g.contract(0, 1, at(0.5, 0));
+  const Roadmap c = g.compacted();
+  EXPECT_EQ(c.idBound(), 4u);
+  EXPECT_EQ(c.edgeCount(), 3u);
+  EXPECT_EQ(c.originalCount(), 5u);
+  EXPECT_EQ(c.ancestors(3).size(), 2u);  // the contracted vertex, last
+  const Scenario s = test::flatWorld({});
+  EXPECT_TRUE(checkRoadmap(s, c, kSerial).empty());
+}
+
+TEST(RoadmapCheck, FindsWrongWeightsAndBlockedEdges) {
+  const Scenario s = test::flatWorld({{{1.4, -1, -1}, {1.6, 1, 1}}});
+  Roadmap g;
+  g.addVertex(at(0, 0));
+  g.addVertex(at(3, 0));
+  g.addVertex(at(0, 3));
+  g.addEdge(0, 1);          // through the obstacle
+  g.addEdge(0, 2, 7.0);     // wrong weight
+  const auto problems = checkRoadmap(s, g, kSerial);
+  ASSERT_EQ(problems.size(), 3u) << ::testing::PrintToString(problems);  // the weight, seen from both ends, and the blocked motion
+  EXPECT_NE(problems[0].find("weight"), std::string::npos);
+  EXPECT_NE(problems[2].find("collision"), std::string::npos);
+}
+
+TEST(RoadmapCheck, CountsComponents) {
+  Roadmap g = triangleWithTails();
+  g.addVertex(at(5, 5));
+  EXPECT_EQ(componentCount(g), 2u);
+}
+
+}  // namespace
+}  // namespace rsec

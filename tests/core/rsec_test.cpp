@@ -1,0 +1,168 @@
+// RSEC: the primitives on hand-made cases, and the guarantees on PRM* roadmaps.
+#include <gtest/gtest.h>
+
+#include "prm_star.h"
+#include "roadmap_check.h"
+#include "rsec.h"
+#include "worlds.h"
+
+namespace rsec {
+namespace {
+
+const SerialExecutor kSerial;
+
+using test::at;
+
+RsecSettings absoluteDrift(const Scenario& s, double bound) {
+  RsecSettings st;
+  st.drift = bound / s.workspaceDiagonal();
+  st.point = ContractionPoint::Midpoint;
+  return st;
+}
+
+bool hasVertexWithAncestors(const Roadmap& g, std::vector<VertexId> want) {
+  for (VertexId v : g.vertexIds())
+    if (std::vector<VertexId>(g.ancestors(v).begin(), g.ancestors(v).end()) == want) return true;
+  return false;
+}
+
+TEST(Rsec, AnObstacleBlocksAContraction) {
+  const auto run = [](const std::vector<test::Box>& obstacles) {
+    const Scenario s = test::flatWorld(obstacles);
+    Roadmap g;
+    g.addVertex(at(0, 0));
+    g.addVertex(at(3, 0));
+    g.addVertex(at(1.5, 9));
+    g.addEdge(0, 1), g.addEdge(0, 2), g.addEdge(1, 2);
+    Rsec rsec(s, absoluteDrift(s, 1.6), kSerial);
+    return rsec.run(std::move(g));
+  };
+  // Free space: (0,1) goes to (1.5, 0); then the pair is beyond the drift bound of 1.6.
+  EXPECT_TRUE(hasVertexWithAncestors(run({}), {0, 1}));
+  // A block between (1.5, 0) and (1.5, 9) leaves (u, v) alone (its own edges stay clear).
+  const Roadmap blocked = run({{{1.35, 3, -1}, {1.65, 5, 1}}});
+  EXPECT_FALSE(hasVertexWithAncestors(blocked, {0, 1}));
+}
+
+// The case of the paper's Fig. 3: (v3, v4) fails because the new edge to v8
+// would hit an obstacle; once (v7, v8) is contracted, a retry of (v3, v4) succeeds.
+Roadmap fig3Run(bool reinsert, RsecStats& stats) {
+  const Scenario s = test::flatWorld({{{4.5, 3.6, -1}, {6.0, 5.4, 1}}});
+  Roadmap g;
+  for (const State& p : {at(0, 0), at(6, 0), at(7.5, -9), at(7.5, 9)}) g.addVertex(p);  // v3 v4 v7 v8
+  g.addEdge(0, 1), g.addEdge(1, 3), g.addEdge(2, 3);
+  // 9.15 admits v7,8 at (7.5, 0) but not a merge of v3,4 with v7,8.
+  RsecSettings st = absoluteDrift(s, 9.15);
+  st.reinsert = reinsert;
+  Rsec rsec(s, st, kSerial);
+  Roadmap out = rsec.run(std::move(g));
+  stats = rsec.stats();
+  return out;
+}
+
+TEST(Rsec, ReinsertionRetriesAnEdgeAfterItsNeighbourMoved) {
+  RsecStats on, off;
+  EXPECT_TRUE(hasVertexWithAncestors(fig3Run(true, on), {0, 1}));
+  EXPECT_EQ(on.reinsertions, 1u);
+  EXPECT_FALSE(hasVertexWithAncestors(fig3Run(false, off), {0, 1}));
+  EXPECT_EQ(off.reinsertions, 0u);
+}
+
+class RsecOnPrm : public ::testing::TestWithParam<std::tuple<EdgeOrder, ContractionPoint>> {
+ protected:
+  // A 3D world: a wall with a window, and a pillar; a cube robot of side 0.6.
+  Scenario scenario = test::boxWorld(Bounds{{-10, -10, -10}, {10, 10, 10}},
+                                     {{{-0.5, -10, -10}, {0.5, -2, 10}},
+                                      {{-0.5, 2, -10}, {0.5, 10, 10}},
+                                      {{4, -1, -10}, {6, 1, 10}}},
+                                     0.3);
+  Roadmap prm(std::size_t n = 250) {
+    PrmSettings st;
+    st.vertices = n;
+    return PrmStar(scenario, st, kSerial).build();
+  }
+};
+
+TEST_P(RsecOnPrm, KeepsEveryGuarantee) {
+  const auto [order, point] = GetParam();
+  const Roadmap original = prm();
+  RsecSettings st;
+  st.drift = 0.2;
+  st.heuristic = order;
+  st.point = point;
+  Rsec rsec(scenario, st, kSerial);
+  const Roadmap sparse = rsec.run(original);
+  EXPECT_LT(sparse.vertexCount(), original.vertexCount());
+  EXPECT_LT(sparse.edgeCount(), original.edgeCount());
+  EXPECT_LE(componentCount(sparse), componentCount(original));
+  EXPECT_EQ(sparse.vertexCount() + rsec.stats().contractions, original.vertexCount());
+  EXPECT_LE(rsec.stats().attempts, rsec.stats().queued);
+  // Drift bound, collision-free edges and vertices, no self-loops or
+  // duplicates, ancestors a partition of the originals: all re-checked.
+  const auto problems = checkRoadmap(scenario, sparse, kSerial,
+                                     {true, st.drift * scenario.workspaceDiagonal()});
+  EXPECT_TRUE(problems.empty()) << problems.front();
+}
+
+INSTANTIATE_TEST_SUITE_P(AllOrdersAndPoints, RsecOnPrm,
+                         ::testing::Combine(::testing::Values(EdgeOrder::DegSum, EdgeOrder::Fifo,
+                                                              EdgeOrder::Compressibility, EdgeOrder::Clearance),
+                                            ::testing::Values(ContractionPoint::Random, ContractionPoint::Midpoint,
+                                                              ContractionPoint::Endpoint)));
+
+TEST_F(RsecOnPrm, LargerDriftCompressesMore) {
+  const Roadmap original = prm();
+  double previous = 0;
+  for (double drift : {0.05, 0.2, 0.8}) {
+    RsecSettings st;
+    st.drift = drift;
+    const Roadmap sparse = Rsec(scenario, st, kSerial).run(original);
+    const double compression = roadmapSize(original) / roadmapSize(sparse);
+    EXPECT_GT(compression, previous) << "drift " << drift;
+    previous = compression;
+  }
+}
+
+TEST_F(RsecOnPrm, SameSeedSameResultOtherSeedOther) {
+  const Roadmap original = prm(150);
+  const auto run = [&](std::uint64_t seed) {
+    RsecSettings st;
+    st.drift = 0.3;
+    st.seed = seed;
+    return Rsec(scenario, st, kSerial).run(original).compacted();
+  };
+  const Roadmap a = run(5), b = run(5), c = run(6);
+  ASSERT_EQ(a.vertexCount(), b.vertexCount());
+  for (VertexId v = 0; v < a.idBound(); ++v) EXPECT_EQ(a.state(v).t, b.state(v).t);
+  bool differs = a.vertexCount() != c.vertexCount();
+  for (VertexId v = 0; !differs && v < a.idBound(); ++v) differs = a.state(v).t != c.state(v).t;
+  EXPECT_TRUE(differs);
+}
+
+TEST_F(RsecOnPrm, StopsAtTheTargetCompression) {
+  const Roadmap original = prm(150);
+  RsecSettings st;
+  st.drift = 1.0;
+  st.target_compression = 2.0;
+  Rsec rsec(scenario, st, kSerial);
+  const Roadmap sparse = rsec.run(original);
+  EXPECT_TRUE(rsec.stats().stopped_early);
+  const double compression = roadmapSize(original) / roadmapSize(sparse);
+  EXPECT_GE(compression, 2.0);
+  EXPECT_LT(compression, 2.5);
+}
+
+TEST(RsecSettings, RejectsNonsenseAndParsesNames) {
+  RsecSettings s;
+  s.drift = -0.1;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s.drift = 0.1;
+  s.target_compression = 0.5;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  EXPECT_EQ(parseEdgeOrder("compressibility"), EdgeOrder::Compressibility);
+  EXPECT_EQ(toString(ContractionPoint::Endpoint), "endpoint");
+  EXPECT_THROW(parseContractionPoint("centre"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rsec
