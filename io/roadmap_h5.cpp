@@ -50,6 +50,7 @@ class Writer {
     const int rank = cols == 1 ? 1 : 2;
     Handle space(H5Screate_simple(rank, dims.data(), nullptr), H5Sclose);
     Handle props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    H5Pset_obj_track_times(props.get(), false);  // no timestamps: the same roadmap gives the same bytes
     if (rows >= kMinRowsToChunk) {
       const std::array<hsize_t, 2> chunk{std::min(rows, kChunkRows), cols};
       H5Pset_chunk(props.get(), rank, chunk.data());
@@ -63,7 +64,9 @@ class Writer {
   }
 
   void group(const char* name) {
-    Handle g(H5Gcreate2(file_.get(), name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    Handle props(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+    H5Pset_obj_track_times(props.get(), false);
+    Handle g(H5Gcreate2(file_.get(), name, H5P_DEFAULT, props.get(), H5P_DEFAULT), H5Gclose);
     require(g.ok(), std::string("cannot create group ") + name);
   }
 

@@ -1,0 +1,110 @@
+// OMPL.app-style .cfg files: the good case and every kind of bad input.
+#include <gtest/gtest.h>
+
+#include "input_error.h"
+#include "scenario_file.h"
+#include "worlds.h"
+
+namespace rsec {
+namespace {
+
+const char* kCube =
+    "v -1 -1 -1\nv 1 -1 -1\nv -1 1 -1\nv 1 1 -1\nv -1 -1 1\nv 1 -1 1\nv -1 1 1\nv 1 1 1\n"
+    "f 1 3 4\nf 1 4 2\nf 5 6 8\nf 5 8 7\nf 1 2 6\nf 1 6 5\nf 3 7 8\nf 3 8 4\nf 1 5 7\nf 1 7 3\nf 2 4 8\nf 2 8 6\n";
+
+class CfgFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir.write("robot.obj", kCube);
+    dir.write("world.obj", kCube);
+  }
+  // A good file with `change` applied: "key=value" replaces, "-key" removes.
+  std::string cfg(const std::string& change = "") {
+    std::vector<std::pair<std::string, std::string>> keys{
+        {"name", "tiny"},       {"robot", "robot.obj"},   {"world", "world.obj"},  {"start.x", "5"},
+        {"start.y", "0"},       {"start.z", "0"},         {"start.theta", "0"},    {"start.axis.x", "0"},
+        {"start.axis.y", "0"},  {"start.axis.z", "1"},    {"goal.x", "-5"},        {"goal.y", "0"},
+        {"goal.z", "0"},        {"goal.theta", "1.5708"}, {"goal.axis.x", "0"},    {"goal.axis.y", "0"},
+        {"goal.axis.z", "1"},   {"volume.min.x", "-10"},  {"volume.min.y", "-10"}, {"volume.min.z", "-10"},
+        {"volume.max.x", "10"}, {"volume.max.y", "10"},   {"volume.max.z", "10"}};
+    std::string text = "# a comment\n[solver]\nplanner=kpiece\n[problem]\n";
+    const auto eq = change.find('=');
+    for (const auto& [k, v] : keys) {
+      if (change == "-" + k) continue;
+      text += k + "=" + (eq != std::string::npos && change.substr(0, eq) == k ? change.substr(eq + 1) : v) + "\n";
+    }
+    text += "[other]\nanything=goes\n";
+    dir.write("s.cfg", text);
+    return dir.file("s.cfg");
+  }
+  std::string errorOf(const std::string& path) {
+    try {
+      loadScenario(path);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  test::TempDir dir;
+};
+
+TEST_F(CfgFiles, LoadsAGoodFileWithOmplAppSemantics) {
+  const Scenario s = loadScenario(cfg());
+  EXPECT_EQ(s.name, "tiny");
+  EXPECT_EQ(s.start.t, Eigen::Vector3d(5, 0, 0));
+  EXPECT_NEAR(SE3Space::rotationDistance(s.goal.q, Eigen::Quaterniond::Identity()), 1.5708 / 2, 1e-9);
+  EXPECT_DOUBLE_EQ(s.workspaceDiagonal(), std::sqrt(1200.0));
+  EXPECT_EQ(s.world->robotTriangles(), 12u);
+  EXPECT_FALSE(s.world->isValid(State{}));  // the robot cube overlaps the world cube at the origin
+}
+
+TEST_F(CfgFiles, EachBadInputNamesTheFileAndTheField) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"-robot", "robot: required key missing"},
+      {"-goal.y", "goal.y: required key missing"},
+      {"start.x=five", "start.x: not a number: 'five'"},
+      {"volume.max.y=-20", "volume.max.y: empty or inverted volume"},
+      {"volume.max.z=-10", "volume.max.z: empty or inverted volume"},
+      {"start.x=0", "start: start pose is in collision"},
+      {"goal.x=20", "goal: goal pose is in collision or out of bounds"},
+      {"world=nowhere.obj", "nowhere.obj: mesh file not found"},
+      {"goal.axis.z=0", "goal.axis: zero rotation axis"},
+  };
+  for (const auto& [change, expected] : cases) {
+    const std::string message = errorOf(cfg(change));
+    EXPECT_NE(message.find(expected), std::string::npos) << change << " gave: " << message;
+    EXPECT_NE(message.find(".cfg") == std::string::npos ? message.find(".obj") : 0, std::string::npos) << message;
+  }
+}
+
+TEST_F(CfgFiles, AMeshWithoutTrianglesOrGarbageIsRefused) {
+  dir.write("flat.obj", "v 0 0 0\nv 1 0 0\n");
+  EXPECT_NE(errorOf(cfg("robot=flat.obj")).find("flat.obj"), std::string::npos);
+  dir.write("junk.obj", "this is not a mesh at all \x01\x02");
+  EXPECT_NE(errorOf(cfg("world=junk.obj")).find("junk.obj"), std::string::npos);
+}
+
+TEST_F(CfgFiles, MissingFileAndMissingSection) {
+  EXPECT_NE(errorOf(dir.file("absent.cfg")).find("cannot open file"), std::string::npos);
+  dir.write("empty.cfg", "[solver]\nplanner=x\n");
+  EXPECT_NE(errorOf(dir.file("empty.cfg")).find("[problem]: section missing"), std::string::npos);
+  dir.write("broken.cfg", "[problem\nrobot=x\n");
+  EXPECT_NE(errorOf(dir.file("broken.cfg")).find("line 1: malformed section header"), std::string::npos);
+}
+
+TEST(BuiltinScenarios, NamesResolveAndLoadWithValidEndpoints) {
+  for (const char* name : {"easy", "cubicles", "bugtrap", "alpha"}) {
+    const Scenario s = loadScenario(name);  // throws if start or goal is invalid
+    EXPECT_EQ(s.name, name);
+    EXPECT_GT(s.world->environmentTriangles(), 50u);
+  }
+  EXPECT_THROW(loadScenario("no-such-scenario"), InputError);
+}
+
+TEST(BuiltinScenarios, HashTellsScenariosApart) {
+  EXPECT_NE(loadScenario("easy").hash, loadScenario("cubicles").hash);
+  EXPECT_EQ(loadScenario("easy").hash, loadScenario("easy").hash);
+}
+
+}  // namespace
+}  // namespace rsec
