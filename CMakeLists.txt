@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-option(RSEC_SANITIZE "Build with the given sanitizers (address,undefined or thread)" "")
+set(RSEC_SANITIZE "" CACHE STRING "Build with the given sanitizers (address,undefined or thread)")
 option(RSEC_BUILD_PERF "Build the Google Benchmark suites under perf/" ON)
 
 add_compile_options(-Wall -Wextra)

@@ -121,16 +121,17 @@ void cubicles(const std::string& dir) {
   Mesh env;
   env.shell(lo - Vector3d::Constant(20), hi + Vector3d::Constant(20), 5);
   env.plate(2, -5, 5, {xs0, xs1}, {ys0, ys1}, {{150, 210, -170, -110}, {-210, -150, 110, 170}});
-  // Partitions along x at fixed y, and along y at fixed x, each with doors (as holes).
+  // Partitions along x at fixed y, and along y at fixed x, each with doors
+  // (as holes) in the middle of a cubicle's side.
   const std::vector<std::pair<double, std::vector<std::array<double, 2>>>> along_x{
-      {-100, {{-120, -80}, {80, 120}}}, {0, {{-20, 20}, {180, 220}}}, {100, {{-220, -180}, {80, 120}}}};
+      {-100, {{-195, -155}, {-20, 20}, {155, 195}}}, {0, {{-20, 20}}}, {100, {{-195, -155}, {-20, 20}}}};
   for (const auto& [y, doors] : along_x) {
     std::vector<std::array<double, 4>> holes;
     for (const auto& d : doors) holes.push_back({5, 120, d[0], d[1]});  // plate axes: (z, x)
     env.plate(1, y - 2, y + 2, {5, 120}, {xs0, xs1}, holes);
   }
   const std::vector<std::pair<double, std::vector<std::array<double, 2>>>> along_y{
-      {-100, {{-170, -130}, {30, 70}}}, {100, {{-60, -20}, {130, 170}}}};
+      {-100, {{-170, -130}, {30, 70}}}, {100, {{-70, -30}, {130, 170}}}};
   for (const auto& [x, doors] : along_y) {
     std::vector<std::array<double, 4>> holes;
     for (const auto& d : doors) holes.push_back({d[0], d[1], 5, 120});  // plate axes: (y, z)
@@ -147,7 +148,7 @@ void cubicles(const std::string& dir) {
 // A closed box trap with one narrow square exit tunnel; a rod starts inside.
 void bugtrap(const std::string& dir) {
   const Vector3d lo(-80, -80, -80), hi(200, 80, 80);
-  const double outer = 60, wall = 6, tunnel = 8, tube = 4, length = 60;
+  const double outer = 50, wall = 5, tunnel = 16, tube = 4, length = 30;
   Mesh env;
   for (int axis = 0; axis < 3; ++axis) {
     const std::array<double, 2> span{-outer, outer};
@@ -194,7 +195,9 @@ void alpha(const std::string& dir) {
   for (auto& p : robot.m.vertices) p += Vector3d(half, 0, 0);
   const Vector3d centre = robot.distinctMean();
   const Vector3d lo(-60, -100, -60), hi(80, 60, 60);
-  save(dir, "alpha", robot, env, {centre}, {centre + Vector3d(0, -70, 0)}, lo, hi);
+  // Start tilted in the robot's own plane, goal turned: no straight way out.
+  save(dir, "alpha", robot, env, {centre, 0.25, Vector3d::UnitY()}, {centre + Vector3d(0, -70, 0), 1.0, Vector3d::UnitZ()},
+       lo, hi);
 }
 
 }  // namespace

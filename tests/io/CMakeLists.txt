@@ -1,3 +1,3 @@
-rsec_test_suite(io_tests mesh_loader_test.cpp roadmap_h5_test.cpp scenario_file_test.cpp)
+rsec_test_suite(io_tests builtin_scenarios_test.cpp mesh_loader_test.cpp roadmap_h5_test.cpp scenario_file_test.cpp)
 target_include_directories(io_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(io_tests PRIVATE ${HDF5_C_LIBRARIES})

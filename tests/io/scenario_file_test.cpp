@@ -92,19 +92,5 @@ TEST_F(CfgFiles, MissingFileAndMissingSection) {
   EXPECT_NE(errorOf(dir.file("broken.cfg")).find("line 1: malformed section header"), std::string::npos);
 }
 
-TEST(BuiltinScenarios, NamesResolveAndLoadWithValidEndpoints) {
-  for (const char* name : {"easy", "cubicles", "bugtrap", "alpha"}) {
-    const Scenario s = loadScenario(name);  // throws if start or goal is invalid
-    EXPECT_EQ(s.name, name);
-    EXPECT_GT(s.world->environmentTriangles(), 50u);
-  }
-  EXPECT_THROW(loadScenario("no-such-scenario"), InputError);
-}
-
-TEST(BuiltinScenarios, HashTellsScenariosApart) {
-  EXPECT_NE(loadScenario("easy").hash, loadScenario("cubicles").hash);
-  EXPECT_EQ(loadScenario("easy").hash, loadScenario("easy").hash);
-}
-
 }  // namespace
 }  // namespace rsec

@@ -1,0 +1,118 @@
+// Parallel code gives the same answer as serial code: the same seed yields the
+// same roadmap whatever the thread count.
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include "prm_star.h"
+#include "roadmap_check.h"
+#include "rsec.h"
+#include "scenario_file.h"
+#include "tbb_executor.h"
+
+namespace rsec {
+namespace {
+
+const SerialExecutor kSerial;
+const TbbExecutor kTbb;
+
+template <typename F>
+auto withThreads(int threads, F&& f) {
+  tbb::task_arena arena(threads);
+  return arena.execute(std::forward<F>(f));
+}
+
+void expectIdentical(const Roadmap& a, const Roadmap& b) {
+  ASSERT_EQ(a.idBound(), b.idBound());
+  ASSERT_EQ(a.edgeCount(), b.edgeCount());
+  for (VertexId v = 0; v < a.idBound(); ++v) {
+    ASSERT_EQ(a.alive(v), b.alive(v));
+    if (!a.alive(v)) continue;
+    ASSERT_EQ(a.state(v).t, b.state(v).t) << "vertex " << v;
+    ASSERT_EQ(a.state(v).q.coeffs(), b.state(v).q.coeffs());
+    ASSERT_TRUE(std::ranges::equal(a.ancestors(v), b.ancestors(v)));
+    const auto na = a.neighbors(v), nb = b.neighbors(v);
+    ASSERT_TRUE(std::equal(na.begin(), na.end(), nb.begin(), nb.end(),
+                           [](const Neighbor& x, const Neighbor& y) { return x.id == y.id && x.weight == y.weight; }));
+  }
+}
+
+class Parallel : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { scenario_ = std::make_unique<Scenario>(loadScenario("cubicles")); }
+  static void TearDownTestSuite() { scenario_.reset(); }
+  static const Scenario& scenario() { return *scenario_; }
+  static Roadmap prm(const Executor& ex, std::size_t n = 400, std::uint64_t seed = 1) {
+    PrmSettings st;
+    st.vertices = n;
+    st.seed = seed;
+    return PrmStar(scenario(), st, ex).build();
+  }
+  static inline std::unique_ptr<Scenario> scenario_;
+};
+
+TEST_F(Parallel, PrmStarIsTheSameAtAnyThreadCount) {
+  const Roadmap serial = prm(kSerial);
+  EXPECT_GT(serial.edgeCount(), 2000u);
+  for (int threads : {1, 2, 4}) {
+    SCOPED_TRACE(threads);
+    expectIdentical(serial, withThreads(threads, [] { return prm(kTbb); }));
+  }
+}
+
+TEST_F(Parallel, RsecIsTheSameAtAnyThreadCount) {
+  const Roadmap original = prm(kSerial, 150);
+  for (auto [seed, order] : {std::pair{1, EdgeOrder::DegSum}, {2, EdgeOrder::DegSum}, {3, EdgeOrder::Compressibility},
+                             {4, EdgeOrder::Fifo}, {5, EdgeOrder::Clearance}}) {
+    RsecSettings st;
+    st.drift = 0.2;
+    st.seed = static_cast<std::uint64_t>(seed);
+    st.heuristic = order;
+    const Roadmap serial = Rsec(scenario(), st, kSerial).run(original);
+    for (int threads : {2, 4}) {
+      SCOPED_TRACE(testing::Message() << "seed " << seed << ", " << toString(order) << ", threads " << threads);
+      expectIdentical(serial, withThreads(threads, [&] { return Rsec(scenario(), st, kTbb).run(original); }));
+    }
+  }
+}
+
+TEST_F(Parallel, SpeculativeAndSerialCheckersAgreeOnEveryQuery) {
+  const Roadmap g = prm(kSerial, 300, 9);
+  const LocalPlanner planner(scenario().space, *scenario().world);
+  const double drift = 0.05 * scenario().workspaceDiagonal();
+  const ContractibilityChecker serial(planner, kSerial, drift), speculative(planner, kTbb, drift);
+  Rng rng(3);
+  int contractible = 0, blocked = 0;
+  for (int q = 0; q < 300; ++q) {
+    const VertexId u = static_cast<VertexId>(rng() % g.idBound());
+    if (g.degree(u) == 0) continue;
+    const VertexId v = g.neighbors(u)[rng() % g.degree(u)].id;
+    const State p = SE3Space::interpolate(g.state(u), g.state(v), uniform01(rng));
+    const auto connect = g.neighborUnion(u, v);
+    CheckStats s1, s2;
+    const CheckResult a = serial.check(g, u, v, p, connect, s1);
+    const CheckResult b = withThreads(2, [&] { return speculative.check(g, u, v, p, connect, s2); });
+    ASSERT_EQ(a, b) << "query " << q;
+    contractible += a == CheckResult::Contractible;
+    blocked += a == CheckResult::MotionBlocked;
+  }
+  EXPECT_GT(contractible, 10);  // both answers occur
+  EXPECT_GT(blocked, 10);
+}
+
+TEST_F(Parallel, ManyThreadsCheckingOneWorldAgreeWithOne) {
+  std::vector<State> states(20000);
+  Rng rng(11);
+  for (auto& s : states) s = scenario().space.sampleUniform(rng);
+  std::vector<char> serial(states.size()), parallel(states.size());
+  for (std::size_t i = 0; i < states.size(); ++i) serial[i] = scenario().world->isValid(states[i]);
+  withThreads(4, [&] { kTbb.forEach(states.size(), [&](std::size_t i) { parallel[i] = scenario().world->isValid(states[i]); }); });
+  EXPECT_EQ(serial, parallel);
+}
+
+TEST_F(Parallel, RoadmapCheckFindsNothingOnAParallelRoadmap) {
+  const Roadmap g = withThreads(2, [] { return prm(kTbb, 300); });
+  EXPECT_TRUE(checkRoadmap(scenario(), g, kTbb).empty());
+}
+
+}  // namespace
+}  // namespace rsec
