@@ -1,1 +1,3 @@
-
+rsec_test_suite(apps_tests cli_test.cpp)
+target_compile_definitions(apps_tests PRIVATE RSEC_BINARY="$<TARGET_FILE:rsec>")
+add_dependencies(apps_tests rsec)

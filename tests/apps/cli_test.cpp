@@ -1,0 +1,90 @@
+// The rsec command line end to end: outputs, summaries and exit codes.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "worlds.h"
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+Result rsec(const std::string& args) {
+  const std::string cmd = std::string(RSEC_BINARY) + " " + args + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe.get())) out += buf.data();
+  const int status = pclose(pipe.release());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+class Cli : public ::testing::Test {
+ protected:
+  rsec::test::TempDir dir;
+};
+
+TEST_F(Cli, HelpExplainsEveryCommand) {
+  const Result r = rsec("--help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* cmd : {"scenario", "generate", "sparsify", "roadmap", "--threads"}) EXPECT_TRUE(contains(r.output, cmd)) << cmd;
+  EXPECT_TRUE(contains(rsec("sparsify --help").output, "--drift"));
+  EXPECT_EQ(rsec("").code, 2);
+  EXPECT_EQ(rsec("frobnicate").code, 2);
+}
+
+TEST_F(Cli, ScenarioInfoReportsTheBuiltins) {
+  const Result r = rsec("scenario info bugtrap");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "start         (0, 0, 0) valid"));
+  EXPECT_TRUE(contains(r.output, "checks/s"));
+  const Result missing = rsec("scenario info " + dir.file("nope.cfg"));
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_TRUE(contains(missing.output, "nope.cfg: cannot open file"));
+}
+
+TEST_F(Cli, GenerateSparsifyCheckPipeline) {
+  const std::string prm = dir.file("easy.h5"), sparse = dir.file("easy-rsec.h5");
+  const Result g = rsec("generate -s easy -n 300 --seed 3 -q -o " + prm);
+  ASSERT_EQ(g.code, 0) << g.output;
+  EXPECT_TRUE(contains(g.output, "generated easy: 300 vertices"));
+  const Result s = rsec("sparsify " + prm + " -o " + sparse + " --drift 0.2 -q --threads 2");
+  ASSERT_EQ(s.code, 0) << s.output;
+  EXPECT_TRUE(contains(s.output, "|V| 300 -> "));
+  EXPECT_TRUE(contains(s.output, "compression"));
+  const Result c = rsec("roadmap check " + sparse);
+  EXPECT_EQ(c.code, 0) << c.output;
+  EXPECT_TRUE(contains(c.output, "ok ")) << c.output;
+}
+
+TEST_F(Cli, NonsenseParametersExitTwoAndWriteNothing) {
+  const std::string prm = dir.file("easy.h5"), out = dir.file("out.h5");
+  ASSERT_EQ(rsec("generate -s easy -n 100 -q -o " + prm).code, 0);
+  for (const std::string& args : {"sparsify " + prm + " -o " + out + " --drift -1",
+                                  "sparsify " + prm + " -o " + out + " --heuristic best",
+                                  "sparsify " + prm + " -o " + out + " --scenario cubicles",
+                                  "generate -s easy -n 1 -o " + out, "generate -s easy --preset huge -o " + out}) {
+    const Result r = rsec(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+  }
+  EXPECT_TRUE(contains(rsec("sparsify " + prm + " -o " + out + " --scenario cubicles").output, "scenario_hash"));
+}
+
+TEST_F(Cli, CorruptRoadmapIsAClearError) {
+  dir.write("bad.h5", "garbage");
+  const Result r = rsec("sparsify " + dir.file("bad.h5") + " -o " + dir.file("out.h5"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.output, "bad.h5: not an HDF5 file")) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out.h5")));
+}
+
+}  // namespace
