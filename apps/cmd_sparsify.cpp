@@ -1,10 +1,12 @@
 // rsec sparsify IN -o OUT: RSEC (or a spanner baseline) on a stored roadmap.
+#include <chrono>
 #include <cstdio>
 #include <memory>
 
 #include "commands.h"
 #include "console.h"
 #include "pipeline.h"
+#include "spanner.h"
 #include "tbb_executor.h"
 
 namespace rsec::app {
@@ -12,20 +14,39 @@ namespace rsec::app {
 namespace {
 
 struct Options {
-  std::string input, output;
+  std::string input, output, method = "rsec";
   std::optional<std::string> scenario;
   RsecSettings rsec;
+  SpannerSettings spanner;
   std::string point = "random", heuristic = "deg_sum", reinsert = "on";
   bool quiet = false;
 };
 
-int sparsify(Options o) {
+// The baselines: edges removed, vertices kept; no collision checks.
+int spanner(const Options& o, StoredRoadmap stored, const Scenario& scenario) {
+  o.spanner.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool greedy = o.method == "greedy-spanner";
+  const Roadmap sparse = greedy ? greedySpanner(stored.roadmap, o.spanner.stretch)
+                                : baswanaSenSpanner(stored.roadmap, o.spanner.k, o.spanner.seed);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json params = greedy ? nlohmann::json{{"method", o.method}, {"stretch", o.spanner.stretch}}
+                                 : nlohmann::json{{"method", o.method}, {"k", o.spanner.k}, {"seed", o.spanner.seed}};
+  params["input"] = o.input;
+  params["input_generator"] = stored.info.generator;
+  saveRoadmap(o.output, sparse,
+              {stored.info.scenario, scenario.hash, greedy ? "greedy_spanner" : "spanner", params.dump(), o.spanner.seed});
+  std::printf("sparsified %s with %s: |E| %zu -> %zu, |V| %zu, compression %.2f, %.2f s -> %s\n", o.input.c_str(),
+              o.method.c_str(), stored.roadmap.edgeCount(), sparse.edgeCount(), sparse.vertexCount(),
+              roadmapSize(stored.roadmap) / roadmapSize(sparse), seconds, o.output.c_str());
+  return 0;
+}
+
+int rsecMethod(Options o, StoredRoadmap stored, const Scenario& scenario) {
   o.rsec.point = parseContractionPoint(o.point);
   o.rsec.heuristic = parseEdgeOrder(o.heuristic);
   o.rsec.reinsert = o.reinsert == "on";
   o.rsec.validate();
-  StoredRoadmap stored = loadRoadmap(o.input);
-  const Scenario scenario = scenarioOf(stored, o.input, o.scenario);
   const auto before = summarize(stored.roadmap);
   const double size_before = roadmapSize(stored.roadmap);
   const TbbExecutor executor;
@@ -52,14 +73,27 @@ int sparsify(Options o) {
   return 0;
 }
 
+int sparsify(const Options& o) {
+  StoredRoadmap stored = loadRoadmap(o.input);
+  const Scenario scenario = scenarioOf(stored, o.input, o.scenario);
+  return o.method == "rsec" ? rsecMethod(o, std::move(stored), scenario) : spanner(o, std::move(stored), scenario);
+}
+
 }  // namespace
 
 void addSparsifyCommand(CLI::App& app, Run& run) {
   auto o = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("sparsify", "Sparsify a stored roadmap with RSEC");
+  auto* cmd = app.add_subcommand("sparsify", "Sparsify a stored roadmap with RSEC or a spanner baseline");
   cmd->add_option("input", o->input, "Input roadmap (.h5)")->required();
   cmd->add_option("--output,-o", o->output, "Output roadmap (.h5), keeping provenance")->required();
   cmd->add_option("--scenario,-s", o->scenario, "Scenario (default: the one the input names)");
+  cmd->add_option("--method,-m", o->method,
+                  "rsec (edge contraction), spanner (Baswana-Sen (2k-1)-spanner) or greedy-spanner (greedy t-spanner)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"rsec", "spanner", "greedy-spanner"}));
+  cmd->add_option("--k", o->spanner.k, "spanner: stretch parameter k >= 1 (stretch 2k-1; k = 1 keeps every edge)")
+      ->capture_default_str();
+  cmd->add_option("--stretch", o->spanner.stretch, "greedy-spanner: stretch t >= 1")->capture_default_str();
   cmd->add_option("--drift,-d", o->rsec.drift,
                   "Drift bound as a share of the workspace bounding-box diagonal (paper: 0.1 ... 1.6)")
       ->capture_default_str();
@@ -76,7 +110,9 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
                   "Retry a failed edge after a contraction changes its endpoints' neighbours")
       ->capture_default_str()
       ->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--seed", o->rsec.seed, "Seed of the random contraction points")->capture_default_str();
+  cmd->add_option("--seed", o->rsec.seed, "Seed of the random contraction points (rsec) or cluster sampling (spanner)")
+      ->capture_default_str()
+      ->each([o](const std::string& s) { o->spanner.seed = std::stoull(s); });
   cmd->add_option("--target-compression", o->rsec.target_compression, "Stop once this compression factor is reached");
   cmd->add_option("--max-seconds", o->rsec.max_seconds, "Stop after this many seconds");
   cmd->add_flag("--quiet,-q", o->quiet, "No progress output");

@@ -13,5 +13,6 @@ void addScenarioCommand(CLI::App& app, Run& run);
 void addGenerateCommand(CLI::App& app, Run& run);
 void addRoadmapCommand(CLI::App& app, Run& run);
 void addSparsifyCommand(CLI::App& app, Run& run);
+void addEvaluateCommand(CLI::App& app, Run& run);
 
 }  // namespace rsec::app

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   rsec::app::addGenerateCommand(app, run);
   rsec::app::addRoadmapCommand(app, run);
   rsec::app::addSparsifyCommand(app, run);
+  rsec::app::addEvaluateCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

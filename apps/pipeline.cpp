@@ -24,6 +24,19 @@ nlohmann::json toJson(const RsecSettings& s) {
   return j;
 }
 
+nlohmann::json toJson(const RoadmapEvaluation& e) {
+  return {{"vertices", e.vertices},         {"edges", e.edges},
+          {"size", e.size},                 {"answered_share", e.answered_share},
+          {"connectivity", e.connectivity}, {"mean_query_seconds", e.mean_query_seconds}};
+}
+
+nlohmann::json toJson(const Comparison& c) {
+  return {{"path_degradation", c.path_degradation}, {"mean_query_ratio", c.mean_query_ratio},
+          {"worst_query_ratio", c.worst_query_ratio}, {"common_answered", c.common_answered},
+          {"compression", c.compression},           {"vertex_share", c.vertex_share},
+          {"edge_share", c.edge_share}};
+}
+
 Scenario scenarioOf(const StoredRoadmap& stored, const std::string& roadmap_path,
                     const std::optional<std::string>& override) {
   Scenario s = loadScenario(override.value_or(stored.info.scenario));

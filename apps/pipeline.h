@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "evaluation.h"
 #include "prm_star.h"
 #include "roadmap_h5.h"
 #include "rsec.h"
@@ -19,6 +20,9 @@ nlohmann::json toJson(const RsecSettings& s);
 // scenario whose files hash differently from the roadmap's.
 Scenario scenarioOf(const StoredRoadmap& stored, const std::string& roadmap_path,
                     const std::optional<std::string>& override = std::nullopt);
+
+nlohmann::json toJson(const RoadmapEvaluation& e);
+nlohmann::json toJson(const Comparison& c);
 
 struct RoadmapSummary {
   std::size_t vertices, edges;

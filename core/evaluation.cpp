@@ -1,0 +1,124 @@
+#include "evaluation.h"
+
+#include <chrono>
+#include <limits>
+#include <queue>
+
+#include "nearest.h"
+#include "prm_star.h"
+
+namespace rsec {
+
+namespace {
+constexpr std::uint64_t kQuerySalt = 0x9e1, kSampleSalt = 0xc0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+std::vector<Query> drawQueries(const Scenario& s, std::size_t n, std::uint64_t seed) {
+  std::vector<Query> out(n);
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = {sampleValidState(s, seed, kQuerySalt, 2 * i), sampleValidState(s, seed, kQuerySalt, 2 * i + 1)};
+  return out;
+}
+
+std::vector<State> drawConnectivitySamples(const Scenario& s, std::size_t n, std::uint64_t seed) {
+  std::vector<State> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = sampleValidState(s, seed, kSampleSalt, i);
+  return out;
+}
+
+RoadmapQuerier::RoadmapQuerier(const Scenario& scenario, const Roadmap& g)
+    : g_(g), planner_(scenario.space, *scenario.world), ids_(g.vertexIds()), k_(prmStarK(g.vertexCount())) {
+  states_.reserve(ids_.size());
+  for (VertexId v : ids_) states_.push_back(g.state(v));
+}
+
+std::vector<RoadmapQuerier::Connection> RoadmapQuerier::connect(const State& q) const {
+  std::vector<Connection> out;
+  for (const auto& c : kNearest(states_, q, k_))
+    if (planner_.motionValid(q, states_[c.index])) out.push_back({ids_[c.index], c.distance});
+  return out;
+}
+
+std::optional<double> RoadmapQuerier::shortestPath(const Query& q) const {
+  const auto from = connect(q.start);
+  if (from.empty()) return std::nullopt;
+  const auto to = connect(q.goal);
+  if (to.empty()) return std::nullopt;
+  std::vector<double> dist(g_.idBound(), kInf), to_goal(g_.idBound(), kInf);
+  for (const auto& c : to) to_goal[c.vertex] = c.cost;
+  using Item = std::pair<double, VertexId>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  for (const auto& c : from) {
+    dist[c.vertex] = c.cost;
+    open.push({c.cost, c.vertex});
+  }
+  double best = kInf;
+  while (!open.empty() && open.top().first < best) {
+    const auto [d, x] = open.top();
+    open.pop();
+    if (d > dist[x]) continue;
+    best = std::min(best, d + to_goal[x]);
+    for (const auto& n : g_.neighbors(x))
+      if (d + n.weight < dist[n.id]) {
+        dist[n.id] = d + n.weight;
+        open.push({dist[n.id], n.id});
+      }
+  }
+  if (best == kInf) return std::nullopt;
+  return best;
+}
+
+RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std::vector<Query>& queries,
+                                  const std::vector<State>& samples, const Executor& executor) {
+  const RoadmapQuerier querier(s, g);
+  RoadmapEvaluation out;
+  out.lengths.resize(queries.size());
+  std::vector<double> seconds(queries.size(), 0.0);
+  executor.forEach(queries.size(), [&](std::size_t i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    out.lengths[i] = querier.shortestPath(queries[i]);
+    seconds[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  });
+  std::vector<char> connects(samples.size(), 0);
+  executor.forEach(samples.size(), [&](std::size_t i) { connects[i] = !querier.connect(samples[i]).empty(); });
+
+  std::size_t answered = 0;
+  for (const auto& l : out.lengths) answered += l.has_value();
+  double total_seconds = 0;
+  for (double t : seconds) total_seconds += t;
+  std::size_t connected = 0;
+  for (char c : connects) connected += c;
+  const auto share = [](std::size_t part, std::size_t all) { return all ? static_cast<double>(part) / all : 0.0; };
+  out.answered_share = share(answered, queries.size());
+  out.connectivity = share(connected, samples.size());
+  out.mean_query_seconds = queries.empty() ? 0.0 : total_seconds / queries.size();
+  out.vertices = g.vertexCount();
+  out.edges = g.edgeCount();
+  out.size = roadmapSize(g);
+  return out;
+}
+
+Comparison compare(const RoadmapEvaluation& original, const RoadmapEvaluation& sparse) {
+  Comparison c;
+  double sum_original = 0, sum_sparse = 0, sum_ratio = 0;
+  for (std::size_t i = 0; i < std::min(original.lengths.size(), sparse.lengths.size()); ++i) {
+    if (!original.lengths[i] || !sparse.lengths[i]) continue;
+    ++c.common_answered;
+    sum_original += *original.lengths[i];
+    sum_sparse += *sparse.lengths[i];
+    const double ratio = *sparse.lengths[i] / *original.lengths[i];
+    sum_ratio += ratio;
+    c.worst_query_ratio = std::max(c.worst_query_ratio, ratio);
+  }
+  if (c.common_answered) {
+    c.path_degradation = sum_sparse / sum_original;
+    c.mean_query_ratio = sum_ratio / static_cast<double>(c.common_answered);
+  }
+  c.compression = sparse.size > 0 ? original.size / sparse.size : 0.0;
+  c.vertex_share = original.vertices ? static_cast<double>(sparse.vertices) / original.vertices : 0.0;
+  c.edge_share = original.edges ? static_cast<double>(sparse.edges) / original.edges : 0.0;
+  return c;
+}
+
+}  // namespace rsec

@@ -1,0 +1,74 @@
+#pragma once
+// Roadmap quality as the paper measures it (Section IV), with queries
+// answered the way OMPL's PRM answers them: a query state becomes a temporary
+// vertex joined to each of its k nearest roadmap vertices whose straight
+// motion is valid (k = prmStarK(|V|) of that roadmap, the same rule for every
+// roadmap), and Dijkstra over edge weights finds the shortest path; its
+// length includes both connection segments.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "executor.h"
+#include "local_planner.h"
+#include "roadmap.h"
+#include "scenario.h"
+
+namespace rsec {
+
+struct Query {
+  State start, goal;
+};
+
+// Valid query pairs and valid samples from seeded per-index streams: the same
+// for every roadmap of a scenario.
+std::vector<Query> drawQueries(const Scenario& s, std::size_t n, std::uint64_t seed);
+std::vector<State> drawConnectivitySamples(const Scenario& s, std::size_t n, std::uint64_t seed);
+
+class RoadmapQuerier {
+ public:
+  RoadmapQuerier(const Scenario& scenario, const Roadmap& g);
+  RoadmapQuerier(const Scenario&, Roadmap&&) = delete;  // the roadmap must outlive it
+
+  struct Connection {
+    VertexId vertex;
+    double cost;
+  };
+  std::vector<Connection> connect(const State& q) const;
+  // Shortest path length, or nothing when the query is not answered.
+  std::optional<double> shortestPath(const Query& q) const;
+  unsigned k() const { return k_; }
+
+ private:
+  const Roadmap& g_;
+  LocalPlanner planner_;
+  std::vector<State> states_;    // of the vertices, dense
+  std::vector<VertexId> ids_;    // dense index -> vertex id
+  unsigned k_;
+};
+
+struct RoadmapEvaluation {
+  std::vector<std::optional<double>> lengths;  // per query
+  double answered_share = 0;
+  double connectivity = 0;       // share of samples that connect
+  double mean_query_seconds = 0;
+  std::size_t vertices = 0, edges = 0;
+  double size = 0;               // dof·|V| + 3·|E|
+};
+
+RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std::vector<Query>& queries,
+                                  const std::vector<State>& samples, const Executor& executor);
+
+struct Comparison {
+  double path_degradation = 0;  // mean length sparse / mean length original, over queries both answer
+  double mean_query_ratio = 0;  // mean of per-query ratios
+  double worst_query_ratio = 0;
+  std::size_t common_answered = 0;
+  double compression = 0;       // size(original) / size(sparse)
+  double vertex_share = 0;      // |V'| / |V|
+  double edge_share = 0;        // |E'| / |E|
+};
+
+Comparison compare(const RoadmapEvaluation& original, const RoadmapEvaluation& sparse);
+
+}  // namespace rsec

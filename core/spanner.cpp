@@ -1,0 +1,204 @@
+#include "spanner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "random.h"
+
+namespace rsec {
+
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint64_t kClusterSalt = 0xb5;
+
+struct Edge {
+  VertexId u, v;
+  double w;
+};
+
+// The input's edges in (u, v) order, over compacted ids.
+std::vector<Edge> edgesOf(const Roadmap& g) {
+  std::vector<Edge> edges;
+  edges.reserve(g.edgeCount());
+  g.forEachEdge([&](VertexId u, VertexId v, double w) { edges.push_back({u, v, w}); });
+  return edges;
+}
+
+Roadmap withEdges(const Roadmap& g, const std::vector<Edge>& edges, const std::vector<char>& keep) {
+  Roadmap out = g;
+  for (std::size_t e = 0; e < edges.size(); ++e)
+    if (!keep[e]) out.removeEdge(edges[e].u, edges[e].v);
+  return out;
+}
+
+bool lighter(const Edge& a, VertexId a_other, const Edge& b, VertexId b_other) {
+  return a.w != b.w ? a.w < b.w : a_other < b_other;  // ties by the far end: deterministic
+}
+
+// Baswana–Sen over the remaining edge set, vertex by vertex.
+class BaswanaSen {
+ public:
+  BaswanaSen(const Roadmap& g, unsigned k, std::uint64_t seed)
+      : edges_(edgesOf(g)), alive_(edges_.size(), 1), keep_(edges_.size(), 0), incident_(g.idBound()),
+        cluster_(g.idBound()), k_(k), seed_(seed), n_(g.idBound()) {
+    for (std::size_t e = 0; e < edges_.size(); ++e) {
+      incident_[edges_[e].u].push_back(e);
+      incident_[edges_[e].v].push_back(e);
+    }
+    for (VertexId v = 0; v < n_; ++v) cluster_[v] = v;
+  }
+
+  std::vector<char> run() {
+    for (unsigned i = 1; i < k_; ++i) phaseOne(i);
+    phaseTwo();
+    return keep_;
+  }
+  const std::vector<Edge>& edges() const { return edges_; }
+
+ private:
+  VertexId other(std::size_t e, VertexId v) const { return edges_[e].u == v ? edges_[e].v : edges_[e].u; }
+
+  // The lightest remaining edge from v to each neighbouring cluster (of `clusters`).
+  std::vector<std::pair<VertexId, std::size_t>> lightestPerCluster(VertexId v, const std::vector<VertexId>& clusters) const {
+    std::unordered_map<VertexId, std::size_t> best;
+    for (std::size_t e : incident_[v]) {
+      if (!alive_[e]) continue;
+      const VertexId c = clusters[other(e, v)];
+      if (c == kNone) continue;
+      auto [it, fresh] = best.emplace(c, e);
+      if (!fresh && lighter(edges_[e], other(e, v), edges_[it->second], other(it->second, v))) it->second = e;
+    }
+    std::vector<std::pair<VertexId, std::size_t>> out(best.begin(), best.end());
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  void dropEdgesTo(VertexId v, VertexId c, const std::vector<VertexId>& clusters) {
+    for (std::size_t e : incident_[v])
+      if (alive_[e] && clusters[other(e, v)] == c) alive_[e] = 0;
+  }
+
+  void phaseOne(unsigned i) {
+    const double p = std::pow(static_cast<double>(n_), -1.0 / k_);
+    std::vector<char> sampled(n_, 0);
+    for (VertexId c = 0; c < n_; ++c) {
+      Rng rng = indexedStream(seed_, kClusterSalt + i, c);
+      sampled[c] = uniform01(rng) < p;
+    }
+    const std::vector<VertexId> old = cluster_;
+    for (VertexId v = 0; v < n_; ++v) {
+      if (old[v] == kNone || sampled[old[v]]) continue;
+      const auto adjacent = lightestPerCluster(v, old);
+      std::size_t star = kNone;
+      for (const auto& [c, e] : adjacent)
+        if (sampled[c] && (star == kNone || lighter(edges_[e], other(e, v), edges_[star], other(star, v)))) star = e;
+      if (star == kNone) {  // no sampled neighbour: keep one edge to each cluster, leave the clustering
+        for (const auto& [c, e] : adjacent) keep_[e] = 1, dropEdgesTo(v, c, old);
+        cluster_[v] = kNone;
+        continue;
+      }
+      const VertexId joined = old[other(star, v)];
+      keep_[star] = 1;
+      cluster_[v] = joined;
+      for (const auto& [c, e] : adjacent)
+        if (c != joined && lighter(edges_[e], other(e, v), edges_[star], other(star, v))) keep_[e] = 1, dropEdgesTo(v, c, old);
+      dropEdgesTo(v, joined, old);
+    }
+    for (std::size_t e = 0; e < edges_.size(); ++e)  // intra-cluster edges are no longer needed
+      if (alive_[e] && cluster_[edges_[e].u] != kNone && cluster_[edges_[e].u] == cluster_[edges_[e].v]) alive_[e] = 0;
+  }
+
+  void phaseTwo() {
+    for (VertexId v = 0; v < n_; ++v)
+      for (const auto& [c, e] : lightestPerCluster(v, cluster_)) keep_[e] = 1;
+  }
+
+  std::vector<Edge> edges_;
+  std::vector<char> alive_, keep_;
+  std::vector<std::vector<std::size_t>> incident_;
+  std::vector<VertexId> cluster_;
+  unsigned k_;
+  std::uint64_t seed_;
+  VertexId n_;
+};
+
+// Dijkstra from s in the spanner, stopping beyond `limit`: is t within it?
+class BoundedDijkstra {
+ public:
+  explicit BoundedDijkstra(std::size_t n) : dist_(n, kInf), adj_(n) {}
+  void add(VertexId u, VertexId v, double w) {
+    adj_[u].push_back({v, w});
+    adj_[v].push_back({u, w});
+  }
+  bool within(VertexId s, VertexId t, double limit) {
+    using Item = std::pair<double, VertexId>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    bool found = false;
+    set(s, 0.0), open.push({0.0, s});
+    while (!open.empty()) {
+      const auto [d, x] = open.top();
+      open.pop();
+      if (d > dist_[x]) continue;
+      if (x == t) {
+        found = true;
+        break;
+      }
+      for (const auto& n : adj_[x])
+        if (d + n.weight <= limit && d + n.weight < dist_[n.id]) set(n.id, d + n.weight), open.push({d + n.weight, n.id});
+    }
+    for (VertexId x : touched_) dist_[x] = kInf;
+    touched_.clear();
+    return found;
+  }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  void set(VertexId x, double d) {
+    if (dist_[x] == kInf) touched_.push_back(x);
+    dist_[x] = d;
+  }
+  std::vector<double> dist_;
+  std::vector<VertexId> touched_;
+  std::vector<std::vector<Neighbor>> adj_;
+};
+
+}  // namespace
+
+void SpannerSettings::validate() const {
+  if (k < 1) throw std::invalid_argument("k: must be at least 1");
+  if (!(stretch >= 1.0) || !std::isfinite(stretch)) throw std::invalid_argument("stretch: must be at least 1");
+}
+
+Roadmap baswanaSenSpanner(const Roadmap& input, unsigned k, std::uint64_t seed) {
+  SpannerSettings{k, 1.0, seed}.validate();
+  const Roadmap g = input.compacted();
+  BaswanaSen bs(g, k, seed);
+  const auto keep = bs.run();
+  return withEdges(g, bs.edges(), keep);
+}
+
+Roadmap greedySpanner(const Roadmap& input, double stretch) {
+  SpannerSettings{1, stretch, 1}.validate();
+  const Roadmap g = input.compacted();
+  std::vector<Edge> edges = edgesOf(g);
+  std::vector<std::size_t> order(edges.size());
+  for (std::size_t e = 0; e < order.size(); ++e) order[e] = e;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return edges[a].w != edges[b].w ? edges[a].w < edges[b].w : a < b;
+  });
+  BoundedDijkstra spanner(g.idBound());
+  std::vector<char> keep(edges.size(), 0);
+  for (std::size_t e : order) {
+    if (spanner.within(edges[e].u, edges[e].v, stretch * edges[e].w)) continue;
+    keep[e] = 1;
+    spanner.add(edges[e].u, edges[e].v, edges[e].w);
+  }
+  return withEdges(g, edges, keep);
+}
+
+}  // namespace rsec

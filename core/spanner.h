@@ -1,0 +1,24 @@
+#pragma once
+// The SPANNER baseline (Marble and Bekris): keep the vertices, drop edges.
+//  - Baswana–Sen randomized (2k−1)-spanner for weighted graphs, seeded.
+//  - Greedy t-spanner: edges by ascending weight, each kept only when the
+//    spanner so far has no path of length ≤ t·w between its ends.
+// Both return a roadmap with the input's vertices (compacted ids) and a
+// subset of its edges.
+#include <cstdint>
+
+#include "roadmap.h"
+
+namespace rsec {
+
+struct SpannerSettings {
+  unsigned k = 2;          // Baswana–Sen: stretch 2k − 1; k = 1 keeps every edge
+  double stretch = 3.0;    // greedy: t ≥ 1
+  std::uint64_t seed = 1;  // Baswana–Sen's cluster sampling
+  void validate() const;   // throws std::invalid_argument naming the field
+};
+
+Roadmap baswanaSenSpanner(const Roadmap& g, unsigned k, std::uint64_t seed);
+Roadmap greedySpanner(const Roadmap& g, double stretch);
+
+}  // namespace rsec

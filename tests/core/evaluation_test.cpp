@@ -1,0 +1,91 @@
+// Evaluation: path degradation, compression, answered share, connectivity.
+#include <gtest/gtest.h>
+
+#include "evaluation.h"
+#include "prm_star.h"
+#include "worlds.h"
+
+namespace rsec {
+namespace {
+
+using test::at;
+
+const SerialExecutor kSerial;
+
+// A wall with a window: paths between the halves bend through it.
+Scenario world() {
+  return test::boxWorld(Bounds{{-10, -10, -10}, {10, 10, 10}},
+                        {{{-0.5, -10, -10}, {0.5, -2, 10}}, {{-0.5, 2, -10}, {0.5, 10, 10}}}, 0.3);
+}
+
+class Evaluation : public ::testing::Test {
+ protected:
+  Scenario s = world();
+  Roadmap g = [this] {
+    PrmSettings st;
+    st.vertices = 400;
+    return PrmStar(s, st, kSerial).build();
+  }();
+  std::vector<Query> queries = drawQueries(s, 40, 1);
+  std::vector<State> samples = drawConnectivitySamples(s, 100, 2);
+};
+
+TEST_F(Evaluation, ARoadmapAgainstItselfDegradesNothing) {
+  const auto e = evaluateRoadmap(s, g, queries, samples, kSerial);
+  EXPECT_GT(e.answered_share, 0.9);
+  EXPECT_GT(e.connectivity, 0.9);
+  const Comparison c = compare(e, e);
+  EXPECT_DOUBLE_EQ(c.path_degradation, 1.0);
+  EXPECT_DOUBLE_EQ(c.worst_query_ratio, 1.0);
+  EXPECT_DOUBLE_EQ(c.compression, 1.0);
+}
+
+TEST_F(Evaluation, PathsIncludeTheConnectionSegmentsAndNeverBeatTheStraightLine) {
+  const RoadmapQuerier querier(s, g);
+  for (const Query& q : queries) {
+    const auto len = querier.shortestPath(q);
+    if (len) {
+      EXPECT_GE(*len, SE3Space::distance(q.start, q.goal) - 1e-9);
+    }
+  }
+}
+
+TEST_F(Evaluation, RemovingAnEdgeOnTheOnlyShortestPathRaisesDegradation) {
+  // A straight chain along y = 0 and a detour chain along y = 3, joined at
+  // both ends; the query runs along the straight one, just below it.
+  const Scenario flat = test::flatWorld({});
+  Roadmap ladder;
+  for (double y : {0.0, 3.0})
+    for (int x = -8; x <= 8; ++x) ladder.addVertex(at(x, y));
+  for (VertexId i = 0; i < 16; ++i) ladder.addEdge(i, i + 1), ladder.addEdge(17 + i, 18 + i);
+  ladder.addEdge(0, 17), ladder.addEdge(16, 33);
+  Roadmap cut = ladder;
+  cut.removeEdge(8, 9);
+  const std::vector<Query> q{{at(-8, -0.5), at(8, -0.5)}};
+  const auto before = evaluateRoadmap(flat, ladder, q, {}, kSerial);
+  const auto after = evaluateRoadmap(flat, cut, q, {}, kSerial);
+  ASSERT_TRUE(before.lengths[0] && after.lengths[0]);
+  EXPECT_GT(compare(before, after).path_degradation, 1.05);
+}
+
+TEST_F(Evaluation, ADisconnectedRoadmapAnswersFewerQueries) {
+  Roadmap half;
+  for (VertexId v : g.vertexIds())
+    if (g.state(v).t.x() < 0) half.addVertex(g.state(v));  // only one side of the wall
+  const auto full = evaluateRoadmap(s, g, queries, samples, kSerial);
+  const auto e = evaluateRoadmap(s, half, queries, samples, kSerial);
+  EXPECT_LT(e.answered_share, full.answered_share);
+  EXPECT_LT(e.connectivity, full.connectivity);
+}
+
+TEST_F(Evaluation, QueriesAreSeededAndValid) {
+  const auto again = drawQueries(s, 40, 1);
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    EXPECT_EQ(queries[i].start.t, again[i].start.t);
+    EXPECT_TRUE(s.world->isValid(queries[i].goal));
+  }
+  EXPECT_NE(drawQueries(s, 1, 2)[0].start.t, queries[0].start.t);
+}
+
+}  // namespace
+}  // namespace rsec
