@@ -1,1 +1,7 @@
-# benchmarks
+# Google Benchmark suites: speed targets live here, never in timed unit tests.
+find_package(benchmark REQUIRED)
+foreach(bench prm_bench rsec_bench)
+  add_executable(${bench} ${bench}.cpp)
+  target_include_directories(${bench} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${bench} PRIVATE benchmark::benchmark rsec_core rsec_parallel rsec_io ompl_imported)
+endforeach()

@@ -1,0 +1,89 @@
+// PRM* construction side by side, in one run on the same scenario: our
+// builder at 1 thread and at all threads, and OMPL's PRMstar growing a
+// roadmap of the same vertex count (OMPL's PRM* is serial).
+//   build/perf/prm_bench [--benchmark_filter=...]   (RSEC_BENCH_SCENARIO, RSEC_BENCH_VERTICES)
+#include <benchmark/benchmark.h>
+#include <tbb/info.h>
+#include <tbb/task_arena.h>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/util/Console.h>
+
+#include "ompl_adapter.h"
+#include "prm_star.h"
+#include "scenario_file.h"
+#include "tbb_executor.h"
+
+namespace rsec::perf {
+namespace {
+
+std::string envOr(const char* name, const char* fallback) {
+  const char* v = std::getenv(name);
+  return v ? v : fallback;
+}
+
+const Scenario& scenario() {
+  static const Scenario s = loadScenario(envOr("RSEC_BENCH_SCENARIO", "cubicles"));
+  return s;
+}
+
+std::size_t vertices() { return std::stoul(envOr("RSEC_BENCH_VERTICES", "5000")); }
+
+void report(benchmark::State& state, std::size_t edges, std::uint64_t checks, double seconds_total) {
+  const double iterations = static_cast<double>(state.iterations());
+  state.counters["vertices"] = static_cast<double>(vertices());
+  state.counters["edges"] = static_cast<double>(edges);
+  state.counters["collision_checks"] = static_cast<double>(checks) / iterations;
+  state.counters["edges_per_s"] = benchmark::Counter(static_cast<double>(edges) * iterations, benchmark::Counter::kIsRate);
+  state.counters["wall_s"] = seconds_total / iterations;
+}
+
+void BM_RsecPrmStar(benchmark::State& state) {
+  const int threads = state.range(0) ? static_cast<int>(state.range(0)) : tbb::info::default_concurrency();
+  tbb::task_arena arena(threads);
+  const TbbExecutor executor;
+  PrmSettings settings;
+  settings.vertices = vertices();
+  std::size_t edges = 0;
+  std::uint64_t checks = 0;
+  double seconds = 0;
+  for (auto _ : state) {
+    PrmStar prm(scenario(), settings, executor);
+    const Roadmap g = arena.execute([&] { return prm.build(); });
+    edges = g.edgeCount();
+    checks += prm.stats().collision_checks;
+    seconds += prm.stats().seconds;
+  }
+  state.counters["threads"] = threads;
+  report(state, edges, checks, seconds);
+}
+BENCHMARK(BM_RsecPrmStar)->Arg(1)->Arg(0)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+void BM_OmplPrmStar(benchmark::State& state) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const auto si = omplSpaceFor(scenario());
+  std::size_t edges = 0;
+  std::uint64_t checks = 0;
+  double seconds = 0;
+  for (auto _ : state) {
+    ompl::geometric::PRMstar prm(si);
+    prm.setProblemDefinition(std::make_shared<ompl::base::ProblemDefinition>(si));
+    prm.setup();
+    const auto checks0 = scenario().world->checkCount();
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::size_t target = vertices();
+    prm.growRoadmap(ompl::base::PlannerTerminationCondition([&] { return prm.milestoneCount() >= target; }));
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    checks += scenario().world->checkCount() - checks0;
+    edges = prm.edgeCount();
+  }
+  state.counters["threads"] = 1;
+  report(state, edges, checks, seconds);
+}
+BENCHMARK(BM_OmplPrmStar)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+}  // namespace
+}  // namespace rsec::perf
+
+BENCHMARK_MAIN();
