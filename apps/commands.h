@@ -14,5 +14,6 @@ void addGenerateCommand(CLI::App& app, Run& run);
 void addRoadmapCommand(CLI::App& app, Run& run);
 void addSparsifyCommand(CLI::App& app, Run& run);
 void addEvaluateCommand(CLI::App& app, Run& run);
+void addBatchCommand(CLI::App& app, Run& run);
 
 }  // namespace rsec::app

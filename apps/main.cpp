@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   rsec::app::addRoadmapCommand(app, run);
   rsec::app::addSparsifyCommand(app, run);
   rsec::app::addEvaluateCommand(app, run);
+  rsec::app::addBatchCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,55 @@
+#pragma once
+// The batch experiment (paper, Section IV) as a list of jobs. A run is one
+// (scenario, seed): its PRM* roadmap (cached as HDF5), the evaluation of that
+// roadmap on the run's queries, then one job per RSEC (heuristic, drift) and
+// per SPANNER k, each sparsifying and evaluating against the run's original.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rsec::app {
+
+struct BatchSettings {
+  std::vector<std::string> scenarios{"easy", "cubicles", "bugtrap", "alpha"};
+  std::string setting = "normal";  // normal, dense, quick: vertices, k and defaults below
+  std::optional<std::size_t> vertices;
+  std::optional<unsigned> k;
+  unsigned runs = 5;
+  std::uint64_t seed = 1;  // run r uses seed + r
+  std::vector<double> drifts{0.1, 0.2, 0.4, 0.8, 1.6};
+  std::vector<std::string> heuristics{"deg_sum"};
+  std::vector<unsigned> spanner_k{1, 2, 3, 4, 6, 8, 12, 16, 24};
+  std::size_t queries = 150, connectivity = 1000;
+  std::string out = "batch";
+  unsigned jobs = 1;  // jobs run at once; each also uses TBB inside
+
+  // Applies the --quick setting's smaller defaults (1,000 vertices, 2 runs, 30 queries).
+  void applyQuick();
+  void validate() const;  // throws std::invalid_argument naming the option
+};
+
+enum class JobKind { Original, Rsec, Spanner };
+
+struct Job {
+  JobKind kind;
+  std::string scenario;
+  unsigned run;
+  std::uint64_t seed;
+  std::string heuristic;  // Rsec
+  double drift = 0;       // Rsec
+  unsigned k = 0;         // Spanner
+  std::string id() const; // unique, also the file name of its result
+};
+
+struct BatchRun {
+  std::string scenario;
+  unsigned run;
+  std::uint64_t seed;
+  std::vector<Job> jobs;  // jobs[0] is the run's Original job
+};
+
+std::vector<BatchRun> planBatch(const BatchSettings& s);
+std::string settingName(const BatchSettings& s);  // e.g. "normal" or "n2000-k40"
+
+}  // namespace rsec::app

@@ -1,0 +1,18 @@
+#pragma once
+// The batch's outputs, rebuilt from every job result under the output
+// directory: results.jsonl and results.csv per setting, tables.md in the
+// layout of the paper's Tables I and II, and gnuplot figures (PNG and SVG)
+// in the manner of its Figs. 5-7.
+#include <string>
+
+namespace rsec::app {
+
+struct ReportFiles {
+  std::size_t rows = 0;
+  bool plotted = false;
+};
+
+// `table2_drift`: the RSEC drift bound whose connectivity Table II shows.
+ReportFiles writeBatchReport(const std::string& out_dir, double table2_drift);
+
+}  // namespace rsec::app

@@ -1,0 +1,85 @@
+// rsec batch: the paper's experiment as one resumable batch.
+#include <cstdio>
+#include <memory>
+
+#include "batch_report.h"
+#include "batch_runner.h"
+#include "commands.h"
+#include "console.h"
+
+namespace rsec::app {
+
+namespace {
+
+struct Options {
+  BatchSettings batch;
+  bool quick = false, dry_run = false, report_only = false;
+  std::optional<double> table2_drift;
+};
+
+int batch(Options o) {
+  if (o.quick) {
+    const BatchSettings defaults;
+    const auto keep_runs = o.batch.runs != defaults.runs;
+    const auto keep_queries = o.batch.queries != defaults.queries;
+    const auto keep_connectivity = o.batch.connectivity != defaults.connectivity;
+    BatchSettings chosen = o.batch;
+    o.batch.applyQuick();
+    if (keep_runs) o.batch.runs = chosen.runs;
+    if (keep_queries) o.batch.queries = chosen.queries;
+    if (keep_connectivity) o.batch.connectivity = chosen.connectivity;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  BatchRunner runner(o.batch);
+  if (o.dry_run) {
+    runner.dryRun();
+    return 0;
+  }
+  const std::size_t ran = o.report_only ? 0 : runner.run();
+  const double drift = o.table2_drift.value_or(o.batch.drifts.empty() ? 1.6 : o.batch.drifts.back());
+  const ReportFiles report = writeBatchReport(o.batch.out, drift);
+  std::printf("batch %s: %zu jobs run, %zu results in %s (tables.md, */results.csv%s), %s\n",
+              settingName(o.batch).c_str(), ran, report.rows, o.batch.out.c_str(), report.plotted ? ", plots/" : "",
+              formatSeconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()).c_str());
+  return 0;
+}
+
+}  // namespace
+
+void addBatchCommand(CLI::App& app, Run& run) {
+  auto o = std::make_shared<Options>();
+  auto& b = o->batch;
+  auto* cmd = app.add_subcommand(
+      "batch",
+      "Run the paper's experiment: per scenario and run, a PRM* roadmap (cached), RSEC for every heuristic and "
+      "drift bound, SPANNER for every k, all evaluated on the run's queries. Resumable: finished jobs are kept and "
+      "skipped on a rerun; Ctrl-C loses at most the jobs in progress. Writes tables.md, results.csv/.jsonl and plots");
+  cmd->add_option("--scenarios", b.scenarios, "Scenarios (built-in names or .cfg paths)")->delimiter(',')->capture_default_str();
+  cmd->add_option("--setting", b.setting, "normal (5,000 vertices), dense (20,000 vertices, ~1.2M edges) or quick")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"normal", "dense", "quick"}));
+  cmd->add_flag("--quick", o->quick, "Small and fast: 1,000 vertices, 2 runs, 30 queries, 200 connectivity samples");
+  cmd->add_option("--vertices", b.vertices, "PRM* vertices (overrides the setting)");
+  cmd->add_option("--k", b.k, "PRM* nearest neighbours (overrides the setting)");
+  cmd->add_option("--runs", b.runs, "Runs per scenario, each with its own seed")->capture_default_str();
+  cmd->add_option("--seed", b.seed, "Seed of run 0; run r uses seed + r")->capture_default_str();
+  cmd->add_option("--drifts", b.drifts, "RSEC drift bounds (share of the workspace diagonal)")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--heuristics", b.heuristics, "RSEC edge orders: deg_sum, fifo, compressibility, clearance")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::IsMember({"deg_sum", "fifo", "compressibility", "clearance"}));
+  cmd->add_option("--spanner-k", b.spanner_k, "SPANNER k values (stretch 2k-1)")->delimiter(',')->capture_default_str();
+  cmd->add_option("--queries", b.queries, "Query pairs per run")->capture_default_str();
+  cmd->add_option("--connectivity", b.connectivity, "Connectivity samples per run")->capture_default_str();
+  cmd->add_option("--table2-drift", o->table2_drift, "Drift bound of RSEC in Table II (default: the largest)");
+  cmd->add_option("--out,-o", b.out, "Output directory")->capture_default_str();
+  cmd->add_option("--jobs,-j", b.jobs, "Jobs run at once (each also uses TBB inside); helps on small roadmaps")
+      ->capture_default_str();
+  cmd->add_flag("--dry-run", o->dry_run, "List the jobs, done or to do, and estimate the time");
+  cmd->add_flag("--report-only", o->report_only, "Rebuild tables and plots from the finished jobs");
+  cmd->callback([&run, o] { run = [o] { return batch(*o); }; });
+}
+
+}  // namespace rsec::app
