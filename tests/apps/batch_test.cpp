@@ -1,0 +1,74 @@
+// rsec batch end to end on a tiny grid: files exist, numbers are sane, and a
+// rerun skips the finished jobs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "worlds.h"
+
+namespace {
+
+int run(const std::string& args, std::string* output = nullptr) {
+  // One log per command: ctest runs tests in parallel.
+  const std::string log = std::filesystem::temp_directory_path() /
+                          ("rsec-batch-test-" + std::to_string(std::hash<std::string>{}(args)) + ".log");
+  const int status = std::system((std::string(RSEC_BINARY) + " " + args + " > " + log + " 2>&1").c_str());
+  if (output) {
+    std::ifstream in(log);
+    *output = std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  std::filesystem::remove(log);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::vector<nlohmann::json> rows(const std::string& file) {
+  std::vector<nlohmann::json> out;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+TEST(Batch, QuickGridProducesSaneTablesAndResumes) {
+  rsec::test::TempDir dir;
+  const std::string out = dir.file("b");
+  const std::string args = "batch --quick --vertices 300 --scenarios easy --runs 1 --queries 15 --connectivity 40 "
+                           "--drifts 0.02,0.1 --spanner-k 1,3 --out " + out;
+  std::string log;
+  ASSERT_EQ(run(args, &log), 0) << log;
+  EXPECT_NE(log.find("5 jobs run"), std::string::npos) << log;
+  for (const char* f : {"/tables.md", "/quick-n300/results.csv", "/quick-n300/results.jsonl"})
+    EXPECT_TRUE(std::filesystem::exists(out + f)) << f;
+
+  double compression_low = 0, compression_high = 0;
+  for (const auto& r : rows(out + "/quick-n300/results.jsonl")) {
+    if (r["kind"] == "rsec") (r["parameters"]["drift"] == 0.02 ? compression_low : compression_high) = r["comparison"]["compression"];
+    if (r["kind"] == "spanner" && r["parameters"]["k"] == 1) {
+      EXPECT_DOUBLE_EQ(r["comparison"]["path_degradation"].get<double>(), 1.0);
+      EXPECT_DOUBLE_EQ(r["comparison"]["compression"].get<double>(), 1.0);
+    }
+  }
+  EXPECT_GT(compression_low, 1.0);
+  EXPECT_GT(compression_high, compression_low);  // compression rises with the drift bound
+
+  std::ifstream tables(out + "/tables.md");
+  const std::string text((std::istreambuf_iterator<char>(tables)), {});
+  EXPECT_NE(text.find("Table I (quick-n300 setting, deg_sum)"), std::string::npos) << text;
+  EXPECT_NE(text.find("Table II"), std::string::npos);
+
+  ASSERT_EQ(run(args, &log), 0) << log;
+  EXPECT_NE(log.find("0 jobs run, 5 results"), std::string::npos) << log;
+  ASSERT_EQ(run(args + " --dry-run", &log), 0);
+  EXPECT_NE(log.find("5 jobs, 0 to do"), std::string::npos) << log;
+}
+
+TEST(Batch, NonsenseOptionsExitTwo) {
+  rsec::test::TempDir dir;
+  EXPECT_EQ(run("batch --runs 0 --out " + dir.file("x")), 2);
+  EXPECT_EQ(run("batch --drifts 0.1,-1 --out " + dir.file("x")), 2);
+  EXPECT_EQ(run("batch --heuristics best --out " + dir.file("x")), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x")));
+}
+
+}  // namespace
