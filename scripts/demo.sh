@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # The main job on a built-in scenario: installs what is missing, builds, then
-# generates a PRM* roadmap of cubicles, sparsifies it with RSEC, and checks it.
-# Usage: scripts/demo.sh [SCENARIO]   (default: cubicles; output in ./out/)
+# runs the paper's experiment in its quick setting on that scenario (PRM*,
+# RSEC over the drift bounds, SPANNER over k, evaluation), writing tables and
+# plots to out/quick-SCENARIO/.
+# Usage: scripts/demo.sh [SCENARIO]   (default: cubicles)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 scenario=${1:-cubicles}
 "$root/scripts/build.sh" "$root/build"
 rsec="$root/build/apps/rsec"
-mkdir -p out
 "$rsec" scenario info "$scenario"
-"$rsec" generate --scenario "$scenario" --preset quick --seed 1 -o "out/$scenario-quick.h5"
-"$rsec" sparsify "out/$scenario-quick.h5" -o "out/$scenario-rsec.h5" --drift 0.1 --seed 1
-"$rsec" roadmap check "out/$scenario-rsec.h5"
+"$rsec" batch --quick --scenarios "$scenario" --out "out/quick-$scenario"
+echo "tables: out/quick-$scenario/tables.md, plots: out/quick-$scenario/plots/"
