@@ -10,13 +10,15 @@
 #include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/util/Console.h>
 
-#include "ompl_adapter.h"
+#include "ompl_bridge.h"
 #include "prm_star.h"
 #include "scenario_file.h"
 #include "tbb_executor.h"
 
 namespace rsec::perf {
 namespace {
+
+using ompl_bridge::omplSpaceFor;
 
 std::string envOr(const char* name, const char* fallback) {
   const char* v = std::getenv(name);

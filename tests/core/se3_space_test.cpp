@@ -4,6 +4,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 
+#include "ompl_bridge.h"
 #include "se3_space.h"
 
 namespace rsec {
@@ -13,25 +14,9 @@ namespace ob = ompl::base;
 
 class Se3VsOmpl : public ::testing::Test {
  protected:
-  void SetUp() override {
-    ob::RealVectorBounds b(3);
-    for (int i = 0; i < 3; ++i) {
-      b.setLow(i, bounds.min[i]);
-      b.setHigh(i, bounds.max[i]);
-    }
-    ompl_space->setBounds(b);
-    ompl_space->setup();
-  }
-  void toOmpl(const State& s, ob::State* out) const {
-    auto* se3 = out->as<ob::SE3StateSpace::StateType>();
-    se3->setXYZ(s.t.x(), s.t.y(), s.t.z());
-    auto& r = se3->rotation();
-    r.x = s.q.x(), r.y = s.q.y(), r.z = s.q.z(), r.w = s.q.w();
-  }
-
   Bounds bounds{{-50, -20, -10}, {150, 80, 30}};
   SE3Space space{bounds};
-  std::shared_ptr<ob::SE3StateSpace> ompl_space = std::make_shared<ob::SE3StateSpace>();
+  std::shared_ptr<ob::SE3StateSpace> ompl_space = ompl_bridge::omplSpace(bounds);
 };
 
 TEST_F(Se3VsOmpl, DistanceInterpolationAndSegmentCountsMatch) {
@@ -40,8 +25,8 @@ TEST_F(Se3VsOmpl, DistanceInterpolationAndSegmentCountsMatch) {
   for (int i = 0; i < 500; ++i) {
     State s1 = space.sampleUniform(rng), s2 = space.sampleUniform(rng);
     if (i % 3 == 0) s2.t = s1.t + Eigen::Vector3d(0.5, 0, 0);  // rotation-dominated pairs too
-    toOmpl(s1, a.get());
-    toOmpl(s2, b.get());
+    ompl_bridge::toOmpl(s1, a.get());
+    ompl_bridge::toOmpl(s2, b.get());
     EXPECT_NEAR(SE3Space::distance(s1, s2), ompl_space->distance(a.get(), b.get()), 1e-9);
     EXPECT_EQ(space.validSegmentCount(s1, s2), ompl_space->validSegmentCount(a.get(), b.get()));
     const double t = uniform01(rng);

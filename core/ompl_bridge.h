@@ -1,0 +1,46 @@
+#pragma once
+// Header-only bridge to OMPL for the tests and benchmarks that compare with
+// it (rsec_core itself does not link OMPL): state conversion, and OMPL set up
+// on an rsec scenario (SE3StateSpace with the scenario's bounds, our collision
+// world as validity checker, OMPL's default motion resolution).
+#include <ompl/base/spaces/SE3StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include "scenario.h"
+
+namespace rsec::ompl_bridge {
+
+inline State fromOmpl(const ompl::base::State* s) {
+  const auto* se3 = s->as<ompl::base::SE3StateSpace::StateType>();
+  const auto& r = se3->rotation();
+  State out;
+  out.t = {se3->getX(), se3->getY(), se3->getZ()};
+  out.q = Eigen::Quaterniond(r.w, r.x, r.y, r.z);
+  return out;
+}
+
+inline void toOmpl(const State& s, ompl::base::State* out) {
+  auto* se3 = out->as<ompl::base::SE3StateSpace::StateType>();
+  se3->setXYZ(s.t.x(), s.t.y(), s.t.z());
+  auto& r = se3->rotation();
+  r.x = s.q.x(), r.y = s.q.y(), r.z = s.q.z(), r.w = s.q.w();
+}
+
+inline std::shared_ptr<ompl::base::SE3StateSpace> omplSpace(const Bounds& b) {
+  auto space = std::make_shared<ompl::base::SE3StateSpace>();
+  ompl::base::RealVectorBounds bounds(3);
+  for (int i = 0; i < 3; ++i) bounds.setLow(i, b.min[i]), bounds.setHigh(i, b.max[i]);
+  space->setBounds(bounds);
+  space->setup();
+  return space;
+}
+
+inline ompl::base::SpaceInformationPtr omplSpaceFor(const Scenario& s) {
+  auto si = std::make_shared<ompl::base::SpaceInformation>(omplSpace(s.space.bounds()));
+  si->setStateValidityChecker([&s](const ompl::base::State* st) { return s.world->isValid(fromOmpl(st)); });
+  si->setStateValidityCheckingResolution(SE3Space::kDefaultSegmentFraction);
+  si->setup();
+  return si;
+}
+
+}  // namespace rsec::ompl_bridge
