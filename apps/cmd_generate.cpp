@@ -61,7 +61,7 @@ void addGenerateCommand(CLI::App& app, Run& run) {
       ->required();
   cmd->add_option("--output,-o", o->output, "Output roadmap file (.h5)")->required();
   cmd->add_option("--preset", o->preset,
-                  "normal: 5,000 vertices, PRM* k; dense: 20,000 vertices, k = 100 (~1.2M edges on cubicles); "
+                  "normal: 5,000 vertices, PRM* k; dense: 20,000 vertices, k = 110 (~1.2M edges on cubicles); "
                   "quick: 1,000 vertices")
       ->capture_default_str()
       ->check(CLI::IsMember({"normal", "dense", "quick"}));

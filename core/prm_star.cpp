@@ -50,7 +50,7 @@ PrmSettings PrmSettings::preset(const std::string& name) {
     s.vertices = 5000;
   } else if (name == "dense") {
     s.vertices = 20000;
-    s.k = 100;  // calibrated on cubicles for about 1.2 million edges: see docs/ARCHITECTURE.md
+    s.k = 110;  // calibrated on cubicles for about 1.2 million edges: see docs/ARCHITECTURE.md
   } else if (name == "quick") {
     s.vertices = 1000;
   } else {
