@@ -65,6 +65,22 @@ TEST_F(Cli, GenerateSparsifyCheckPipeline) {
   EXPECT_TRUE(contains(c.output, "ok ")) << c.output;
 }
 
+TEST_F(Cli, EvaluateComparesAndRefusesAnotherScenario) {
+  const std::string easy = dir.file("easy.h5"), sparse = dir.file("sparse.h5"), other = dir.file("bug.h5");
+  ASSERT_EQ(rsec("generate -s easy -n 200 -q -o " + easy).code, 0);
+  ASSERT_EQ(rsec("sparsify " + easy + " -o " + sparse + " --method spanner --k 3").code, 0);
+  ASSERT_EQ(rsec("generate -s bugtrap -n 100 -q -o " + other).code, 0);
+  const Result r = rsec("evaluate --original " + easy + " --sparse " + sparse + " --queries 10 --connectivity 20 --json " +
+                        dir.file("e.json"));
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "degradation"));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("e.json")));
+  const Result refused = rsec("evaluate --original " + easy + " --sparse " + other + " --json " + dir.file("f.json"));
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_TRUE(contains(refused.output, "refusing to compare")) << refused.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("f.json")));
+}
+
 TEST_F(Cli, NonsenseParametersExitTwoAndWriteNothing) {
   const std::string prm = dir.file("easy.h5"), out = dir.file("out.h5");
   ASSERT_EQ(rsec("generate -s easy -n 100 -q -o " + prm).code, 0);

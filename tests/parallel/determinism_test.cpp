@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
+#include "evaluation.h"
 #include "prm_star.h"
 #include "roadmap_check.h"
 #include "rsec.h"
 #include "scenario_file.h"
+#include "spanner.h"
 #include "tbb_executor.h"
 
 namespace rsec {
@@ -107,6 +109,25 @@ TEST_F(Parallel, ManyThreadsCheckingOneWorldAgreeWithOne) {
   for (std::size_t i = 0; i < states.size(); ++i) serial[i] = scenario().world->isValid(states[i]);
   withThreads(4, [&] { kTbb.forEach(states.size(), [&](std::size_t i) { parallel[i] = scenario().world->isValid(states[i]); }); });
   EXPECT_EQ(serial, parallel);
+}
+
+TEST_F(Parallel, EvaluationIsTheSameAtAnyThreadCount) {
+  const Roadmap g = prm(kSerial, 200);
+  const Roadmap sparse = baswanaSenSpanner(g, 3, 1);
+  const auto queries = drawQueries(scenario(), 20, 4);
+  const auto samples = drawConnectivitySamples(scenario(), 50, 4);
+  const auto serial = compare(evaluateRoadmap(scenario(), g, queries, samples, kSerial),
+                              evaluateRoadmap(scenario(), sparse, queries, samples, kSerial));
+  for (int threads : {2, 4}) {
+    const auto parallel = withThreads(threads, [&] {
+      return compare(evaluateRoadmap(scenario(), g, queries, samples, kTbb),
+                     evaluateRoadmap(scenario(), sparse, queries, samples, kTbb));
+    });
+    EXPECT_EQ(parallel.path_degradation, serial.path_degradation);
+    EXPECT_EQ(parallel.worst_query_ratio, serial.worst_query_ratio);
+    EXPECT_EQ(parallel.common_answered, serial.common_answered);
+  }
+  EXPECT_GT(serial.common_answered, 10u);
 }
 
 TEST_F(Parallel, RoadmapCheckFindsNothingOnAParallelRoadmap) {
