@@ -32,29 +32,6 @@ const Scenario& scenario() {
 
 std::size_t vertices() { return std::stoul(envOr("RSEC_BENCH_VERTICES", "5000")); }
 
-// Single-thread validity checks per second on the states PRM* actually checks
-// (interior states of candidate edges), to tell how much of a build's time is
-// collision checking.
-double pureCheckRate() {
-  static const double rate = [] {
-    const SerialExecutor serial;
-    PrmSettings st;
-    st.vertices = 2000;
-    const PrmStar prm(scenario(), st, serial);
-    const auto states = prm.sample();
-    const auto edges = PrmStar::candidateEdges(prm.nearest(states));
-    std::vector<State> probes;
-    for (std::size_t e = 0; probes.size() < 200000; e = (e + 7919) % edges.size())
-      for (double t : {0.25, 0.5, 0.75}) probes.push_back(SE3Space::interpolate(states[edges[e].first], states[edges[e].second], t));
-    const auto t0 = std::chrono::steady_clock::now();
-    std::size_t valid = 0;
-    for (const State& s : probes) valid += scenario().world->isValid(s);
-    benchmark::DoNotOptimize(valid);
-    return probes.size() / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  }();
-  return rate;
-}
-
 void report(benchmark::State& state, std::size_t edges, std::uint64_t checks, double seconds_total) {
   const double iterations = static_cast<double>(state.iterations());
   state.counters["vertices"] = static_cast<double>(vertices());
@@ -62,9 +39,6 @@ void report(benchmark::State& state, std::size_t edges, std::uint64_t checks, do
   state.counters["collision_checks"] = static_cast<double>(checks) / iterations;
   state.counters["edges_per_s"] = benchmark::Counter(static_cast<double>(edges) * iterations, benchmark::Counter::kIsRate);
   state.counters["wall_s"] = seconds_total / iterations;
-  const double threads = state.counters["threads"];
-  state.counters["collision_share"] = static_cast<double>(checks) / pureCheckRate() / (seconds_total * threads);
-  state.counters["pure_checks_per_s"] = pureCheckRate();
 }
 
 void BM_RsecPrmStar(benchmark::State& state) {
