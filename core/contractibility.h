@@ -40,8 +40,6 @@ class ContractibilityChecker {
   // Farthest from p first: long motions fail most often, so failures come early.
   static std::vector<VertexId> checkOrder(const Roadmap& g, const State& p, std::span<const VertexId> to_connect);
 
-  double driftBound() const { return drift_bound_; }
-
  private:
   const LocalPlanner& planner_;
   const Executor& executor_;

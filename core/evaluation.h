@@ -37,7 +37,6 @@ class RoadmapQuerier {
   std::vector<Connection> connect(const State& q) const;
   // Shortest path length, or nothing when the query is not answered.
   std::optional<double> shortestPath(const Query& q) const;
-  unsigned k() const { return k_; }
 
  private:
   const Roadmap& g_;

@@ -20,8 +20,6 @@ class LocalPlanner {
   bool motionValid(const State& a, const State& b, const std::atomic<bool>* cancelled = nullptr) const;
 
   std::uint64_t callCount() const { return calls_.load(std::memory_order_relaxed); }
-  const SE3Space& space() const { return space_; }
-  const CollisionWorld& world() const { return world_; }
 
  private:
   const SE3Space& space_;

@@ -7,7 +7,6 @@ namespace rsec {
 
 SE3Space::SE3Space(Bounds bounds, double segment_fraction)
     : bounds_(bounds),
-      segment_fraction_(segment_fraction),
       translation_segment_(segment_fraction * bounds.diagonal()),
       rotation_segment_(segment_fraction * kRotationExtent) {
   if (!(segment_fraction > 0.0 && segment_fraction <= 1.0))

@@ -32,7 +32,6 @@ class SE3Space {
   explicit SE3Space(Bounds bounds, double segment_fraction = kDefaultSegmentFraction);
 
   const Bounds& bounds() const { return bounds_; }
-  double segmentFraction() const { return segment_fraction_; }
   bool inBounds(const State& s) const { return bounds_.contains(s.t); }
 
   static double rotationDistance(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b);
@@ -46,7 +45,6 @@ class SE3Space {
 
  private:
   Bounds bounds_;
-  double segment_fraction_;
   double translation_segment_;
   double rotation_segment_;
 };

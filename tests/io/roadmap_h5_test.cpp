@@ -75,12 +75,7 @@ TEST(RoadmapH5, WritesLeaveNoTemporaryFiles) {
 }
 
 std::string loadError(const std::string& path) {
-  try {
-    loadRoadmap(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::inputErrorOf([&] { loadRoadmap(path); });
 }
 
 TEST(RoadmapH5, TruncatedGarbageAndForeignFilesAreRefused) {

@@ -37,13 +37,8 @@ class CfgFiles : public ::testing::Test {
     dir.write("s.cfg", text);
     return dir.file("s.cfg");
   }
-  std::string errorOf(const std::string& path) {
-    try {
-      loadScenario(path);
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "no error";
+  static std::string errorOf(const std::string& path) {
+    return test::inputErrorOf([&] { loadScenario(path); });
   }
   test::TempDir dir;
 };

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "input_error.h"
 #include "scenario.h"
 
 namespace rsec::test {
@@ -34,6 +35,17 @@ inline State at(double x, double y, double z = 0) {
   State s;
   s.t = {x, y, z};
   return s;
+}
+
+// The message of the InputError that f throws, or "no error".
+template <typename F>
+std::string inputErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
 // A fresh directory under the system temp dir, removed at the end of the test.
