@@ -48,6 +48,13 @@ void removeTemporaries(const std::string& dir) {
     if (e.path().filename().string().find(".tmp-") != std::string::npos) fs::remove(e.path());
 }
 
+// Forwards a job's inner progress (PRM* stages, RSEC contractions) under the
+// job's name. Only with one job at a time: concurrent jobs would interleave.
+ProgressFn innerProgress(const BatchSettings& b, ProgressPrinter& printer, const std::string& what) {
+  if (b.jobs != 1) return {};
+  return [&printer, what](const Progress& p) { printer(Progress{what + " " + p.stage, p.done, p.total, p.detail}); };
+}
+
 }  // namespace
 
 BatchRunner::BatchRunner(BatchSettings settings) : settings_(std::move(settings)), plan_(planBatch(settings_)) {
@@ -121,7 +128,7 @@ void BatchRunner::runOne(const BatchRun& run, std::size_t& done, std::size_t tot
     original = std::move(stored.roadmap);
   } else {
     PrmStar builder(scenario, prm, kExecutor);
-    original = builder.build();
+    original = builder.build(innerProgress(settings_, progress, run.scenario + " run " + std::to_string(run.run) + " PRM*"));
     generate_seconds = builder.stats().seconds;
     generate_checks = builder.stats().collision_checks;
     saveRoadmap(roadmap_path, original, {run.scenario, scenario.hash, "prm_star", params, run.seed});
@@ -171,7 +178,7 @@ void BatchRunner::runOne(const BatchRun& run, std::size_t& done, std::size_t tot
           st.heuristic = parseEdgeOrder(job.heuristic);
           st.seed = job.seed;
           Rsec rsec(scenario, st, kExecutor);
-          sparse = rsec.run(original);
+          sparse = rsec.run(original, innerProgress(settings_, progress, job.id()));
           row["kind"] = "rsec";
           row["parameters"] = toJson(st);
           row["collision_checks"] = rsec.stats().collision_checks;

@@ -1,7 +1,5 @@
 #include "console.h"
 
-#include <unistd.h>
-
 #include <cstdio>
 
 namespace rsec::app {
@@ -21,7 +19,8 @@ void ProgressPrinter::operator()(const Progress& p) {
     finish();
     stage_ = p.stage;
     stage_start_ = now;
-  } else if (now - last_ < std::chrono::milliseconds(500) && p.done != p.total) {
+  } else if (now - last_ < (tty_ ? std::chrono::milliseconds(500) : std::chrono::milliseconds(10000)) &&
+             p.done != p.total) {
     return;
   }
   last_ = now;
@@ -37,11 +36,9 @@ void ProgressPrinter::operator()(const Progress& p) {
     }
   }
   if (!p.detail.empty()) line += ", " + p.detail;
-  // On a terminal the line is redrawn in place; in a log, one line each time.
-  const bool tty = ::isatty(STDERR_FILENO);
-  std::fprintf(stderr, tty ? "\r\033[K%s" : "%s\n", line.c_str());
+  std::fprintf(stderr, tty_ ? "\r\033[K%s" : "%s\n", line.c_str());
   std::fflush(stderr);
-  open_ = tty;
+  open_ = tty_;
 }
 
 void ProgressPrinter::finish() {

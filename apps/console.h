@@ -4,6 +4,8 @@
 #include <chrono>
 #include <string>
 
+#include <unistd.h>
+
 #include "progress.h"
 
 namespace rsec::app {
@@ -21,6 +23,9 @@ class ProgressPrinter {
  private:
   using Clock = std::chrono::steady_clock;
   bool quiet_;
+  // On a terminal the line is redrawn in place twice a second; in a log, a
+  // new line at most every 10 s keeps long runs readable.
+  bool tty_ = ::isatty(STDERR_FILENO) != 0;
   bool open_ = false;
   std::string stage_;
   Clock::time_point stage_start_ = Clock::now();

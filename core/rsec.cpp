@@ -1,5 +1,6 @@
 #include "rsec.h"
 
+#include <cstdio>
 #include <queue>
 #include <unordered_map>
 
@@ -183,10 +184,12 @@ Roadmap Rsec::run(Roadmap g, const ProgressFn& progress) {
       stats_.stopped_early = true;
       break;
     }
-    if (progress && stats_.attempts % kProgressEvery == 0)
-      progress(Progress{"contracting", stats_.attempts, 0,
-                        "queue " + std::to_string(loop.queue.size()) + ", |V| " + std::to_string(g.vertexCount()) +
-                            ", |E| " + std::to_string(g.edgeCount()) + ", compression " + std::to_string(compression)});
+    if (progress && stats_.attempts % kProgressEvery == 0) {
+      char detail[128];
+      std::snprintf(detail, sizeof detail, "queue %zu, |V| %zu, |E| %zu, compression %.2f", loop.queue.size(),
+                    g.vertexCount(), g.edgeCount(), compression);
+      progress(Progress{"contracting", stats_.attempts, 0, detail});
+    }
   }
   stats_.local_planner_calls = loop.planner.callCount();
   stats_.collision_checks = scenario_.world->checkCount() - checks0;

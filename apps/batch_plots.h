@@ -1,0 +1,15 @@
+#pragma once
+// The batch's figures, rendered by gnuplot as PNG and SVG in the manner of the
+// paper's Figs. 5-7: compression against drift (RSEC) and against k
+// (SPANNER), and path degradation against compression, one panel per scenario.
+#include <string>
+
+#include "batch_rows.h"
+
+namespace rsec::app {
+
+bool haveGnuplot();
+// Writes the figures of one setting into `dir`.
+void plots(const BatchRows& rows, const std::string& dir, const std::string& setting);
+
+}  // namespace rsec::app

@@ -1,0 +1,35 @@
+#pragma once
+// The batch's finished jobs, read back from OUT/*/jobs/*.json and flattened
+// into one row each: what the tables, the CSV and the plots are built from.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rsec::app {
+
+// One finished job, flattened.
+struct Row {
+  std::string setting, scenario, kind, heuristic;
+  unsigned run = 0;
+  std::uint64_t seed = 0;
+  double drift = 0, k = 0;
+  double vertices = 0, edges = 0, compression = 1, degradation = 1, mean_ratio = 1, worst_ratio = 1;
+  double answered = 0, connectivity = 0, query_seconds = 0, sparsify_seconds = 0, collision_checks = 0;
+  double original_vertices = 0, original_edges = 0, original_length = 0, original_connectivity = 0;
+};
+
+using BatchRows = std::vector<std::pair<nlohmann::json, Row>>;  // the job's JSON (without lengths) and its row
+
+// Every finished job under `out`, in file-name order.
+BatchRows readRows(const std::string& out);
+
+// Averages of a figure over the runs of each group.
+struct Mean {
+  double sum = 0;
+  int n = 0;
+  void add(double v) { sum += v, ++n; }
+  double get() const { return n ? sum / n : 0; }
+};
+
+}  // namespace rsec::app

@@ -1,0 +1,17 @@
+#pragma once
+// The batch's text outputs: the CSV of all rows and Markdown tables in the
+// layout of the paper's Table I (per setting and heuristic), a SPANNER sweep
+// table, and Table II (connectivity, every setting side by side).
+#include <string>
+
+#include "batch_rows.h"
+
+namespace rsec::app {
+
+std::string csv(const BatchRows& rows);
+std::string tableOne(const BatchRows& rows, const std::string& setting, const std::string& heuristic);
+std::string spannerTable(const BatchRows& rows, const std::string& setting);
+// `drift`: the RSEC (deg_sum) drift bound whose connectivity is shown.
+std::string tableTwo(const BatchRows& rows, double drift);
+
+}  // namespace rsec::app
