@@ -90,7 +90,7 @@ void BatchRunner::dryRun() const {
                                                 : evaluate;
     }
   }
-  std::printf("dry run: %zu jobs, %zu to do, estimated %s on %d threads (rough: RSEC time grows with the drift)\n",
+  std::printf("dry run: %zu jobs, %zu to do, estimated %s with threads %d (rough: RSEC time grows with the drift)\n",
               total, todo, formatSeconds(estimate).c_str(), kExecutor.concurrency());
 }
 

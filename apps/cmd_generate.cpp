@@ -45,7 +45,7 @@ int generate(const Options& o) {
   const auto sum = summarize(g);
   std::printf(
       "generated %s: %zu vertices, %zu edges (of %zu candidates), average degree %.1f, %llu collision checks, "
-      "%.2f s (nearest neighbours %.2f s), %.0f checks/s, %d threads -> %s\n",
+      "%.2f s (nearest neighbours %.2f s), %.0f checks/s, threads %d -> %s\n",
       scenario.name.c_str(), sum.vertices, sum.edges, st.candidate_edges, sum.average_degree,
       static_cast<unsigned long long>(st.collision_checks), st.seconds, st.nearest_seconds,
       static_cast<double>(st.collision_checks) / st.seconds, executor.concurrency(), o.output.c_str());

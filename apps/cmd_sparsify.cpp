@@ -63,7 +63,7 @@ int rsecMethod(Options o, StoredRoadmap stored, const Scenario& scenario) {
   std::printf(
       "sparsified %s with rsec (drift %g, %s, %s): |V| %zu -> %zu, |E| %zu -> %zu, compression %.2f, "
       "%llu attempts, %llu contractions, %llu reinsertions, %llu local-planner calls (%llu skipped), "
-      "%llu collision checks, %.2f s, %d threads%s -> %s\n",
+      "%llu collision checks, %.2f s, threads %d%s -> %s\n",
       o.input.c_str(), o.rsec.drift, o.heuristic.c_str(), o.point.c_str(), before.vertices, after.vertices,
       before.edges, after.edges, size_before / roadmapSize(sparse), static_cast<unsigned long long>(st.attempts),
       static_cast<unsigned long long>(st.contractions), static_cast<unsigned long long>(st.reinsertions),

@@ -1,6 +1,9 @@
 #include "tbb_executor.h"
 
+#include <algorithm>
+
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
@@ -41,6 +44,11 @@ bool TbbExecutor::allOf(std::size_t n, const std::function<bool(std::size_t, con
   return !failed.load();
 }
 
-int TbbExecutor::concurrency() const { return tbb::this_task_arena::max_concurrency(); }
+// The arena does not know about a global_control limit (rsec --threads), so
+// the smaller of the two is what really runs.
+int TbbExecutor::concurrency() const {
+  const auto limit = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  return static_cast<int>(std::min<std::size_t>(limit, static_cast<std::size_t>(tbb::this_task_arena::max_concurrency())));
+}
 
 }  // namespace rsec

@@ -1,6 +1,7 @@
 // Parallel code gives the same answer as serial code: the same seed yields the
 // same roadmap whatever the thread count.
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
 #include "evaluation.h"
@@ -51,6 +52,12 @@ class Parallel : public ::testing::Test {
   }
   static inline std::unique_ptr<Scenario> scenario_;
 };
+
+TEST(ParallelExecutor, ConcurrencyIsTheThreadLimitInForce) {
+  withThreads(1, [] { EXPECT_EQ(kTbb.concurrency(), 1); });
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+  EXPECT_EQ(kTbb.concurrency(), 1);
+}
 
 TEST_F(Parallel, PrmStarIsTheSameAtAnyThreadCount) {
   const Roadmap serial = prm(kSerial);
