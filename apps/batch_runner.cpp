@@ -71,7 +71,8 @@ void BatchRunner::dryRun() const {
   for (const BatchRun& run : plan_) {
     const PrmSettings prm = prmSettingsOf(settings_, run.seed);
     // Rough model from this machine's single-thread checks/s: ~40 checks per
-    // motion, candidate edges ~0.8·N·k; RSEC jobs cost a few generations.
+    // motion, candidate edges ~0.8·N·k. An RSEC job costs (2 + k/40) PRM*
+    // builds: measured on cubicles as 2.7-3.6 at k = 28 and 4.7 at k = 110.
     const Scenario s = loadScenario(run.scenario);
     Rng rng(1);
     const auto t0 = std::chrono::steady_clock::now();
@@ -86,7 +87,7 @@ void BatchRunner::dryRun() const {
       if (done) continue;
       ++todo;
       estimate += job.kind == JobKind::Original ? generate + evaluate
-                  : job.kind == JobKind::Rsec   ? 3 * generate + evaluate
+                  : job.kind == JobKind::Rsec   ? (2 + prm.effectiveK() / 40.0) * generate + evaluate
                                                 : evaluate;
     }
   }

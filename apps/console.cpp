@@ -18,13 +18,13 @@ void ProgressPrinter::operator()(const Progress& p) {
   if (p.stage != stage_) {
     finish();
     stage_ = p.stage;
-    stage_start_ = now;
+    stage_starts_.try_emplace(p.stage, now);
   } else if (now - last_ < (tty_ ? std::chrono::milliseconds(500) : std::chrono::milliseconds(10000)) &&
              p.done != p.total) {
     return;
   }
   last_ = now;
-  const double elapsed = std::chrono::duration<double>(now - stage_start_).count();
+  const double elapsed = std::chrono::duration<double>(now - stage_starts_.at(p.stage)).count();
   std::string line = p.stage + ": " + std::to_string(p.done);
   if (p.total) {
     char buf[64];

@@ -2,6 +2,7 @@
 // What the commands print: throttled progress with an ETA on stderr, and
 // summary lines on stdout.
 #include <chrono>
+#include <map>
 #include <string>
 
 #include <unistd.h>
@@ -28,7 +29,9 @@ class ProgressPrinter {
   bool tty_ = ::isatty(STDERR_FILENO) != 0;
   bool open_ = false;
   std::string stage_;
-  Clock::time_point stage_start_ = Clock::now();
+  // When each stage was first reported: the batch interleaves its job count
+  // with each job's own stages, and an ETA needs the job count's real start.
+  std::map<std::string, Clock::time_point> stage_starts_;
   Clock::time_point last_ = Clock::time_point{};
 };
 
