@@ -1,4 +1,5 @@
 // rsec batch: the paper's experiment as one resumable batch.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -36,7 +37,8 @@ int batch(Options o) {
     return 0;
   }
   const std::size_t ran = o.report_only ? 0 : runner.run();
-  const double drift = o.table2_drift.value_or(o.batch.drifts.empty() ? 1.6 : o.batch.drifts.back());
+  const auto& d = o.batch.drifts;
+  const double drift = o.table2_drift.value_or(d.empty() ? 0.0 : *std::max_element(d.begin(), d.end()));
   const ReportFiles report = writeBatchReport(o.batch.out, drift);
   std::printf("batch %s: %zu jobs run, %zu results in %s (tables.md, */results.csv%s), %s\n",
               settingName(o.batch).c_str(), ran, report.rows, o.batch.out.c_str(), report.plotted ? ", plots/" : "",
@@ -63,7 +65,8 @@ void addBatchCommand(CLI::App& app, Run& run) {
   cmd->add_option("--k", b.k, "PRM* nearest neighbours (overrides the setting)");
   cmd->add_option("--runs", b.runs, "Runs per scenario, each with its own seed")->capture_default_str();
   cmd->add_option("--seed", b.seed, "Seed of run 0; run r uses seed + r")->capture_default_str();
-  cmd->add_option("--drifts", b.drifts, "RSEC drift bounds (share of the workspace diagonal)")
+  cmd->add_option("--drifts", b.drifts, "RSEC drift bounds (share of the workspace diagonal; the paper's tables use 0.01,0.02,0.04,0.08,0.16, see "
+                  "results/README.md)")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--heuristics", b.heuristics, "RSEC edge orders: deg_sum, fifo, compressibility, clearance")

@@ -95,7 +95,7 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
       ->capture_default_str();
   cmd->add_option("--stretch", o->spanner.stretch, "greedy-spanner: stretch t >= 1")->capture_default_str();
   cmd->add_option("--drift,-d", o->rsec.drift,
-                  "Drift bound as a share of the workspace bounding-box diagonal (paper: 0.1 ... 1.6)")
+                  "Drift bound as a share of the workspace bounding-box diagonal (the paper's tables: 0.01 ... 0.16, see results/README.md)")
       ->capture_default_str();
   cmd->add_option("--heuristic", o->heuristic,
                   "Edge order: deg_sum (low degree sum first), fifo, compressibility (|N∩N|/|N∪N|, high first), "
