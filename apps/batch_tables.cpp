@@ -60,13 +60,17 @@ std::string tableOne(const BatchRows& rows, const std::string& setting,
     const auto line = [&](const std::string& name, const std::string& original, std::map<double, Mean>& m,
                           double scale, const char* f) {
       s << "| " << sc << " | " << name << " | " << original << " |";
-      for (double d : drifts) s << ' ' << fmt(f, scale * m[d].get()) << " |";
+      for (double d : drifts) s << ' ' << (m[d].n ? fmt(f, scale * m[d].get()) : "-") << " |";
       s << "\n";
     };
     line("average path length", fmt("%.1f", length.get()), deg, 100, "%.1f%%");
     line("compression factor", "1", comp, 1, "%.2f");
     line("vertices", fmt("%.0f", vertices.get()), vshare, 100, "%.1f%%");
     line("edges", fmt("%.0f", edges.get()), eshare, 100, "%.1f%%");
+    // Sweeps may be run with different run counts: say what each mean is of.
+    s << "| " << sc << " | runs | " << length.n << " |";
+    for (double d : drifts) s << ' ' << comp[d].n << " |";
+    s << "\n";
   }
   return s.str();
 }
