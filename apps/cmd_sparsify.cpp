@@ -22,6 +22,14 @@ struct Options {
   bool quiet = false;
 };
 
+// Writes the result with its provenance: the method's parameters and where the input came from.
+void saveSparse(const Options& o, const RoadmapInfo& input, const Scenario& scenario, const Roadmap& sparse,
+                const std::string& generator, nlohmann::json params, std::uint64_t seed) {
+  params["input"] = o.input;
+  params["input_generator"] = input.generator;
+  saveRoadmap(o.output, sparse, {input.scenario, scenario.hash, generator, params.dump(), seed});
+}
+
 // The baselines: edges removed, vertices kept; no collision checks.
 int spanner(const Options& o, StoredRoadmap stored, const Scenario& scenario) {
   o.spanner.validate();
@@ -30,12 +38,10 @@ int spanner(const Options& o, StoredRoadmap stored, const Scenario& scenario) {
   const Roadmap sparse = greedy ? greedySpanner(stored.roadmap, o.spanner.stretch)
                                 : baswanaSenSpanner(stored.roadmap, o.spanner.k, o.spanner.seed);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  nlohmann::json params = greedy ? nlohmann::json{{"method", o.method}, {"stretch", o.spanner.stretch}}
-                                 : nlohmann::json{{"method", o.method}, {"k", o.spanner.k}, {"seed", o.spanner.seed}};
-  params["input"] = o.input;
-  params["input_generator"] = stored.info.generator;
-  saveRoadmap(o.output, sparse,
-              {stored.info.scenario, scenario.hash, greedy ? "greedy_spanner" : "spanner", params.dump(), o.spanner.seed});
+  saveSparse(o, stored.info, scenario, sparse, greedy ? "greedy_spanner" : "spanner",
+             greedy ? nlohmann::json{{"method", o.method}, {"stretch", o.spanner.stretch}}
+                    : nlohmann::json{{"method", o.method}, {"k", o.spanner.k}, {"seed", o.spanner.seed}},
+             o.spanner.seed);
   std::printf("sparsified %s with %s: |E| %zu -> %zu, |V| %zu, compression %.2f, %.2f s -> %s\n", o.input.c_str(),
               o.method.c_str(), stored.roadmap.edgeCount(), sparse.edgeCount(), sparse.vertexCount(),
               roadmapSize(stored.roadmap) / roadmapSize(sparse), seconds, o.output.c_str());
@@ -54,10 +60,7 @@ int rsecMethod(Options o, StoredRoadmap stored, const Scenario& scenario) {
   ProgressPrinter progress(o.quiet);
   const Roadmap sparse = rsec.run(std::move(stored.roadmap), progress.fn());
   progress.finish();
-  auto params = toJson(o.rsec);
-  params["input"] = o.input;
-  params["input_generator"] = stored.info.generator;
-  saveRoadmap(o.output, sparse, {stored.info.scenario, scenario.hash, "rsec", params.dump(), o.rsec.seed});
+  saveSparse(o, stored.info, scenario, sparse, "rsec", toJson(o.rsec), o.rsec.seed);
   const auto after = summarize(sparse);
   const auto& st = rsec.stats();
   std::printf(
@@ -95,7 +98,8 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
       ->capture_default_str();
   cmd->add_option("--stretch", o->spanner.stretch, "greedy-spanner: stretch t >= 1")->capture_default_str();
   cmd->add_option("--drift,-d", o->rsec.drift,
-                  "Drift bound as a share of the workspace bounding-box diagonal (the paper's tables: 0.01 ... 0.16, see results/README.md)")
+                  "Drift bound as a share of the workspace bounding-box diagonal (the paper's tables: 0.01 ... "
+                  "0.16, see results/README.md)")
       ->capture_default_str();
   cmd->add_option("--heuristic", o->heuristic,
                   "Edge order: deg_sum (low degree sum first), fifo, compressibility (|N∩N|/|N∪N|, high first), "
