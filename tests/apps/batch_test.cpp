@@ -38,6 +38,9 @@ TEST(Batch, QuickGridProducesSaneTablesAndResumes) {
   std::string log;
   ASSERT_EQ(run(args, &log), 0) << log;
   EXPECT_NE(log.find("5 jobs run"), std::string::npos) << log;
+  // Long jobs are not silent: PRM* and RSEC report under the job's name.
+  EXPECT_NE(log.find("easy run 0 PRM* validating edges"), std::string::npos) << log;
+  EXPECT_NE(log.find("easy-run0-rsec-deg_sum-d0.02 contracting"), std::string::npos) << log;
   for (const char* f : {"/tables.md", "/quick-n300/results.csv", "/quick-n300/results.jsonl"})
     EXPECT_TRUE(std::filesystem::exists(out + f)) << f;
 
@@ -56,6 +59,8 @@ TEST(Batch, QuickGridProducesSaneTablesAndResumes) {
   const std::string text((std::istreambuf_iterator<char>(tables)), {});
   EXPECT_NE(text.find("Table I (quick-n300 setting, deg_sum)"), std::string::npos) << text;
   EXPECT_NE(text.find("Table II"), std::string::npos);
+  EXPECT_NE(text.find("(RSEC: deg_sum, d=0.1)"), std::string::npos) << "Table II defaults to the largest drift";
+  EXPECT_NE(text.find("| easy | runs | 1 | 1 | 1 |"), std::string::npos) << text;
 
   ASSERT_EQ(run(args, &log), 0) << log;
   EXPECT_NE(log.find("0 jobs run, 5 results"), std::string::npos) << log;
