@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
 #include <map>
 #include <set>
 #include <sstream>
@@ -20,6 +21,7 @@ std::string fmt(const char* f, double v) {
 
 std::string csv(const BatchRows& rows) {
   std::ostringstream s;
+  s << std::setprecision(10);  // the default 6 digits would round counts such as 1,203,164 edges
   s << "setting,scenario,run,seed,kind,heuristic,drift,k,vertices,edges,compression,path_degradation,"
        "mean_query_ratio,worst_query_ratio,answered_share,connectivity,mean_query_seconds,seconds,"
        "collision_checks,original_vertices,original_edges,original_mean_length\n";
