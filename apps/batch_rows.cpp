@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 namespace rsec::app {
 
@@ -63,6 +64,15 @@ BatchRows readRows(const std::string& out) {
     }
   }
   return rows;
+}
+
+std::vector<std::string> settingsOf(const BatchRows& rows) {
+  std::set<std::string> names;
+  for (const auto& [_, r] : rows) names.insert(r.setting);
+  std::vector<std::string> ordered(names.begin(), names.end());
+  const auto rank = [](const std::string& s) { return s == "normal" ? 0 : s == "dense" ? 1 : 2; };
+  std::stable_sort(ordered.begin(), ordered.end(), [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
+  return ordered;
 }
 
 }  // namespace rsec::app

@@ -24,6 +24,9 @@ using BatchRows = std::vector<std::pair<nlohmann::json, Row>>;  // the job's JSO
 // Every finished job under `out`, in file-name order.
 BatchRows readRows(const std::string& out);
 
+// The settings present, in the paper's order: normal, dense, then the others by name.
+std::vector<std::string> settingsOf(const BatchRows& rows);
+
 // Averages of a figure over the runs of each group.
 struct Mean {
   double sum = 0;

@@ -95,11 +95,12 @@ std::string spannerTable(const BatchRows& rows, const std::string& setting) {
 
 // Table II: connectivity of the original and of RSEC (deg_sum, one drift bound) per setting.
 std::string tableTwo(const BatchRows& rows, double drift) {
-  std::set<std::string> settings, scenarios;
+  const auto settings = settingsOf(rows);
+  std::set<std::string> scenarios;
   std::map<std::pair<std::string, std::string>, std::pair<Mean, Mean>> m;
   for (const auto& [_, r] : rows) {
     const auto key = std::pair{r.setting, r.scenario};
-    if (r.kind == "original") m[key].first.add(r.connectivity), settings.insert(r.setting), scenarios.insert(r.scenario);
+    if (r.kind == "original") m[key].first.add(r.connectivity), scenarios.insert(r.scenario);
     if (r.kind == "rsec" && r.heuristic == "deg_sum" && std::abs(r.drift - drift) < 1e-12) m[key].second.add(r.connectivity);
   }
   if (settings.empty()) return {};
@@ -113,7 +114,8 @@ std::string tableTwo(const BatchRows& rows, double drift) {
     s << "| " << sc << " |";
     for (const auto& st : settings) {
       const auto& [orig, rsec] = m[{st, sc}];
-      s << ' ' << fmt("%.1f%%", 100 * orig.get()) << " | " << (rsec.n ? fmt("%.1f%%", 100 * rsec.get()) : "-") << " |";
+      const auto share = [](const Mean& m) { return m.n ? fmt("%.1f%%", 100 * m.get()) : std::string("-"); };
+      s << ' ' << share(orig) << " | " << share(rsec) << " |";
     }
     s << "\n";
   }

@@ -33,5 +33,14 @@ TEST(BatchTables, TableOneMarksMissingDriftsAndCountsRuns) {
   EXPECT_NE(text.find("| cubicles | runs | 1 | 1 | 0 |"), std::string::npos) << text;
 }
 
+TEST(BatchTables, TableTwoPutsNormalFirstAndMarksMissingSettings) {
+  Row normal = denseOriginal();
+  normal.setting = "normal", normal.scenario = "easy";
+  const std::string text = tableTwo({{{}, denseOriginal()}, {{}, normal}}, 0.16);
+  EXPECT_NE(text.find("| scenario | normal PRM* | normal RSEC | dense PRM* | dense RSEC |"), std::string::npos) << text;
+  EXPECT_NE(text.find("| cubicles | - | - | 100.0% | - |"), std::string::npos) << text;
+  EXPECT_NE(text.find("| easy | 100.0% | - | - | - |"), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace rsec::app
