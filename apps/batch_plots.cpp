@@ -1,5 +1,6 @@
 #include "batch_plots.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -80,7 +81,10 @@ void plots(const BatchRows& rows, const std::string& dir, const std::string& set
   figure("compression-vs-k-" + setting, by_k,
          "set title 'SPANNER, " + setting + " setting'\nset xlabel 'k'\nset ylabel 'compression factor'\nset key left top\n");
   if (tradeoff.empty()) return;
-  std::string script = "set multiplot layout 2,2 title 'Path degradation against compression, " + setting + " setting'\n";
+  // Two panels a row, as many rows as needed (one scenario: one panel).
+  const std::size_t columns = std::min<std::size_t>(2, tradeoff.size()), rows_needed = (tradeoff.size() + 1) / 2;
+  std::string script = "set multiplot layout " + std::to_string(rows_needed) + "," + std::to_string(columns) +
+                       " title 'Path degradation against compression, " + setting + " setting'\n";
   for (const auto& [sc, s] : tradeoff) {
     const std::string data = dir + "/tradeoff-" + setting + "-" + sc + ".dat";
     std::ofstream(data) << dataBlock(s);
