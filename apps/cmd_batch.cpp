@@ -41,7 +41,7 @@ int batch(Options o) {
   const double drift = o.table2_drift.value_or(d.empty() ? 0.0 : *std::max_element(d.begin(), d.end()));
   const ReportFiles report = writeBatchReport(o.batch.out, drift);
   std::printf("batch %s: %zu jobs run, %zu results in %s (tables.md, */results.csv%s), %s\n",
-              settingName(o.batch).c_str(), ran, report.rows, o.batch.out.c_str(), report.plotted ? ", plots/" : "",
+              o.report_only ? "report" : settingName(o.batch).c_str(), ran, report.rows, o.batch.out.c_str(), report.plotted ? ", plots/" : "",
               formatSeconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()).c_str());
   return 0;
 }
