@@ -41,7 +41,8 @@ int batch(Options o) {
   const double drift = o.table2_drift.value_or(d.empty() ? 0.0 : *std::max_element(d.begin(), d.end()));
   const ReportFiles report = writeBatchReport(o.batch.out, drift);
   std::printf("batch %s: %zu jobs run, %zu results in %s (tables.md, */results.csv%s), %s\n",
-              o.report_only ? "report" : settingName(o.batch).c_str(), ran, report.rows, o.batch.out.c_str(), report.plotted ? ", plots/" : "",
+              o.report_only ? "report" : settingName(o.batch).c_str(), ran, report.rows, o.batch.out.c_str(),
+              report.plotted ? ", plots/" : "",
               formatSeconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()).c_str());
   return 0;
 }
@@ -65,8 +66,9 @@ void addBatchCommand(CLI::App& app, Run& run) {
   cmd->add_option("--k", b.k, "PRM* nearest neighbours (overrides the setting)");
   cmd->add_option("--runs", b.runs, "Runs per scenario, each with its own seed")->capture_default_str();
   cmd->add_option("--seed", b.seed, "Seed of run 0; run r uses seed + r")->capture_default_str();
-  cmd->add_option("--drifts", b.drifts, "RSEC drift bounds (share of the workspace diagonal; the paper's tables use 0.01,0.02,0.04,0.08,0.16, see "
-                  "results/README.md)")
+  cmd->add_option("--drifts", b.drifts,
+                  "RSEC drift bounds (share of the workspace diagonal; the paper's tables use "
+                  "0.01,0.02,0.04,0.08,0.16, see results/README.md)")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--heuristics", b.heuristics, "RSEC edge orders: deg_sum, fifo, compressibility, clearance")

@@ -1,5 +1,7 @@
 #include "console.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 
 namespace rsec::app {
@@ -11,6 +13,8 @@ std::string formatSeconds(double s) {
   else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
   return buf;
 }
+
+ProgressPrinter::ProgressPrinter(bool quiet) : quiet_(quiet), tty_(::isatty(STDERR_FILENO) != 0) {}
 
 void ProgressPrinter::operator()(const Progress& p) {
   if (quiet_) return;

@@ -5,15 +5,13 @@
 #include <map>
 #include <string>
 
-#include <unistd.h>
-
 #include "progress.h"
 
 namespace rsec::app {
 
 class ProgressPrinter {
  public:
-  explicit ProgressPrinter(bool quiet = false) : quiet_(quiet) {}
+  explicit ProgressPrinter(bool quiet = false);
   ~ProgressPrinter() { finish(); }
   void operator()(const Progress& p);
   ProgressFn fn() {
@@ -26,7 +24,7 @@ class ProgressPrinter {
   bool quiet_;
   // On a terminal the line is redrawn in place twice a second; in a log, a
   // new line at most every 10 s keeps long runs readable.
-  bool tty_ = ::isatty(STDERR_FILENO) != 0;
+  bool tty_;
   bool open_ = false;
   std::string stage_;
   // When each stage was first reported: the batch interleaves its job count
