@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "certificates.h"
+
 namespace rsec::app {
 
 struct BatchSettings {
@@ -23,6 +25,7 @@ struct BatchSettings {
   std::size_t queries = 150, connectivity = 1000;
   std::string out = "batch";
   unsigned jobs = 1;  // jobs run at once; each also uses TBB inside
+  CertificateMode certificates = CertificateMode::Auto;
 
   // Applies the --quick setting's smaller defaults (1,000 vertices, 2 runs, 30 queries).
   void applyQuick();

@@ -37,6 +37,7 @@ PrmSettings prmSettingsOf(const BatchSettings& b, std::uint64_t seed) {
   }
   if (b.k) p.k = b.k;
   p.seed = seed;
+  p.certificates = b.certificates;
   p.validate();
   return p;
 }
@@ -121,7 +122,7 @@ void BatchRunner::runOne(const BatchRun& run, std::size_t& done, std::size_t tot
   const std::string params = toJson(prm).dump();
   Roadmap original;
   double generate_seconds = 0;
-  std::uint64_t generate_checks = 0;
+  std::uint64_t generate_checks = 0, generate_distances = 0;
   if (fs::exists(roadmap_path)) {
     StoredRoadmap stored = loadRoadmap(roadmap_path);
     if (stored.info.scenario_hash != scenario.hash || stored.info.parameters != params)
@@ -132,11 +133,12 @@ void BatchRunner::runOne(const BatchRun& run, std::size_t& done, std::size_t tot
     original = builder.build(innerProgress(settings_, progress, run.scenario + " run " + std::to_string(run.run) + " PRM*"));
     generate_seconds = builder.stats().seconds;
     generate_checks = builder.stats().collision_checks;
+    generate_distances = builder.stats().distance_queries;
     saveRoadmap(roadmap_path, original, {run.scenario, scenario.hash, "prm_star", params, run.seed});
   }
   const auto queries = drawQueries(scenario, settings_.queries, run.seed);
   const auto samples = drawConnectivitySamples(scenario, settings_.connectivity, run.seed);
-  const RoadmapEvaluation base = evaluateRoadmap(scenario, original, queries, samples, kExecutor);
+  const RoadmapEvaluation base = evaluateRoadmap(scenario, original, queries, samples, kExecutor, settings_.certificates);
   double mean_length = 0;
   std::size_t answered = 0;
   for (const auto& l : base.lengths)
@@ -168,6 +170,7 @@ void BatchRunner::runOne(const BatchRun& run, std::size_t& done, std::size_t tot
         row["kind"] = "original";
         row["generate_seconds"] = generate_seconds;
         row["generate_collision_checks"] = generate_checks;
+        row["generate_distance_queries"] = generate_distances;
         nlohmann::json lengths = nlohmann::json::array();
         for (const auto& l : base.lengths) lengths.push_back(l ? nlohmann::json(*l) : nlohmann::json(nullptr));
         row["lengths"] = lengths;
@@ -178,11 +181,13 @@ void BatchRunner::runOne(const BatchRun& run, std::size_t& done, std::size_t tot
           st.drift = job.drift;
           st.heuristic = parseEdgeOrder(job.heuristic);
           st.seed = job.seed;
+          st.certificates = settings_.certificates;
           Rsec rsec(scenario, st, kExecutor);
           sparse = rsec.run(original, innerProgress(settings_, progress, job.id()));
           row["kind"] = "rsec";
           row["parameters"] = toJson(st);
           row["collision_checks"] = rsec.stats().collision_checks;
+          row["distance_queries"] = rsec.stats().distance_queries;
           row["attempts"] = rsec.stats().attempts;
           row["contractions"] = rsec.stats().contractions;
         } else {
@@ -190,9 +195,10 @@ void BatchRunner::runOne(const BatchRun& run, std::size_t& done, std::size_t tot
           row["kind"] = "spanner";
           row["parameters"] = {{"method", "spanner"}, {"k", job.k}, {"seed", job.seed}};
           row["collision_checks"] = 0;
+          row["distance_queries"] = 0;
         }
         row["sparsify_seconds"] = since(t0);
-        const RoadmapEvaluation e = evaluateRoadmap(scenario, sparse, queries, samples, kExecutor);
+        const RoadmapEvaluation e = evaluateRoadmap(scenario, sparse, queries, samples, kExecutor, settings_.certificates);
         row["evaluation"] = toJson(e);
         row["comparison"] = toJson(compare(base, e));
       }

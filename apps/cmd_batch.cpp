@@ -82,6 +82,7 @@ void addBatchCommand(CLI::App& app, Run& run) {
   cmd->add_option("--out,-o", b.out, "Output directory")->capture_default_str();
   cmd->add_option("--jobs,-j", b.jobs, "Jobs run at once (each also uses TBB inside); helps on small roadmaps")
       ->capture_default_str();
+  addCertificatesOption(*cmd, b.certificates);
   cmd->add_flag("--dry-run", o->dry_run, "List the jobs, done or to do, and estimate the time");
   cmd->add_flag("--report-only", o->report_only, "Rebuild tables and plots from the finished jobs");
   cmd->callback([&run, o] { run = [o] { return batch(*o); }; });

@@ -19,6 +19,7 @@ struct Options {
   std::size_t queries = 150, connectivity = 1000;
   std::uint64_t seed = 1;
   std::optional<std::string> json;
+  CertificateMode certificates = CertificateMode::Auto;
 };
 
 nlohmann::json describe(const std::string& file, const StoredRoadmap& r) {
@@ -34,7 +35,7 @@ int evaluate(const Options& o) {
   const TbbExecutor executor;
   const auto queries = drawQueries(scenario, o.queries, o.seed);
   const auto samples = drawConnectivitySamples(scenario, o.connectivity, o.seed);
-  const RoadmapEvaluation base = evaluateRoadmap(scenario, original.roadmap, queries, samples, executor);
+  const RoadmapEvaluation base = evaluateRoadmap(scenario, original.roadmap, queries, samples, executor, o.certificates);
   nlohmann::json report{{"scenario", scenario.name}, {"queries", o.queries}, {"connectivity_samples", o.connectivity},
                         {"seed", o.seed}, {"original", describe(o.original, original)}};
   report["original"]["evaluation"] = toJson(base);
@@ -52,7 +53,7 @@ int evaluate(const Options& o) {
       throw InputError(file, "attribute scenario_hash",
                        "built for another scenario than " + o.original + " ('" + sparse.info.scenario + "' vs '" +
                            original.info.scenario + "'): refusing to compare");
-    const RoadmapEvaluation e = evaluateRoadmap(scenario, sparse.roadmap, queries, samples, executor);
+    const RoadmapEvaluation e = evaluateRoadmap(scenario, sparse.roadmap, queries, samples, executor, o.certificates);
     const Comparison c = compare(base, e);
     row(file, e, c);
     auto entry = describe(file, sparse);
@@ -82,6 +83,7 @@ void addEvaluateCommand(CLI::App& app, Run& run) {
   cmd->add_option("--connectivity", o->connectivity, "Random valid states for the connectivity share")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of queries and samples (the same for every roadmap)")->capture_default_str();
+  addCertificatesOption(*cmd, o->certificates);
   cmd->add_option("--json", o->json, "Write every figure and the inputs' parameters as JSON here");
   cmd->callback([&run, o] { run = [o] { return evaluate(*o); }; });
 }

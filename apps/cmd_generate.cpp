@@ -18,6 +18,7 @@ struct Options {
   std::optional<unsigned> k;
   std::optional<double> radius;
   std::uint64_t seed = 1;
+  CertificateMode certificates = CertificateMode::Auto;
   bool quiet = false;
 };
 
@@ -33,6 +34,7 @@ int generate(const Options& o) {
     settings.k.reset();
   }
   settings.seed = o.seed;
+  settings.certificates = o.certificates;
   settings.validate();
   const Scenario scenario = loadScenario(o.scenario);
   const TbbExecutor executor;
@@ -45,10 +47,11 @@ int generate(const Options& o) {
   const auto sum = summarize(g);
   std::printf(
       "generated %s: %zu vertices, %zu edges (of %zu candidates), average degree %.1f, %llu collision checks, "
-      "%.2f s (nearest neighbours %.2f s), %.0f checks/s, threads %d -> %s\n",
+      "%llu distance queries (certificates %s), %.2f s (nearest neighbours %.2f s), threads %d -> %s\n",
       scenario.name.c_str(), sum.vertices, sum.edges, st.candidate_edges, sum.average_degree,
-      static_cast<unsigned long long>(st.collision_checks), st.seconds, st.nearest_seconds,
-      static_cast<double>(st.collision_checks) / st.seconds, executor.concurrency(), o.output.c_str());
+      static_cast<unsigned long long>(st.collision_checks), static_cast<unsigned long long>(st.distance_queries),
+      prm.planner().certificates().enabled ? "on" : "off", st.seconds, st.nearest_seconds, executor.concurrency(),
+      o.output.c_str());
   return 0;
 }
 
@@ -71,6 +74,7 @@ void addGenerateCommand(CLI::App& app, Run& run) {
       ->excludes("--k");
   cmd->add_option("--seed", o->seed, "Random seed: the same seed gives the same roadmap with any thread count")
       ->capture_default_str();
+  addCertificatesOption(*cmd, o->certificates);
   cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
   cmd->callback([&run, o] { run = [o] { return generate(*o); }; });
 }

@@ -66,13 +66,13 @@ int rsecMethod(Options o, StoredRoadmap stored, const Scenario& scenario) {
   std::printf(
       "sparsified %s with rsec (drift %g, %s, %s): |V| %zu -> %zu, |E| %zu -> %zu, compression %.2f, "
       "%llu attempts, %llu contractions, %llu reinsertions, %llu local-planner calls (%llu skipped), "
-      "%llu collision checks, %.2f s, threads %d%s -> %s\n",
+      "%llu collision checks, %llu distance queries, %.2f s, threads %d%s -> %s\n",
       o.input.c_str(), o.rsec.drift, o.heuristic.c_str(), o.point.c_str(), before.vertices, after.vertices,
       before.edges, after.edges, size_before / roadmapSize(sparse), static_cast<unsigned long long>(st.attempts),
       static_cast<unsigned long long>(st.contractions), static_cast<unsigned long long>(st.reinsertions),
       static_cast<unsigned long long>(st.local_planner_calls),
       static_cast<unsigned long long>(st.checks.motions_skipped), static_cast<unsigned long long>(st.collision_checks),
-      st.seconds, executor.concurrency(), st.stopped_early ? ", stopped early" : "", o.output.c_str());
+      static_cast<unsigned long long>(st.distance_queries), st.seconds, executor.concurrency(), st.stopped_early ? ", stopped early" : "", o.output.c_str());
   return 0;
 }
 
@@ -119,6 +119,7 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
       ->each([o](const std::string& s) { o->spanner.seed = std::stoull(s); });
   cmd->add_option("--target-compression", o->rsec.target_compression, "Stop once this compression factor is reached");
   cmd->add_option("--max-seconds", o->rsec.max_seconds, "Stop after this many seconds");
+  addCertificatesOption(*cmd, o->rsec.certificates);
   cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
   cmd->callback([&run, o] { run = [o] { return sparsify(*o); }; });
 }

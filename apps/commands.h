@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
+#include "certificates.h"
+
 namespace rsec::app {
 
 using Run = std::function<int()>;
@@ -15,5 +17,8 @@ void addRoadmapCommand(CLI::App& app, Run& run);
 void addSparsifyCommand(CLI::App& app, Run& run);
 void addEvaluateCommand(CLI::App& app, Run& run);
 void addBatchCommand(CLI::App& app, Run& run);
+
+// --certificates auto|on|off, the same on every command that checks motions.
+void addCertificatesOption(CLI::App& cmd, CertificateMode& mode);
 
 }  // namespace rsec::app

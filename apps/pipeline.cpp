@@ -1,9 +1,19 @@
 #include "pipeline.h"
 
+#include "commands.h"
 #include "input_error.h"
 #include "scenario_file.h"
 
 namespace rsec::app {
+
+void addCertificatesOption(CLI::App& cmd, CertificateMode& mode) {
+  cmd.add_option_function<std::string>(
+         "--certificates", [&mode](const std::string& s) { mode = parseCertificateMode(s); },
+                 "Safety certificates: skip motion states that a known clearance proves valid (the same answers, "
+                 "fewer collision checks). auto: on where a distance query is cheap enough on this scenario")
+      ->check(CLI::IsMember(certificateModeNames()))
+      ->default_str(toString(mode));
+}
 
 nlohmann::json toJson(const PrmSettings& s) {
   nlohmann::json j{{"vertices", s.vertices}, {"seed", s.seed}};
@@ -27,7 +37,8 @@ nlohmann::json toJson(const RsecSettings& s) {
 nlohmann::json toJson(const RoadmapEvaluation& e) {
   return {{"vertices", e.vertices},         {"edges", e.edges},
           {"size", e.size},                 {"answered_share", e.answered_share},
-          {"connectivity", e.connectivity}, {"mean_query_seconds", e.mean_query_seconds}};
+          {"connectivity", e.connectivity}, {"mean_query_seconds", e.mean_query_seconds},
+          {"collision_checks", e.checks.collision}, {"distance_queries", e.checks.distance}};
 }
 
 nlohmann::json toJson(const Comparison& c) {

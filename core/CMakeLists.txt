@@ -1,7 +1,7 @@
 # The algorithms and their data. Depends on Eigen and FCL only (OMPL is used
 # by the tests that compare semantics with it).
 add_library(rsec_core
-  collision_world.cpp contractibility.cpp executor.cpp local_planner.cpp mesh.cpp
+  certificates.cpp collision_world.cpp contractibility.cpp executor.cpp local_planner.cpp mesh.cpp
   nearest.cpp prm_star.cpp roadmap.cpp roadmap_check.cpp rsec.cpp rsec_settings.cpp
   se3_space.cpp spanner.cpp evaluation.cpp)
 target_include_directories(rsec_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -42,13 +42,13 @@ CollisionWorld::CollisionWorld(const TriangleMesh& robot, const TriangleMesh& en
   build(models->robot, robot, "robot");
   build(models->environment, environment, "environment");
   models_ = std::move(models);
+  for (const auto& v : robot.vertices) robot_radius_ = std::max(robot_radius_, v.norm());
 }
 
 CollisionWorld::~CollisionWorld() = default;
 
 bool CollisionWorld::isValid(const State& s) const {
   if (!bounds_.contains(s.t)) return false;
-  checks_.fetch_add(1, std::memory_order_relaxed);
   const fcl::CollisionRequestd request;  // first contact is enough
   fcl::CollisionResultd result;
   fcl::collide(&models_->robot, poseOf(s), &models_->environment, fcl::Transform3d::Identity(), request, result);

@@ -1,8 +1,8 @@
 #pragma once
 // The robot and its environment as immutable FCL BVH models, shared by all
-// threads. A check builds the robot's transform on the stack; the only shared
-// mutable state is a relaxed atomic counter.
-#include <atomic>
+// threads. A check builds the robot's transform on the stack; nothing is
+// mutable, so any number of threads check at once (counts are kept by each
+// LocalPlanner).
 #include <cstdint>
 #include <memory>
 
@@ -24,7 +24,8 @@ class CollisionWorld {
   // Distance from the robot at s to the nearest obstacle (0 in contact). Thread-safe.
   double clearance(const State& s) const;
 
-  std::uint64_t checkCount() const { return checks_.load(std::memory_order_relaxed); }
+  // Largest distance of a robot vertex from the robot frame's origin.
+  double robotRadius() const { return robot_radius_; }
   const Bounds& bounds() const { return bounds_; }
   std::size_t robotTriangles() const { return robot_triangles_; }
   std::size_t environmentTriangles() const { return environment_triangles_; }
@@ -35,7 +36,7 @@ class CollisionWorld {
   Bounds bounds_;
   std::size_t robot_triangles_;
   std::size_t environment_triangles_;
-  mutable std::atomic<std::uint64_t> checks_{0};
+  double robot_radius_ = 0;
 };
 
 }  // namespace rsec

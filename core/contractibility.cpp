@@ -1,22 +1,58 @@
 #include "contractibility.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace rsec {
 
 namespace {
-// Drift checks are cheap distance computations: one piece checks a block.
-constexpr std::size_t kDriftBlock = 256;
+// Larger ancestor sets are scanned in blocks by the executor; smaller ones
+// inline (a task dispatch would cost more than the scan).
+constexpr std::size_t kDriftBlock = 4096;
+// SE3Space::rotationDistance reads angles below ~4.5e-5 as 0, so computed
+// distances may break the triangle inequality by about 1e-4.
+constexpr double kPretestMargin = 4e-4;
 }  // namespace
 
-bool ContractibilityChecker::driftHolds(const Roadmap& g, std::span<const VertexId> ancestors, const State& p) const {
-  const std::size_t blocks = (ancestors.size() + kDriftBlock - 1) / kDriftBlock;
-  return executor_.allOf(blocks, [&](std::size_t b, const std::atomic<bool>&) {
-    const std::size_t end = std::min(ancestors.size(), (b + 1) * kDriftBlock);
-    for (std::size_t i = b * kDriftBlock; i < end; ++i)
+CheckStats& CheckStats::operator+=(const CheckStats& o) {
+  motion_checks += o.motion_checks, motions_skipped += o.motions_skipped, drift_failures += o.drift_failures;
+  drift_scans += o.drift_scans, point_failures += o.point_failures, motion_failures += o.motion_failures;
+  point_clearances += o.point_clearances;
+  return *this;
+}
+
+ContractibilityChecker::ContractibilityChecker(const LocalPlanner& planner, const Executor& executor, double drift_bound)
+    : planner_(planner), executor_(executor), drift_bound_(drift_bound), margin_(kPretestMargin + 1e-9 * drift_bound) {}
+
+double ContractibilityChecker::ancestorRadius(const Roadmap& g, std::span<const VertexId> ancestors, const State& s) {
+  double r = 0;
+  for (VertexId a : ancestors) r = std::max(r, SE3Space::distance(g.originalState(a), s));
+  return r;
+}
+
+bool ContractibilityChecker::scanHolds(const Roadmap& g, std::span<const VertexId> ancestors, const State& p) const {
+  const auto within = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
       if (SE3Space::distance(g.originalState(ancestors[i]), p) > drift_bound_) return false;
     return true;
+  };
+  if (ancestors.size() <= kDriftBlock) return within(0, ancestors.size());
+  const std::size_t blocks = (ancestors.size() + kDriftBlock - 1) / kDriftBlock;
+  return executor_.allOf(blocks, [&](std::size_t b, const std::atomic<bool>&) {
+    return within(b * kDriftBlock, std::min(ancestors.size(), (b + 1) * kDriftBlock));
   });
+}
+
+// With r the ancestor radius of x and dp = |p x|, the triangle inequality puts
+// every ancestor's distance to p within [|dp - r|, dp + r] (the farthest one
+// at least |dp - r| away), so most answers need no scan.
+bool ContractibilityChecker::driftHolds(const Roadmap& g, VertexId x, double radius, const State& p,
+                                        CheckStats& stats) const {
+  const double dp = SE3Space::distance(g.state(x), p);
+  if (dp + radius <= drift_bound_ - margin_) return true;
+  if (std::fabs(dp - radius) > drift_bound_ + margin_) return false;
+  ++stats.drift_scans;
+  return scanHolds(g, g.ancestors(x), p);
 }
 
 std::vector<VertexId> ContractibilityChecker::checkOrder(const Roadmap& g, const State& p,
@@ -31,24 +67,46 @@ std::vector<VertexId> ContractibilityChecker::checkOrder(const Roadmap& g, const
   return order;
 }
 
-CheckResult ContractibilityChecker::check(const Roadmap& g, VertexId u, VertexId v, const State& p,
-                                          std::span<const VertexId> to_connect, CheckStats& stats) const {
-  if (!driftHolds(g, g.ancestors(u), p) || !driftHolds(g, g.ancestors(v), p)) {
+std::vector<VertexId> ContractibilityChecker::toConnect(const Roadmap& g, const Candidate& c) {
+  auto all = g.neighborUnion(c.u, c.v);
+  if (c.p_is_u) std::erase_if(all, [&](VertexId w) { return g.hasEdge(c.u, w); });  // u's edges are valid already
+  return all;
+}
+
+Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts, const Candidate& c,
+                                      CheckStats& stats) const {
+  if (!driftHolds(g, c.u, facts.ancestor_radius[c.u], c.p, stats) ||
+      !driftHolds(g, c.v, facts.ancestor_radius[c.v], c.p, stats)) {
     ++stats.drift_failures;
-    return CheckResult::DriftViolated;
+    return {CheckResult::DriftViolated};
   }
-  const auto order = checkOrder(g, p, to_connect);
+  if (!c.p_is_u && !planner_.isValid(c.p)) {
+    ++stats.point_failures;
+    return {CheckResult::PointInvalid};
+  }
+  const auto order = checkOrder(g, c.p, toConnect(g, c));
+  const auto known = [&](VertexId w) { return facts.clearance.empty() ? 0.0 : facts.clearance[w]; };
+  Verdict verdict;
+  if (c.p_is_u) {
+    verdict.clearance_p = known(c.u);
+  } else if (planner_.certificates().enabled && !order.empty()) {
+    verdict.clearance_p = planner_.clearance(c.p);
+    ++stats.point_clearances;
+  }
   std::size_t started = 0;
   const bool ok = executor_.allOf(
       order.size(),
       [&](std::size_t i, const std::atomic<bool>& cancelled) {
-        return planner_.motionValid(g.state(order[i]), p, &cancelled);
+        return planner_.motionValid(g.state(order[i]), known(order[i]), c.p, verdict.clearance_p, &cancelled);
       },
       &started);
   stats.motion_checks += started;
   stats.motions_skipped += order.size() - started;
-  if (!ok) ++stats.motion_failures;
-  return ok ? CheckResult::Contractible : CheckResult::MotionBlocked;
+  if (!ok) {
+    ++stats.motion_failures;
+    verdict.result = CheckResult::MotionBlocked;
+  }
+  return verdict;
 }
 
 }  // namespace rsec

@@ -1,11 +1,12 @@
 #pragma once
 // is_contractible (paper, Algorithms 1 and 4): may edge (u, v) be contracted
-// to p? The bounded drift invariant over the ancestors of u and v, then the
-// local planner from p to every neighbour that needs a new edge. The checks
-// are independent predicates run through an Executor: serially they stop at
-// the first failure; on TBB they run speculatively and the first failure
-// cancels the rest. Either way the answer is the same, because it is the
-// conjunction of the same predicates.
+// to p? Cheapest test first: the bounded drift invariant over the ancestors
+// of u and v (decided by exact pre-tests where it can be), p's validity, then
+// the local planner from p to every neighbour that needs a new edge, farthest
+// first. The motions are independent predicates run through an Executor:
+// serially they stop at the first failure; on TBB the workers take them from
+// a shared cursor and the first failure cancels the rest. Either way the
+// answer is the same, because it is the conjunction of the same predicates.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -17,33 +18,61 @@
 namespace rsec {
 
 struct CheckStats {
-  std::uint64_t motion_checks = 0;   // local-planner calls started
-  std::uint64_t motions_skipped = 0; // never started: an earlier failure decided the answer
+  std::uint64_t motion_checks = 0;    // local-planner calls started
+  std::uint64_t motions_skipped = 0;  // never started: an earlier failure decided the answer
   std::uint64_t drift_failures = 0;
+  std::uint64_t drift_scans = 0;      // ends whose ancestors were scanned (the pre-tests could not decide)
+  std::uint64_t point_failures = 0;   // contraction point in collision
   std::uint64_t motion_failures = 0;
+  std::uint64_t point_clearances = 0; // clearance of p computed for its certificate
+
+  CheckStats& operator+=(const CheckStats& o);
 };
 
-enum class CheckResult { Contractible, DriftViolated, MotionBlocked };
+enum class CheckResult { Contractible, DriftViolated, PointInvalid, MotionBlocked };
+
+// One proposed contraction.
+struct Candidate {
+  VertexId u, v;
+  State p;
+  bool p_is_u = false;  // p is u's own state: valid, and u's edges need no check
+};
+
+// What the checker knows of the vertices besides the graph, indexed by id.
+struct VertexFacts {
+  std::span<const double> ancestor_radius;  // largest distance from a vertex's state to its ancestors
+  std::span<const double> clearance;        // known clearances (0: unknown); may be empty
+};
+
+struct Verdict {
+  CheckResult result = CheckResult::Contractible;
+  double clearance_p = 0;  // computed on the way (0: not computed)
+};
 
 class ContractibilityChecker {
  public:
-  ContractibilityChecker(const LocalPlanner& planner, const Executor& executor, double drift_bound)
-      : planner_(planner), executor_(executor), drift_bound_(drift_bound) {}
+  ContractibilityChecker(const LocalPlanner& planner, const Executor& executor, double drift_bound);
 
-  // `to_connect` are the vertices that would need a new edge to p (sorted ids).
-  // p's own validity is the caller's business.
-  CheckResult check(const Roadmap& g, VertexId u, VertexId v, const State& p, std::span<const VertexId> to_connect,
-                    CheckStats& stats) const;
+  Verdict check(const Roadmap& g, const VertexFacts& facts, const Candidate& c, CheckStats& stats) const;
 
-  bool driftHolds(const Roadmap& g, std::span<const VertexId> ancestors, const State& p) const;
+  // Every ancestor of x within the drift bound of p; `radius` is x's ancestor radius.
+  bool driftHolds(const Roadmap& g, VertexId x, double radius, const State& p, CheckStats& stats) const;
 
   // Farthest from p first: long motions fail most often, so failures come early.
   static std::vector<VertexId> checkOrder(const Roadmap& g, const State& p, std::span<const VertexId> to_connect);
 
+  // The largest distance from s to the original states of `ancestors`.
+  static double ancestorRadius(const Roadmap& g, std::span<const VertexId> ancestors, const State& s);
+
  private:
+  bool scanHolds(const Roadmap& g, std::span<const VertexId> ancestors, const State& p) const;
+  // The vertices that would need a new edge to p (sorted ids).
+  static std::vector<VertexId> toConnect(const Roadmap& g, const Candidate& c);
+
   const LocalPlanner& planner_;
   const Executor& executor_;
   double drift_bound_;  // absolute: already multiplied by the workspace diagonal
+  double margin_;       // of the pre-tests: covers rounding, so they never contradict a scan
 };
 
 }  // namespace rsec

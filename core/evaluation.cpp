@@ -15,28 +15,42 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 std::vector<Query> drawQueries(const Scenario& s, std::size_t n, std::uint64_t seed) {
+  const LocalPlanner planner(s.space, *s.world);
   std::vector<Query> out(n);
   for (std::size_t i = 0; i < n; ++i)
-    out[i] = {sampleValidState(s, seed, kQuerySalt, 2 * i), sampleValidState(s, seed, kQuerySalt, 2 * i + 1)};
+    out[i] = {sampleValidState(s, planner, seed, kQuerySalt, 2 * i),
+              sampleValidState(s, planner, seed, kQuerySalt, 2 * i + 1)};
   return out;
 }
 
 std::vector<State> drawConnectivitySamples(const Scenario& s, std::size_t n, std::uint64_t seed) {
+  const LocalPlanner planner(s.space, *s.world);
   std::vector<State> out(n);
-  for (std::size_t i = 0; i < n; ++i) out[i] = sampleValidState(s, seed, kSampleSalt, i);
+  for (std::size_t i = 0; i < n; ++i) out[i] = sampleValidState(s, planner, seed, kSampleSalt, i);
   return out;
 }
 
-RoadmapQuerier::RoadmapQuerier(const Scenario& scenario, const Roadmap& g)
-    : g_(g), planner_(scenario.space, *scenario.world), ids_(g.vertexIds()), k_(prmStarK(g.vertexCount())) {
+RoadmapQuerier::RoadmapQuerier(const Scenario& scenario, const Roadmap& g, const Executor& executor,
+                               CertificateMode certificates)
+    : g_(g),
+      planner_(scenario.space, *scenario.world, calibrateCertificates(scenario, certificates)),
+      ids_(g.vertexIds()),
+      k_(prmStarK(g.vertexCount())) {
   states_.reserve(ids_.size());
   for (VertexId v : ids_) states_.push_back(g.state(v));
+  if (!planner_.certificates().enabled) return;
+  clearance_.resize(states_.size());
+  executor.forEach(states_.size(), [&](std::size_t i) { clearance_[i] = planner_.clearance(states_[i]); });
 }
 
 std::vector<RoadmapQuerier::Connection> RoadmapQuerier::connect(const State& q) const {
   std::vector<Connection> out;
-  for (const auto& c : kNearest(states_, q, k_))
-    if (planner_.motionValid(q, states_[c.index])) out.push_back({ids_[c.index], c.distance});
+  const auto nearest = kNearest(states_, q, k_);
+  const double cq = clearance_.empty() || nearest.empty() ? 0.0 : planner_.clearance(q);
+  for (const auto& c : nearest) {
+    const double cv = clearance_.empty() ? 0.0 : clearance_[c.index];
+    if (planner_.motionValid(q, cq, states_[c.index], cv)) out.push_back({ids_[c.index], c.distance});
+  }
   return out;
 }
 
@@ -70,8 +84,9 @@ std::optional<double> RoadmapQuerier::shortestPath(const Query& q) const {
 }
 
 RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std::vector<Query>& queries,
-                                  const std::vector<State>& samples, const Executor& executor) {
-  const RoadmapQuerier querier(s, g);
+                                  const std::vector<State>& samples, const Executor& executor,
+                                  CertificateMode certificates) {
+  const RoadmapQuerier querier(s, g, executor, certificates);
   RoadmapEvaluation out;
   out.lengths.resize(queries.size());
   std::vector<double> seconds(queries.size(), 0.0);
@@ -96,6 +111,7 @@ RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std
   out.vertices = g.vertexCount();
   out.edges = g.edgeCount();
   out.size = roadmapSize(g);
+  out.checks = querier.counts();
   return out;
 }
 

@@ -27,8 +27,11 @@ std::vector<State> drawConnectivitySamples(const Scenario& s, std::size_t n, std
 
 class RoadmapQuerier {
  public:
-  RoadmapQuerier(const Scenario& scenario, const Roadmap& g);
-  RoadmapQuerier(const Scenario&, Roadmap&&) = delete;  // the roadmap must outlive it
+  // With certificates, every vertex's clearance is computed up front (by the
+  // executor) and each query state's once per connect.
+  RoadmapQuerier(const Scenario& scenario, const Roadmap& g, const Executor& executor,
+                 CertificateMode certificates = CertificateMode::Auto);
+  RoadmapQuerier(const Scenario&, Roadmap&&, const Executor&, CertificateMode = {}) = delete;  // the roadmap must outlive it
 
   struct Connection {
     VertexId vertex;
@@ -37,12 +40,14 @@ class RoadmapQuerier {
   std::vector<Connection> connect(const State& q) const;
   // Shortest path length, or nothing when the query is not answered.
   std::optional<double> shortestPath(const Query& q) const;
+  CheckCounts counts() const { return planner_.counts(); }
 
  private:
   const Roadmap& g_;
   LocalPlanner planner_;
   std::vector<State> states_;    // of the vertices, dense
   std::vector<VertexId> ids_;    // dense index -> vertex id
+  std::vector<double> clearance_;  // dense, with certificates
   unsigned k_;
 };
 
@@ -53,10 +58,12 @@ struct RoadmapEvaluation {
   double mean_query_seconds = 0;
   std::size_t vertices = 0, edges = 0;
   double size = 0;               // dof·|V| + 3·|E|
+  CheckCounts checks;            // spent connecting queries and samples
 };
 
 RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std::vector<Query>& queries,
-                                  const std::vector<State>& samples, const Executor& executor);
+                                  const std::vector<State>& samples, const Executor& executor,
+                                  CertificateMode certificates = CertificateMode::Auto);
 
 struct Comparison {
   double path_degradation = 0;  // mean length sparse / mean length original, over queries both answer

@@ -3,28 +3,63 @@
 // is split into validSegmentCount segments and the interior states are
 // checked in bisection order, so a blocked motion fails early. Both ends are
 // taken as valid: every caller has already checked them as vertices.
+//
+// Safety certificates (Bialkowski, Otte, Karaman, Frazzoli, IJRR 2016): a
+// state whose clearance c is known certifies every state of the motion whose
+// robot points move less than c from it (SE3Space::displacementBound), so such
+// a state is valid without a check. A certificate only skips states that are
+// provably valid: every answer is the plain discrete check's.
+//
+// Each planner counts its own checks, so every job, stage or query set knows
+// what it spent, even when several share one CollisionWorld.
 #include <atomic>
 #include <cstdint>
 
+#include "certificates.h"
 #include "collision_world.h"
 #include "se3_space.h"
 
 namespace rsec {
 
+struct CheckCounts {
+  std::uint64_t collision = 0;  // isValid calls
+  std::uint64_t distance = 0;   // clearance queries
+};
+
 class LocalPlanner {
  public:
-  LocalPlanner(const SE3Space& space, const CollisionWorld& world) : space_(space), world_(world) {}
+  LocalPlanner(const SE3Space& space, const CollisionWorld& world, CertificatePolicy certificates = {})
+      : space_(space), world_(world), certificates_(certificates) {}
 
-  // True when every interior state is valid. Stops early (returning false)
-  // once `cancelled` is set by another task that already found a failure.
-  bool motionValid(const State& a, const State& b, const std::atomic<bool>* cancelled = nullptr) const;
+  // The world's answers, counted. Thread-safe.
+  bool isValid(const State& s) const;
+  double clearance(const State& s) const;
 
+  // True when every interior state is valid. `clearance_a` and `clearance_b`
+  // are the ends' known clearances (0: unknown); with certificates on, states
+  // they certify are skipped, and a long uncertified stretch gets a clearance
+  // at its middle rather than plain checks. Stops early (returning false) once
+  // `cancelled` is set by another task that already found a failure.
+  bool motionValid(const State& a, double clearance_a, const State& b, double clearance_b,
+                   const std::atomic<bool>* cancelled = nullptr) const;
+  bool motionValid(const State& a, const State& b, const std::atomic<bool>* cancelled = nullptr) const {
+    return motionValid(a, 0.0, b, 0.0, cancelled);
+  }
+
+  const CertificatePolicy& certificates() const { return certificates_; }
   std::uint64_t callCount() const { return calls_.load(std::memory_order_relaxed); }
+  CheckCounts counts() const {
+    return {collisions_.load(std::memory_order_relaxed), distances_.load(std::memory_order_relaxed)};
+  }
 
  private:
+  // How many segments from a state of clearance c its certificate covers.
+  int certifiedSegments(double c, double segment_displacement, int n) const;
+
   const SE3Space& space_;
   const CollisionWorld& world_;
-  mutable std::atomic<std::uint64_t> calls_{0};
+  CertificatePolicy certificates_;
+  mutable std::atomic<std::uint64_t> calls_{0}, collisions_{0}, distances_{0};
 };
 
 }  // namespace rsec

@@ -3,6 +3,8 @@
 // it (rsec_core itself does not link OMPL): state conversion, and OMPL set up
 // on an rsec scenario (SE3StateSpace with the scenario's bounds, our collision
 // world as validity checker, OMPL's default motion resolution).
+#include <atomic>
+
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 
@@ -35,9 +37,13 @@ inline std::shared_ptr<ompl::base::SE3StateSpace> omplSpace(const Bounds& b) {
   return space;
 }
 
-inline ompl::base::SpaceInformationPtr omplSpaceFor(const Scenario& s) {
+// OMPL's checks of the scenario's world; counted into `checks` when given.
+inline ompl::base::SpaceInformationPtr omplSpaceFor(const Scenario& s, std::atomic<std::uint64_t>* checks = nullptr) {
   auto si = std::make_shared<ompl::base::SpaceInformation>(omplSpace(s.space.bounds()));
-  si->setStateValidityChecker([&s](const ompl::base::State* st) { return s.world->isValid(fromOmpl(st)); });
+  si->setStateValidityChecker([&s, checks](const ompl::base::State* st) {
+    if (checks) checks->fetch_add(1, std::memory_order_relaxed);
+    return s.world->isValid(fromOmpl(st));
+  });
   si->setStateValidityCheckingResolution(SE3Space::kDefaultSegmentFraction);
   si->setup();
   return si;

@@ -59,26 +59,29 @@ PrmSettings PrmSettings::preset(const std::string& name) {
   return s;
 }
 
-State sampleValidState(const Scenario& scenario, std::uint64_t seed, std::uint64_t salt, std::uint64_t index,
-                       std::size_t max_attempts) {
+State sampleValidState(const Scenario& scenario, const LocalPlanner& planner, std::uint64_t seed, std::uint64_t salt,
+                       std::uint64_t index, std::size_t max_attempts) {
   Rng rng = indexedStream(seed, salt, index);
   for (std::size_t attempt = 0; attempt < max_attempts; ++attempt) {
     State s = scenario.space.sampleUniform(rng);
-    if (scenario.world->isValid(s)) return s;
+    if (planner.isValid(s)) return s;
   }
   throw std::runtime_error("no valid state found in " + std::to_string(max_attempts) +
                            " samples: is the free space of scenario '" + scenario.name + "' empty?");
 }
 
 PrmStar::PrmStar(const Scenario& scenario, PrmSettings settings, const Executor& executor)
-    : scenario_(scenario), settings_(settings), executor_(executor), planner_(scenario.space, *scenario.world) {
+    : scenario_(scenario),
+      settings_(settings),
+      executor_(executor),
+      planner_(scenario.space, *scenario.world, calibrateCertificates(scenario, settings.certificates)) {
   settings_.validate();
 }
 
 std::vector<State> PrmStar::sample(const ProgressFn& progress) const {
   std::vector<State> states(settings_.vertices);
   chunked(executor_, states.size(), "sampling", progress, [&](std::size_t i) {
-    states[i] = sampleValidState(scenario_, settings_.seed, kSampleSalt, i, settings_.max_attempts_per_sample);
+    states[i] = sampleValidState(scenario_, planner_, settings_.seed, kSampleSalt, i, settings_.max_attempts_per_sample);
   });
   return states;
 }
@@ -108,16 +111,25 @@ std::vector<std::pair<VertexId, VertexId>> PrmStar::candidateEdges(const std::ve
 std::vector<char> PrmStar::validate(const std::vector<State>& states,
                                     const std::vector<std::pair<VertexId, VertexId>>& edges,
                                     const ProgressFn& progress) const {
+  // A vertex's clearance certifies part of each of its edges (all of those
+  // with D(u, v) <= c(u) + c(v)): one distance query saves checks on ~k edges.
+  std::vector<double> clearance;
+  if (planner_.certificates().enabled) {
+    clearance.resize(states.size());
+    chunked(executor_, states.size(), "vertex clearances", progress,
+            [&](std::size_t i) { clearance[i] = planner_.clearance(states[i]); });
+  }
+  const auto known = [&](VertexId v) { return clearance.empty() ? 0.0 : clearance[v]; };
   std::vector<char> valid(edges.size(), 0);
   chunked(executor_, edges.size(), "validating edges", progress, [&](std::size_t e) {
-    valid[e] = planner_.motionValid(states[edges[e].first], states[edges[e].second]) ? 1 : 0;
+    const auto [a, b] = edges[e];
+    valid[e] = planner_.motionValid(states[a], known(a), states[b], known(b)) ? 1 : 0;
   });
   return valid;
 }
 
 Roadmap PrmStar::build(const ProgressFn& progress) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::uint64_t checks0 = scenario_.world->checkCount();
   const auto states = sample(progress);
   const auto t_nn = std::chrono::steady_clock::now();
   const auto nn = nearest(states);
@@ -130,7 +142,8 @@ Roadmap PrmStar::build(const ProgressFn& progress) {
   for (std::size_t e = 0; e < edges.size(); ++e)
     if (valid[e]) g.addEdge(edges[e].first, edges[e].second);
   stats_.candidate_edges = edges.size();
-  stats_.collision_checks = scenario_.world->checkCount() - checks0;
+  stats_.collision_checks = planner_.counts().collision;
+  stats_.distance_queries = planner_.counts().distance;
   stats_.seconds = secondsSince(t0);
   return g;
 }

@@ -27,6 +27,9 @@ struct PrmSettings {
   std::optional<double> radius;     // connect all within this SE(3) distance instead of k-nearest
   std::uint64_t seed = 1;
   std::size_t max_attempts_per_sample = 100000;
+  // Safety certificates: the same roadmap, fewer checks. Not part of the
+  // roadmap's parameters, since it cannot change the roadmap.
+  CertificateMode certificates = CertificateMode::Auto;
 
   unsigned effectiveK() const { return k.value_or(prmStarK(vertices)); }
   // Throws std::invalid_argument naming the field.
@@ -38,7 +41,8 @@ struct PrmSettings {
 
 struct PrmStats {
   std::size_t candidate_edges = 0;
-  std::uint64_t collision_checks = 0;
+  std::uint64_t collision_checks = 0;  // this build's own
+  std::uint64_t distance_queries = 0;  // vertex clearances and certificates along edges
   double seconds = 0;
   double nearest_seconds = 0;  // spent in nearest-neighbour search
 };
@@ -57,6 +61,7 @@ class PrmStar {
   static std::vector<std::pair<VertexId, VertexId>> candidateEdges(const std::vector<std::vector<VertexId>>& nn);
   std::vector<char> validate(const std::vector<State>& states, const std::vector<std::pair<VertexId, VertexId>>& edges,
                              const ProgressFn& progress = {}) const;
+  const LocalPlanner& planner() const { return planner_; }
 
  private:
   const Scenario& scenario_;
@@ -66,8 +71,9 @@ class PrmStar {
   PrmStats stats_;
 };
 
-// Draws a valid state from stream (seed, salt, index); throws after max_attempts.
-State sampleValidState(const Scenario& scenario, std::uint64_t seed, std::uint64_t salt, std::uint64_t index,
-                       std::size_t max_attempts = 100000);
+// Draws a valid state from stream (seed, salt, index), checked by `planner`;
+// throws after max_attempts.
+State sampleValidState(const Scenario& scenario, const LocalPlanner& planner, std::uint64_t seed, std::uint64_t salt,
+                       std::uint64_t index, std::size_t max_attempts = 100000);
 
 }  // namespace rsec

@@ -128,16 +128,31 @@ std::vector<VertexId> Roadmap::neighborUnion(VertexId u, VertexId v) const {
   return out;
 }
 
-std::size_t Roadmap::commonNeighborCount(VertexId u, VertexId v) const {
-  const auto& a = slots_[u].adjacency;
-  const auto& b = slots_[v].adjacency;
-  std::size_t i = 0, j = 0, common = 0;
+namespace {
+
+// Calls fn(id) for every id in both sorted adjacency lists.
+template <typename Fn>
+void forEachCommon(std::span<const Neighbor> a, std::span<const Neighbor> b, Fn&& fn) {
+  std::size_t i = 0, j = 0;
   while (i < a.size() && j < b.size()) {
     if (a[i].id < b[j].id) ++i;
     else if (b[j].id < a[i].id) ++j;
-    else ++common, ++i, ++j;
+    else fn(a[i].id), ++i, ++j;
   }
+}
+
+}  // namespace
+
+std::size_t Roadmap::commonNeighborCount(VertexId u, VertexId v) const {
+  std::size_t common = 0;
+  forEachCommon(neighbors(u), neighbors(v), [&](VertexId) { ++common; });
   return common;
+}
+
+std::vector<VertexId> Roadmap::commonNeighbors(VertexId u, VertexId v) const {
+  std::vector<VertexId> out;
+  forEachCommon(neighbors(u), neighbors(v), [&](VertexId w) { out.push_back(w); });
+  return out;
 }
 
 Roadmap Roadmap::compacted() const {

@@ -56,6 +56,8 @@ class Roadmap {
   // Sorted N(u) ∪ N(v) without u and v.
   std::vector<VertexId> neighborUnion(VertexId u, VertexId v) const;
   std::size_t commonNeighborCount(VertexId u, VertexId v) const;
+  // Sorted N(u) ∩ N(v).
+  std::vector<VertexId> commonNeighbors(VertexId u, VertexId v) const;
 
   // Dense renumbering in id order; ancestors keep their original numbers.
   Roadmap compacted() const;

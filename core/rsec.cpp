@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <queue>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace rsec {
 
@@ -33,25 +34,37 @@ struct Rsec::Loop {
   ContractibilityChecker checker;
   Rng rng;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-  std::unordered_map<std::uint64_t, std::uint64_t> tickets;  // edge -> ticket of its live entry, or kParked
+  struct Queued {
+    std::uint64_t ticket;  // of the edge's live entry, or kParked
+    double key;            // of that entry
+  };
+  std::unordered_map<std::uint64_t, Queued> tickets;         // edge -> its live entry
   std::vector<std::vector<VertexId>> parked_with;           // vertex -> other ends of its parked edges
-  std::vector<double> clearance;                            // per vertex, for the clearance order
+  std::vector<double> radius;                               // per vertex: its ancestor radius, for the drift pre-tests
+  std::vector<double> clearance;                            // per vertex, for the clearance order and certificates
   std::uint64_t next_ticket = 0;
+  ContractionObserver observe;
 
   Loop(const Scenario& sc, const RsecSettings& st, RsecStats& stats_out, Roadmap& graph, const Executor& ex)
       : scenario(sc),
         settings(st),
         stats(stats_out),
         g(graph),
-        planner(sc.space, *sc.world),
+        planner(sc.space, *sc.world, calibrateCertificates(sc, st.certificates)),
         checker(planner, ex, st.drift * sc.workspaceDiagonal()),
         rng(mixBits(st.seed)) {
-    if (settings.heuristic == EdgeOrder::Clearance) {
+    const auto ids = g.vertexIds();
+    radius.assign(g.idBound(), 0.0);
+    ex.forEach(ids.size(), [&](std::size_t i) {
+      radius[ids[i]] = ContractibilityChecker::ancestorRadius(g, g.ancestors(ids[i]), g.state(ids[i]));
+    });
+    if (keepsClearances()) {
       clearance.assign(g.idBound(), 0.0);
-      const auto ids = g.vertexIds();
-      ex.forEach(ids.size(), [&](std::size_t i) { clearance[ids[i]] = sc.world->clearance(g.state(ids[i])); });
+      ex.forEach(ids.size(), [&](std::size_t i) { clearance[ids[i]] = planner.clearance(g.state(ids[i])); });
     }
   }
+
+  bool keepsClearances() const { return settings.heuristic == EdgeOrder::Clearance || planner.certificates().enabled; }
 
   bool dynamicKey() const {
     return settings.heuristic == EdgeOrder::DegSum || settings.heuristic == EdgeOrder::Compressibility;
@@ -73,31 +86,48 @@ struct Rsec::Loop {
 
   void push(VertexId u, VertexId v) {
     const std::uint64_t t = next_ticket++;
-    tickets[edgeKey(u, v)] = t;
-    ++stats.queued;
-    queue.push(Entry{keyOf(u, v, t), t, u, v});
+    const double key = keyOf(u, v, t);
+    tickets[edgeKey(u, v)] = {t, key};
+    queue.push(Entry{key, t, u, v});
   }
 
   bool live(const Entry& e) const {
     if (!g.alive(e.u) || !g.alive(e.v)) return false;
     const auto it = tickets.find(edgeKey(e.u, e.v));
-    return it != tickets.end() && it->second == e.ticket;
+    return it != tickets.end() && it->second.ticket == e.ticket;
+  }
+
+  bool parked(VertexId u, VertexId v) const {
+    const auto it = tickets.find(edgeKey(u, v));
+    return it != tickets.end() && it->second.ticket == kParked;
   }
 
   void park(VertexId u, VertexId v) {
-    tickets[edgeKey(u, v)] = kParked;
+    tickets[edgeKey(u, v)] = {kParked, 0.0};
     if (!settings.reinsert) return;
-    parked_with[u].push_back(v);
-    parked_with[v].push_back(u);
+    remember(u, v);
+    remember(v, u);
+  }
+
+  // A list may hold repeats (an edge parked again after a retry through its
+  // other end) and ends whose edge is gone. Trimming both, keeping first
+  // occurrences (their order is the order of re-insertion), bounds a list by
+  // its vertex's degree once it outgrows it: O(|E|) in total.
+  void remember(VertexId x, VertexId other) {
+    auto& list = parked_with[x];
+    list.push_back(other);
+    if (list.size() <= 2 * g.degree(x) + 8) return;
+    std::unordered_set<VertexId> seen;
+    std::erase_if(list, [&](VertexId y) { return !g.hasEdge(x, y) || !seen.insert(y).second; });
   }
 
   // A contraction to p changed the neighbour sets of p's neighbours.
   void reinsertAround(VertexId p) {
     for (const auto& n : g.neighbors(p)) {
       for (VertexId x : parked_with[n.id]) {
-        const auto it = tickets.find(edgeKey(n.id, x));
-        if (it == tickets.end() || it->second != kParked || !g.hasEdge(n.id, x)) continue;
+        if (!parked(n.id, x) || !g.hasEdge(n.id, x)) continue;
         push(n.id, x);
+        ++stats.queued;
         ++stats.reinsertions;
       }
       parked_with[n.id].clear();
@@ -114,41 +144,55 @@ struct Rsec::Loop {
     return g.state(u);
   }
 
-  // The vertices that would need a new edge to p.
-  std::vector<VertexId> toConnect(VertexId u, VertexId v, bool u_is_point) const {
-    auto all = g.neighborUnion(u, v);
-    if (!u_is_point) return all;
-    std::erase_if(all, [&](VertexId w) { return g.hasEdge(u, w); });  // u's edges are valid already
-    return all;
+  // Keys stay those of the current graph: a contraction to p changes the
+  // degree of the common neighbours of u and v (deg_sum) and the neighbour
+  // sets of all of p's neighbours (compressibility); their queued edges whose
+  // key changed are pushed again (the old entry dies with its ticket).
+  void rekeyAround(VertexId p, std::span<const VertexId> common) {
+    if (!dynamicKey()) return;
+    const auto rekey = [&](VertexId w) {
+      for (const auto& n : g.neighbors(w)) {
+        if (n.id == p) continue;
+        const auto it = tickets.find(edgeKey(w, n.id));
+        if (it == tickets.end() || it->second.ticket == kParked) continue;
+        if (keyOf(w, n.id, 0) == it->second.key) continue;
+        push(w, n.id);
+        ++stats.rekeys;
+      }
+    };
+    if (settings.heuristic == EdgeOrder::DegSum)
+      for (VertexId w : common) rekey(w);
+    else
+      for (const auto& n : g.neighbors(p)) rekey(n.id);
   }
 
   void forget(VertexId x) {
     for (const auto& n : g.neighbors(x)) tickets.erase(edgeKey(x, n.id));
+    parked_with[x] = {};
   }
 
   void attempt(VertexId u, VertexId v) {
     ++stats.attempts;
     bool u_is_point = false;
     if (settings.point == ContractionPoint::Endpoint && g.degree(v) > g.degree(u)) std::swap(u, v);  // keep the busier end
-    const State p = contractionPoint(u, v, u_is_point);
-    if (!u_is_point && !scenario.world->isValid(p)) {
-      ++stats.invalid_points;
+    const Candidate c{u, v, contractionPoint(u, v, u_is_point), u_is_point};
+    const Verdict verdict = checker.check(g, {radius, clearance}, c, stats.checks);
+    if (verdict.result != CheckResult::Contractible) {
       park(u, v);
       return;
     }
-    const auto connect = toConnect(u, v, u_is_point);
-    if (checker.check(g, u, v, p, connect, stats.checks) != CheckResult::Contractible) {
-      park(u, v);
-      return;
-    }
+    const auto common = settings.heuristic == EdgeOrder::DegSum ? g.commonNeighbors(u, v) : std::vector<VertexId>{};
     forget(u);
     forget(v);
-    const VertexId id = g.contract(u, v, p);
+    const VertexId id = g.contract(u, v, c.p);
     ++stats.contractions;
+    if (observe) observe(u, v, id);
     parked_with.resize(g.idBound());
-    if (settings.heuristic == EdgeOrder::Clearance) clearance.push_back(scenario.world->clearance(p));
+    radius.push_back(ContractibilityChecker::ancestorRadius(g, g.ancestors(id), c.p));
+    if (keepsClearances()) clearance.push_back(verdict.clearance_p > 0 ? verdict.clearance_p : planner.clearance(c.p));
     reinsertAround(id);
-    for (const auto& n : g.neighbors(id)) push(id, n.id);
+    rekeyAround(id, common);
+    for (const auto& n : g.neighbors(id)) push(id, n.id), ++stats.queued;
   }
 };
 
@@ -157,26 +201,20 @@ Rsec::Rsec(const Scenario& scenario, RsecSettings settings, const Executor& exec
   settings_.validate();
 }
 
-Roadmap Rsec::run(Roadmap g, const ProgressFn& progress) {
+Roadmap Rsec::run(Roadmap g, const ProgressFn& progress, const ContractionObserver& observe) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  const std::uint64_t checks0 = scenario_.world->checkCount();
   stats_ = {};
   const double original_size = roadmapSize(g);
   Loop loop(scenario_, settings_, stats_, g, executor_);
+  loop.observe = observe;
   loop.parked_with.resize(g.idBound());
-  g.forEachEdge([&](VertexId u, VertexId v, double) { loop.push(u, v); });
+  g.forEachEdge([&](VertexId u, VertexId v, double) { loop.push(u, v), ++stats_.queued; });
 
   while (!loop.queue.empty()) {
     const Entry e = loop.queue.top();
     loop.queue.pop();
     if (!loop.live(e)) continue;
-    if (loop.dynamicKey() && loop.keyOf(e.u, e.v, e.ticket) != e.key) {
-      loop.push(e.u, e.v);
-      ++stats_.rekeys;
-      --stats_.queued;
-      continue;
-    }
     loop.attempt(e.u, e.v);
     const double compression = original_size / roadmapSize(g);
     if ((settings_.target_compression && compression >= *settings_.target_compression) ||
@@ -192,7 +230,9 @@ Roadmap Rsec::run(Roadmap g, const ProgressFn& progress) {
     }
   }
   stats_.local_planner_calls = loop.planner.callCount();
-  stats_.collision_checks = scenario_.world->checkCount() - checks0;
+  stats_.collision_checks = loop.planner.counts().collision;
+  stats_.distance_queries = loop.planner.counts().distance;
+  stats_.invalid_points = stats_.checks.point_failures;
   stats_.seconds = elapsed();
   return g;
 }

@@ -20,6 +20,7 @@
 // edge stays parked until the next contraction) and re-keyed at most once.
 #include <chrono>
 #include <cstdint>
+#include <functional>
 
 #include "contractibility.h"
 #include "executor.h"
@@ -38,17 +39,21 @@ struct RsecStats {
   std::uint64_t rekeys = 0;            // entries pushed again with a changed key
   std::uint64_t queued = 0;            // pushes other than re-keys: bounds the attempts
   std::uint64_t local_planner_calls = 0;
-  std::uint64_t collision_checks = 0;
+  std::uint64_t collision_checks = 0;  // this run's own, whatever else shares the world
+  std::uint64_t distance_queries = 0;  // clearances: for certificates and the clearance order
   CheckStats checks;
   double seconds = 0;
   bool stopped_early = false;          // by target compression or time limit
 };
 
+// Called after each contraction of (u, v) to the new vertex p, in commit order.
+using ContractionObserver = std::function<void(VertexId u, VertexId v, VertexId p)>;
+
 class Rsec {
  public:
   Rsec(const Scenario& scenario, RsecSettings settings, const Executor& executor);
   Rsec(const Scenario&, RsecSettings, const Executor&&) = delete;  // the executor must outlive it
-  Roadmap run(Roadmap g, const ProgressFn& progress = {});
+  Roadmap run(Roadmap g, const ProgressFn& progress = {}, const ContractionObserver& observe = {});
   const RsecStats& stats() const { return stats_; }
   const RsecSettings& settings() const { return settings_; }
 

@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "certificates.h"
+
 namespace rsec {
 
 enum class ContractionPoint { Random, Midpoint, Endpoint };
@@ -16,6 +18,7 @@ struct RsecSettings {
   EdgeOrder heuristic = EdgeOrder::DegSum;
   bool reinsert = true;  // retry a failed edge once a contraction changed its endpoints' neighbours
   std::uint64_t seed = 1;
+  CertificateMode certificates = CertificateMode::Auto;  // safety certificates: the same answers, fewer checks
   std::optional<double> target_compression;  // stop once size(original)/size(current) reaches it
   std::optional<double> max_seconds;         // stop after this much time
 

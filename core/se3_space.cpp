@@ -21,6 +21,13 @@ double SE3Space::rotationDistance(const Eigen::Quaterniond& a, const Eigen::Quat
   return dq > 1.0 - 1e-9 ? 0.0 : std::acos(dq);
 }
 
+double SE3Space::displacementBound(const State& a, const State& b, double robot_radius) {
+  const Eigen::Quaterniond r = a.q.conjugate() * b.q;
+  const double angle = 2.0 * std::atan2(r.vec().norm(), std::fabs(r.w()));
+  constexpr double kRounding = 1e-9;  // relative: a bound must never fall short by a rounding error
+  return ((a.t - b.t).norm() + robot_radius * angle) * (1.0 + kRounding);
+}
+
 State SE3Space::interpolate(const State& from, const State& to, double t) {
   State s;
   s.t = from.t + t * (to.t - from.t);

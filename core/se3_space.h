@@ -38,6 +38,12 @@ class SE3Space {
   static double distance(const State& a, const State& b) {
     return (a.t - b.t).norm() + rotationDistance(a.q, b.q);
   }
+  // At least the largest distance any point of a robot within `robot_radius`
+  // of its frame's origin travels along the interpolated motion from a to b:
+  // |dt| + radius * (rotation angle). The angle is computed without the
+  // small-angle clamp of rotationDistance (and is twice it: OMPL's SO(3)
+  // distance is half the rotation angle).
+  static double displacementBound(const State& a, const State& b, double robot_radius);
   static State interpolate(const State& from, const State& to, double t);
   // Number of segments a straight motion is split into for checking.
   unsigned validSegmentCount(const State& a, const State& b) const;

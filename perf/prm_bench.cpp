@@ -64,7 +64,8 @@ BENCHMARK(BM_RsecPrmStar)->Arg(1)->Arg(0)->Unit(benchmark::kSecond)->Iterations(
 
 void BM_OmplPrmStar(benchmark::State& state) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  const auto si = omplSpaceFor(scenario());
+  std::atomic<std::uint64_t> counted{0};
+  const auto si = omplSpaceFor(scenario(), &counted);
   std::size_t edges = 0;
   std::uint64_t checks = 0;
   double seconds = 0;
@@ -72,12 +73,12 @@ void BM_OmplPrmStar(benchmark::State& state) {
     ompl::geometric::PRMstar prm(si);
     prm.setProblemDefinition(std::make_shared<ompl::base::ProblemDefinition>(si));
     prm.setup();
-    const auto checks0 = scenario().world->checkCount();
+    const auto checks0 = counted.load();
     const auto t0 = std::chrono::steady_clock::now();
     const std::size_t target = vertices();
     prm.growRoadmap(ompl::base::PlannerTerminationCondition([&] { return prm.milestoneCount() >= target; }));
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    checks += scenario().world->checkCount() - checks0;
+    checks += counted.load() - checks0;
     edges = prm.edgeCount();
   }
   state.counters["threads"] = 1;

@@ -44,7 +44,6 @@ const Roadmap& normal() {
 struct Contraction {
   VertexId u, v;
   State p;
-  std::vector<VertexId> connect;
 };
 
 // Random edges of the dense roadmap, each with a random point along it.
@@ -57,7 +56,7 @@ const std::vector<Contraction>& contractions() {
       const VertexId u = static_cast<VertexId>(rng() % g.idBound());
       if (!g.alive(u) || g.degree(u) == 0) continue;
       const VertexId v = g.neighbors(u)[rng() % g.degree(u)].id;
-      out.push_back({u, v, SE3Space::interpolate(g.state(u), g.state(v), uniform01(rng)), g.neighborUnion(u, v)});
+      out.push_back({u, v, SE3Space::interpolate(g.state(u), g.state(v), uniform01(rng))});
     }
     return out;
   }();
@@ -71,10 +70,12 @@ void BM_IsContractible(benchmark::State& state) {
   const ContractibilityChecker checker(planner, speculative ? static_cast<const Executor&>(kTbb) : kSerial,
                                        1.6 * cubicles().workspaceDiagonal());
   const auto& queries = contractions();
+  const std::vector<double> radius(g.idBound(), 0.0);
   CheckStats stats;
   int contractible = 0;
   for (auto _ : state)
-    for (const auto& q : queries) contractible += checker.check(g, q.u, q.v, q.p, q.connect, stats) == CheckResult::Contractible;
+    for (const auto& q : queries)
+      contractible += checker.check(g, {radius, {}}, {q.u, q.v, q.p}, stats).result == CheckResult::Contractible;
   state.counters["queries"] = static_cast<double>(queries.size());
   state.counters["contractible_share"] = static_cast<double>(contractible) / state.iterations() / queries.size();
   state.counters["motion_checks"] = static_cast<double>(stats.motion_checks) / state.iterations();

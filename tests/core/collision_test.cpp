@@ -34,12 +34,16 @@ TEST(CollisionWorld, RotationMovesTheRobot) {
   EXPECT_FALSE(world.isValid(s));
 }
 
-TEST(CollisionWorld, CountsChecksAndMeasuresClearance) {
+TEST(CollisionWorld, PlannersCountTheirOwnChecksAndClearanceIsMeasured) {
   const Scenario s = wallWorld();
-  const auto before = s.world->checkCount();
-  s.world->isValid(at(-3, 0));
-  s.world->isValid(at(3, 0));
-  EXPECT_EQ(s.world->checkCount() - before, 2u);
+  const LocalPlanner one(s.space, *s.world), other(s.space, *s.world);
+  one.isValid(at(-3, 0));
+  one.isValid(at(3, 0));
+  other.clearance(at(3, 0));
+  EXPECT_EQ(one.counts().collision, 2u);
+  EXPECT_EQ(one.counts().distance, 0u);
+  EXPECT_EQ(other.counts().collision, 0u);
+  EXPECT_EQ(other.counts().distance, 1u);
   EXPECT_NEAR(s.world->clearance(at(-3, 0)), 3 - 0.1 - 0.3, 1e-6);
   EXPECT_DOUBLE_EQ(s.world->clearance(at(0, 0)), 0.0);
 }
@@ -61,17 +65,15 @@ TEST(LocalPlanner, ChecksEveryInteriorStateOfAClearMotion) {
   const Scenario s = wallWorld();
   const LocalPlanner planner(s.space, *s.world);
   const State a = at(-3, 6), b = at(3, 6);
-  const auto before = s.world->checkCount();
   ASSERT_TRUE(planner.motionValid(a, b));
-  EXPECT_EQ(s.world->checkCount() - before, s.space.validSegmentCount(a, b) - 1);
+  EXPECT_EQ(planner.counts().collision, s.space.validSegmentCount(a, b) - 1);
 }
 
 TEST(LocalPlanner, BisectionFindsAWallInTheMiddleAtOnce) {
   const Scenario s = wallWorld();
   const LocalPlanner planner(s.space, *s.world);
-  const auto before = s.world->checkCount();
   EXPECT_FALSE(planner.motionValid(at(-3, 0), at(3, 0)));
-  EXPECT_EQ(s.world->checkCount() - before, 1u);  // the midpoint is in the wall
+  EXPECT_EQ(planner.counts().collision, 1u);  // the midpoint is in the wall
 }
 
 TEST(LocalPlanner, StopsWhenCancelled) {

@@ -41,7 +41,7 @@ TEST_F(Evaluation, ARoadmapAgainstItselfDegradesNothing) {
 }
 
 TEST_F(Evaluation, PathsIncludeTheConnectionSegmentsAndNeverBeatTheStraightLine) {
-  const RoadmapQuerier querier(s, g);
+  const RoadmapQuerier querier(s, g, kSerial);
   for (const Query& q : queries) {
     const auto len = querier.shortestPath(q);
     if (len) {

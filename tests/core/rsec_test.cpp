@@ -68,6 +68,26 @@ TEST(Rsec, ReinsertionRetriesAnEdgeAfterItsNeighbourMoved) {
   EXPECT_EQ(off.reinsertions, 0u);
 }
 
+// deg_sum orders by the current graph: contracting X = (x1, x2) lowers the
+// degrees of both ends of A = (a, b) (their common neighbours), so A (key 8,
+// then 6) goes before B = (c, d) (key 7). Every other edge is too long for the
+// drift bound, so only X, A and B can contract.
+TEST(Rsec, PrioritiesFollowTheCurrentDegrees) {
+  const Scenario s = test::flatWorld({});
+  Roadmap g;
+  for (const State& p : {at(-8, 0), at(-7.5, 0), at(-2, 0), at(-2, 0.6), at(-2, 6), at(-2, -6),  // x1 x2 a b e1 e2
+                         at(5, 0), at(5, 0.7), at(9, 0), at(5, 6), at(5, -6), at(9, 3), at(1, 3)})  // c d f1 f2 f3 g1 g2
+    g.addVertex(p);
+  for (auto [u, v] : {std::pair{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}, {2, 4}, {3, 5},  // X, A and around
+                      {6, 7}, {6, 8}, {6, 9}, {6, 10}, {7, 11}, {7, 12}})                        // B and leaves
+    g.addEdge(static_cast<VertexId>(u), static_cast<VertexId>(v));
+  std::vector<std::pair<VertexId, VertexId>> order;
+  Rsec rsec(s, absoluteDrift(s, 1.0), kSerial);
+  rsec.run(std::move(g), {}, [&](VertexId u, VertexId v, VertexId) { order.emplace_back(std::min(u, v), std::max(u, v)); });
+  const std::vector<std::pair<VertexId, VertexId>> want{{0, 1}, {2, 3}, {6, 7}};
+  EXPECT_EQ(order, want);
+}
+
 class RsecOnPrm : public ::testing::TestWithParam<std::tuple<EdgeOrder, ContractionPoint>> {
  protected:
   // A 3D world: a wall with a window, and a pillar; a cube robot of side 0.6.

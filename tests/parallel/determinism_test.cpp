@@ -89,17 +89,17 @@ TEST_F(Parallel, SpeculativeAndSerialCheckersAgreeOnEveryQuery) {
   const LocalPlanner planner(scenario().space, *scenario().world);
   const double drift = 0.05 * scenario().workspaceDiagonal();
   const ContractibilityChecker serial(planner, kSerial, drift), speculative(planner, kTbb, drift);
+  const std::vector<double> radius(g.idBound(), 0.0);  // an original vertex is its own only ancestor
   Rng rng(3);
   int contractible = 0, blocked = 0;
   for (int q = 0; q < 300; ++q) {
     const VertexId u = static_cast<VertexId>(rng() % g.idBound());
     if (g.degree(u) == 0) continue;
     const VertexId v = g.neighbors(u)[rng() % g.degree(u)].id;
-    const State p = SE3Space::interpolate(g.state(u), g.state(v), uniform01(rng));
-    const auto connect = g.neighborUnion(u, v);
+    const Candidate c{u, v, SE3Space::interpolate(g.state(u), g.state(v), uniform01(rng))};
     CheckStats s1, s2;
-    const CheckResult a = serial.check(g, u, v, p, connect, s1);
-    const CheckResult b = withThreads(2, [&] { return speculative.check(g, u, v, p, connect, s2); });
+    const CheckResult a = serial.check(g, {radius, {}}, c, s1).result;
+    const CheckResult b = withThreads(2, [&] { return speculative.check(g, {radius, {}}, c, s2).result; });
     ASSERT_EQ(a, b) << "query " << q;
     contractible += a == CheckResult::Contractible;
     blocked += a == CheckResult::MotionBlocked;

@@ -1,0 +1,60 @@
+#include "certificates.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "enum_names.h"
+#include "scenario.h"
+
+namespace rsec {
+
+namespace {
+
+constexpr NameTable<CertificateMode, 3> kModes{
+    {{CertificateMode::Auto, "auto"}, {CertificateMode::On, "on"}, {CertificateMode::Off, "off"}}};
+
+constexpr std::size_t kCalibrationStates = 48;
+constexpr std::size_t kMaxSamples = 20000;
+
+template <typename F>
+double secondsOf(F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+CertificatePolicy calibrateCertificates(const Scenario& scenario, CertificateMode mode) {
+  if (mode == CertificateMode::Off) return {};
+  Rng rng(mixBits(0xce47));
+  std::vector<State> states;
+  for (std::size_t i = 0; i < kMaxSamples && states.size() < kCalibrationStates; ++i) {
+    const State s = scenario.space.sampleUniform(rng);
+    if (scenario.world->isValid(s)) states.push_back(s);
+  }
+  if (states.empty()) return {};
+  constexpr int kCheckRounds = 8;  // checks are fast: repeat them for a steadier time
+  bool sink = false;
+  double check = secondsOf([&] {
+    for (int r = 0; r < kCheckRounds; ++r)
+      for (const auto& s : states) sink ^= scenario.world->isValid(s);
+  });
+  double sum = 0;
+  const double distance = secondsOf([&] {
+    for (const auto& s : states) sum += scenario.world->clearance(s);
+  });
+  check = std::max(check / kCheckRounds, 1e-9) + (sink && sum < 0 ? 1e-12 : 0.0);  // keeps the loops
+  CertificatePolicy p;
+  p.cost_ratio = distance / check;
+  p.stretch_cutoff = static_cast<int>(std::ceil(p.cost_ratio));
+  p.enabled = mode == CertificateMode::On || p.cost_ratio <= kAutoMaxCostRatio;
+  return p;
+}
+
+std::string toString(CertificateMode m) { return nameOf(kModes, m); }
+CertificateMode parseCertificateMode(const std::string& s) { return parseName(kModes, s, "certificates"); }
+std::vector<std::string> certificateModeNames() { return namesOf(kModes); }
+
+}  // namespace rsec
