@@ -117,6 +117,10 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
   cmd->add_option("--seed", o->rsec.seed, "Seed of the random contraction points (rsec) or cluster sampling (spanner)")
       ->capture_default_str()
       ->each([o](const std::string& s) { o->spanner.seed = std::stoull(s); });
+  cmd->add_option("--window", o->rsec.window,
+                  "rsec: attempts evaluated ahead of the commit (default: 8 per thread, 1 with one thread); any size "
+                  "gives the same roadmap")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--target-compression", o->rsec.target_compression, "Stop once this compression factor is reached");
   cmd->add_option("--max-seconds", o->rsec.max_seconds, "Stop after this many seconds");
   addCertificatesOption(*cmd, o->rsec.certificates);

@@ -2,7 +2,7 @@
 # by the tests that compare semantics with it).
 add_library(rsec_core
   certificates.cpp collision_world.cpp contractibility.cpp executor.cpp local_planner.cpp mesh.cpp
-  nearest.cpp prm_star.cpp roadmap.cpp roadmap_check.cpp rsec.cpp rsec_settings.cpp
+  nearest.cpp prm_star.cpp roadmap.cpp roadmap_check.cpp rsec.cpp rsec_queue.cpp rsec_settings.cpp speculation_window.cpp
   se3_space.cpp spanner.cpp evaluation.cpp)
 target_include_directories(rsec_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rsec_core PUBLIC Eigen3::Eigen fcl)

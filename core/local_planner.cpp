@@ -37,7 +37,8 @@ bool LocalPlanner::motionValid(const State& a, double clearance_a, const State& 
   const bool certify = certificates_.enabled;
   const double step = certify ? SE3Space::displacementBound(a, b, world_.robotRadius()) / n : 0.0;
   const int lo = 1 + (certify ? certifiedSegments(clearance_a, step, n) : 0);
-  const int hi = n - 1 - (certify ? certifiedSegments(clearance_b, step, n) : 0);
+  const double lag = certify ? SE3Space::rotationLag(a, b, world_.robotRadius()) : 0.0;
+  const int hi = n - 1 - (certify ? certifiedSegments(clearance_b - lag, step, n) : 0);
   // Breadth-first bisection of the uncertified interior indices, as OMPL does.
   std::vector<std::pair<int, int>> ranges;
   if (lo <= hi) ranges.emplace_back(lo, hi);

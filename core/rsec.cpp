@@ -1,147 +1,154 @@
 #include "rsec.h"
 
 #include <cstdio>
-#include <queue>
-#include <unordered_map>
-#include <unordered_set>
+
+#include "speculation_window.h"
 
 namespace rsec {
 
 namespace {
 
-constexpr std::uint64_t kParked = ~0ULL;
 constexpr std::uint64_t kProgressEvery = 256;  // attempts between progress reports
+constexpr std::uint64_t kPointSalt = 0x9017;   // streams of random contraction points
+constexpr std::size_t kWindowPerThread = 8;    // speculation window, per thread, by default
 
-std::uint64_t edgeKey(VertexId u, VertexId v) {
+std::uint64_t edgeIndex(VertexId u, VertexId v) {
   return (static_cast<std::uint64_t>(std::min(u, v)) << 32) | std::max(u, v);
 }
 
-struct Entry {
-  double key;
-  std::uint64_t ticket;
-  VertexId u, v;
-  bool operator>(const Entry& o) const { return key != o.key ? key > o.key : ticket > o.ticket; }
-};
-
 }  // namespace
 
-struct Rsec::Loop {
-  const Scenario& scenario;
-  const RsecSettings& settings;
-  RsecStats& stats;
-  Roadmap& g;
-  LocalPlanner planner;
-  ContractibilityChecker checker;
-  Rng rng;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-  struct Queued {
-    std::uint64_t ticket;  // of the edge's live entry, or kParked
-    double key;            // of that entry
-  };
-  std::unordered_map<std::uint64_t, Queued> tickets;         // edge -> its live entry
-  std::vector<std::vector<VertexId>> parked_with;           // vertex -> other ends of its parked edges
-  std::vector<double> radius;                               // per vertex: its ancestor radius, for the drift pre-tests
-  std::vector<double> clearance;                            // per vertex, for the clearance order and certificates
-  std::uint64_t next_ticket = 0;
-  ContractionObserver observe;
-
-  Loop(const Scenario& sc, const RsecSettings& st, RsecStats& stats_out, Roadmap& graph, const Executor& ex)
-      : scenario(sc),
-        settings(st),
-        stats(stats_out),
-        g(graph),
-        planner(sc.space, *sc.world, calibrateCertificates(sc, st.certificates)),
-        checker(planner, ex, st.drift * sc.workspaceDiagonal()),
-        rng(mixBits(st.seed)) {
+// Algorithm 3 of the paper: take the first edge of the queue; if it is
+// contractible, contract it and queue around the new vertex, else park it.
+// Evaluating an attempt reads the graph; committing it writes the graph.
+class Rsec::Loop {
+ public:
+  Loop(const Scenario& sc, const RsecSettings& st, RsecStats& stats, Roadmap& g, const Executor& ex)
+      : settings_(st),
+        stats_(stats),
+        g_(g),
+        planner_(sc.space, *sc.world, calibrateCertificates(sc, st.certificates)),
+        checker_(planner_, ex, st.drift * sc.workspaceDiagonal()),
+        queue_(st.reinsert),
+        window_(windowSize(st, ex), ex, [this](Attempt& a) { evaluate(a); }) {
     const auto ids = g.vertexIds();
-    radius.assign(g.idBound(), 0.0);
+    radius_.assign(g.idBound(), 0.0);
     ex.forEach(ids.size(), [&](std::size_t i) {
-      radius[ids[i]] = ContractibilityChecker::ancestorRadius(g, g.ancestors(ids[i]), g.state(ids[i]));
+      radius_[ids[i]] = ContractibilityChecker::ancestorRadius(g, g.ancestors(ids[i]), g.state(ids[i]));
     });
     if (keepsClearances()) {
-      clearance.assign(g.idBound(), 0.0);
-      ex.forEach(ids.size(), [&](std::size_t i) { clearance[ids[i]] = planner.clearance(g.state(ids[i])); });
+      clearance_.assign(g.idBound(), 0.0);
+      ex.forEach(ids.size(), [&](std::size_t i) { clearance_[ids[i]] = planner_.clearance(g.state(ids[i])); });
     }
+    g.forEachEdge([&](VertexId u, VertexId v, double) { push(u, v); });
   }
 
-  bool keepsClearances() const { return settings.heuristic == EdgeOrder::Clearance || planner.certificates().enabled; }
+  // The next attempt in queue order, committed; false when the queue is empty.
+  bool step(const ContractionObserver& observe) {
+    Attempt* a = window_.next(queue_, g_);
+    if (!a) return false;
+    commit(*a, observe);
+    return true;
+  }
 
+  std::size_t queued() const { return queue_.size(); }
+  const LocalPlanner& planner() const { return planner_; }
+  const SpeculationWindow& window() const { return window_; }
+
+ private:
+  static std::size_t windowSize(const RsecSettings& st, const Executor& ex) {
+    if (st.window) return *st.window;
+    return ex.concurrency() > 1 ? kWindowPerThread * static_cast<std::size_t>(ex.concurrency()) : 1;
+  }
+
+  bool keepsClearances() const {
+    return settings_.heuristic == EdgeOrder::Clearance || planner_.certificates().enabled;
+  }
   bool dynamicKey() const {
-    return settings.heuristic == EdgeOrder::DegSum || settings.heuristic == EdgeOrder::Compressibility;
+    return settings_.heuristic == EdgeOrder::DegSum || settings_.heuristic == EdgeOrder::Compressibility;
   }
 
   // Lower is contracted first.
   double keyOf(VertexId u, VertexId v, std::uint64_t ticket) const {
-    switch (settings.heuristic) {
-      case EdgeOrder::DegSum: return static_cast<double>(g.degree(u) + g.degree(v));
+    switch (settings_.heuristic) {
+      case EdgeOrder::DegSum: return static_cast<double>(g_.degree(u) + g_.degree(v));
       case EdgeOrder::Fifo: return static_cast<double>(ticket);
       case EdgeOrder::Compressibility: {
-        const double common = static_cast<double>(g.commonNeighborCount(u, v));
-        return -common / (static_cast<double>(g.degree(u) + g.degree(v)) - common);  // |N∩N| / |N∪N|, high first
+        const double common = static_cast<double>(g_.commonNeighborCount(u, v));
+        return -common / (static_cast<double>(g_.degree(u) + g_.degree(v)) - common);  // |N∩N| / |N∪N|, high first
       }
-      case EdgeOrder::Clearance: return -std::min(clearance[u], clearance[v]);  // high first
+      case EdgeOrder::Clearance: return -std::min(clearance_[u], clearance_[v]);  // high first
     }
     return 0.0;
   }
 
   void push(VertexId u, VertexId v) {
-    const std::uint64_t t = next_ticket++;
-    const double key = keyOf(u, v, t);
-    tickets[edgeKey(u, v)] = {t, key};
-    queue.push(Entry{key, t, u, v});
+    queue_.push(u, v, keyOf(u, v, queue_.nextTicket()));
+    ++stats_.queued;
   }
 
-  bool live(const Entry& e) const {
-    if (!g.alive(e.u) || !g.alive(e.v)) return false;
-    const auto it = tickets.find(edgeKey(e.u, e.v));
-    return it != tickets.end() && it->second.ticket == e.ticket;
+  // Runs in parallel with other evaluations: reads the graph and the vertex facts only.
+  void evaluate(Attempt& a) const {
+    VertexId u = a.entry.u, v = a.entry.v;
+    const bool endpoint = settings_.point == ContractionPoint::Endpoint;
+    if (endpoint && g_.degree(v) > g_.degree(u)) std::swap(u, v);  // keep the busier end
+    a.candidate = {u, v, contractionPoint(u, v, a.tries), endpoint};
+    a.stats = {};
+    a.verdict = checker_.check(g_, {radius_, clearance_}, a.candidate, a.stats);
   }
 
-  bool parked(VertexId u, VertexId v) const {
-    const auto it = tickets.find(edgeKey(u, v));
-    return it != tickets.end() && it->second.ticket == kParked;
-  }
-
-  void park(VertexId u, VertexId v) {
-    tickets[edgeKey(u, v)] = {kParked, 0.0};
-    if (!settings.reinsert) return;
-    remember(u, v);
-    remember(v, u);
-  }
-
-  // A list may hold repeats (an edge parked again after a retry through its
-  // other end) and ends whose edge is gone. Trimming both, keeping first
-  // occurrences (their order is the order of re-insertion), bounds a list by
-  // its vertex's degree once it outgrows it: O(|E|) in total.
-  void remember(VertexId x, VertexId other) {
-    auto& list = parked_with[x];
-    list.push_back(other);
-    if (list.size() <= 2 * g.degree(x) + 8) return;
-    std::unordered_set<VertexId> seen;
-    std::erase_if(list, [&](VertexId y) { return !g.hasEdge(x, y) || !seen.insert(y).second; });
-  }
-
-  // A contraction to p changed the neighbour sets of p's neighbours.
-  void reinsertAround(VertexId p) {
-    for (const auto& n : g.neighbors(p)) {
-      for (VertexId x : parked_with[n.id]) {
-        if (!parked(n.id, x) || !g.hasEdge(n.id, x)) continue;
-        push(n.id, x);
-        ++stats.queued;
-        ++stats.reinsertions;
+  // Drawn from a stream keyed by (seed, edge, tries), so an attempt evaluated
+  // ahead of its commit, or again, draws the same point.
+  State contractionPoint(VertexId u, VertexId v, std::uint32_t tries) const {
+    switch (settings_.point) {
+      case ContractionPoint::Random: {
+        Rng rng = indexedStream(settings_.seed, kPointSalt, mixBits(edgeIndex(u, v)) + tries);
+        return SE3Space::interpolate(g_.state(u), g_.state(v), uniform01(rng));
       }
-      parked_with[n.id].clear();
+      case ContractionPoint::Midpoint: return SE3Space::interpolate(g_.state(u), g_.state(v), 0.5);
+      case ContractionPoint::Endpoint: return g_.state(u);
     }
+    return g_.state(u);
   }
 
-  State contractionPoint(VertexId u, VertexId v, bool& u_is_point) {
-    u_is_point = false;
-    switch (settings.point) {
-      case ContractionPoint::Random: return SE3Space::interpolate(g.state(u), g.state(v), uniform01(rng));
-      case ContractionPoint::Midpoint: return SE3Space::interpolate(g.state(u), g.state(v), 0.5);
-      case ContractionPoint::Endpoint: u_is_point = true; return g.state(u);
+  void commit(const Attempt& a, const ContractionObserver& observe) {
+    ++stats_.attempts;
+    stats_.checks += a.stats;
+    const auto [u, v, p, p_is_u] = a.candidate;
+    queue_.countTry(u, v);
+    if (a.verdict.result != CheckResult::Contractible) {
+      queue_.park(g_, a.entry.u, a.entry.v);
+      window_.committed({});
+      return;
     }
-    return g.state(u);
+    const auto common = settings_.heuristic == EdgeOrder::DegSum ? g_.commonNeighbors(u, v) : std::vector<VertexId>{};
+    queue_.forget(g_, u);
+    queue_.forget(g_, v);
+    const VertexId id = g_.contract(u, v, p);
+    ++stats_.contractions;
+    radius_.push_back(ContractibilityChecker::ancestorRadius(g_, g_.ancestors(id), p));
+    if (keepsClearances()) clearance_.push_back(a.verdict.clearance_p > 0 ? a.verdict.clearance_p : planner_.clearance(p));
+    if (observe) observe(u, v, id);
+    reinsertAround(id);
+    rekeyAround(id, common);
+    std::vector<VertexId> changed{u, v};
+    for (const auto& n : g_.neighbors(id)) {
+      push(id, n.id);
+      changed.push_back(n.id);
+    }
+    window_.committed(changed);
+  }
+
+  // A contraction to p changed the neighbour sets of p's neighbours: their
+  // parked edges may now pass (paper, Fig. 3).
+  void reinsertAround(VertexId p) {
+    if (!settings_.reinsert) return;
+    for (const auto& n : g_.neighbors(p)) {
+      for (VertexId x : queue_.takeParked(g_, n.id)) {
+        push(n.id, x);
+        ++stats_.reinsertions;
+      }
+    }
   }
 
   // Keys stay those of the current graph: a contraction to p changes the
@@ -151,49 +158,29 @@ struct Rsec::Loop {
   void rekeyAround(VertexId p, std::span<const VertexId> common) {
     if (!dynamicKey()) return;
     const auto rekey = [&](VertexId w) {
-      for (const auto& n : g.neighbors(w)) {
+      for (const auto& n : g_.neighbors(w)) {
         if (n.id == p) continue;
-        const auto it = tickets.find(edgeKey(w, n.id));
-        if (it == tickets.end() || it->second.ticket == kParked) continue;
-        if (keyOf(w, n.id, 0) == it->second.key) continue;
-        push(w, n.id);
-        ++stats.rekeys;
+        const auto key = queue_.queuedKey(w, n.id);
+        if (!key || keyOf(w, n.id, 0) == *key) continue;
+        queue_.push(w, n.id, keyOf(w, n.id, 0));
+        ++stats_.rekeys;
       }
     };
-    if (settings.heuristic == EdgeOrder::DegSum)
+    if (settings_.heuristic == EdgeOrder::DegSum)
       for (VertexId w : common) rekey(w);
     else
-      for (const auto& n : g.neighbors(p)) rekey(n.id);
+      for (const auto& n : g_.neighbors(p)) rekey(n.id);
   }
 
-  void forget(VertexId x) {
-    for (const auto& n : g.neighbors(x)) tickets.erase(edgeKey(x, n.id));
-    parked_with[x] = {};
-  }
-
-  void attempt(VertexId u, VertexId v) {
-    ++stats.attempts;
-    bool u_is_point = false;
-    if (settings.point == ContractionPoint::Endpoint && g.degree(v) > g.degree(u)) std::swap(u, v);  // keep the busier end
-    const Candidate c{u, v, contractionPoint(u, v, u_is_point), u_is_point};
-    const Verdict verdict = checker.check(g, {radius, clearance}, c, stats.checks);
-    if (verdict.result != CheckResult::Contractible) {
-      park(u, v);
-      return;
-    }
-    const auto common = settings.heuristic == EdgeOrder::DegSum ? g.commonNeighbors(u, v) : std::vector<VertexId>{};
-    forget(u);
-    forget(v);
-    const VertexId id = g.contract(u, v, c.p);
-    ++stats.contractions;
-    if (observe) observe(u, v, id);
-    parked_with.resize(g.idBound());
-    radius.push_back(ContractibilityChecker::ancestorRadius(g, g.ancestors(id), c.p));
-    if (keepsClearances()) clearance.push_back(verdict.clearance_p > 0 ? verdict.clearance_p : planner.clearance(c.p));
-    reinsertAround(id);
-    rekeyAround(id, common);
-    for (const auto& n : g.neighbors(id)) push(id, n.id), ++stats.queued;
-  }
+  const RsecSettings& settings_;
+  RsecStats& stats_;
+  Roadmap& g_;
+  LocalPlanner planner_;
+  ContractibilityChecker checker_;
+  EdgeQueue queue_;
+  SpeculationWindow window_;
+  std::vector<double> radius_;     // per vertex: its ancestor radius, for the drift pre-tests
+  std::vector<double> clearance_;  // per vertex, for the clearance order and certificates
 };
 
 Rsec::Rsec(const Scenario& scenario, RsecSettings settings, const Executor& executor)
@@ -201,21 +188,15 @@ Rsec::Rsec(const Scenario& scenario, RsecSettings settings, const Executor& exec
   settings_.validate();
 }
 
+Rsec::~Rsec() = default;
+
 Roadmap Rsec::run(Roadmap g, const ProgressFn& progress, const ContractionObserver& observe) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   stats_ = {};
   const double original_size = roadmapSize(g);
   Loop loop(scenario_, settings_, stats_, g, executor_);
-  loop.observe = observe;
-  loop.parked_with.resize(g.idBound());
-  g.forEachEdge([&](VertexId u, VertexId v, double) { loop.push(u, v), ++stats_.queued; });
-
-  while (!loop.queue.empty()) {
-    const Entry e = loop.queue.top();
-    loop.queue.pop();
-    if (!loop.live(e)) continue;
-    loop.attempt(e.u, e.v);
+  while (loop.step(observe)) {
     const double compression = original_size / roadmapSize(g);
     if ((settings_.target_compression && compression >= *settings_.target_compression) ||
         (settings_.max_seconds && elapsed() >= *settings_.max_seconds)) {
@@ -224,15 +205,17 @@ Roadmap Rsec::run(Roadmap g, const ProgressFn& progress, const ContractionObserv
     }
     if (progress && stats_.attempts % kProgressEvery == 0) {
       char detail[128];
-      std::snprintf(detail, sizeof detail, "queue %zu, |V| %zu, |E| %zu, compression %.2f", loop.queue.size(),
+      std::snprintf(detail, sizeof detail, "queue %zu, |V| %zu, |E| %zu, compression %.2f", loop.queued(),
                     g.vertexCount(), g.edgeCount(), compression);
       progress(Progress{"contracting", stats_.attempts, 0, detail});
     }
   }
-  stats_.local_planner_calls = loop.planner.callCount();
-  stats_.collision_checks = loop.planner.counts().collision;
-  stats_.distance_queries = loop.planner.counts().distance;
+  stats_.local_planner_calls = loop.planner().callCount();
+  stats_.collision_checks = loop.planner().counts().collision;
+  stats_.distance_queries = loop.planner().counts().distance;
   stats_.invalid_points = stats_.checks.point_failures;
+  stats_.wasted_evaluations = loop.window().wastedEvaluations();
+  stats_.wasted_motion_checks = loop.window().wastedMotionChecks();
   stats_.seconds = elapsed();
   return g;
 }

@@ -1,23 +1,20 @@
 #pragma once
 // RSEC, Roadmap Sparsification by Edge Contraction (paper, Algorithm 3).
 //
-// The loop is serial and deterministic: it pops the best edge, draws a
-// contraction point, asks the ContractibilityChecker, contracts, updates the
-// queue. Queue rules, precisely:
-//  - Every edge has at most one live queue entry, told by a ticket (the
-//    sequence number of its latest push); entries with an older ticket, or of
-//    an edge that is gone, are dropped when popped.
-//  - Keys that depend on neighbourhoods (deg_sum, compressibility) are
-//    recomputed when an entry is popped; if the key changed the edge is pushed
-//    again with the new key instead of being processed (lazy update).
+// The loop commits serially and deterministically, in queue order (see
+// rsec_queue.h for the queue's rules); a speculation window evaluates the
+// next attempts in parallel ahead of their commit (speculation_window.h), so
+// a seed gives the same roadmap at any thread count and window size.
+//  - Keys follow the current graph: after a contraction every queued edge
+//    whose key changed is pushed again with its new key.
 //  - After a contraction to p, every edge of p is pushed.
 //  - With re-insertion, an edge whose contraction failed is parked; it is
 //    pushed again when a later contraction changes the neighbour set of one
 //    of its endpoints (an endpoint is adjacent to the new vertex), because
 //    only then can the same check answer differently (paper, Fig. 3).
 // Termination: a contraction removes a vertex, so there are fewer than |V| of
-// them; between two contractions an edge is processed at most once (a failed
-// edge stays parked until the next contraction) and re-keyed at most once.
+// them; between two contractions an edge is attempted at most once (a failed
+// edge stays parked until the next contraction).
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -37,6 +34,8 @@ struct RsecStats {
   std::uint64_t invalid_points = 0;    // contraction point in collision
   std::uint64_t reinsertions = 0;      // parked edges pushed again
   std::uint64_t rekeys = 0;            // entries pushed again with a changed key
+  std::uint64_t wasted_evaluations = 0;   // speculative evaluations thrown away (made again, or never committed)
+  std::uint64_t wasted_motion_checks = 0; // local-planner calls those evaluations had started
   std::uint64_t queued = 0;            // pushes other than re-keys: bounds the attempts
   std::uint64_t local_planner_calls = 0;
   std::uint64_t collision_checks = 0;  // this run's own, whatever else shares the world
@@ -53,12 +52,13 @@ class Rsec {
  public:
   Rsec(const Scenario& scenario, RsecSettings settings, const Executor& executor);
   Rsec(const Scenario&, RsecSettings, const Executor&&) = delete;  // the executor must outlive it
+  ~Rsec();
   Roadmap run(Roadmap g, const ProgressFn& progress = {}, const ContractionObserver& observe = {});
   const RsecStats& stats() const { return stats_; }
   const RsecSettings& settings() const { return settings_; }
 
  private:
-  struct Loop;
+  class Loop;
   const Scenario& scenario_;
   RsecSettings settings_;
   const Executor& executor_;

@@ -23,6 +23,7 @@ void RsecSettings::validate() const {
   if (target_compression && !(*target_compression >= 1.0))
     throw std::invalid_argument("target_compression: must be at least 1");
   if (max_seconds && !(*max_seconds > 0.0)) throw std::invalid_argument("max_seconds: must be positive");
+  if (window && *window == 0) throw std::invalid_argument("window: must be at least 1");
 }
 
 std::string toString(ContractionPoint p) { return nameOf(kPoints, p); }

@@ -19,6 +19,9 @@ struct RsecSettings {
   bool reinsert = true;  // retry a failed edge once a contraction changed its endpoints' neighbours
   std::uint64_t seed = 1;
   CertificateMode certificates = CertificateMode::Auto;  // safety certificates: the same answers, fewer checks
+  // Attempts evaluated ahead of the commit (default: 8 per thread; 1 serially).
+  // Any size gives the same roadmap.
+  std::optional<std::size_t> window;
   std::optional<double> target_compression;  // stop once size(original)/size(current) reaches it
   std::optional<double> max_seconds;         // stop after this much time
 

@@ -28,6 +28,11 @@ double SE3Space::displacementBound(const State& a, const State& b, double robot_
   return ((a.t - b.t).norm() + robot_radius * angle) * (1.0 + kRounding);
 }
 
+double SE3Space::rotationLag(const State& a, const State& b, double robot_radius) {
+  if (rotationDistance(a.q, b.q) > 0.0) return 0.0;
+  return displacementBound(State{a.t, a.q}, State{a.t, b.q}, robot_radius);
+}
+
 State SE3Space::interpolate(const State& from, const State& to, double t) {
   State s;
   s.t = from.t + t * (to.t - from.t);

@@ -44,6 +44,10 @@ class SE3Space {
   // small-angle clamp of rotationDistance (and is twice it: OMPL's SO(3)
   // distance is half the rotation angle).
   static double displacementBound(const State& a, const State& b, double robot_radius);
+  // As OMPL, interpolate() does not rotate at all below its angle resolution
+  // (~9e-5 rad): interior states keep a's orientation, so they may lie this
+  // much farther from b than (1 - s)·displacementBound. Zero otherwise.
+  static double rotationLag(const State& a, const State& b, double robot_radius);
   static State interpolate(const State& from, const State& to, double t);
   // Number of segments a straight motion is split into for checking.
   unsigned validSegmentCount(const State& a, const State& b) const;

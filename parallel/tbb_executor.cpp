@@ -6,7 +6,6 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
-#include <tbb/task_group.h>
 
 namespace rsec {
 
@@ -16,31 +15,32 @@ void TbbExecutor::forEach(std::size_t n, const std::function<void(std::size_t)>&
   });
 }
 
+// Workers take pieces from a shared cursor, in index order: callers order the
+// pieces most-likely-to-fail first, so every worker starts on those (a
+// recursive split would start the second worker half-way down the list).
 bool TbbExecutor::allOf(std::size_t n, const std::function<bool(std::size_t, const std::atomic<bool>&)>& pred,
                         std::size_t* started) const {
-  if (n == 0) {
-    if (started) *started = 0;
-    return true;
-  }
   std::atomic<bool> failed{false};
-  std::atomic<std::size_t> begun{0};
-  tbb::task_group_context context;
-  // Grain 1: each piece (a motion check) is long enough to be a task of its own.
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, n, 1),
-      [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-          if (failed.load(std::memory_order_relaxed)) return;
-          begun.fetch_add(1, std::memory_order_relaxed);
-          if (!pred(i, failed)) {
-            failed.store(true, std::memory_order_relaxed);
-            context.cancel_group_execution();
-            return;
-          }
-        }
-      },
-      tbb::simple_partitioner(), context);
-  if (started) *started = begun.load();
+  std::atomic<std::size_t> cursor{0};
+  const std::size_t workers = std::min<std::size_t>(n, static_cast<std::size_t>(concurrency()));
+  const auto work = [&] {
+    while (!failed.load(std::memory_order_relaxed)) {
+      const std::size_t i = cursor.fetch_add(1, std::memory_order_relaxed);
+      if (i >= n) return;
+      if (!pred(i, failed)) failed.store(true, std::memory_order_relaxed);
+    }
+  };
+  if (workers > 1) {
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, workers, 1),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+          for (std::size_t w = r.begin(); w != r.end(); ++w) work();
+        },
+        tbb::simple_partitioner());
+  } else {
+    work();
+  }
+  if (started) *started = std::min(cursor.load(), n);
   return !failed.load();
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The TBB implementation of core's Executor seam: pieces run as tasks of the
-// current arena; allOf runs them speculatively and cancels the rest at the
-// first failure.
+// current arena; allOf runs them speculatively, workers taking pieces in
+// order from a shared cursor, and the first failure stops the rest.
 #include "executor.h"
 
 namespace rsec {

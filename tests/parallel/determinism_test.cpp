@@ -10,6 +10,7 @@
 #include "rsec.h"
 #include "scenario_file.h"
 #include "spanner.h"
+#include "roadmaps.h"
 #include "tbb_executor.h"
 
 namespace rsec {
@@ -18,26 +19,8 @@ namespace {
 const SerialExecutor kSerial;
 const TbbExecutor kTbb;
 
-template <typename F>
-auto withThreads(int threads, F&& f) {
-  tbb::task_arena arena(threads);
-  return arena.execute(std::forward<F>(f));
-}
-
-void expectIdentical(const Roadmap& a, const Roadmap& b) {
-  ASSERT_EQ(a.idBound(), b.idBound());
-  ASSERT_EQ(a.edgeCount(), b.edgeCount());
-  for (VertexId v = 0; v < a.idBound(); ++v) {
-    ASSERT_EQ(a.alive(v), b.alive(v));
-    if (!a.alive(v)) continue;
-    ASSERT_EQ(a.state(v).t, b.state(v).t) << "vertex " << v;
-    ASSERT_EQ(a.state(v).q.coeffs(), b.state(v).q.coeffs());
-    ASSERT_TRUE(std::ranges::equal(a.ancestors(v), b.ancestors(v)));
-    const auto na = a.neighbors(v), nb = b.neighbors(v);
-    ASSERT_TRUE(std::equal(na.begin(), na.end(), nb.begin(), nb.end(),
-                           [](const Neighbor& x, const Neighbor& y) { return x.id == y.id && x.weight == y.weight; }));
-  }
-}
+using test::expectIdentical;
+using test::withThreads;
 
 class Parallel : public ::testing::Test {
  protected:
@@ -68,7 +51,7 @@ TEST_F(Parallel, PrmStarIsTheSameAtAnyThreadCount) {
   }
 }
 
-TEST_F(Parallel, RsecIsTheSameAtAnyThreadCount) {
+TEST_F(Parallel, RsecIsTheSameAtAnyThreadCountAndWindow) {
   const Roadmap original = prm(kSerial, 150);
   for (auto [seed, order] : {std::pair{1, EdgeOrder::DegSum}, {2, EdgeOrder::DegSum}, {3, EdgeOrder::Compressibility},
                              {4, EdgeOrder::Fifo}, {5, EdgeOrder::Clearance}}) {
@@ -77,10 +60,13 @@ TEST_F(Parallel, RsecIsTheSameAtAnyThreadCount) {
     st.seed = static_cast<std::uint64_t>(seed);
     st.heuristic = order;
     const Roadmap serial = Rsec(scenario(), st, kSerial).run(original);
-    for (int threads : {2, 4}) {
-      SCOPED_TRACE(testing::Message() << "seed " << seed << ", " << toString(order) << ", threads " << threads);
-      expectIdentical(serial, withThreads(threads, [&] { return Rsec(scenario(), st, kTbb).run(original); }));
-    }
+    for (int threads : {2, 4})
+      for (std::size_t window : {1, 3, 32}) {
+        SCOPED_TRACE(testing::Message() << "seed " << seed << ", " << toString(order) << ", threads " << threads
+                                        << ", window " << window);
+        st.window = window;
+        expectIdentical(serial, withThreads(threads, [&] { return Rsec(scenario(), st, kTbb).run(original); }));
+      }
   }
 }
 

@@ -1,0 +1,87 @@
+#include "rsec_queue.h"
+
+#include <unordered_set>
+
+namespace rsec {
+
+void EdgeQueue::push(VertexId u, VertexId v, double key) {
+  const std::uint64_t t = next_ticket_++;
+  auto [it, fresh] = edges_.try_emplace(edgeKey(u, v), EdgeState{t, key, 0});
+  if (!fresh) it->second.ticket = t, it->second.key = key;
+  heap_.push(QueueEntry{key, t, u, v});
+}
+
+bool EdgeQueue::live(const Roadmap& g, const QueueEntry& e) const {
+  if (!g.alive(e.u) || !g.alive(e.v)) return false;
+  const auto it = edges_.find(edgeKey(e.u, e.v));
+  return it != edges_.end() && it->second.ticket == e.ticket;
+}
+
+const QueueEntry* EdgeQueue::peek(const Roadmap& g) {
+  while (!heap_.empty() && !live(g, heap_.top())) heap_.pop();
+  return heap_.empty() ? nullptr : &heap_.top();
+}
+
+std::optional<QueueEntry> EdgeQueue::pop(const Roadmap& g) {
+  if (!peek(g)) return std::nullopt;
+  const QueueEntry e = heap_.top();
+  heap_.pop();
+  return e;
+}
+
+std::optional<double> EdgeQueue::queuedKey(VertexId u, VertexId v) const {
+  const auto it = edges_.find(edgeKey(u, v));
+  if (it == edges_.end() || it->second.ticket == kParked) return std::nullopt;
+  return it->second.key;
+}
+
+std::uint32_t EdgeQueue::tries(VertexId u, VertexId v) const {
+  const auto it = edges_.find(edgeKey(u, v));
+  return it == edges_.end() ? 0 : it->second.tries;
+}
+
+void EdgeQueue::countTry(VertexId u, VertexId v) { ++edges_[edgeKey(u, v)].tries; }
+
+bool EdgeQueue::parked(VertexId u, VertexId v) const {
+  const auto it = edges_.find(edgeKey(u, v));
+  return it != edges_.end() && it->second.ticket == kParked;
+}
+
+void EdgeQueue::park(const Roadmap& g, VertexId u, VertexId v) {
+  edges_[edgeKey(u, v)].ticket = kParked;
+  if (!remember_parked_) return;
+  remember(g, u, v);
+  remember(g, v, u);
+}
+
+// A list may hold repeats (an edge parked again after a retry through its
+// other end) and ends whose edge is gone. Trimming both, keeping first
+// occurrences (their order is the order of re-insertion), bounds a list by
+// its vertex's degree once it outgrows it: O(|E|) in total.
+void EdgeQueue::remember(const Roadmap& g, VertexId x, VertexId other) {
+  if (parked_with_.size() <= x) parked_with_.resize(g.idBound());
+  auto& list = parked_with_[x];
+  list.push_back(other);
+  if (list.size() <= 2 * g.degree(x) + 8) return;
+  std::unordered_set<VertexId> seen;
+  std::erase_if(list, [&](VertexId y) { return !g.hasEdge(x, y) || !seen.insert(y).second; });
+}
+
+std::vector<VertexId> EdgeQueue::takeParked(const Roadmap& g, VertexId x) {
+  if (x >= parked_with_.size()) return {};
+  std::vector<VertexId> out;
+  for (VertexId y : parked_with_[x]) {
+    if (!parked(x, y) || !g.hasEdge(x, y)) continue;
+    edges_[edgeKey(x, y)].ticket = kUnparked;  // the caller's push gives the real ticket
+    out.push_back(y);
+  }
+  parked_with_[x].clear();
+  return out;
+}
+
+void EdgeQueue::forget(const Roadmap& g, VertexId x) {
+  for (const auto& n : g.neighbors(x)) edges_.erase(edgeKey(x, n.id));
+  if (x < parked_with_.size()) parked_with_[x] = {};
+}
+
+}  // namespace rsec

@@ -1,0 +1,82 @@
+#pragma once
+// The edge queue of RSEC (paper, Algorithm 3), with its rules:
+//  - Every edge has at most one live entry, told by a ticket (the sequence
+//    number of its latest push); an entry with an older ticket, or of an edge
+//    that is gone, is dead and dropped when it comes up.
+//  - An edge whose contraction failed is parked: it has no live entry until it
+//    is pushed again. With re-insertion the queue remembers, per vertex, the
+//    other ends of its parked edges, in the order they were parked.
+//  - An edge counts its tries (committed attempts), which key its random
+//    contraction point: a point drawn ahead of the commit is the same point.
+#include <cstdint>
+#include <optional>
+#include <queue>
+#include <unordered_map>
+#include <vector>
+
+#include "roadmap.h"
+
+namespace rsec {
+
+struct QueueEntry {
+  double key;  // lower is contracted first
+  std::uint64_t ticket;
+  VertexId u, v;
+  // Lower key first, then the older push.
+  bool before(const QueueEntry& o) const { return key != o.key ? key < o.key : ticket < o.ticket; }
+};
+
+class EdgeQueue {
+ public:
+  explicit EdgeQueue(bool remember_parked) : remember_parked_(remember_parked) {}
+
+  // The ticket the next push gets (FIFO order keys by it).
+  std::uint64_t nextTicket() const { return next_ticket_; }
+  // A new live entry; any older entry of the edge dies.
+  void push(VertexId u, VertexId v, double key);
+  // The first live entry, removed; nothing when the queue is empty.
+  std::optional<QueueEntry> pop(const Roadmap& g);
+  // The first live entry, left in place.
+  const QueueEntry* peek(const Roadmap& g);
+  // An entry popped but not processed goes back (it stays live).
+  void putBack(const QueueEntry& e) { heap_.push(e); }
+
+  bool live(const Roadmap& g, const QueueEntry& e) const;
+  // The key of the edge's live entry; nothing when parked or unknown.
+  std::optional<double> queuedKey(VertexId u, VertexId v) const;
+  std::uint32_t tries(VertexId u, VertexId v) const;
+  void countTry(VertexId u, VertexId v);
+
+  void park(const Roadmap& g, VertexId u, VertexId v);
+  // x's parked edges that still exist, each unparked (the caller pushes it), in parking order.
+  std::vector<VertexId> takeParked(const Roadmap& g, VertexId x);
+  // Drops all that is known of x's edges (x is about to be contracted away).
+  void forget(const Roadmap& g, VertexId x);
+
+  std::size_t size() const { return heap_.size(); }
+
+ private:
+  struct EdgeState {
+    std::uint64_t ticket;  // of the live entry, or kParked
+    double key;
+    std::uint32_t tries;
+  };
+  static constexpr std::uint64_t kParked = ~0ULL;
+  static constexpr std::uint64_t kUnparked = ~0ULL - 1;  // taken from the parked lists, about to be pushed
+  static std::uint64_t edgeKey(VertexId u, VertexId v) {
+    return (static_cast<std::uint64_t>(std::min(u, v)) << 32) | std::max(u, v);
+  }
+  bool parked(VertexId u, VertexId v) const;
+  void remember(const Roadmap& g, VertexId x, VertexId other);
+
+  struct After {
+    bool operator()(const QueueEntry& a, const QueueEntry& b) const { return b.before(a); }
+  };
+  std::priority_queue<QueueEntry, std::vector<QueueEntry>, After> heap_;
+  std::unordered_map<std::uint64_t, EdgeState> edges_;
+  std::vector<std::vector<VertexId>> parked_with_;  // vertex -> other ends of its parked edges
+  std::uint64_t next_ticket_ = 0;
+  bool remember_parked_;
+};
+
+}  // namespace rsec

@@ -1,0 +1,54 @@
+#pragma once
+// Comparing whole roadmaps, and running code on a given number of threads.
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cstdint>
+
+#include "roadmap.h"
+
+namespace rsec::test {
+
+template <typename F>
+auto withThreads(int threads, F&& f) {
+  tbb::task_arena arena(threads);
+  return arena.execute(std::forward<F>(f));
+}
+
+// Every vertex (state, ancestors) and edge (weight) the same, bit for bit.
+inline void expectIdentical(const Roadmap& a, const Roadmap& b) {
+  ASSERT_EQ(a.idBound(), b.idBound());
+  ASSERT_EQ(a.edgeCount(), b.edgeCount());
+  for (VertexId v = 0; v < a.idBound(); ++v) {
+    ASSERT_EQ(a.alive(v), b.alive(v));
+    if (!a.alive(v)) continue;
+    ASSERT_EQ(a.state(v).t, b.state(v).t) << "vertex " << v;
+    ASSERT_EQ(a.state(v).q.coeffs(), b.state(v).q.coeffs());
+    ASSERT_TRUE(std::ranges::equal(a.ancestors(v), b.ancestors(v)));
+    const auto na = a.neighbors(v), nb = b.neighbors(v);
+    ASSERT_TRUE(std::equal(na.begin(), na.end(), nb.begin(), nb.end(),
+                           [](const Neighbor& x, const Neighbor& y) { return x.id == y.id && x.weight == y.weight; }));
+  }
+}
+
+// FNV-1a over the structure of a roadmap in id order: vertex count, each
+// vertex's ancestors and neighbours. Any change of what an algorithm decides
+// changes it; it does not depend on the last bits of floating-point states.
+inline std::uint64_t structureDigest(const Roadmap& g) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  const auto mix = [&](std::uint64_t x) {
+    for (int i = 0; i < 8; ++i, x >>= 8) h = (h ^ (x & 0xff)) * 0x100000001b3ULL;
+  };
+  const Roadmap c = g.compacted();
+  mix(c.vertexCount());
+  for (VertexId v = 0; v < c.idBound(); ++v) {
+    mix(0xa0 + c.ancestors(v).size());
+    for (VertexId a : c.ancestors(v)) mix(a);
+    mix(0xe0 + c.degree(v));
+    for (const auto& n : c.neighbors(v)) mix(n.id);
+  }
+  return h;
+}
+
+}  // namespace rsec::test
