@@ -63,16 +63,21 @@ int rsecMethod(Options o, StoredRoadmap stored, const Scenario& scenario) {
   saveSparse(o, stored.info, scenario, sparse, "rsec", toJson(o.rsec), o.rsec.seed);
   const auto after = summarize(sparse);
   const auto& st = rsec.stats();
+  const auto n = [](std::uint64_t x) { return static_cast<unsigned long long>(x); };
   std::printf(
       "sparsified %s with rsec (drift %g, %s, %s): |V| %zu -> %zu, |E| %zu -> %zu, compression %.2f, "
       "%llu attempts, %llu contractions, %llu reinsertions, %llu local-planner calls (%llu skipped), "
       "%llu collision checks, %llu distance queries, %.2f s, threads %d%s -> %s\n",
       o.input.c_str(), o.rsec.drift, o.heuristic.c_str(), o.point.c_str(), before.vertices, after.vertices,
-      before.edges, after.edges, size_before / roadmapSize(sparse), static_cast<unsigned long long>(st.attempts),
-      static_cast<unsigned long long>(st.contractions), static_cast<unsigned long long>(st.reinsertions),
-      static_cast<unsigned long long>(st.local_planner_calls),
-      static_cast<unsigned long long>(st.checks.motions_skipped), static_cast<unsigned long long>(st.collision_checks),
-      static_cast<unsigned long long>(st.distance_queries), st.seconds, executor.concurrency(), st.stopped_early ? ", stopped early" : "", o.output.c_str());
+      before.edges, after.edges, size_before / roadmapSize(sparse), n(st.attempts), n(st.contractions),
+      n(st.reinsertions), n(st.local_planner_calls), n(st.checks.motions_skipped), n(st.collision_checks),
+      n(st.distance_queries), st.seconds, executor.concurrency(), st.stopped_early ? ", stopped early" : "",
+      o.output.c_str());
+  std::printf("  attempts failed: %llu drift (%llu ancestor scans), %llu point in collision, %llu motion; "
+              "%llu point clearances; %llu speculative evaluations thrown away (%llu motions)\n",
+              n(st.checks.drift_failures), n(st.checks.drift_scans), n(st.checks.point_failures),
+              n(st.checks.motion_failures), n(st.checks.point_clearances), n(st.wasted_evaluations),
+              n(st.wasted_motion_checks));
   return 0;
 }
 

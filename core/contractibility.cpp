@@ -55,6 +55,18 @@ bool ContractibilityChecker::driftHolds(const Roadmap& g, VertexId x, double rad
   return scanHolds(g, g.ancestors(x), p);
 }
 
+bool ContractibilityChecker::driftUnreachable(const Roadmap& g, const VertexFacts& facts, VertexId u, VertexId v,
+                                              double t_lo, double t_hi) const {
+  const double w = SE3Space::distance(g.state(u), g.state(v));
+  if (!(w > kPretestMargin)) return false;
+  // |p u| is t·w up to interpolation rounding and rotationDistance's clamp.
+  const double reach = drift_bound_ + margin_ + kPretestMargin + 1e-9 * w;
+  const double ru = facts.ancestor_radius[u], rv = facts.ancestor_radius[v];
+  const double lo = std::max({t_lo, (ru - reach) / w, 1.0 - (rv + reach) / w});
+  const double hi = std::min({t_hi, (ru + reach) / w, 1.0 - (rv - reach) / w});
+  return lo > hi;
+}
+
 std::vector<VertexId> ContractibilityChecker::checkOrder(const Roadmap& g, const State& p,
                                                          std::span<const VertexId> to_connect) {
   std::vector<std::pair<double, VertexId>> keyed;
@@ -87,21 +99,33 @@ Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts
   const auto order = checkOrder(g, c.p, toConnect(g, c));
   const auto known = [&](VertexId w) { return facts.clearance.empty() ? 0.0 : facts.clearance[w]; };
   Verdict verdict;
-  if (c.p_is_u) {
-    verdict.clearance_p = known(c.u);
-  } else if (planner_.certificates().enabled && !order.empty()) {
-    verdict.clearance_p = planner_.clearance(c.p);
-    ++stats.point_clearances;
+  const auto motions = [&](std::size_t first, std::size_t last, bool probe) {
+    std::size_t started = 0;
+    const bool ok = executor_.allOf(
+        last - first,
+        [&](std::size_t i, const std::atomic<bool>& cancelled) {
+          const VertexId w = order[first + i];
+          return planner_.motionValid(g.state(w), known(w), c.p, verdict.clearance_p, &cancelled, probe);
+        },
+        &started);
+    stats.motion_checks += started;
+    stats.motions_skipped += last - first - started;
+    return ok;
+  };
+  bool ok = true;
+  if (!c.p_is_u && planner_.certificates().enabled && order.size() > 1) {
+    // The farthest motion fails most often: it is probed by plain checks, and
+    // p's clearance pays only once it has passed.
+    ok = motions(0, 1, true);
+    if (ok) {
+      verdict.clearance_p = planner_.clearance(c.p);
+      ++stats.point_clearances;
+      ok = motions(1, order.size(), false);
+    }
+  } else {
+    if (c.p_is_u) verdict.clearance_p = known(c.u);
+    ok = motions(0, order.size(), false);
   }
-  std::size_t started = 0;
-  const bool ok = executor_.allOf(
-      order.size(),
-      [&](std::size_t i, const std::atomic<bool>& cancelled) {
-        return planner_.motionValid(g.state(order[i]), known(order[i]), c.p, verdict.clearance_p, &cancelled);
-      },
-      &started);
-  stats.motion_checks += started;
-  stats.motions_skipped += order.size() - started;
   if (!ok) {
     ++stats.motion_failures;
     verdict.result = CheckResult::MotionBlocked;

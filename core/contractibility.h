@@ -58,6 +58,14 @@ class ContractibilityChecker {
   // Every ancestor of x within the drift bound of p; `radius` is x's ancestor radius.
   bool driftHolds(const Roadmap& g, VertexId x, double radius, const State& p, CheckStats& stats) const;
 
+  // True when no contraction point at a fraction t in [t_lo, t_hi] of the way
+  // from u to v can pass the drift pre-tests of both ends: t·|uv| must lie
+  // within the bound of r(u), and (1 - t)·|uv| within it of r(v). States and
+  // ancestors of live vertices never change, so such an edge can never be
+  // contracted while u and v stand: it need not be queued at all.
+  bool driftUnreachable(const Roadmap& g, const VertexFacts& facts, VertexId u, VertexId v, double t_lo,
+                        double t_hi) const;
+
   // Farthest from p first: long motions fail most often, so failures come early.
   static std::vector<VertexId> checkOrder(const Roadmap& g, const State& p, std::span<const VertexId> to_connect);
 

@@ -30,7 +30,7 @@ int LocalPlanner::certifiedSegments(double c, double segment_displacement, int n
 }
 
 bool LocalPlanner::motionValid(const State& a, double clearance_a, const State& b, double clearance_b,
-                               const std::atomic<bool>* cancelled) const {
+                               const std::atomic<bool>* cancelled, bool probe) const {
   calls_.fetch_add(1, std::memory_order_relaxed);
   const int n = static_cast<int>(space_.validSegmentCount(a, b));
   if (n < 2) return true;
@@ -49,7 +49,7 @@ bool LocalPlanner::motionValid(const State& a, double clearance_a, const State& 
     const int mid = (first + last) / 2;
     const State s = SE3Space::interpolate(a, b, static_cast<double>(mid) / n);
     int covered = 0;  // segments on each side of mid that its own certificate covers
-    if (certify && last - first + 1 > certificates_.stretch_cutoff) {
+    if (certify && !probe && last - first + 1 > certificates_.stretch_cutoff) {
       const double c = space_.inBounds(s) ? clearance(s) : 0.0;
       covered = certifiedSegments(c, step, n);
       if (c <= kMinClearance && !isValid(s)) return false;  // near contact: the plain check decides

@@ -38,10 +38,11 @@ class LocalPlanner {
   // True when every interior state is valid. `clearance_a` and `clearance_b`
   // are the ends' known clearances (0: unknown); with certificates on, states
   // they certify are skipped, and a long uncertified stretch gets a clearance
-  // at its middle rather than plain checks. Stops early (returning false) once
-  // `cancelled` is set by another task that already found a failure.
+  // at its middle rather than plain checks (unless `probe`: a motion likely to
+  // fail is cheapest to refute by plain checks). Stops early (returning false)
+  // once `cancelled` is set by another task that already found a failure.
   bool motionValid(const State& a, double clearance_a, const State& b, double clearance_b,
-                   const std::atomic<bool>* cancelled = nullptr) const;
+                   const std::atomic<bool>* cancelled = nullptr, bool probe = false) const;
   bool motionValid(const State& a, const State& b, const std::atomic<bool>* cancelled = nullptr) const {
     return motionValid(a, 0.0, b, 0.0, cancelled);
   }

@@ -22,6 +22,13 @@ inline Rng indexedStream(std::uint64_t seed, std::uint64_t salt, std::uint64_t i
   return Rng(mixBits(mixBits(seed ^ mixBits(salt)) + index));
 }
 
+// One uniform draw in [0, 1) keyed by (seed, salt, index), without a stream:
+// a counter-based generator (SplitMix64 of the key), for draws made in any
+// order or again, cheaply.
+constexpr double uniformAt(std::uint64_t seed, std::uint64_t salt, std::uint64_t index) {
+  return static_cast<double>(mixBits(mixBits(seed ^ mixBits(salt)) + index) >> 11) * 0x1.0p-53;
+}
+
 inline double uniform01(Rng& rng) { return std::uniform_real_distribution<double>(0.0, 1.0)(rng); }
 
 }  // namespace rsec

@@ -83,8 +83,25 @@ class Rsec::Loop {
   }
 
   void push(VertexId u, VertexId v) {
+    if (unreachable(u, v)) {
+      ++stats_.retired;
+      return;
+    }
     queue_.push(u, v, keyOf(u, v, queue_.nextTicket()));
     ++stats_.queued;
+  }
+
+  // No point the policy can draw passes the drift test: an attempt would only
+  // park the edge again, and leaving it out changes no other entry's order.
+  bool unreachable(VertexId u, VertexId v) const {
+    const VertexFacts facts{radius_, clearance_};
+    switch (settings_.point) {
+      case ContractionPoint::Random: return checker_.driftUnreachable(g_, facts, u, v, 0.0, 1.0);
+      case ContractionPoint::Midpoint: return checker_.driftUnreachable(g_, facts, u, v, 0.5, 0.5);
+      case ContractionPoint::Endpoint:
+        return checker_.driftUnreachable(g_, facts, u, v, 0.0, 0.0) && checker_.driftUnreachable(g_, facts, u, v, 1.0, 1.0);
+    }
+    return false;
   }
 
   // Runs in parallel with other evaluations: reads the graph and the vertex facts only.
@@ -102,8 +119,8 @@ class Rsec::Loop {
   State contractionPoint(VertexId u, VertexId v, std::uint32_t tries) const {
     switch (settings_.point) {
       case ContractionPoint::Random: {
-        Rng rng = indexedStream(settings_.seed, kPointSalt, mixBits(edgeIndex(u, v)) + tries);
-        return SE3Space::interpolate(g_.state(u), g_.state(v), uniform01(rng));
+        const double t = uniformAt(settings_.seed, kPointSalt, mixBits(edgeIndex(u, v)) + tries);
+        return SE3Space::interpolate(g_.state(u), g_.state(v), t);
       }
       case ContractionPoint::Midpoint: return SE3Space::interpolate(g_.state(u), g_.state(v), 0.5);
       case ContractionPoint::Endpoint: return g_.state(u);

@@ -37,6 +37,7 @@ struct RsecStats {
   std::uint64_t wasted_evaluations = 0;   // speculative evaluations thrown away (made again, or never committed)
   std::uint64_t wasted_motion_checks = 0; // local-planner calls those evaluations had started
   std::uint64_t queued = 0;            // pushes other than re-keys: bounds the attempts
+  std::uint64_t retired = 0;           // edges never queued: no point on them can meet the drift bound
   std::uint64_t local_planner_calls = 0;
   std::uint64_t collision_checks = 0;  // this run's own, whatever else shares the world
   std::uint64_t distance_queries = 0;  // clearances: for certificates and the clearance order
