@@ -1,10 +1,20 @@
-// RSEC: is_contractible serially and speculatively on real neighbour sets of a
-// dense cubicles roadmap, and a whole sparsification at 1 and all threads.
-//   RSEC_DENSE_ROADMAP=cubicles-dense.h5 RSEC_NORMAL_ROADMAP=cubicles-normal.h5 build/perf/rsec_bench
-// Without the files, smaller roadmaps of the same density are generated first.
+// RSEC throughput on real roadmaps of cubicles: is_contractible serially and
+// speculatively on a dense roadmap's neighbour sets, and whole
+// sparsifications of a dense and a normal roadmap at 1 and all threads, with
+// safety certificates off and on. Each reports wall time, collision checks,
+// distance queries, peak memory and a per-attempt breakdown.
+//   build/apps/rsec generate -s cubicles --preset dense -o cubicles-dense.h5
+//   build/apps/rsec generate -s cubicles -o cubicles-normal.h5
+//   RSEC_DENSE_ROADMAP=cubicles-dense.h5 RSEC_NORMAL_ROADMAP=cubicles-normal.h5
+//     build/perf/rsec_bench --benchmark_repetitions=3
+// Without the files, a 3,000-vertex roadmap of the dense one's degree (k = 100)
+// and a normal 5,000-vertex one are generated first.
 #include <benchmark/benchmark.h>
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
+
+#include <fstream>
+#include <string>
 
 #include "prm_star.h"
 #include "roadmap_h5.h"
@@ -41,6 +51,15 @@ const Roadmap& normal() {
   return g;
 }
 
+// The process's peak resident set since the last reset, in MiB (Linux).
+void resetPeakMemory() { std::ofstream("/proc/self/clear_refs") << "5"; }
+double peakMemoryMiB() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0;
+}
+
 struct Contraction {
   VertexId u, v;
   State p;
@@ -63,6 +82,8 @@ const std::vector<Contraction>& contractions() {
   return all;
 }
 
+// One attempt's motions, serially or from a shared cursor on all threads
+// (certificates off: this measures the speculation alone).
 void BM_IsContractible(benchmark::State& state) {
   const bool speculative = state.range(0) != 0;
   const Roadmap& g = dense();
@@ -79,29 +100,55 @@ void BM_IsContractible(benchmark::State& state) {
   state.counters["queries"] = static_cast<double>(queries.size());
   state.counters["contractible_share"] = static_cast<double>(contractible) / state.iterations() / queries.size();
   state.counters["motion_checks"] = static_cast<double>(stats.motion_checks) / state.iterations();
-  state.counters["motions_skipped"] = static_cast<double>(stats.motions_skipped) / state.iterations();
   state.counters["threads"] = speculative ? tbb::info::default_concurrency() : 1;
 }
 BENCHMARK(BM_IsContractible)->ArgName("speculative")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_SparsifyNormalCubicles(benchmark::State& state) {
-  const int threads = state.range(0) ? static_cast<int>(state.range(0)) : tbb::info::default_concurrency();
+// A whole sparsification: args (drift in thousandths, threads or 0 for all, certificates).
+void sparsify(benchmark::State& state, const Roadmap& original) {
+  const int threads = state.range(1) ? static_cast<int>(state.range(1)) : tbb::info::default_concurrency();
   tbb::task_arena arena(threads);
   RsecSettings st;
-  st.drift = 1.6;
+  st.drift = static_cast<double>(state.range(0)) / 1000.0;
+  st.certificates = state.range(2) ? CertificateMode::On : CertificateMode::Off;
   RsecStats stats;
   std::size_t vertices = 0;
+  resetPeakMemory();
   for (auto _ : state) {
     Rsec rsec(cubicles(), st, kTbb);
-    vertices = arena.execute([&] { return rsec.run(normal()); }).vertexCount();
+    vertices = arena.execute([&] { return rsec.run(original); }).vertexCount();
     stats = rsec.stats();
   }
+  const auto& c = stats.checks;
   state.counters["threads"] = threads;
   state.counters["vertices_after"] = static_cast<double>(vertices);
   state.counters["collision_checks"] = static_cast<double>(stats.collision_checks);
+  state.counters["distance_queries"] = static_cast<double>(stats.distance_queries);
+  state.counters["peak_MiB"] = peakMemoryMiB();
   state.counters["attempts"] = static_cast<double>(stats.attempts);
+  state.counters["contractions"] = static_cast<double>(stats.contractions);
+  state.counters["fail_drift"] = static_cast<double>(c.drift_failures);
+  state.counters["drift_scans"] = static_cast<double>(c.drift_scans);
+  state.counters["fail_point"] = static_cast<double>(c.point_failures);
+  state.counters["fail_motion"] = static_cast<double>(c.motion_failures);
+  state.counters["motions"] = static_cast<double>(c.motion_checks);
+  state.counters["wasted_motions"] = static_cast<double>(stats.wasted_motion_checks);
 }
-BENCHMARK(BM_SparsifyNormalCubicles)->Arg(1)->Arg(0)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+void BM_SparsifyDense(benchmark::State& state) { sparsify(state, dense()); }
+void BM_SparsifyNormal(benchmark::State& state) { sparsify(state, normal()); }
+BENCHMARK(BM_SparsifyDense)
+    ->ArgNames({"drift_x1000", "threads", "certificates"})
+    ->ArgsProduct({{10, 40, 160}, {1, 0}, {0, 1}})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK(BM_SparsifyNormal)
+    ->ArgNames({"drift_x1000", "threads", "certificates"})
+    ->ArgsProduct({{40}, {1, 0}, {0, 1}})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace rsec::perf
