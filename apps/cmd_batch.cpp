@@ -15,20 +15,17 @@ namespace {
 struct Options {
   BatchSettings batch;
   bool quick = false, dry_run = false, report_only = false;
+  bool runs_given = false, queries_given = false, connectivity_given = false;  // on the command line
   std::optional<double> table2_drift;
 };
 
 int batch(Options o) {
-  if (o.quick) {
-    const BatchSettings defaults;
-    const auto keep_runs = o.batch.runs != defaults.runs;
-    const auto keep_queries = o.batch.queries != defaults.queries;
-    const auto keep_connectivity = o.batch.connectivity != defaults.connectivity;
-    BatchSettings chosen = o.batch;
+  if (o.quick) {  // its smaller defaults, except for what the user gave
+    const BatchSettings chosen = o.batch;
     o.batch.applyQuick();
-    if (keep_runs) o.batch.runs = chosen.runs;
-    if (keep_queries) o.batch.queries = chosen.queries;
-    if (keep_connectivity) o.batch.connectivity = chosen.connectivity;
+    if (o.runs_given) o.batch.runs = chosen.runs;
+    if (o.queries_given) o.batch.queries = chosen.queries;
+    if (o.connectivity_given) o.batch.connectivity = chosen.connectivity;
   }
   const auto t0 = std::chrono::steady_clock::now();
   BatchRunner runner(o.batch);
@@ -62,10 +59,16 @@ void addBatchCommand(CLI::App& app, Run& run) {
       ->capture_default_str()
       ->check(CLI::IsMember({"normal", "dense", "quick"}));
   cmd->add_flag("--quick", o->quick, "Small and fast: 1,000 vertices, 2 runs, 30 queries, 200 connectivity samples");
-  cmd->add_option("--vertices", b.vertices, "PRM* vertices (overrides the setting)");
-  cmd->add_option("--k", b.k, "PRM* nearest neighbours (overrides the setting)");
-  cmd->add_option("--runs", b.runs, "Runs per scenario, each with its own seed")->capture_default_str();
-  cmd->add_option("--seed", b.seed, "Seed of run 0; run r uses seed + r")->capture_default_str();
+  cmd->add_option("--vertices", b.vertices, "PRM* vertices (overrides the setting)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--k", b.k, "PRM* nearest neighbours (overrides the setting)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--runs", b.runs, "Runs per scenario, each with its own seed")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--seed", b.seed, "Seed of run 0; run r uses seed + r")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--drifts", b.drifts,
                   "RSEC drift bounds (share of the workspace diagonal; the paper's tables use "
                   "0.01,0.02,0.04,0.08,0.16, see results/README.md)")
@@ -76,16 +79,26 @@ void addBatchCommand(CLI::App& app, Run& run) {
       ->capture_default_str()
       ->check(CLI::IsMember({"deg_sum", "fifo", "compressibility", "clearance"}));
   cmd->add_option("--spanner-k", b.spanner_k, "SPANNER k values (stretch 2k-1)")->delimiter(',')->capture_default_str();
-  cmd->add_option("--queries", b.queries, "Query pairs per run")->capture_default_str();
-  cmd->add_option("--connectivity", b.connectivity, "Connectivity samples per run")->capture_default_str();
+  cmd->add_option("--queries", b.queries, "Query pairs per run")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--connectivity", b.connectivity, "Connectivity samples per run")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--table2-drift", o->table2_drift, "Drift bound of RSEC in Table II (default: the largest)");
   cmd->add_option("--out,-o", b.out, "Output directory")->capture_default_str();
   cmd->add_option("--jobs,-j", b.jobs, "Jobs run at once (each also uses TBB inside); helps on small roadmaps")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   addCertificatesOption(*cmd, b.certificates);
   cmd->add_flag("--dry-run", o->dry_run, "List the jobs, done or to do, and estimate the time");
   cmd->add_flag("--report-only", o->report_only, "Rebuild tables and plots from the finished jobs");
-  cmd->callback([&run, o] { run = [o] { return batch(*o); }; });
+  cmd->callback([&run, o, cmd] {
+    o->runs_given = cmd->count("--runs") > 0;
+    o->queries_given = cmd->count("--queries") > 0;
+    o->connectivity_given = cmd->count("--connectivity") > 0;
+    run = [o] { return batch(*o); };
+  });
 }
 
 }  // namespace rsec::app

@@ -79,10 +79,15 @@ void addEvaluateCommand(CLI::App& app, Run& run) {
       "the roadmap's size) whose straight motion is valid");
   cmd->add_option("--original", o->original, "The original roadmap (.h5)")->required();
   cmd->add_option("--sparse", o->sparse, "A sparse roadmap to compare (repeatable)");
-  cmd->add_option("--queries", o->queries, "Random query pairs of valid states")->capture_default_str();
-  cmd->add_option("--connectivity", o->connectivity, "Random valid states for the connectivity share")
+  cmd->add_option("--queries", o->queries, "Random query pairs of valid states")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed of queries and samples (the same for every roadmap)")->capture_default_str();
+  cmd->add_option("--connectivity", o->connectivity, "Random valid states for the connectivity share")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Seed of queries and samples (the same for every roadmap)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   addCertificatesOption(*cmd, o->certificates);
   cmd->add_option("--json", o->json, "Write every figure and the inputs' parameters as JSON here");
   cmd->callback([&run, o] { run = [o] { return evaluate(*o); }; });

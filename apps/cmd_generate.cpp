@@ -68,11 +68,14 @@ void addGenerateCommand(CLI::App& app, Run& run) {
                   "quick: 1,000 vertices")
       ->capture_default_str()
       ->check(CLI::IsMember({"normal", "dense", "quick"}));
-  cmd->add_option("--vertices,-n", o->vertices, "Number of vertices (overrides the preset)");
-  cmd->add_option("--k", o->k, "Nearest neighbours per vertex (default: ceil(e(1+1/6) ln n) as OMPL's PRMstar)");
+  cmd->add_option("--vertices,-n", o->vertices, "Number of vertices (overrides the preset)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--k", o->k, "Nearest neighbours per vertex (default: ceil(e(1+1/6) ln n) as OMPL's PRMstar)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--radius", o->radius, "Connect all pairs within this SE(3) distance instead of k-nearest")
       ->excludes("--k");
   cmd->add_option("--seed", o->seed, "Random seed: the same seed gives the same roadmap with any thread count")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   addCertificatesOption(*cmd, o->certificates);
   cmd->add_flag("--quiet,-q", o->quiet, "No progress output");

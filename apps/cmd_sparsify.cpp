@@ -81,7 +81,8 @@ int rsecMethod(Options o, StoredRoadmap stored, const Scenario& scenario) {
   return 0;
 }
 
-int sparsify(const Options& o) {
+int sparsify(Options o) {
+  o.spanner.seed = o.rsec.seed;
   StoredRoadmap stored = loadRoadmap(o.input);
   const Scenario scenario = scenarioOf(stored, o.input, o.scenario);
   return o.method == "rsec" ? rsecMethod(o, std::move(stored), scenario) : spanner(o, std::move(stored), scenario);
@@ -100,6 +101,7 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
       ->capture_default_str()
       ->check(CLI::IsMember({"rsec", "spanner", "greedy-spanner"}));
   cmd->add_option("--k", o->spanner.k, "spanner: stretch parameter k >= 1 (stretch 2k-1; k = 1 keeps every edge)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--stretch", o->spanner.stretch, "greedy-spanner: stretch t >= 1")->capture_default_str();
   cmd->add_option("--drift,-d", o->rsec.drift,
@@ -120,8 +122,8 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
       ->capture_default_str()
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--seed", o->rsec.seed, "Seed of the random contraction points (rsec) or cluster sampling (spanner)")
-      ->capture_default_str()
-      ->each([o](const std::string& s) { o->spanner.seed = std::stoull(s); });
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--window", o->rsec.window,
                   "rsec: attempts evaluated ahead of the commit (default: 8 per thread, 1 with one thread); any size "
                   "gives the same roadmap")

@@ -1,15 +1,39 @@
 #include "rsec_queue.h"
 
+#include <algorithm>
 #include <unordered_set>
 
 namespace rsec {
+
+void EdgeQueue::heapPush(const QueueEntry& e) {
+  heap_.push_back(e);
+  std::push_heap(heap_.begin(), heap_.end(), After{});
+}
+
+void EdgeQueue::heapPop() {
+  std::pop_heap(heap_.begin(), heap_.end(), After{});
+  heap_.pop_back();
+}
+
+void EdgeQueue::compact() {
+  constexpr std::size_t kSlack = 4096;
+  if (heap_.size() <= 2 * edges_.size() + kSlack) return;
+  std::erase_if(heap_, [&](const QueueEntry& e) {
+    const auto it = edges_.find(edgeKey(e.u, e.v));
+    return it == edges_.end() || it->second.ticket != e.ticket;
+  });
+  std::make_heap(heap_.begin(), heap_.end(), After{});
+}
 
 void EdgeQueue::push(VertexId u, VertexId v, double key) {
   const std::uint64_t t = next_ticket_++;
   auto [it, fresh] = edges_.try_emplace(edgeKey(u, v), EdgeState{t, key, 0});
   if (!fresh) it->second.ticket = t, it->second.key = key;
-  heap_.push(QueueEntry{key, t, u, v});
+  heapPush(QueueEntry{key, t, u, v});
+  compact();
 }
+
+void EdgeQueue::putBack(const QueueEntry& e) { heapPush(e); }
 
 bool EdgeQueue::live(const Roadmap& g, const QueueEntry& e) const {
   if (!g.alive(e.u) || !g.alive(e.v)) return false;
@@ -18,14 +42,14 @@ bool EdgeQueue::live(const Roadmap& g, const QueueEntry& e) const {
 }
 
 const QueueEntry* EdgeQueue::peek(const Roadmap& g) {
-  while (!heap_.empty() && !live(g, heap_.top())) heap_.pop();
-  return heap_.empty() ? nullptr : &heap_.top();
+  while (!heap_.empty() && !live(g, heap_.front())) heapPop();
+  return heap_.empty() ? nullptr : &heap_.front();
 }
 
 std::optional<QueueEntry> EdgeQueue::pop(const Roadmap& g) {
   if (!peek(g)) return std::nullopt;
-  const QueueEntry e = heap_.top();
-  heap_.pop();
+  const QueueEntry e = heap_.front();
+  heapPop();
   return e;
 }
 

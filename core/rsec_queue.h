@@ -10,7 +10,6 @@
 //    contraction point: a point drawn ahead of the commit is the same point.
 #include <cstdint>
 #include <optional>
-#include <queue>
 #include <unordered_map>
 #include <vector>
 
@@ -39,7 +38,7 @@ class EdgeQueue {
   // The first live entry, left in place.
   const QueueEntry* peek(const Roadmap& g);
   // An entry popped but not processed goes back (it stays live).
-  void putBack(const QueueEntry& e) { heap_.push(e); }
+  void putBack(const QueueEntry& e);
 
   bool live(const Roadmap& g, const QueueEntry& e) const;
   // The key of the edge's live entry; nothing when parked or unknown.
@@ -53,7 +52,7 @@ class EdgeQueue {
   // Drops all that is known of x's edges (x is about to be contracted away).
   void forget(const Roadmap& g, VertexId x);
 
-  std::size_t size() const { return heap_.size(); }
+  std::size_t size() const { return heap_.size(); }  // entries, live or dead
 
  private:
   struct EdgeState {
@@ -69,10 +68,18 @@ class EdgeQueue {
   bool parked(VertexId u, VertexId v) const;
   void remember(const Roadmap& g, VertexId x, VertexId other);
 
+  void heapPush(const QueueEntry& e);
+  void heapPop();
+  // Drops dead entries once they are most of the heap: a dense run pushes
+  // tens of millions of entries (every edge of each new vertex, re-keys), and
+  // the heap would otherwise keep them all. Which live entry is first does not
+  // change, so neither does the result.
+  void compact();
+
   struct After {
     bool operator()(const QueueEntry& a, const QueueEntry& b) const { return b.before(a); }
   };
-  std::priority_queue<QueueEntry, std::vector<QueueEntry>, After> heap_;
+  std::vector<QueueEntry> heap_;  // a binary heap under After: the first entry on top
   std::unordered_map<std::uint64_t, EdgeState> edges_;
   std::vector<std::vector<VertexId>> parked_with_;  // vertex -> other ends of its parked edges
   std::uint64_t next_ticket_ = 0;

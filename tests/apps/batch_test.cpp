@@ -68,6 +68,16 @@ TEST(Batch, QuickGridProducesSaneTablesAndResumes) {
   EXPECT_NE(log.find("5 jobs, 0 to do"), std::string::npos) << log;
 }
 
+TEST(Batch, QuickKeepsWhatTheUserGave) {
+  rsec::test::TempDir dir;
+  const std::string args = "batch --quick --scenarios easy --drifts 0.1 --spanner-k 1 --dry-run --out " + dir.file("q");
+  std::string log;
+  ASSERT_EQ(run(args + " --runs 5", &log), 0) << log;
+  EXPECT_NE(log.find("15 jobs"), std::string::npos) << log;  // 5 runs x (original, RSEC, SPANNER), even if 5 is the default
+  ASSERT_EQ(run(args, &log), 0) << log;
+  EXPECT_NE(log.find("6 jobs"), std::string::npos) << log;  // --quick's 2 runs
+}
+
 TEST(Batch, NonsenseOptionsExitTwo) {
   rsec::test::TempDir dir;
   EXPECT_EQ(run("batch --runs 0 --out " + dir.file("x")), 2);

@@ -87,7 +87,11 @@ TEST_F(Cli, NonsenseParametersExitTwoAndWriteNothing) {
   for (const std::string& args : {"sparsify " + prm + " -o " + out + " --drift -1",
                                   "sparsify " + prm + " -o " + out + " --heuristic best",
                                   "sparsify " + prm + " -o " + out + " --scenario cubicles",
-                                  "generate -s easy -n 1 -o " + out, "generate -s easy --preset huge -o " + out}) {
+                                  "sparsify " + prm + " -o " + out + " --seed abc",
+                                  "sparsify " + prm + " -o " + out + " --seed 99999999999999999999",
+                                  "sparsify " + prm + " -o " + out + " --certificates maybe",
+                                  "generate -s easy --seed -1 -o " + out, "generate -s easy -n 1 -o " + out,
+                                  "generate -s easy --preset huge -o " + out}) {
     const Result r = rsec(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
     EXPECT_FALSE(std::filesystem::exists(out)) << args;
