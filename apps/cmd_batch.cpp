@@ -60,14 +60,14 @@ void addBatchCommand(CLI::App& app, Run& run) {
       ->check(CLI::IsMember({"normal", "dense", "quick"}));
   cmd->add_flag("--quick", o->quick, "Small and fast: 1,000 vertices, 2 runs, 30 queries, 200 connectivity samples");
   cmd->add_option("--vertices", b.vertices, "PRM* vertices (overrides the setting)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(wholeNumber());
   cmd->add_option("--k", b.k, "PRM* nearest neighbours (overrides the setting)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(wholeNumber());
   cmd->add_option("--runs", b.runs, "Runs per scenario, each with its own seed")
-      ->check(CLI::NonNegativeNumber)
+      ->check(wholeNumber())
       ->capture_default_str();
   cmd->add_option("--seed", b.seed, "Seed of run 0; run r uses seed + r")
-      ->check(CLI::NonNegativeNumber)
+      ->check(wholeNumber())
       ->capture_default_str();
   cmd->add_option("--drifts", b.drifts,
                   "RSEC drift bounds (share of the workspace diagonal; the paper's tables use "
@@ -80,15 +80,15 @@ void addBatchCommand(CLI::App& app, Run& run) {
       ->check(CLI::IsMember({"deg_sum", "fifo", "compressibility", "clearance"}));
   cmd->add_option("--spanner-k", b.spanner_k, "SPANNER k values (stretch 2k-1)")->delimiter(',')->capture_default_str();
   cmd->add_option("--queries", b.queries, "Query pairs per run")
-      ->check(CLI::NonNegativeNumber)
+      ->check(wholeNumber())
       ->capture_default_str();
   cmd->add_option("--connectivity", b.connectivity, "Connectivity samples per run")
-      ->check(CLI::NonNegativeNumber)
+      ->check(wholeNumber())
       ->capture_default_str();
   cmd->add_option("--table2-drift", o->table2_drift, "Drift bound of RSEC in Table II (default: the largest)");
   cmd->add_option("--out,-o", b.out, "Output directory")->capture_default_str();
   cmd->add_option("--jobs,-j", b.jobs, "Jobs run at once (each also uses TBB inside); helps on small roadmaps")
-      ->check(CLI::NonNegativeNumber)
+      ->check(wholeNumber())
       ->capture_default_str();
   addCertificatesOption(*cmd, b.certificates);
   cmd->add_flag("--dry-run", o->dry_run, "List the jobs, done or to do, and estimate the time");

@@ -80,13 +80,13 @@ void addEvaluateCommand(CLI::App& app, Run& run) {
   cmd->add_option("--original", o->original, "The original roadmap (.h5)")->required();
   cmd->add_option("--sparse", o->sparse, "A sparse roadmap to compare (repeatable)");
   cmd->add_option("--queries", o->queries, "Random query pairs of valid states")
-      ->check(CLI::NonNegativeNumber)
+      ->check(wholeNumber())
       ->capture_default_str();
   cmd->add_option("--connectivity", o->connectivity, "Random valid states for the connectivity share")
-      ->check(CLI::NonNegativeNumber)
+      ->check(wholeNumber())
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of queries and samples (the same for every roadmap)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(wholeNumber())
       ->capture_default_str();
   addCertificatesOption(*cmd, o->certificates);
   cmd->add_option("--json", o->json, "Write every figure and the inputs' parameters as JSON here");

@@ -69,13 +69,13 @@ void addGenerateCommand(CLI::App& app, Run& run) {
       ->capture_default_str()
       ->check(CLI::IsMember({"normal", "dense", "quick"}));
   cmd->add_option("--vertices,-n", o->vertices, "Number of vertices (overrides the preset)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(wholeNumber());
   cmd->add_option("--k", o->k, "Nearest neighbours per vertex (default: ceil(e(1+1/6) ln n) as OMPL's PRMstar)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(wholeNumber());
   cmd->add_option("--radius", o->radius, "Connect all pairs within this SE(3) distance instead of k-nearest")
       ->excludes("--k");
   cmd->add_option("--seed", o->seed, "Random seed: the same seed gives the same roadmap with any thread count")
-      ->check(CLI::NonNegativeNumber)
+      ->check(wholeNumber())
       ->capture_default_str();
   addCertificatesOption(*cmd, o->certificates);
   cmd->add_flag("--quiet,-q", o->quiet, "No progress output");

@@ -101,7 +101,7 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
       ->capture_default_str()
       ->check(CLI::IsMember({"rsec", "spanner", "greedy-spanner"}));
   cmd->add_option("--k", o->spanner.k, "spanner: stretch parameter k >= 1 (stretch 2k-1; k = 1 keeps every edge)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(wholeNumber())
       ->capture_default_str();
   cmd->add_option("--stretch", o->spanner.stretch, "greedy-spanner: stretch t >= 1")->capture_default_str();
   cmd->add_option("--drift,-d", o->rsec.drift,
@@ -122,7 +122,7 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
       ->capture_default_str()
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--seed", o->rsec.seed, "Seed of the random contraction points (rsec) or cluster sampling (spanner)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(wholeNumber())
       ->capture_default_str();
   cmd->add_option("--window", o->rsec.window,
                   "rsec: attempts evaluated ahead of the commit (default: 8 per thread, 1 with one thread); any size "

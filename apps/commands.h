@@ -18,6 +18,10 @@ void addSparsifyCommand(CLI::App& app, Run& run);
 void addEvaluateCommand(CLI::App& app, Run& run);
 void addBatchCommand(CLI::App& app, Run& run);
 
+// Accepts a whole number from 0 to 2^64 - 1 written in digits only: CLI11's
+// own conversion would wrap "-1" and saturate larger numbers.
+const CLI::Validator& wholeNumber();
+
 // --certificates auto|on|off, the same on every command that checks motions.
 void addCertificatesOption(CLI::App& cmd, CertificateMode& mode);
 

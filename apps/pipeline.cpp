@@ -1,10 +1,25 @@
 #include "pipeline.h"
 
+#include <charconv>
+
 #include "commands.h"
 #include "input_error.h"
 #include "scenario_file.h"
 
 namespace rsec::app {
+
+const CLI::Validator& wholeNumber() {
+  static const CLI::Validator v(
+      [](std::string& s) -> std::string {
+        std::uint64_t value = 0;
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+        if (s.empty() || ec != std::errc() || end != s.data() + s.size())
+          return "'" + s + "' is not a whole number from 0 to 18446744073709551615";
+        return {};
+      },
+      "");
+  return v;
+}
 
 void addCertificatesOption(CLI::App& cmd, CertificateMode& mode) {
   cmd.add_option_function<std::string>(

@@ -8,7 +8,7 @@ namespace rsec {
 
 namespace {
 
-constexpr std::uint64_t kProgressEvery = 256;  // attempts between progress reports
+constexpr std::uint64_t kProgressEvery = 32;   // attempts between progress reports
 constexpr std::uint64_t kPointSalt = 0x9017;   // streams of random contraction points
 constexpr std::size_t kWindowPerThread = 8;    // speculation window, per thread, by default
 

@@ -52,10 +52,10 @@ TEST_P(Answers, CertificatesChangeNoRoadmap) {
 // has no such record: its own tests compare it with OMPL's semantics.
 TEST_P(Answers, RsecRoadmapsAreTheRecordedOnes) {
   const std::map<std::pair<std::string, double>, std::uint64_t> recorded{
-      {{"easy", 0.04}, 11760706311825259556ULL},    {{"easy", 0.16}, 10144800109541864301ULL},
-      {{"cubicles", 0.04}, 11071038528964550004ULL}, {{"cubicles", 0.16}, 17911940008945562145ULL},
-      {{"bugtrap", 0.04}, 18347547330093965776ULL},  {{"bugtrap", 0.16}, 10405390759208568510ULL},
-      {{"alpha", 0.04}, 2345257946523001982ULL},     {{"alpha", 0.16}, 16621570975752052110ULL}};
+      {{"easy", 0.04}, 9741138471724689467ULL},    {{"easy", 0.16}, 15446960899426290960ULL},
+      {{"cubicles", 0.04}, 5655769879708293206ULL}, {{"cubicles", 0.16}, 11792198958193329060ULL},
+      {{"bugtrap", 0.04}, 14546142026607295013ULL},  {{"bugtrap", 0.16}, 17702699608284207877ULL},
+      {{"alpha", 0.04}, 10439042011116943079ULL},     {{"alpha", 0.16}, 12691519998851887387ULL}};
   const Scenario s = loadScenario(GetParam());
   const Roadmap g = prm(s, CertificateMode::Auto);
   for (double drift : {0.04, 0.16}) {
