@@ -36,16 +36,16 @@ CertificatePolicy calibrateCertificates(const Scenario& scenario, CertificateMod
   }
   if (states.empty()) return {};
   constexpr int kCheckRounds = 8;  // checks are fast: repeat them for a steadier time
-  bool sink = false;
-  double check = secondsOf([&] {
-    for (int r = 0; r < kCheckRounds; ++r)
-      for (const auto& s : states) sink ^= scenario.world->isValid(s);
-  });
-  double sum = 0;
+  volatile bool valid = false;  // volatile: the timed calls are not optimised away
+  volatile double clearance = 0;
+  const double check = std::max(secondsOf([&] {
+                                  for (int r = 0; r < kCheckRounds; ++r)
+                                    for (const auto& s : states) valid = scenario.world->isValid(s);
+                                }) / kCheckRounds,
+                                1e-9);
   const double distance = secondsOf([&] {
-    for (const auto& s : states) sum += scenario.world->clearance(s);
+    for (const auto& s : states) clearance = scenario.world->clearance(s);
   });
-  check = std::max(check / kCheckRounds, 1e-9) + (sink && sum < 0 ? 1e-12 : 0.0);  // keeps the loops
   CertificatePolicy p;
   p.cost_ratio = distance / check;
   p.stretch_cutoff = static_cast<int>(std::ceil(p.cost_ratio));

@@ -12,10 +12,6 @@ constexpr std::uint64_t kProgressEvery = 32;   // attempts between progress repo
 constexpr std::uint64_t kPointSalt = 0x9017;   // streams of random contraction points
 constexpr std::size_t kWindowPerThread = 8;    // speculation window, per thread, by default
 
-std::uint64_t edgeIndex(VertexId u, VertexId v) {
-  return (static_cast<std::uint64_t>(std::min(u, v)) << 32) | std::max(u, v);
-}
-
 }  // namespace
 
 // Algorithm 3 of the paper: take the first edge of the queue; if it is
@@ -119,7 +115,7 @@ class Rsec::Loop {
   State contractionPoint(VertexId u, VertexId v, std::uint32_t tries) const {
     switch (settings_.point) {
       case ContractionPoint::Random: {
-        const double t = uniformAt(settings_.seed, kPointSalt, mixBits(edgeIndex(u, v)) + tries);
+        const double t = uniformAt(settings_.seed, kPointSalt, mixBits(edgeKey(u, v)) + tries);
         return SE3Space::interpolate(g_.state(u), g_.state(v), t);
       }
       case ContractionPoint::Midpoint: return SE3Space::interpolate(g_.state(u), g_.state(v), 0.5);
@@ -177,9 +173,11 @@ class Rsec::Loop {
     const auto rekey = [&](VertexId w) {
       for (const auto& n : g_.neighbors(w)) {
         if (n.id == p) continue;
-        const auto key = queue_.queuedKey(w, n.id);
-        if (!key || keyOf(w, n.id, 0) == *key) continue;
-        queue_.push(w, n.id, keyOf(w, n.id, 0));
+        const auto queued = queue_.queuedKey(w, n.id);
+        if (!queued) continue;
+        const double key = keyOf(w, n.id, 0);
+        if (key == *queued) continue;
+        queue_.push(w, n.id, key);
         ++stats_.rekeys;
       }
     };
@@ -230,7 +228,6 @@ Roadmap Rsec::run(Roadmap g, const ProgressFn& progress, const ContractionObserv
   stats_.local_planner_calls = loop.planner().callCount();
   stats_.collision_checks = loop.planner().counts().collision;
   stats_.distance_queries = loop.planner().counts().distance;
-  stats_.invalid_points = stats_.checks.point_failures;
   stats_.wasted_evaluations = loop.window().wastedEvaluations();
   stats_.wasted_motion_checks = loop.window().wastedMotionChecks();
   stats_.seconds = elapsed();

@@ -31,7 +31,6 @@ namespace rsec {
 struct RsecStats {
   std::uint64_t attempts = 0;          // edges popped and checked
   std::uint64_t contractions = 0;      // successful ones
-  std::uint64_t invalid_points = 0;    // contraction point in collision
   std::uint64_t reinsertions = 0;      // parked edges pushed again
   std::uint64_t rekeys = 0;            // entries pushed again with a changed key
   std::uint64_t wasted_evaluations = 0;   // speculative evaluations thrown away (made again, or never committed)

@@ -8,6 +8,7 @@
 //    other ends of its parked edges, in the order they were parked.
 //  - An edge counts its tries (committed attempts), which key its random
 //    contraction point: a point drawn ahead of the commit is the same point.
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <unordered_map>
@@ -16,6 +17,11 @@
 #include "roadmap.h"
 
 namespace rsec {
+
+// One number per undirected edge: the same for (u, v) and (v, u).
+inline std::uint64_t edgeKey(VertexId u, VertexId v) {
+  return (static_cast<std::uint64_t>(std::min(u, v)) << 32) | std::max(u, v);
+}
 
 struct QueueEntry {
   double key;  // lower is contracted first
@@ -62,9 +68,6 @@ class EdgeQueue {
   };
   static constexpr std::uint64_t kParked = ~0ULL;
   static constexpr std::uint64_t kUnparked = ~0ULL - 1;  // taken from the parked lists, about to be pushed
-  static std::uint64_t edgeKey(VertexId u, VertexId v) {
-    return (static_cast<std::uint64_t>(std::min(u, v)) << 32) | std::max(u, v);
-  }
   bool parked(VertexId u, VertexId v) const;
   void remember(const Roadmap& g, VertexId x, VertexId other);
 

@@ -13,9 +13,6 @@ bool SpeculationWindow::stale(const Attempt& a) const {
          at(changed_at_, a.entry.v) >= a.evaluated_at;
 }
 
-// Keeps the window's invariant: its attempts, sorted, come before every live
-// entry of the queue. A push since the last call may come before some of
-// them: it goes to its place and, in a full window, the last attempt goes back.
 namespace {
 // The window halves when thrown-away evaluations cost more than kShrinkAbove
 // of the motion checks, and doubles when they cost less than kGrowBelow,
