@@ -26,7 +26,7 @@ double secondsOf(F&& f) {
 
 }  // namespace
 
-CertificatePolicy calibrateCertificates(const Scenario& scenario, CertificateMode mode) {
+CertificatePolicy calibrateCertificates(const Scenario& scenario, CertificateMode mode, double slack) {
   if (mode == CertificateMode::Off) return {};
   Rng rng(mixBits(0xce47));
   std::vector<State> states;
@@ -44,9 +44,10 @@ CertificatePolicy calibrateCertificates(const Scenario& scenario, CertificateMod
                                 }) / kCheckRounds,
                                 1e-9);
   const double distance = secondsOf([&] {
-    for (const auto& s : states) clearance = scenario.world->clearance(s);
+    for (const auto& s : states) clearance = scenario.world->clearanceLowerBound(s, slack);
   });
   CertificatePolicy p;
+  p.slack = slack;
   p.cost_ratio = distance / check;
   p.stretch_cutoff = static_cast<int>(std::ceil(p.cost_ratio));
   p.enabled = mode == CertificateMode::On || p.cost_ratio <= kAutoMaxCostRatio;

@@ -18,15 +18,22 @@ struct CertificatePolicy {
   // An uncertified stretch of more states than this gets a clearance at its
   // middle; shorter ones are checked state by state.
   int stretch_cutoff = 0;
+  // Certificates use a lower bound on clearance within a factor 1 + slack of
+  // it (CollisionWorld::clearanceLowerBound): at 0.5 it costs a third of the
+  // exact distance on the built-ins for 70 % of its reach. 0: exact.
+  double slack = 0;
 };
 
-// Times collision checks and clearance queries on valid states of the
-// scenario. Off: disabled without measuring. Auto: enabled below kAutoMaxCostRatio.
-CertificatePolicy calibrateCertificates(const Scenario& scenario, CertificateMode mode);
+// Times collision checks and clearance queries (at `slack`) on valid states
+// of the scenario. Off: disabled without measuring. Auto: enabled below
+// kAutoMaxCostRatio.
+constexpr double kCertificateSlack = 0.5;
+CertificatePolicy calibrateCertificates(const Scenario& scenario, CertificateMode mode,
+                                        double slack = kCertificateSlack);
 constexpr double kAutoMaxCostRatio = 250;
 
 std::string toString(CertificateMode m);
-// Throws std::invalid_argument listing the accepted names.
+// Throws SettingsError listing the accepted names.
 CertificateMode parseCertificateMode(const std::string& s);
 std::vector<std::string> certificateModeNames();
 

@@ -3,7 +3,10 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 #include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/narrowphase/detail/traversal/collision_node.h>
+#include <fcl/narrowphase/detail/traversal/distance/mesh_distance_traversal_node.h>
 
+#include <limits>
 #include <stdexcept>
 
 namespace rsec {
@@ -55,11 +58,23 @@ bool CollisionWorld::isValid(const State& s) const {
   return !result.isCollision();
 }
 
-double CollisionWorld::clearance(const State& s) const {
+double CollisionWorld::clearance(const State& s) const { return clearanceLowerBound(s, 0.0); }
+
+double CollisionWorld::clearanceLowerBound(const State& s, double rel_err) const {
+  // fcl::distance copies the request into its traversal node but not the
+  // node's own rel_err/abs_err (FCL 0.7, setupMeshDistanceOrientedNode), so the
+  // node is driven here. It prunes a pair of volumes at distance c once
+  // c >= best - abs_err and c * (1 + rel_err) >= best: with an unbounded
+  // abs_err every pruned pair is at least best / (1 + rel_err) away.
   const fcl::DistanceRequestd request;
   fcl::DistanceResultd result;
-  fcl::distance(&models_->robot, poseOf(s), &models_->environment, fcl::Transform3d::Identity(), request, result);
-  return std::max(0.0, result.min_distance);
+  fcl::detail::MeshDistanceTraversalNodeOBBRSS<double> node;
+  fcl::detail::initialize(node, models_->robot, poseOf(s), models_->environment, fcl::Transform3d::Identity(),
+                          request, result);
+  node.rel_err = rel_err;
+  node.abs_err = rel_err > 0 ? std::numeric_limits<double>::infinity() : 0.0;
+  fcl::detail::distance(&node);
+  return std::max(0.0, result.min_distance) / (1.0 + rel_err);
 }
 
 }  // namespace rsec

@@ -23,6 +23,10 @@ class CollisionWorld {
   bool isValid(const State& s) const;
   // Distance from the robot at s to the nearest obstacle (0 in contact). Thread-safe.
   double clearance(const State& s) const;
+  // A lower bound on clearance(s) within a factor 1 + rel_err of it, found
+  // with less BVH traversal (FCL prunes a pair of volumes once it cannot
+  // bring the distance below 1/(1 + rel_err) of the best found). Thread-safe.
+  double clearanceLowerBound(const State& s, double rel_err) const;
 
   // Largest distance of a robot vertex from the robot frame's origin.
   double robotRadius() const { return robot_radius_; }

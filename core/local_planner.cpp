@@ -20,7 +20,7 @@ bool LocalPlanner::isValid(const State& s) const {
 
 double LocalPlanner::clearance(const State& s) const {
   distances_.fetch_add(1, std::memory_order_relaxed);
-  return world_.clearance(s);
+  return world_.clearanceLowerBound(s, certificates_.slack);
 }
 
 int LocalPlanner::certifiedSegments(double c, double segment_displacement, int n) const {

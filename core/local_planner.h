@@ -31,7 +31,8 @@ class LocalPlanner {
   LocalPlanner(const SE3Space& space, const CollisionWorld& world, CertificatePolicy certificates = {})
       : space_(space), world_(world), certificates_(certificates) {}
 
-  // The world's answers, counted. Thread-safe.
+  // The world's answers, counted. Thread-safe. clearance() is a lower bound
+  // within the policy's slack (exact when it is 0).
   bool isValid(const State& s) const;
   double clearance(const State& s) const;
 

@@ -23,7 +23,7 @@ class Rsec::Loop {
       : settings_(st),
         stats_(stats),
         g_(g),
-        planner_(sc.space, *sc.world, calibrateCertificates(sc, st.certificates)),
+        planner_(sc.space, *sc.world, calibrateCertificates(sc, st.certificates, clearanceSlack(st))),
         checker_(planner_, ex, st.drift * sc.workspaceDiagonal()),
         queue_(st.reinsert),
         window_(windowSize(st, ex), ex, [this](Attempt& a) { evaluate(a); }) {
@@ -57,6 +57,10 @@ class Rsec::Loop {
     return ex.concurrency() > 1 ? kWindowPerThread * static_cast<std::size_t>(ex.concurrency()) : 1;
   }
 
+  // The clearance order needs exact clearances; certificates share them.
+  static double clearanceSlack(const RsecSettings& st) {
+    return st.heuristic == EdgeOrder::Clearance ? 0.0 : kCertificateSlack;
+  }
   bool keepsClearances() const {
     return settings_.heuristic == EdgeOrder::Clearance || planner_.certificates().enabled;
   }

@@ -83,6 +83,21 @@ TEST_F(CertifiedMotions, SameAnswersAsThePlainCheckWithFewerChecks) {
   EXPECT_LT(certified.counts().collision * 3, plain.counts().collision);
 }
 
+TEST_F(CertifiedMotions, TheCheapClearanceBoundIsWithinItsSlack) {
+  for (const State& x : validStates(300)) {
+    const double exact = s.world->clearance(x), bound = s.world->clearanceLowerBound(x, kCertificateSlack);
+    EXPECT_LE(bound, exact);
+    EXPECT_GE(bound, exact / (1 + kCertificateSlack) * (1 - 1e-12));
+  }
+  const LocalPlanner plain(s.space, *s.world);
+  const LocalPlanner certified(s.space, *s.world, CertificatePolicy{true, 3.0, 3, kCertificateSlack});
+  const auto states = validStates(60);
+  for (std::size_t i = 0; i + 1 < states.size(); ++i) {
+    const State &a = states[i], &b = states[i + 1];
+    EXPECT_EQ(certified.motionValid(a, certified.clearance(a), b, certified.clearance(b)), plain.motionValid(a, b));
+  }
+}
+
 TEST_F(CertifiedMotions, EndsWithLargeClearancesCertifyAShortMotionOutright) {
   const LocalPlanner certified(s.space, *s.world, CertificatePolicy{true, 8.0, 1000});
   const State a = at(-6, 0, 0), b = at(-6, 0.5, 0);
