@@ -1,7 +1,13 @@
 #include "batch_plan.h"
 
+#include <cctype>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
+
+#include "prm_star.h"
+#include "scenario_file.h"
+#include "settings_error.h"
 
 namespace rsec::app {
 
@@ -13,16 +19,15 @@ void BatchSettings::applyQuick() {
 }
 
 void BatchSettings::validate() const {
-  if (scenarios.empty()) throw std::invalid_argument("--scenarios: name at least one");
-  if (setting != "normal" && setting != "dense" && setting != "quick")
-    throw std::invalid_argument("--setting: unknown '" + setting + "' (normal, dense, quick)");
-  if (runs == 0) throw std::invalid_argument("--runs: must be at least 1");
-  if (queries == 0) throw std::invalid_argument("--queries: must be at least 1");
-  if (jobs == 0) throw std::invalid_argument("--jobs: must be at least 1");
+  if (scenarios.empty()) throw SettingsError("--scenarios: name at least one");
+  PrmSettings::preset(setting);  // throws for an unknown one
+  if (runs == 0) throw SettingsError("--runs: must be at least 1");
+  if (queries == 0) throw SettingsError("--queries: must be at least 1");
+  if (jobs == 0) throw SettingsError("--jobs: must be at least 1");
   for (double d : drifts)
-    if (!(d > 0)) throw std::invalid_argument("--drifts: every drift bound must be positive");
+    if (!(d > 0)) throw SettingsError("--drifts: every drift bound must be positive");
   for (unsigned k : spanner_k)
-    if (k == 0) throw std::invalid_argument("--spanner-k: every k must be at least 1");
+    if (k == 0) throw SettingsError("--spanner-k: every k must be at least 1");
 }
 
 std::string settingName(const BatchSettings& s) {
@@ -45,16 +50,38 @@ std::string Job::id() const {
   return base;
 }
 
+namespace {
+
+// A scenario's name as a file-name part: characters other than letters,
+// digits, '.', '_' and '-' become '_'; a name taken twice gets -2, -3, ...
+std::vector<std::string> labelsOf(const std::vector<std::string>& scenarios) {
+  std::vector<std::string> labels;
+  std::map<std::string, int> taken;
+  for (const auto& sc : scenarios) {
+    std::string name = parseScenarioFile(resolveScenarioPath(sc)).name;
+    for (char& c : name)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-') c = '_';
+    if (name.empty() || name.front() == '.') name = "scenario" + name;
+    const int n = ++taken[name];
+    labels.push_back(n == 1 ? name : name + "-" + std::to_string(n));
+  }
+  return labels;
+}
+
+}  // namespace
+
 std::vector<BatchRun> planBatch(const BatchSettings& s) {
+  const auto labels = labelsOf(s.scenarios);
   std::vector<BatchRun> runs;
   // Run-major, so that an interrupted batch has every scenario's early runs.
   for (unsigned r = 0; r < s.runs; ++r)
-    for (const auto& scenario : s.scenarios) {
-      BatchRun run{scenario, r, s.seed + r, {}};
-      run.jobs.push_back({JobKind::Original, scenario, r, run.seed, {}, 0, 0});
+    for (std::size_t i = 0; i < s.scenarios.size(); ++i) {
+      const std::string& label = labels[i];
+      BatchRun run{s.scenarios[i], label, r, s.seed + r, {}};
+      run.jobs.push_back({JobKind::Original, label, r, run.seed, {}, 0, 0});
       for (const auto& h : s.heuristics)
-        for (double d : s.drifts) run.jobs.push_back({JobKind::Rsec, scenario, r, run.seed, h, d, 0});
-      for (unsigned k : s.spanner_k) run.jobs.push_back({JobKind::Spanner, scenario, r, run.seed, {}, 0, k});
+        for (double d : s.drifts) run.jobs.push_back({JobKind::Rsec, label, r, run.seed, h, d, 0});
+      for (unsigned k : s.spanner_k) run.jobs.push_back({JobKind::Spanner, label, r, run.seed, {}, 0, k});
       runs.push_back(std::move(run));
     }
   return runs;

@@ -19,7 +19,7 @@ struct BatchSettings {
   std::optional<unsigned> k;
   unsigned runs = 5;
   std::uint64_t seed = 1;  // run r uses seed + r
-  std::vector<double> drifts{0.1, 0.2, 0.4, 0.8, 1.6};
+  std::vector<double> drifts{0.01, 0.02, 0.04, 0.08, 0.16};  // the paper's Table I
   std::vector<std::string> heuristics{"deg_sum"};
   std::vector<unsigned> spanner_k{1, 2, 3, 4, 6, 8, 12, 16, 24};
   std::size_t queries = 150, connectivity = 1000;
@@ -29,14 +29,14 @@ struct BatchSettings {
 
   // Applies the --quick setting's smaller defaults (1,000 vertices, 2 runs, 30 queries).
   void applyQuick();
-  void validate() const;  // throws std::invalid_argument naming the option
+  void validate() const;  // throws SettingsError naming the option
 };
 
 enum class JobKind { Original, Rsec, Spanner };
 
 struct Job {
   JobKind kind;
-  std::string scenario;
+  std::string scenario;  // the run's label
   unsigned run;
   std::uint64_t seed;
   std::string heuristic;  // Rsec
@@ -46,12 +46,14 @@ struct Job {
 };
 
 struct BatchRun {
-  std::string scenario;
+  std::string scenario;  // as the user gave it: a built-in name or a .cfg path
+  std::string label;     // its name (the cfg's `name`, or its stem), unique in the batch: names jobs and files
   unsigned run;
   std::uint64_t seed;
   std::vector<Job> jobs;  // jobs[0] is the run's Original job
 };
 
+// Reads each scenario's name from its .cfg (InputError when it cannot).
 std::vector<BatchRun> planBatch(const BatchSettings& s);
 std::string settingName(const BatchSettings& s);  // e.g. "normal" or "n2000-k40"
 

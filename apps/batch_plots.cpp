@@ -1,6 +1,12 @@
 #include "batch_plots.h"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -25,20 +31,60 @@ std::string dataBlock(const std::map<std::string, std::map<double, std::pair<Mea
   return s.str();
 }
 
+// A gnuplot single-quoted string: a quote inside is doubled.
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// Runs gnuplot on `script` given on its stdin (no shell: any path works).
+bool runGnuplot(const std::string& script) {
+  std::array<int, 2> fds{};
+  if (::pipe(fds.data()) != 0) return false;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
+  posix_spawn_file_actions_addclose(&actions, fds[1]);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  char name[] = "gnuplot";
+  char* argv[] = {name, nullptr};
+  pid_t pid = 0;
+  const bool spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ) == 0;
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[0]);
+  bool written = true;
+  for (std::size_t at = 0; spawned && at < script.size();) {
+    const ssize_t n = ::write(fds[1], script.data() + at, script.size() - at);
+    if (n <= 0) {
+      written = false;
+      break;
+    }
+    at += static_cast<std::size_t>(n);
+  }
+  ::close(fds[1]);
+  int status = 0;
+  return spawned && ::waitpid(pid, &status, 0) == pid && written && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
 void plot(const std::string& dir, const std::string& name, const std::string& script) {
   for (const auto& [term, ext] : {std::pair{"pngcairo size 1000,800", "png"}, std::pair{"svg size 1000,800", "svg"}}) {
-    const std::string gp = dir + "/" + name + "." + ext + ".gp";
-    std::ofstream(gp) << "set terminal " << term << "\nset output '" << dir << "/" << name << "." << ext << "'\n"
-                      << script;
-    if (std::system(("gnuplot '" + gp + "' 2>/dev/null").c_str()) != 0)
-      std::fprintf(stderr, "rsec batch: warning: gnuplot failed on %s\n", gp.c_str());
-    fs::remove(gp);
+    const std::string output = dir + "/" + name + "." + ext;
+    if (!runGnuplot("set terminal " + std::string(term) + "\nset output " + quoted(output) + "\n" + script))
+      std::fprintf(stderr, "rsec batch: warning: gnuplot failed on %s\n", output.c_str());
   }
 }
 
 }  // namespace
 
-bool haveGnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+bool haveGnuplot() {
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "");
+  for (std::string d; std::getline(dirs, d, ':');)
+    if (!d.empty() && ::access((fs::path(d) / "gnuplot").c_str(), X_OK) == 0) return true;
+  return false;
+}
 
 // Compression against drift (RSEC) and against k (SPANNER); degradation
 // against compression for both, one panel per scenario.
@@ -65,8 +111,8 @@ void plots(const BatchRows& rows, const std::string& dir, const std::string& set
     std::string cmd = "plot ";
     int i = 0;
     for (const auto& [name, _] : s)
-      cmd += (i ? ", " : "") + std::string("'") + data_file + "' index " + std::to_string(i) + " with linespoints title '" +
-             name + "'", ++i;
+      cmd += (i ? ", " : "") + quoted(data_file) + " index " + std::to_string(i) + " with linespoints title " +
+             quoted(name), ++i;
     return cmd + "\n";
   };
   const auto figure = [&](const std::string& name, const Series& s, const std::string& setup) {
@@ -88,7 +134,7 @@ void plots(const BatchRows& rows, const std::string& dir, const std::string& set
   for (const auto& [sc, s] : tradeoff) {
     const std::string data = dir + "/tradeoff-" + setting + "-" + sc + ".dat";
     std::ofstream(data) << dataBlock(s);
-    script += "set title '" + sc + "'\nset xlabel 'compression factor'\nset ylabel 'average path length (%)'\n"
+    script += "set title " + quoted(sc) + "\nset xlabel 'compression factor'\nset ylabel 'average path length (%)'\n"
               "set logscale x\nset key left top\n" + lines(data, s);
   }
   plot(dir, "degradation-vs-compression-" + setting, script + "unset multiplot\n");

@@ -15,7 +15,9 @@ namespace rsec::app {
 namespace fs = std::filesystem;
 
 ReportFiles writeBatchReport(const std::string& out, double table2_drift) {
-  const auto rows = readRows(out);
+  const BatchResults results = readRows(out);
+  const BatchRows& rows = results.rows;
+  for (const auto& why : results.skipped) std::fprintf(stderr, "rsec batch: warning: skipped %s\n", why.c_str());
   const auto settings = settingsOf(rows);
   std::map<std::string, std::set<std::string>> heuristics;
   for (const auto& [_, r] : rows)
@@ -32,8 +34,12 @@ ReportFiles writeBatchReport(const std::string& out, double table2_drift) {
     tables += spannerTable(rows, st);
   }
   tables += tableTwo(rows, table2_drift);
+  if (!results.skipped.empty()) {
+    tables += "\n## Skipped job files\n\nUnreadable, so not in the tables (a batch run reruns them):\n\n";
+    for (const auto& why : results.skipped) tables += "- " + why + "\n";
+  }
   writeFileAtomically(out + "/tables.md", tables);
-  ReportFiles files{rows.size(), false};
+  ReportFiles files{rows.size(), results.skipped.size(), false};
   if (!haveGnuplot()) {
     std::fprintf(stderr, "rsec batch: warning: gnuplot not found, plots skipped (apt-get install gnuplot-nox)\n");
     return files;

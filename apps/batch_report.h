@@ -9,6 +9,7 @@ namespace rsec::app {
 
 struct ReportFiles {
   std::size_t rows = 0;
+  std::size_t skipped = 0;  // job files that could not be read
   bool plotted = false;
 };
 

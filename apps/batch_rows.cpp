@@ -5,6 +5,8 @@
 #include <fstream>
 #include <set>
 
+#include "errors.h"
+
 namespace rsec::app {
 
 namespace fs = std::filesystem;
@@ -12,58 +14,98 @@ using nlohmann::json;
 
 namespace {
 
-double num(const json& j, const char* key) { return j.contains(key) && j[key].is_number() ? j[key].get<double>() : 0.0; }
+// Strict access to a job file's keys: a missing or mistyped one names the
+// file and the key.
+class Fields {
+ public:
+  Fields(const std::string& file, const json& j, std::string prefix = "") : file_(file), j_(j), prefix_(std::move(prefix)) {}
+  Fields at(const char* key) const {
+    if (!j_.contains(key) || !j_[key].is_object()) fail(key, "missing or not an object");
+    return {file_, j_[key], prefix_ + key + "."};
+  }
+  double number(const char* key) const {
+    if (!j_.contains(key) || !j_[key].is_number()) fail(key, "missing or not a number");
+    return j_[key].get<double>();
+  }
+  std::uint64_t whole(const char* key) const {
+    if (!j_.contains(key) || !j_[key].is_number_unsigned()) fail(key, "missing or not a whole number");
+    return j_[key].get<std::uint64_t>();
+  }
+  std::string text(const char* key) const {
+    if (!j_.contains(key) || !j_[key].is_string()) fail(key, "missing or not a string");
+    return j_[key].get<std::string>();
+  }
+  bool has(const char* key) const { return j_.contains(key); }
 
-Row flatten(const json& j) {
-  const json& o = j["original"];
-  Row r;
-  r.setting = o.value("setting", "");
-  r.scenario = o.value("scenario", "");
-  r.run = o.value("run", 0u);
-  r.seed = o.value("seed", std::uint64_t{0});
-  r.kind = j.value("kind", "");
-  r.original_vertices = num(o, "vertices");
-  r.original_edges = num(o, "edges");
-  r.original_length = num(o, "mean_length");
-  r.original_connectivity = num(o, "connectivity");
+ private:
+  [[noreturn]] void fail(const char* key, const char* what) const { throw InputError(file_, prefix_ + key, what); }
+  const std::string& file_;
+  const json& j_;
+  std::string prefix_;
+};
+
+JobResult flatten(const Fields& j) {
+  const Fields o = j.at("original");
+  JobResult r;
+  r.setting = o.text("setting");
+  r.scenario = o.text("scenario");
+  r.run = static_cast<unsigned>(o.whole("run"));
+  r.seed = o.whole("seed");
+  r.kind = j.text("kind");
+  r.original_vertices = o.number("vertices");
+  r.original_edges = o.number("edges");
+  r.original_length = o.number("mean_length");
+  r.original_connectivity = o.number("connectivity");
   if (r.kind == "original") {
     r.vertices = r.original_vertices, r.edges = r.original_edges, r.connectivity = r.original_connectivity;
-    r.answered = num(o, "answered_share"), r.query_seconds = num(o, "mean_query_seconds");
-    r.sparsify_seconds = num(j, "generate_seconds"), r.collision_checks = num(j, "generate_collision_checks");
+    r.answered = o.number("answered_share"), r.query_seconds = o.number("mean_query_seconds");
+    r.sparsify_seconds = j.number("generate_seconds"), r.collision_checks = j.number("generate_collision_checks");
     return r;
   }
-  const json& p = j["parameters"];
-  r.heuristic = p.value("heuristic", "");
-  r.drift = num(p, "drift");
-  r.k = num(p, "k");
-  const json& e = j["evaluation"];
-  const json& c = j["comparison"];
-  r.vertices = num(e, "vertices"), r.edges = num(e, "edges"), r.answered = num(e, "answered_share");
-  r.connectivity = num(e, "connectivity"), r.query_seconds = num(e, "mean_query_seconds");
-  r.compression = num(c, "compression"), r.degradation = num(c, "path_degradation");
-  r.mean_ratio = num(c, "mean_query_ratio"), r.worst_ratio = num(c, "worst_query_ratio");
-  r.sparsify_seconds = num(j, "sparsify_seconds"), r.collision_checks = num(j, "collision_checks");
+  const Fields p = j.at("parameters");
+  if (r.kind == "rsec") {
+    r.heuristic = p.text("heuristic");
+    r.drift = p.number("drift");
+  } else {
+    r.k = p.number("k");
+  }
+  const Fields e = j.at("evaluation");
+  const Fields c = j.at("comparison");
+  r.vertices = e.number("vertices"), r.edges = e.number("edges"), r.answered = e.number("answered_share");
+  r.connectivity = e.number("connectivity"), r.query_seconds = e.number("mean_query_seconds");
+  r.compression = c.number("compression"), r.degradation = c.number("path_degradation");
+  r.mean_ratio = c.number("mean_query_ratio"), r.worst_ratio = c.number("worst_query_ratio");
+  r.sparsify_seconds = j.number("sparsify_seconds"), r.collision_checks = j.number("collision_checks");
   return r;
 }
 
 }  // namespace
 
-BatchRows readRows(const std::string& out) {
-  BatchRows rows;
-  if (!fs::exists(out)) return rows;
+std::pair<nlohmann::json, JobResult> readJobFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "cannot open job file");
+  json j = json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) throw InputError(path, "", "not a JSON object (truncated?)");
+  JobResult r = flatten(Fields(path, j));
+  j.erase("lengths");  // per-query data stays in the job file
+  return {std::move(j), std::move(r)};
+}
+
+BatchResults readRows(const std::string& out) {
+  BatchResults results;
+  if (!fs::exists(out)) return results;
   std::vector<fs::path> files;
   for (const auto& e : fs::recursive_directory_iterator(out))
     if (e.path().extension() == ".json" && e.path().parent_path().filename() == "jobs") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
-    std::ifstream in(f);
-    json j = json::parse(in, nullptr, false);
-    if (j.is_object() && j.contains("original")) {
-      j.erase("lengths");  // per-query data stays in the job file
-      rows.emplace_back(j, flatten(j));
+    try {
+      results.rows.push_back(readJobFile(f.string()));
+    } catch (const InputError& e) {
+      results.skipped.push_back(e.what());
     }
   }
-  return rows;
+  return results;
 }
 
 std::vector<std::string> settingsOf(const BatchRows& rows) {

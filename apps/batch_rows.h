@@ -9,7 +9,7 @@
 namespace rsec::app {
 
 // One finished job, flattened.
-struct Row {
+struct JobResult {
   std::string setting, scenario, kind, heuristic;
   unsigned run = 0;
   std::uint64_t seed = 0;
@@ -19,10 +19,18 @@ struct Row {
   double original_vertices = 0, original_edges = 0, original_length = 0, original_connectivity = 0;
 };
 
-using BatchRows = std::vector<std::pair<nlohmann::json, Row>>;  // the job's JSON (without lengths) and its row
+using BatchRows = std::vector<std::pair<nlohmann::json, JobResult>>;  // the job's JSON (without lengths) and its result
 
-// Every finished job under `out`, in file-name order.
-BatchRows readRows(const std::string& out);
+// One job file, strictly: InputError naming the file and the key when it is
+// unreadable, truncated or lacks a key the tables need.
+std::pair<nlohmann::json, JobResult> readJobFile(const std::string& path);
+
+struct BatchResults {
+  BatchRows rows;
+  std::vector<std::string> skipped;  // the job files that could not be read, and why
+};
+// Every job file under `out`, in file-name order.
+BatchResults readRows(const std::string& out);
 
 // The settings present, in the paper's order: normal, dense, then the others by name.
 std::vector<std::string> settingsOf(const BatchRows& rows);

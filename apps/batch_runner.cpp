@@ -9,8 +9,9 @@
 #include <thread>
 
 #include "atomic_file.h"
+#include "batch_rows.h"
 #include "console.h"
-#include "input_error.h"
+#include "errors.h"
 #include "pipeline.h"
 #include "roadmap_h5.h"
 #include "scenario_file.h"
@@ -64,7 +65,17 @@ BatchRunner::BatchRunner(BatchSettings settings) : settings_(std::move(settings)
 
 std::string BatchRunner::jobsDir() const { return settings_.out + "/" + settingName(settings_) + "/jobs"; }
 
-bool BatchRunner::finished(const Job& job) const { return fs::exists(jobsDir() + "/" + job.id() + ".json"); }
+// A job is done when its file reads back whole: a truncated one is rerun.
+bool BatchRunner::finished(const Job& job) const {
+  const std::string path = jobsDir() + "/" + job.id() + ".json";
+  if (!fs::exists(path)) return false;
+  try {
+    readJobFile(path);
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
 
 void BatchRunner::dryRun() const {
   std::size_t todo = 0, total = 0;
@@ -117,8 +128,9 @@ void BatchRunner::runOne(const BatchRun& run, std::size_t& done, std::size_t tot
 
   const Scenario scenario = loadScenario(run.scenario);
   const PrmSettings prm = prmSettingsOf(settings_, run.seed);
-  const std::string roadmap_path = settings_.out + "/roadmaps/" + run.scenario + "-" + settingName(settings_) + "-run" +
+  const std::string roadmap_path = settings_.out + "/roadmaps/" + run.label + "-" + settingName(settings_) + "-run" +
                                    std::to_string(run.run) + ".h5";
+  checkOutputTarget(roadmap_path);  // before PRM* spends its time
   const std::string params = toJson(prm).dump();
   Roadmap original;
   double generate_seconds = 0;
@@ -130,11 +142,11 @@ void BatchRunner::runOne(const BatchRun& run, std::size_t& done, std::size_t tot
     original = std::move(stored.roadmap);
   } else {
     PrmStar builder(scenario, prm, kExecutor);
-    original = builder.build(innerProgress(settings_, progress, run.scenario + " run " + std::to_string(run.run) + " PRM*"));
+    original = builder.build(innerProgress(settings_, progress, run.label + " run " + std::to_string(run.run) + " PRM*"));
     generate_seconds = builder.stats().seconds;
     generate_checks = builder.stats().collision_checks;
     generate_distances = builder.stats().distance_queries;
-    saveRoadmap(roadmap_path, original, {run.scenario, scenario.hash, "prm_star", params, run.seed});
+    saveRoadmap(roadmap_path, original, roadmapInfo(run.scenario, scenario, "prm_star", params, run.seed));
   }
   const auto queries = drawQueries(scenario, settings_.queries, run.seed);
   const auto samples = drawConnectivitySamples(scenario, settings_.connectivity, run.seed);
@@ -143,7 +155,7 @@ void BatchRunner::runOne(const BatchRun& run, std::size_t& done, std::size_t tot
   std::size_t answered = 0;
   for (const auto& l : base.lengths)
     if (l) mean_length += *l, ++answered;
-  const nlohmann::json original_row = {{"scenario", run.scenario},
+  const nlohmann::json original_row = {{"scenario", run.label},
                       {"setting", settingName(settings_)},
                       {"run", run.run},
                       {"seed", run.seed},

@@ -7,6 +7,8 @@
 #include "batch_runner.h"
 #include "commands.h"
 #include "console.h"
+#include "prm_star.h"
+#include "rsec_settings.h"
 
 namespace rsec::app {
 
@@ -37,11 +39,11 @@ int batch(Options o) {
   const auto& d = o.batch.drifts;
   const double drift = o.table2_drift.value_or(d.empty() ? 0.0 : *std::max_element(d.begin(), d.end()));
   const ReportFiles report = writeBatchReport(o.batch.out, drift);
-  std::printf("batch %s: %zu jobs run, %zu results in %s (tables.md, */results.csv%s), %s\n",
+  std::printf("batch %s: %zu jobs run, %zu results in %s (tables.md, */results.csv%s), %zu job files skipped, %s\n",
               o.report_only ? "report" : settingName(o.batch).c_str(), ran, report.rows, o.batch.out.c_str(),
-              report.plotted ? ", plots/" : "",
+              report.plotted ? ", plots/" : "", report.skipped,
               formatSeconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()).c_str());
-  return 0;
+  return report.skipped ? 1 : 0;  // the tables lack what was skipped
 }
 
 }  // namespace
@@ -57,7 +59,7 @@ void addBatchCommand(CLI::App& app, Run& run) {
   cmd->add_option("--scenarios", b.scenarios, "Scenarios (built-in names or .cfg paths)")->delimiter(',')->capture_default_str();
   cmd->add_option("--setting", b.setting, "normal (5,000 vertices), dense (20,000 vertices, ~1.2M edges) or quick")
       ->capture_default_str()
-      ->check(CLI::IsMember({"normal", "dense", "quick"}));
+      ->check(CLI::IsMember(PrmSettings::presetNames()));
   cmd->add_flag("--quick", o->quick, "Small and fast: 1,000 vertices, 2 runs, 30 queries, 200 connectivity samples");
   cmd->add_option("--vertices", b.vertices, "PRM* vertices (overrides the setting)")
       ->check(wholeNumber());
@@ -77,7 +79,7 @@ void addBatchCommand(CLI::App& app, Run& run) {
   cmd->add_option("--heuristics", b.heuristics, "RSEC edge orders: deg_sum, fifo, compressibility, clearance")
       ->delimiter(',')
       ->capture_default_str()
-      ->check(CLI::IsMember({"deg_sum", "fifo", "compressibility", "clearance"}));
+      ->check(CLI::IsMember(edgeOrderNames()));
   cmd->add_option("--spanner-k", b.spanner_k, "SPANNER k values (stretch 2k-1)")->delimiter(',')->capture_default_str();
   cmd->add_option("--queries", b.queries, "Query pairs per run")
       ->check(wholeNumber())

@@ -5,7 +5,7 @@
 
 #include "atomic_file.h"
 #include "commands.h"
-#include "input_error.h"
+#include "errors.h"
 #include "pipeline.h"
 #include "tbb_executor.h"
 
@@ -30,6 +30,11 @@ nlohmann::json describe(const std::string& file, const StoredRoadmap& r) {
 }
 
 int evaluate(const Options& o) {
+  if (o.json) {
+    std::vector<std::string> inputs = o.sparse;
+    inputs.push_back(o.original);
+    checkOutputs({*o.json}, inputs);
+  }
   const StoredRoadmap original = loadRoadmap(o.original);
   const Scenario scenario = scenarioOf(original, o.original);
   const TbbExecutor executor;

@@ -23,6 +23,7 @@ struct Options {
 };
 
 int generate(const Options& o) {
+  checkOutputs({o.output}, {});
   PrmSettings settings = PrmSettings::preset(o.preset);
   if (o.vertices) {
     settings.vertices = *o.vertices;
@@ -42,7 +43,7 @@ int generate(const Options& o) {
   ProgressPrinter progress(o.quiet);
   const Roadmap g = prm.build(progress.fn());
   progress.finish();
-  saveRoadmap(o.output, g, {o.scenario, scenario.hash, "prm_star", toJson(settings).dump(), settings.seed});
+  saveRoadmap(o.output, g, roadmapInfo(o.scenario, scenario, "prm_star", toJson(settings).dump(), settings.seed));
   const auto& st = prm.stats();
   const auto sum = summarize(g);
   std::printf(
@@ -67,7 +68,7 @@ void addGenerateCommand(CLI::App& app, Run& run) {
                   "normal: 5,000 vertices, PRM* k; dense: 20,000 vertices, k = 110 (~1.2M edges on cubicles); "
                   "quick: 1,000 vertices")
       ->capture_default_str()
-      ->check(CLI::IsMember({"normal", "dense", "quick"}));
+      ->check(CLI::IsMember(PrmSettings::presetNames()));
   cmd->add_option("--vertices,-n", o->vertices, "Number of vertices (overrides the preset)")
       ->check(wholeNumber());
   cmd->add_option("--k", o->k, "Nearest neighbours per vertex (default: ceil(e(1+1/6) ln n) as OMPL's PRMstar)")

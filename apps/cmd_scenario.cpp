@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "input_error.h"
+#include "errors.h"
 #include "scenario_file.h"
 
 namespace rsec::app {

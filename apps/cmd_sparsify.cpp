@@ -27,18 +27,21 @@ void saveSparse(const Options& o, const RoadmapInfo& input, const Scenario& scen
                 const std::string& generator, nlohmann::json params, std::uint64_t seed) {
   params["input"] = o.input;
   params["input_generator"] = input.generator;
-  saveRoadmap(o.output, sparse, {input.scenario, scenario.hash, generator, params.dump(), seed});
+  saveRoadmap(o.output, sparse, roadmapInfo(input.scenario, scenario, generator, params.dump(), seed));
 }
 
 // The baselines: edges removed, vertices kept; no collision checks.
 int spanner(const Options& o, StoredRoadmap stored, const Scenario& scenario) {
   o.spanner.validate();
   const auto t0 = std::chrono::steady_clock::now();
-  const bool greedy = o.method == "greedy-spanner";
+  const bool greedy = o.method == "greedy_spanner";
+  if (const unsigned k = effectiveSpannerK(o.spanner.k, stored.roadmap.vertexCount()); !greedy && k < o.spanner.k)
+    std::fprintf(stderr, "rsec sparsify: note: --k %u is clamped to %u (= ceil(log2 |V|)): a larger k gives no sparser "
+                 "spanner\n", o.spanner.k, k);
   const Roadmap sparse = greedy ? greedySpanner(stored.roadmap, o.spanner.stretch)
                                 : baswanaSenSpanner(stored.roadmap, o.spanner.k, o.spanner.seed);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  saveSparse(o, stored.info, scenario, sparse, greedy ? "greedy_spanner" : "spanner",
+  saveSparse(o, stored.info, scenario, sparse, o.method,
              greedy ? nlohmann::json{{"method", o.method}, {"stretch", o.spanner.stretch}}
                     : nlohmann::json{{"method", o.method}, {"k", o.spanner.k}, {"seed", o.spanner.seed}},
              o.spanner.seed);
@@ -82,6 +85,7 @@ int rsecMethod(Options o, StoredRoadmap stored, const Scenario& scenario) {
 }
 
 int sparsify(Options o) {
+  checkOutputs({o.output}, {o.input});
   o.spanner.seed = o.rsec.seed;
   StoredRoadmap stored = loadRoadmap(o.input);
   const Scenario scenario = scenarioOf(stored, o.input, o.scenario);
@@ -97,13 +101,13 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
   cmd->add_option("--output,-o", o->output, "Output roadmap (.h5), keeping provenance")->required();
   cmd->add_option("--scenario,-s", o->scenario, "Scenario (default: the one the input names)");
   cmd->add_option("--method,-m", o->method,
-                  "rsec (edge contraction), spanner (Baswana-Sen (2k-1)-spanner) or greedy-spanner (greedy t-spanner)")
+                  "rsec (edge contraction), spanner (Baswana-Sen (2k-1)-spanner) or greedy_spanner (greedy t-spanner); the output's generator attribute")
       ->capture_default_str()
-      ->check(CLI::IsMember({"rsec", "spanner", "greedy-spanner"}));
+      ->check(CLI::IsMember(std::vector<std::string>(kGenerators.begin() + 1, kGenerators.end())));  // all but prm_star
   cmd->add_option("--k", o->spanner.k, "spanner: stretch parameter k >= 1 (stretch 2k-1; k = 1 keeps every edge)")
       ->check(wholeNumber())
       ->capture_default_str();
-  cmd->add_option("--stretch", o->spanner.stretch, "greedy-spanner: stretch t >= 1")->capture_default_str();
+  cmd->add_option("--stretch", o->spanner.stretch, "greedy_spanner: stretch t >= 1")->capture_default_str();
   cmd->add_option("--drift,-d", o->rsec.drift,
                   "Drift bound as a share of the workspace bounding-box diagonal (the paper's tables: 0.01 ... "
                   "0.16, see results/README.md)")
@@ -112,11 +116,11 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
                   "Edge order: deg_sum (low degree sum first), fifo, compressibility (|N∩N|/|N∪N|, high first), "
                   "clearance (high first)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"deg_sum", "fifo", "compressibility", "clearance"}));
+      ->check(CLI::IsMember(edgeOrderNames()));
   cmd->add_option("--point", o->point,
                   "Contraction point: random (along the edge), midpoint, endpoint (the busier end: fewer checks)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"random", "midpoint", "endpoint"}));
+      ->check(CLI::IsMember(contractionPointNames()));
   cmd->add_option("--reinsert", o->reinsert,
                   "Retry a failed edge after a contraction changes its endpoints' neighbours")
       ->capture_default_str()

@@ -1,7 +1,8 @@
 #pragma once
 // Each subcommand of `rsec` registers itself on the CLI11 app. A command
-// returns the process exit code: 0 success, 1 a check or run failed,
-// 2 bad input (InputError or std::invalid_argument, mapped in main).
+// returns the process exit code: 0 success, 1 a check or run failed or an output
+// could not be written (OutputError),
+// 2 bad input (InputError or SettingsError, mapped in main).
 #include <CLI/CLI.hpp>
 #include <functional>
 

@@ -6,11 +6,12 @@
 #include <memory>
 
 #include "commands.h"
-#include "input_error.h"
+#include "errors.h"
+#include "settings_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"rsec: roadmap sparsification by edge contraction (RSEC), with PRM* generation, the SPANNER "
-               "baseline and evaluation.\nExit codes: 0 success, 1 a check or run failed, 2 bad input."};
+               "baseline and evaluation.\nExit codes: 0 success, 1 a check or run failed or an output could not be written, 2 bad input."};
   app.require_subcommand(1);
   app.fallthrough();  // --threads may follow the subcommand
   int threads = tbb::info::default_concurrency();
@@ -35,9 +36,12 @@ int main(int argc, char** argv) {
   } catch (const rsec::InputError& e) {
     std::fprintf(stderr, "rsec: error: %s\n", e.what());
     return 2;
-  } catch (const std::invalid_argument& e) {
+  } catch (const rsec::SettingsError& e) {
     std::fprintf(stderr, "rsec: error: %s\n", e.what());
     return 2;
+  } catch (const rsec::OutputError& e) {
+    std::fprintf(stderr, "rsec: error: %s\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rsec: failed: %s\n", e.what());
     return 1;

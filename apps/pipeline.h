@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "evaluation.h"
 #include "prm_star.h"
@@ -16,10 +17,20 @@ namespace rsec::app {
 nlohmann::json toJson(const PrmSettings& s);
 nlohmann::json toJson(const RsecSettings& s);
 
-// Loads the scenario a stored roadmap names (or `override`), refusing a
-// scenario whose files hash differently from the roadmap's.
+// What a roadmap file records of the scenario and the stage that made it.
+RoadmapInfo roadmapInfo(const std::string& scenario_as_given, const Scenario& scenario, const std::string& generator,
+                        const std::string& parameters, std::uint64_t seed);
+
+// Loads the scenario a stored roadmap was made for (or `override`): as the
+// user gave it, else its recorded absolute path, else the given path taken
+// relative to the roadmap's directory; the first whose files hash as the
+// roadmap records. InputError naming what was tried otherwise.
 Scenario scenarioOf(const StoredRoadmap& stored, const std::string& roadmap_path,
                     const std::optional<std::string>& override = std::nullopt);
+
+// Before any work: every output can be written as a file (checkOutputTarget)
+// and none of them is one of the inputs. InputError otherwise.
+void checkOutputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs);
 
 nlohmann::json toJson(const RoadmapEvaluation& e);
 nlohmann::json toJson(const Comparison& c);

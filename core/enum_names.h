@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "settings_error.h"
+
 namespace rsec {
 
 template <typename E, std::size_t N>
@@ -19,7 +21,7 @@ std::string nameOf(const NameTable<E, N>& table, E value) {
   return "?";
 }
 
-// Throws std::invalid_argument naming the field and listing the accepted names.
+// Throws SettingsError naming the field and listing the accepted names.
 template <typename E, std::size_t N>
 E parseName(const NameTable<E, N>& table, const std::string& s, const char* field) {
   std::string names;
@@ -27,7 +29,7 @@ E parseName(const NameTable<E, N>& table, const std::string& s, const char* fiel
     if (s == name) return v;
     names += names.empty() ? name : std::string(", ") + name;
   }
-  throw std::invalid_argument(std::string(field) + ": unknown '" + s + "' (one of " + names + ")");
+  throw SettingsError(std::string(field) + ": unknown '" + s + "' (one of " + names + ")");
 }
 
 template <typename E, std::size_t N>

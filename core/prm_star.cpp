@@ -6,7 +6,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "enum_names.h"
 #include "nearest.h"
+#include "settings_error.h"
 
 namespace rsec {
 
@@ -37,27 +39,34 @@ unsigned prmStarK(std::size_t n, int dof) {
 }
 
 void PrmSettings::validate() const {
-  if (vertices < 2) throw std::invalid_argument("vertices: must be at least 2");
-  if (k && *k == 0) throw std::invalid_argument("k: must be at least 1");
-  if (k && radius) throw std::invalid_argument("k, radius: give one of them, not both");
-  if (radius && !(*radius > 0.0)) throw std::invalid_argument("radius: must be positive");
-  if (max_attempts_per_sample == 0) throw std::invalid_argument("max_attempts_per_sample: must be positive");
+  if (vertices < 2) throw SettingsError("vertices: must be at least 2");
+  if (k && *k == 0) throw SettingsError("k: must be at least 1");
+  if (k && radius) throw SettingsError("k, radius: give one of them, not both");
+  if (radius && !(*radius > 0.0)) throw SettingsError("radius: must be positive");
+  if (max_attempts_per_sample == 0) throw SettingsError("max_attempts_per_sample: must be positive");
 }
+
+namespace {
+
+enum class Preset { Normal, Dense, Quick };
+constexpr NameTable<Preset, 3> kPresets{{{Preset::Normal, "normal"}, {Preset::Dense, "dense"}, {Preset::Quick, "quick"}}};
+
+}  // namespace
 
 PrmSettings PrmSettings::preset(const std::string& name) {
   PrmSettings s;
-  if (name == "normal") {
-    s.vertices = 5000;
-  } else if (name == "dense") {
-    s.vertices = 20000;
-    s.k = 110;  // calibrated on cubicles for about 1.2 million edges: see docs/ARCHITECTURE.md
-  } else if (name == "quick") {
-    s.vertices = 1000;
-  } else {
-    throw std::invalid_argument("preset: unknown '" + name + "' (normal, dense, quick)");
+  switch (parseName(kPresets, name, "preset")) {
+    case Preset::Normal: s.vertices = 5000; break;
+    case Preset::Dense:
+      s.vertices = 20000;
+      s.k = 110;  // calibrated on cubicles for about 1.2 million edges: see docs/ARCHITECTURE.md
+      break;
+    case Preset::Quick: s.vertices = 1000; break;
   }
   return s;
 }
+
+std::vector<std::string> PrmSettings::presetNames() { return namesOf(kPresets); }
 
 State sampleValidState(const Scenario& scenario, const LocalPlanner& planner, std::uint64_t seed, std::uint64_t salt,
                        std::uint64_t index, std::size_t max_attempts) {

@@ -32,11 +32,12 @@ struct PrmSettings {
   CertificateMode certificates = CertificateMode::Auto;
 
   unsigned effectiveK() const { return k.value_or(prmStarK(vertices)); }
-  // Throws std::invalid_argument naming the field.
+  // Throws SettingsError naming the field.
   void validate() const;
   // "normal": 5,000 vertices, default k; "dense": 20,000 vertices, k calibrated
   // for about 1.2 million edges on cubicles; "quick": 1,000 vertices.
-  static PrmSettings preset(const std::string& name);
+  static PrmSettings preset(const std::string& name);  // one of presetNames()
+  static std::vector<std::string> presetNames();
 };
 
 struct PrmStats {

@@ -4,6 +4,8 @@
 // linear merges; new vertices get the largest id, so joining one to a
 // neighbour is an append. Ids stay stable (and become sparse) through
 // contractions; compacted() renumbers them densely.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -19,6 +21,10 @@ struct Neighbor {
   VertexId id;
   double weight;  // the space distance between the two ends
 };
+
+// Whether a stored weight is the distance d it should record (within the
+// rounding of another implementation; false for NaN).
+inline bool weightAgrees(double weight, double d) { return std::fabs(d - weight) <= 1e-9 * std::max(1.0, d); }
 
 class Roadmap {
  public:

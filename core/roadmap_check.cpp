@@ -23,7 +23,7 @@ void structure(const Roadmap& g, std::vector<std::string>& problems) {
       if (i > 0 && adj[i - 1].id >= n.id) problems.push_back(edge + ": duplicate or unsorted");
       if (!g.hasEdge(n.id, u)) problems.push_back(edge + ": missing its reverse");
       const double d = SE3Space::distance(g.state(u), g.state(n.id));
-      if (std::fabs(d - n.weight) > 1e-9 * std::max(1.0, d))
+      if (!weightAgrees(n.weight, d))
         problems.push_back(edge + ": weight " + std::to_string(n.weight) + " differs from distance " + std::to_string(d));
     }
     for (VertexId a : g.ancestors(u)) {
@@ -66,7 +66,7 @@ std::vector<std::string> checkRoadmap(const Scenario& scenario, const Roadmap& g
   if (options.drift_bound) {
     perVertex(ids, executor, problems, [&](VertexId v) -> std::string {
       for (VertexId a : g.ancestors(v))
-        if (SE3Space::distance(g.originalState(a), g.state(v)) > *options.drift_bound)
+        if (!(SE3Space::distance(g.originalState(a), g.state(v)) <= *options.drift_bound))  // NaN fails
           return "vertex " + std::to_string(v) + ": drifted beyond the bound from ancestor " + std::to_string(a);
       return {};
     });

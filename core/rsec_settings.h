@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "certificates.h"
 
@@ -13,7 +14,7 @@ enum class ContractionPoint { Random, Midpoint, Endpoint };
 enum class EdgeOrder { DegSum, Fifo, Compressibility, Clearance };
 
 struct RsecSettings {
-  double drift = 0.1;  // drift bound, as a share of the workspace bounding-box diagonal
+  double drift = 0.04;  // drift bound, as a share of the workspace bounding-box diagonal (the paper's middle column)
   ContractionPoint point = ContractionPoint::Random;
   EdgeOrder heuristic = EdgeOrder::DegSum;
   bool reinsert = true;  // retry a failed edge once a contraction changed its endpoints' neighbours
@@ -25,14 +26,17 @@ struct RsecSettings {
   std::optional<double> target_compression;  // stop once size(original)/size(current) reaches it
   std::optional<double> max_seconds;         // stop after this much time
 
-  // Throws std::invalid_argument naming the field.
+  // Throws SettingsError naming the field.
   void validate() const;
 };
 
 std::string toString(ContractionPoint p);
 std::string toString(EdgeOrder h);
-// Throw std::invalid_argument listing the accepted names.
+// Throw SettingsError listing the accepted names.
 ContractionPoint parseContractionPoint(const std::string& s);
 EdgeOrder parseEdgeOrder(const std::string& s);
+// The accepted names, in the tables' order (for the CLI's choices).
+std::vector<std::string> contractionPointNames();
+std::vector<std::string> edgeOrderNames();
 
 }  // namespace rsec

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "random.h"
+#include "settings_error.h"
 
 namespace rsec {
 
@@ -170,14 +171,19 @@ class BoundedDijkstra {
 }  // namespace
 
 void SpannerSettings::validate() const {
-  if (k < 1) throw std::invalid_argument("k: must be at least 1");
-  if (!(stretch >= 1.0) || !std::isfinite(stretch)) throw std::invalid_argument("stretch: must be at least 1");
+  if (k < 1) throw SettingsError("k: must be at least 1");
+  if (!(stretch >= 1.0) || !std::isfinite(stretch)) throw SettingsError("stretch: must be at least 1");
+}
+
+unsigned effectiveSpannerK(unsigned k, std::size_t vertices) {
+  const auto log2_ceil = static_cast<unsigned>(std::ceil(std::log2(std::max<std::size_t>(vertices, 2))));
+  return std::min(k, log2_ceil);
 }
 
 Roadmap baswanaSenSpanner(const Roadmap& input, unsigned k, std::uint64_t seed) {
   SpannerSettings{k, 1.0, seed}.validate();
   const Roadmap g = input.compacted();
-  BaswanaSen bs(g, k, seed);
+  BaswanaSen bs(g, effectiveSpannerK(k, g.vertexCount()), seed);
   const auto keep = bs.run();
   return withEdges(g, bs.edges(), keep);
 }

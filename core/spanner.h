@@ -15,9 +15,14 @@ struct SpannerSettings {
   unsigned k = 2;          // Baswana–Sen: stretch 2k − 1; k = 1 keeps every edge
   double stretch = 3.0;    // greedy: t ≥ 1
   std::uint64_t seed = 1;  // Baswana–Sen's cluster sampling
-  void validate() const;   // throws std::invalid_argument naming the field
+  void validate() const;   // throws SettingsError naming the field
 };
 
+// k beyond ⌈log₂|V|⌉ improves neither bound of Baswana–Sen (O(k·n^{1+1/k})
+// edges, stretch 2k − 1) but costs k − 1 passes over the edges, so it is
+// clamped to that.
+unsigned effectiveSpannerK(unsigned k, std::size_t vertices);
+// Runs with effectiveSpannerK(k, |V|).
 Roadmap baswanaSenSpanner(const Roadmap& g, unsigned k, std::uint64_t seed);
 Roadmap greedySpanner(const Roadmap& g, double stretch);
 

@@ -3,10 +3,12 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
+#include <algorithm>
 #include <filesystem>
 
-#include "input_error.h"
+#include "errors.h"
 
 namespace rsec {
 
@@ -30,6 +32,13 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
   for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], transform, out);
 }
 
+bool hasArea(const TriangleMesh& mesh) {
+  return std::any_of(mesh.triangles.begin(), mesh.triangles.end(), [&](const auto& t) {
+    const auto& v = mesh.vertices;
+    return (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).squaredNorm() > 0;
+  });
+}
+
 }  // namespace
 
 TriangleMesh loadMesh(const std::string& path) {
@@ -44,6 +53,9 @@ TriangleMesh loadMesh(const std::string& path) {
   TriangleMesh mesh;
   collect(*scene, *scene->mRootNode, aiMatrix4x4(), mesh);
   if (mesh.triangles.empty()) throw InputError(path, "", "mesh has no triangles");
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+    if (!mesh.vertices[i].allFinite()) throw InputError(path, "vertex " + std::to_string(i), "not finite");
+  if (!hasArea(mesh)) throw InputError(path, "", "every triangle is degenerate (zero area)");
   return mesh;
 }
 

@@ -2,12 +2,16 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
+#include <optional>
+#include <span>
 #include <vector>
 
 #include "atomic_file.h"
-#include "input_error.h"
+#include "errors.h"
 
 namespace rsec {
 
@@ -85,7 +89,7 @@ class Writer {
     require(attr.ok() && H5Awrite(attr.get(), type, value) >= 0, std::string("cannot write attribute ") + name);
   }
   void require(bool ok, const std::string& what) const {
-    if (!ok) throw InputError(target_, "", what);
+    if (!ok) throw OutputError(target_, what);
   }
 
   std::string target_;
@@ -96,9 +100,21 @@ void appendState(std::vector<double>& out, const State& s) {
   out.insert(out.end(), {s.t.x(), s.t.y(), s.t.z(), s.q.x(), s.q.y(), s.q.z(), s.q.w()});
 }
 
+// Deflate expands at most ~1032:1, so a compressed dataset cannot hold more
+// than this many bytes per stored byte (plus one chunk).
+constexpr hsize_t kMaxInflation = 1100;
+
+struct Shape {
+  hsize_t rows = 0;
+  std::size_t cols = 1;
+};
+
 class Reader {
  public:
-  explicit Reader(const std::string& path) : path_(path), file_(open(path), H5Fclose) {}
+  explicit Reader(const std::string& path) : path_(path), file_(openFile(path), H5Fclose) {}
+  // An HDF5 file image in memory (HDF5's core driver), named `name` in errors.
+  Reader(const std::string& name, std::span<const std::byte> image)
+      : path_(name), file_(openImage(name, image), H5Fclose) {}
 
   std::string stringAttribute(const char* name) const {
     Handle attr = openAttribute(name);
@@ -120,55 +136,160 @@ class Reader {
     return value;
   }
 
-  // Reads a dataset of the given class and element size with `cols` columns
-  // (1: a vector), converting to T.
+  // A dataset of the given class and element size with `cols` columns (1: a
+  // vector), converted to T. Its size is checked against what the file can
+  // hold, and against `rows` when given, before anything is allocated.
   template <typename T>
-  std::vector<T> dataset(const char* name, H5T_class_t cls, std::size_t cols, hid_t memtype) const {
+  std::vector<T> dataset(const char* name, H5T_class_t cls, std::size_t cols, hid_t memtype,
+                         std::optional<hsize_t> rows = std::nullopt) const {
+    const std::string field = std::string("dataset ") + name;
     Handle set(H5Dopen2(file_.get(), name, H5P_DEFAULT), H5Dclose);
-    if (!set.ok()) fail(std::string("dataset ") + name, "missing");
+    if (!set.ok()) fail(field, "missing");
     Handle type(H5Dget_type(set.get()), H5Tclose);
-    if (H5Tget_class(type.get()) != cls || H5Tget_size(type.get()) != sizeof(T))
-      fail(std::string("dataset ") + name, "wrong element type");
-    Handle space(H5Dget_space(set.get()), H5Sclose);
-    const int rank = H5Sget_simple_extent_ndims(space.get());
-    std::array<hsize_t, 2> dims{0, 0};
-    if (rank != (cols == 1 ? 1 : 2) || H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr) < 0 ||
-        (cols != 1 && dims[1] != cols))
-      fail(std::string("dataset ") + name, "wrong shape (expected " + (cols == 1 ? std::string("(n,)") : "(n, " + std::to_string(cols) + ")") + ")");
-    std::vector<T> data(dims[0] * cols);
+    if (H5Tget_class(type.get()) != cls || H5Tget_size(type.get()) != sizeof(T)) fail(field, "wrong element type");
+    const Shape shape = shapeOf(set.get(), field, cols);
+    if (rows && shape.rows != *rows)
+      fail(field, std::to_string(shape.rows) + " rows, expected " + std::to_string(*rows));
+    if (shape.rows > capacity(set.get()) / (cols * sizeof(T)))
+      fail(field, std::to_string(shape.rows) + " rows, more than the file holds (corrupt size)");
+    std::vector<T> data(shape.rows * cols);
     if (!data.empty() && H5Dread(set.get(), memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
-      fail(std::string("dataset ") + name, "unreadable (truncated or corrupt)");
+      fail(field, "unreadable (truncated or corrupt)");
     return data;
   }
 
   [[noreturn]] void fail(const std::string& field, const std::string& what) const {
     throw InputError(path_, field, what);
   }
+  bool has(const char* attribute) const { return H5Aexists(file_.get(), attribute) > 0; }
 
  private:
-  hid_t open(const std::string& path) const {
-    if (!std::filesystem::is_regular_file(path)) throw InputError(path, "", "file not found");
+  static hid_t openFile(const std::string& path) {
+    if (!std::filesystem::is_regular_file(path)) throw InputError(path, "", "file not found or not a regular file");
     if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path, "", "not an HDF5 file (corrupt or truncated?)");
     const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (f < 0) throw InputError(path, "", "cannot open as HDF5 (corrupt or truncated?)");
+    return f;
+  }
+  static hid_t openImage(const std::string& name, std::span<const std::byte> image) {
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    const bool ok = !image.empty() && H5Pset_fapl_core(fapl.get(), image.size(), false) >= 0 &&
+                    H5Pset_file_image(fapl.get(), const_cast<std::byte*>(image.data()), image.size()) >= 0;
+    const hid_t f = ok ? H5Fopen(name.c_str(), H5F_ACC_RDONLY, fapl.get()) : -1;
+    if (f < 0) throw InputError(name, "", "cannot open as HDF5 (corrupt or truncated?)");
     return f;
   }
   Handle openAttribute(const char* name) const {
     if (H5Aexists(file_.get(), name) <= 0) fail(std::string("attribute ") + name, "missing");
     return Handle(H5Aopen(file_.get(), name, H5P_DEFAULT), H5Aclose);
   }
+  Shape shapeOf(hid_t set, const std::string& field, std::size_t cols) const {
+    Handle space(H5Dget_space(set), H5Sclose);
+    const int rank = H5Sget_simple_extent_ndims(space.get());
+    std::array<hsize_t, 2> dims{0, 0};
+    if (rank != (cols == 1 ? 1 : 2) || H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr) < 0 ||
+        (cols != 1 && dims[1] != cols))
+      fail(field, "wrong shape (expected " + (cols == 1 ? std::string("(n,)") : "(n, " + std::to_string(cols) + ")") + ")");
+    return {dims[0], cols};
+  }
+  // The most bytes a dataset's stored data can expand to.
+  hsize_t capacity(hid_t set) const {
+    hsize_t file_bytes = 0;
+    H5Fget_filesize(file_.get(), &file_bytes);
+    Handle plist(H5Dget_create_plist(set), H5Pclose);
+    if (H5Pget_layout(plist.get()) != H5D_CHUNKED) return file_bytes;
+    std::array<hsize_t, 2> chunk{1, 1};
+    const int rank = H5Pget_chunk(plist.get(), 2, chunk.data());
+    const hsize_t chunk_elems = rank == 2 ? chunk[0] * chunk[1] : chunk[0];
+    return H5Dget_storage_size(set) * kMaxInflation + chunk_elems * 8;
+  }
 
   std::string path_;
   Handle file_;
 };
 
-std::vector<State> statesFrom(const std::vector<double>& rows) {
+std::vector<State> statesFrom(const Reader& r, const char* field, const std::vector<double>& rows) {
   std::vector<State> out(rows.size() / 7);
   for (std::size_t i = 0; i < out.size(); ++i) {
-    const double* r = &rows[7 * i];
-    out[i].t = {r[0], r[1], r[2]};
-    out[i].q = Eigen::Quaterniond(r[6], r[3], r[4], r[5]);
+    const double* x = &rows[7 * i];
+    if (!std::all_of(x, x + 7, [](double c) { return std::isfinite(c); }))
+      r.fail(field, "row " + std::to_string(i) + " is not finite");
+    out[i].t = {x[0], x[1], x[2]};
+    out[i].q = Eigen::Quaterniond(x[6], x[3], x[4], x[5]);
+    if (std::fabs(out[i].q.norm() - 1.0) > 1e-6) r.fail(field, "row " + std::to_string(i) + ": quaternion not of unit norm");
   }
+  return out;
+}
+
+// Ancestor lists: offsets start at 0, never go down and end at the list's
+// size (all checked before any slicing); each list is strictly increasing
+// and in range, and together they partition the originals.
+std::vector<std::vector<VertexId>> ancestorsFrom(const Reader& r, const std::vector<std::uint64_t>& offsets,
+                                                 const std::vector<std::uint32_t>& ancestors, std::size_t originals) {
+  const char* field = "dataset provenance/offsets";
+  if (offsets.front() != 0 || offsets.back() != ancestors.size())
+    r.fail(field, "must start at 0 and end at the length of provenance/ancestors");
+  for (std::size_t v = 0; v + 1 < offsets.size(); ++v)
+    if (offsets[v + 1] < offsets[v]) r.fail(field, "decreases at row " + std::to_string(v + 1));
+  if (ancestors.size() != originals)
+    r.fail("dataset provenance/ancestors", "must list each of the " + std::to_string(originals) + " original vertices once");
+  std::vector<bool> seen(originals, false);
+  std::vector<std::vector<VertexId>> out(offsets.size() - 1);
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    out[v].assign(ancestors.begin() + static_cast<std::ptrdiff_t>(offsets[v]),
+                  ancestors.begin() + static_cast<std::ptrdiff_t>(offsets[v + 1]));
+    for (std::size_t i = 0; i < out[v].size(); ++i) {
+      const VertexId a = out[v][i];
+      if (a >= originals || seen[a] || (i > 0 && out[v][i - 1] >= a))
+        r.fail("dataset provenance/ancestors", "vertex " + std::to_string(v) + ": ancestors out of range, repeated or unsorted");
+      seen[a] = true;
+    }
+  }
+  return out;
+}
+
+void addEdges(const Reader& r, Roadmap& g, const std::vector<std::uint32_t>& edges, const std::vector<double>& weights) {
+  for (std::size_t e = 0; e < weights.size(); ++e) {
+    const VertexId u = edges[2 * e], v = edges[2 * e + 1];
+    const std::string row = "row " + std::to_string(e);
+    if (u >= g.idBound() || v >= g.idBound()) r.fail("dataset edges", row + ": endpoint out of range");
+    if (u >= v || (e > 0 && std::pair(edges[2 * e - 2], edges[2 * e - 1]) >= std::pair(u, v)))
+      r.fail("dataset edges", row + ": rows must be (u, v) with u < v, sorted and distinct");
+    if (!weightAgrees(weights[e], SE3Space::distance(g.state(u), g.state(v))))
+      r.fail("dataset weights", row + ": weight " + std::to_string(weights[e]) + " is not the distance of its endpoints");
+    g.addEdge(u, v, weights[e]);
+  }
+}
+
+StoredRoadmap readRoadmap(const Reader& r) {
+  if (r.stringAttribute("format") != kRoadmapFormat) r.fail("attribute format", "not an rsec roadmap");
+  if (r.integerAttribute("format_version") != kRoadmapFormatVersion)
+    r.fail("attribute format_version", "unsupported version (this rsec reads " + std::to_string(kRoadmapFormatVersion) + ")");
+  if (r.stringAttribute("state_space") != "SE3") r.fail("attribute state_space", "only SE3 is supported");
+  StoredRoadmap out;
+  out.info = {r.stringAttribute("scenario"), r.integerAttribute("scenario_hash"), r.stringAttribute("generator"),
+              r.stringAttribute("parameters"), r.integerAttribute("seed"), r.stringAttribute("rsec_version"),
+              r.has("scenario_path") ? r.stringAttribute("scenario_path") : ""};
+  if (std::ranges::find(kGenerators, out.info.generator) == kGenerators.end())
+    r.fail("attribute generator", "unknown '" + out.info.generator + "'");
+
+  const auto states = statesFrom(r, "dataset states", r.dataset<double>("states", H5T_FLOAT, 7, H5T_NATIVE_DOUBLE));
+  const auto edges = r.dataset<std::uint32_t>("edges", H5T_INTEGER, 2, H5T_NATIVE_UINT32);
+  const auto weights = r.dataset<double>("weights", H5T_FLOAT, 1, H5T_NATIVE_DOUBLE, edges.size() / 2);
+  const auto offsets =
+      r.dataset<std::uint64_t>("provenance/offsets", H5T_INTEGER, 1, H5T_NATIVE_UINT64, states.size() + 1);
+  const auto ancestors = r.dataset<std::uint32_t>("provenance/ancestors", H5T_INTEGER, 1, H5T_NATIVE_UINT32);
+  auto originals = statesFrom(r, "dataset provenance/original_states",
+                              r.dataset<double>("provenance/original_states", H5T_FLOAT, 7, H5T_NATIVE_DOUBLE));
+  auto lists = ancestorsFrom(r, offsets, ancestors, originals.size());
+  if (out.info.generator == "prm_star")
+    for (std::size_t v = 0; v < lists.size(); ++v)
+      if (lists[v] != std::vector<VertexId>{static_cast<VertexId>(v)})
+        r.fail("attribute generator", "prm_star, but vertex " + std::to_string(v) + " is not its own single ancestor");
+  Roadmap& g = out.roadmap;
+  for (std::size_t v = 0; v < states.size(); ++v) g.addVertex(states[v], std::move(lists[v]));
+  g.setOriginals(std::move(originals));
+  addEdges(r, g, edges, weights);
   return out;
 }
 
@@ -203,6 +324,7 @@ void saveRoadmap(const std::string& path, const Roadmap& input, const RoadmapInf
     w.attribute("parameters", info.parameters);
     w.attribute("seed", info.seed);
     w.attribute("rsec_version", info.rsec_version);
+    w.attribute("scenario_path", info.scenario_path);
     w.dataset("states", H5T_IEEE_F64LE, states, 7);
     w.dataset("edges", H5T_STD_U32LE, edges, 2);
     w.dataset("weights", H5T_IEEE_F64LE, weights, 1);
@@ -216,41 +338,12 @@ void saveRoadmap(const std::string& path, const Roadmap& input, const RoadmapInf
 
 StoredRoadmap loadRoadmap(const std::string& path) {
   silenceHdf5();
-  const Reader r(path);
-  if (r.stringAttribute("format") != kRoadmapFormat) r.fail("attribute format", "not an rsec roadmap");
-  if (r.integerAttribute("format_version") != kRoadmapFormatVersion)
-    r.fail("attribute format_version", "unsupported version (this rsec reads " + std::to_string(kRoadmapFormatVersion) + ")");
-  if (r.stringAttribute("state_space") != "SE3") r.fail("attribute state_space", "only SE3 is supported");
-  StoredRoadmap out;
-  out.info = {r.stringAttribute("scenario"), r.integerAttribute("scenario_hash"), r.stringAttribute("generator"),
-              r.stringAttribute("parameters"), r.integerAttribute("seed"), r.stringAttribute("rsec_version")};
+  return readRoadmap(Reader(path));
+}
 
-  const auto states = statesFrom(r.dataset<double>("states", H5T_FLOAT, 7, H5T_NATIVE_DOUBLE));
-  const auto edges = r.dataset<std::uint32_t>("edges", H5T_INTEGER, 2, H5T_NATIVE_UINT32);
-  const auto weights = r.dataset<double>("weights", H5T_FLOAT, 1, H5T_NATIVE_DOUBLE);
-  const auto offsets = r.dataset<std::uint64_t>("provenance/offsets", H5T_INTEGER, 1, H5T_NATIVE_UINT64);
-  const auto ancestors = r.dataset<std::uint32_t>("provenance/ancestors", H5T_INTEGER, 1, H5T_NATIVE_UINT32);
-  auto originals = statesFrom(r.dataset<double>("provenance/original_states", H5T_FLOAT, 7, H5T_NATIVE_DOUBLE));
-
-  if (weights.size() * 2 != edges.size()) r.fail("dataset weights", "length differs from the number of edges");
-  if (offsets.size() != states.size() + 1 || offsets.front() != 0 || offsets.back() != ancestors.size())
-    r.fail("dataset provenance/offsets", "does not match states and ancestors");
-  Roadmap& g = out.roadmap;
-  for (std::size_t v = 0; v < states.size(); ++v) {
-    if (offsets[v + 1] < offsets[v]) r.fail("dataset provenance/offsets", "not increasing");
-    std::vector<VertexId> anc(ancestors.begin() + static_cast<std::ptrdiff_t>(offsets[v]),
-                              ancestors.begin() + static_cast<std::ptrdiff_t>(offsets[v + 1]));
-    for (VertexId a : anc)
-      if (a >= originals.size()) r.fail("dataset provenance/ancestors", "ancestor id out of range");
-    g.addVertex(states[v], std::move(anc));
-  }
-  g.setOriginals(std::move(originals));
-  for (std::size_t e = 0; e < weights.size(); ++e) {
-    const VertexId u = edges[2 * e], v = edges[2 * e + 1];
-    if (u >= states.size() || v >= states.size()) r.fail("dataset edges", "endpoint out of range at row " + std::to_string(e));
-    if (!g.addEdge(u, v, weights[e])) r.fail("dataset edges", "self-loop or duplicate edge at row " + std::to_string(e));
-  }
-  return out;
+StoredRoadmap loadRoadmapImage(const std::string& name, std::span<const std::byte> image) {
+  silenceHdf5();
+  return readRoadmap(Reader(name, image));
 }
 
 }  // namespace rsec

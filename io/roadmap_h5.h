@@ -2,7 +2,10 @@
 // Roadmaps in HDF5, schema in docs/FORMAT.md. Writes are atomic; reads check
 // the format, the shapes and types of every dataset and every index range, so
 // a corrupt or foreign file is an InputError, never a crash.
+#include <array>
+#include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 
 #include "roadmap.h"
@@ -10,12 +13,13 @@
 namespace rsec {
 
 struct RoadmapInfo {
-  std::string scenario;             // scenario name
+  std::string scenario;             // as the user gave it: a built-in name or a .cfg path
   std::uint64_t scenario_hash = 0;  // of the .cfg and its meshes
-  std::string generator;            // "prm_star", "rsec", "spanner", "greedy_spanner"
+  std::string generator;            // one of kGenerators
   std::string parameters = "{}";    // JSON text of the settings that made it
   std::uint64_t seed = 0;
   std::string rsec_version = RSEC_VERSION;
+  std::string scenario_path;        // the .cfg, absolute (empty in files of rsec 0.1.0)
 };
 
 struct StoredRoadmap {
@@ -24,10 +28,16 @@ struct StoredRoadmap {
 };
 
 inline constexpr const char* kRoadmapFormat = "rsec-roadmap";
+// The `generator` attribute's values; a prm_star roadmap's vertices are its
+// originals (each its own single ancestor).
+inline constexpr std::array<const char*, 4> kGenerators{"prm_star", "rsec", "spanner", "greedy_spanner"};
 inline constexpr int kRoadmapFormatVersion = 1;
 
 // Compacts the ids; writes to a temporary file and renames it into place.
 void saveRoadmap(const std::string& path, const Roadmap& g, const RoadmapInfo& info);
 StoredRoadmap loadRoadmap(const std::string& path);
+// The same from an HDF5 file image in memory (the fuzzer's entry); `name`
+// stands for the file in errors.
+StoredRoadmap loadRoadmapImage(const std::string& name, std::span<const std::byte> image);
 
 }  // namespace rsec

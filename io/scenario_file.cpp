@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "input_error.h"
+#include "errors.h"
 #include "mesh_loader.h"
 
 namespace rsec {
@@ -23,6 +23,7 @@ std::string trim(const std::string& s) {
 }
 
 std::string readFile(const std::string& path) {
+  if (!fs::is_regular_file(path)) throw InputError(path, "", fs::exists(path) ? "not a regular file" : "file not found");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open file");
   std::ostringstream ss;
@@ -30,24 +31,32 @@ std::string readFile(const std::string& path) {
   return ss.str();
 }
 
-// The keys of [problem]; other sections are skipped.
+// The keys of [problem]; other sections are skipped. A repeated key or a
+// second [problem] is refused: which one OMPL.app would use is not obvious.
 std::map<std::string, std::string> problemSection(const std::string& path) {
   std::istringstream in(readFile(path));
   std::map<std::string, std::string> keys;
+  std::map<std::string, int> key_line;
   std::string line, section;
   bool seen = false;
   for (int number = 1; std::getline(in, line); ++number) {
+    const std::string where = "line " + std::to_string(number);
     line = trim(line);
     if (line.empty() || line[0] == '#' || line[0] == ';') continue;
     if (line.front() == '[') {
-      if (line.back() != ']') throw InputError(path, "line " + std::to_string(number), "malformed section header");
+      if (line.back() != ']') throw InputError(path, where, "malformed section header");
       section = trim(line.substr(1, line.size() - 2));
+      if (section == "problem" && seen) throw InputError(path, where, "a second [problem] section");
       seen = seen || section == "problem";
       continue;
     }
     const auto eq = line.find('=');
-    if (eq == std::string::npos) throw InputError(path, "line " + std::to_string(number), "expected key=value");
-    if (section == "problem") keys[trim(line.substr(0, eq))] = trim(line.substr(eq + 1));
+    if (eq == std::string::npos) throw InputError(path, where, "expected key=value");
+    if (section != "problem") continue;
+    const std::string key = trim(line.substr(0, eq));
+    if (const auto [it, fresh] = key_line.emplace(key, number); !fresh)
+      throw InputError(path, key, "set twice (lines " + std::to_string(it->second) + " and " + std::to_string(number) + ")");
+    keys[key] = trim(line.substr(eq + 1));
   }
   if (!seen) throw InputError(path, "[problem]", "section missing");
   return keys;
@@ -104,6 +113,19 @@ std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h) {
 
 }  // namespace
 
+namespace {
+
+// A mesh's errors name the .cfg and its key as well as the mesh file.
+TriangleMesh meshOf(const ScenarioFile& f, const char* key, const std::string& mesh) {
+  try {
+    return loadMesh(mesh);
+  } catch (const InputError& e) {
+    throw InputError(f.path, key, e.what());
+  }
+}
+
+}  // namespace
+
 ScenarioFile parseScenarioFile(const std::string& path) {
   const Keys keys(path, problemSection(path));
   ScenarioFile f;
@@ -120,7 +142,10 @@ ScenarioFile parseScenarioFile(const std::string& path) {
     f.volume.max[i] = keys.number("volume.max." + axis);
     if (!(f.volume.max[i] > f.volume.min[i]))
       throw InputError(path, "volume.max." + axis, "empty or inverted volume (max must exceed min)");
+    if (!std::isfinite(f.volume.max[i] - f.volume.min[i]))
+      throw InputError(path, "volume.min." + axis + ", volume.max." + axis, "extent overflows (not finite)");
   }
+  if (!std::isfinite(f.volume.diagonal())) throw InputError(path, "volume", "diagonal overflows (not finite)");
   return f;
 }
 
@@ -133,8 +158,8 @@ std::string resolveScenarioPath(const std::string& name_or_path) {
 
 Scenario loadScenario(const std::string& name_or_path, EndpointCheck check) {
   const ScenarioFile f = parseScenarioFile(resolveScenarioPath(name_or_path));
-  TriangleMesh robot = loadMesh(f.robot_mesh);
-  const TriangleMesh world = loadMesh(f.world_mesh);
+  TriangleMesh robot = meshOf(f, "robot", f.robot_mesh);
+  const TriangleMesh world = meshOf(f, "world", f.world_mesh);
   robot.translate(-robot.vertexMean());  // as OMPL.app: a state places the robot's vertex mean
   Scenario s{f.name,
              f.path,

@@ -6,8 +6,8 @@
 namespace rsec::app {
 namespace {
 
-Row denseOriginal() {
-  Row r;
+JobResult denseOriginal() {
+  JobResult r;
   r.setting = "dense", r.scenario = "cubicles", r.kind = "original";
   r.vertices = r.original_vertices = 20000, r.edges = r.original_edges = 1203164;
   r.sparsify_seconds = 313.1428908, r.collision_checks = 83481589, r.connectivity = 1, r.original_length = 377.87;
@@ -21,10 +21,10 @@ TEST(BatchTables, CsvKeepsLargeCountsExact) {
 }
 
 TEST(BatchTables, TableOneMarksMissingDriftsAndCountsRuns) {
-  Row rsec = denseOriginal();
+  JobResult rsec = denseOriginal();
   rsec.kind = "rsec", rsec.heuristic = "deg_sum", rsec.drift = 0.1, rsec.vertices = 299, rsec.edges = 3300;
   rsec.compression = 318.92, rsec.degradation = 1.078;
-  Row other = rsec;
+  JobResult other = rsec;
   other.scenario = "easy", other.drift = 0.2;
   const std::string text = tableOne({{{}, denseOriginal()}, {{}, rsec}, {{}, other}}, "dense", "deg_sum");
   EXPECT_NE(text.find("| cubicles | average path length | 377.9 | 107.8% | - |"), std::string::npos) << text;
@@ -34,7 +34,7 @@ TEST(BatchTables, TableOneMarksMissingDriftsAndCountsRuns) {
 }
 
 TEST(BatchTables, TableTwoPutsNormalFirstAndMarksMissingSettings) {
-  Row normal = denseOriginal();
+  JobResult normal = denseOriginal();
   normal.setting = "normal", normal.scenario = "easy";
   const std::string text = tableTwo({{{}, denseOriginal()}, {{}, normal}}, 0.16);
   EXPECT_NE(text.find("| scenario | normal PRM* | normal RSEC | dense PRM* | dense RSEC |"), std::string::npos) << text;

@@ -66,6 +66,19 @@ TEST(Batch, QuickGridProducesSaneTablesAndResumes) {
   EXPECT_NE(log.find("0 jobs run, 5 results"), std::string::npos) << log;
   ASSERT_EQ(run(args + " --dry-run", &log), 0);
   EXPECT_NE(log.find("5 jobs, 0 to do"), std::string::npos) << log;
+
+  // A truncated job file is not a result: the report says it skipped it, the
+  // dry run counts it as to do, and a rerun redoes it.
+  const std::string job = out + "/quick-n300/jobs/easy-run0-rsec-deg_sum-d0.1.json";
+  const std::string whole = rsec::test::readText(job);
+  std::ofstream(job) << whole.substr(0, whole.size() / 2);
+  EXPECT_EQ(run(args + " --report-only", &log), 1) << log;
+  EXPECT_NE(log.find("4 results"), std::string::npos) << log;
+  EXPECT_NE(log.find("skipped " + job), std::string::npos) << log;
+  ASSERT_EQ(run(args + " --dry-run", &log), 0);
+  EXPECT_NE(log.find("5 jobs, 1 to do"), std::string::npos) << log;
+  ASSERT_EQ(run(args, &log), 0) << log;
+  EXPECT_NE(log.find("1 jobs run, 5 results"), std::string::npos) << log;
 }
 
 TEST(Batch, QuickKeepsWhatTheUserGave) {

@@ -48,7 +48,7 @@ TEST_F(Cli, ScenarioInfoReportsTheBuiltins) {
   EXPECT_TRUE(contains(r.output, "checks/s"));
   const Result missing = rsec("scenario info " + dir.file("nope.cfg"));
   EXPECT_EQ(missing.code, 2);
-  EXPECT_TRUE(contains(missing.output, "nope.cfg: cannot open file"));
+  EXPECT_TRUE(contains(missing.output, "nope.cfg: file not found")) << missing.output;
 }
 
 TEST_F(Cli, GenerateSparsifyCheckPipeline) {
@@ -105,6 +105,35 @@ TEST_F(Cli, CorruptRoadmapIsAClearError) {
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(contains(r.output, "bad.h5: not an HDF5 file")) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir.file("out.h5")));
+}
+
+TEST_F(Cli, OutputsNeverReplaceInputsDirectoriesOrDevices) {
+  const std::string prm = dir.file("easy.h5");
+  ASSERT_EQ(rsec("generate -s easy -n 100 -q -o " + prm).code, 0);
+  const std::string before = rsec::test::readText(prm);
+  std::filesystem::create_directory(dir.file("sub"));
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"sparsify " + prm + " -o " + prm, "is also an input of this command"},
+      {"evaluate --original " + prm + " --queries 2 --connectivity 2 --json " + prm, "is also an input of this command"},
+      {"sparsify " + prm + " -o " + dir.file("sub"), "exists and is not a regular file"},
+      {"sparsify " + prm + " -o " + dir.file("sub") + "/", "an output must be a file name"},
+      {"sparsify " + prm + " -o " + dir.file("none/x.h5"), "does not exist"},
+      {"generate -s easy -n 100 -o /dev/null", "exists and is not a regular file"}};
+  for (const auto& [args, expected] : cases) {
+    const Result r = rsec(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, expected)) << args << "\n" << r.output;
+  }
+  EXPECT_EQ(rsec::test::readText(prm), before);
+  EXPECT_TRUE(std::filesystem::is_directory(dir.file("sub")));
+}
+
+TEST_F(Cli, ASpannerKBeyondLogVIsClamped) {
+  const std::string prm = dir.file("easy.h5"), out = dir.file("sp.h5");
+  ASSERT_EQ(rsec("generate -s easy -n 100 -q -o " + prm).code, 0);
+  const Result r = rsec("sparsify " + prm + " -o " + out + " --method spanner --k 100000");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "--k 100000 is clamped to 7")) << r.output;
 }
 
 }  // namespace

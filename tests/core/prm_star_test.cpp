@@ -1,6 +1,7 @@
 // Serial PRM* on a small world: the reference the parallel builder must match.
 #include <gtest/gtest.h>
 
+#include "settings_error.h"
 #include "prm_star.h"
 #include "roadmap_check.h"
 #include "worlds.h"
@@ -64,14 +65,14 @@ TEST(PrmStar, SameSeedSameRoadmapOtherSeedOther) {
 TEST(PrmSettings, RejectsNonsense) {
   PrmSettings s;
   s.vertices = 1;
-  EXPECT_THROW(s.validate(), std::invalid_argument);
+  EXPECT_THROW(s.validate(), SettingsError);
   s = {};
   s.k = 0;
-  EXPECT_THROW(s.validate(), std::invalid_argument);
+  EXPECT_THROW(s.validate(), SettingsError);
   s = {};
   s.radius = -1;
-  EXPECT_THROW(s.validate(), std::invalid_argument);
-  EXPECT_THROW(PrmSettings::preset("huge"), std::invalid_argument);
+  EXPECT_THROW(s.validate(), SettingsError);
+  EXPECT_THROW(PrmSettings::preset("huge"), SettingsError);
 }
 
 }  // namespace

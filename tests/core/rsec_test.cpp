@@ -1,6 +1,7 @@
 // RSEC: the primitives on hand-made cases, and the guarantees on PRM* roadmaps.
 #include <gtest/gtest.h>
 
+#include "settings_error.h"
 #include "prm_star.h"
 #include "roadmap_check.h"
 #include "rsec.h"
@@ -175,13 +176,13 @@ TEST_F(RsecOnPrm, StopsAtTheTargetCompression) {
 TEST(RsecSettings, RejectsNonsenseAndParsesNames) {
   RsecSettings s;
   s.drift = -0.1;
-  EXPECT_THROW(s.validate(), std::invalid_argument);
+  EXPECT_THROW(s.validate(), SettingsError);
   s.drift = 0.1;
   s.target_compression = 0.5;
-  EXPECT_THROW(s.validate(), std::invalid_argument);
+  EXPECT_THROW(s.validate(), SettingsError);
   EXPECT_EQ(parseEdgeOrder("compressibility"), EdgeOrder::Compressibility);
   EXPECT_EQ(toString(ContractionPoint::Endpoint), "endpoint");
-  EXPECT_THROW(parseContractionPoint("centre"), std::invalid_argument);
+  EXPECT_THROW(parseContractionPoint("centre"), SettingsError);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <limits>
 
+#include "settings_error.h"
 #include "roadmap_check.h"
 #include "spanner.h"
 #include "worlds.h"
@@ -90,8 +91,8 @@ TEST(GreedySpanner, StretchBoundHoldsAndSizeShrinksWithT) {
 }
 
 TEST(SpannerSettings, RejectsNonsense) {
-  EXPECT_THROW(baswanaSenSpanner(Roadmap{}, 0, 1), std::invalid_argument);
-  EXPECT_THROW(greedySpanner(Roadmap{}, 0.5), std::invalid_argument);
+  EXPECT_THROW(baswanaSenSpanner(Roadmap{}, 0, 1), SettingsError);
+  EXPECT_THROW(greedySpanner(Roadmap{}, 0.5), SettingsError);
 }
 
 }  // namespace

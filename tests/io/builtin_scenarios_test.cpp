@@ -8,7 +8,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "input_error.h"
+#include "errors.h"
 #include "ompl_bridge.h"
 #include "scenario_file.h"
 

@@ -1,7 +1,7 @@
 // Meshes through assimp: node transforms are applied, as OMPL.app does.
 #include <gtest/gtest.h>
 
-#include "input_error.h"
+#include "errors.h"
 #include "mesh_loader.h"
 #include "worlds.h"
 

@@ -4,8 +4,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <limits>
+#include <span>
 
-#include "input_error.h"
+#include "errors.h"
 #include "roadmap_h5.h"
 #include "worlds.h"
 
@@ -26,12 +29,7 @@ Roadmap sample() {
   return g;
 }
 
-const RoadmapInfo kInfo{"cubicles", 123456789, "rsec", R"({"drift":0.4})", 7, RSEC_VERSION};
-
-std::string bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+const RoadmapInfo kInfo{"cubicles", 123456789, "rsec", R"({"drift":0.4})", 7, RSEC_VERSION, "/data/cubicles.cfg"};
 
 TEST(RoadmapH5, RoundTripIsExact) {
   test::TempDir dir;
@@ -52,7 +50,7 @@ TEST(RoadmapH5, RoundTripIsExact) {
   }
   EXPECT_EQ(loaded.roadmap.originalCount(), 6u);
   saveRoadmap(dir.file("b.h5"), loaded.roadmap, loaded.info);
-  EXPECT_EQ(bytes(dir.file("a.h5")), bytes(dir.file("b.h5")));
+  EXPECT_EQ(test::readText(dir.file("a.h5")), test::readText(dir.file("b.h5")));
 }
 
 TEST(RoadmapH5, LargeRoadmapsAreChunkedAndCompressed) {
@@ -81,7 +79,7 @@ std::string loadError(const std::string& path) {
 TEST(RoadmapH5, TruncatedGarbageAndForeignFilesAreRefused) {
   test::TempDir dir;
   saveRoadmap(dir.file("a.h5"), sample(), kInfo);
-  const std::string good = bytes(dir.file("a.h5"));
+  const std::string good = test::readText(dir.file("a.h5"));
   dir.write("half.h5", good.substr(0, good.size() / 2));
   EXPECT_NE(loadError(dir.file("half.h5")).find("half.h5"), std::string::npos);
   dir.write("junk.h5", "definitely not hdf5");
@@ -103,7 +101,8 @@ TEST(RoadmapH5, OutOfRangeEdgesAndWrongShapesAreRefused) {
     H5Dclose(d);
     H5Fclose(f);
   }
-  EXPECT_NE(loadError(dir.file("a.h5")).find("dataset edges: endpoint out of range"), std::string::npos);
+  EXPECT_NE(loadError(dir.file("a.h5")).find("dataset edges: row 0: endpoint out of range"), std::string::npos)
+      << loadError(dir.file("a.h5"));
   saveRoadmap(dir.file("b.h5"), sample(), kInfo);
   {
     const hid_t f = H5Fopen(dir.file("b.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
@@ -116,6 +115,136 @@ TEST(RoadmapH5, OutOfRangeEdgesAndWrongShapesAreRefused) {
     H5Fclose(f);
   }
   EXPECT_NE(loadError(dir.file("b.h5")).find("dataset weights: wrong shape"), std::string::npos);
+}
+
+// Replaces a dataset of a saved roadmap by `data` (rows of `cols`), as a
+// hostile or broken writer would leave it.
+template <typename T>
+void replaceDataset(const std::string& file, const char* name, hid_t type, const std::vector<T>& data, hsize_t cols) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  H5Ldelete(f, name, H5P_DEFAULT);
+  const hsize_t dims[2] = {data.size() / cols, cols};
+  const hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
+  const hid_t d = H5Dcreate2(f, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+  H5Dclose(d);
+  H5Sclose(space);
+  H5Fclose(f);
+}
+
+template <typename T>
+std::vector<T> readDataset(const std::string& file, const char* name, hid_t type) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+  const hid_t space = H5Dget_space(d);
+  std::vector<T> out(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+  H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
+  H5Sclose(space);
+  H5Dclose(d);
+  H5Fclose(f);
+  return out;
+}
+
+// Saves the sample, lets `corrupt` change one dataset, and returns the load error.
+template <typename T>
+std::string errorAfter(const char* name, hid_t type, hsize_t cols, const std::function<void(std::vector<T>&)>& corrupt,
+                       const RoadmapInfo& info = kInfo) {
+  test::TempDir dir;
+  const std::string file = dir.file("a.h5");
+  saveRoadmap(file, sample(), info);
+  auto data = readDataset<T>(file, name, type);
+  corrupt(data);
+  replaceDataset(file, name, type, data, cols);
+  return loadError(file);
+}
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+TEST(RoadmapH5, OffsetsAreCheckedBeforeAnySlicing) {
+  // Found by mutation: one large offset, then a smaller one (a crash before).
+  const auto e = errorAfter<std::uint64_t>("provenance/offsets", H5T_NATIVE_UINT64, 1,
+                                           [](auto& o) { o[1] = 1'000'000'000; });
+  EXPECT_NE(e.find("dataset provenance/offsets: decreases at row 2"), std::string::npos) << e;
+  const auto last = errorAfter<std::uint64_t>("provenance/offsets", H5T_NATIVE_UINT64, 1, [](auto& o) { o.back() += 9; });
+  EXPECT_NE(last.find("dataset provenance/offsets"), std::string::npos) << last;
+}
+
+TEST(RoadmapH5, WeightsMustBeTheDistancesOfTheirEndpoints) {
+  for (double bad : {-5.0, kNaN, std::numeric_limits<double>::infinity(), 1e3}) {
+    const auto e = errorAfter<double>("weights", H5T_NATIVE_DOUBLE, 1, [&](auto& w) { w[0] = bad; });
+    EXPECT_NE(e.find("dataset weights: row 0: weight"), std::string::npos) << bad << ": " << e;
+  }
+}
+
+TEST(RoadmapH5, NonFiniteOrNonUnitStatesAreRefused) {
+  const auto state = errorAfter<double>("states", H5T_NATIVE_DOUBLE, 7, [](auto& s) { s[7 + 2] = kNaN; });
+  EXPECT_NE(state.find("dataset states: row 1 is not finite"), std::string::npos) << state;
+  const auto original =
+      errorAfter<double>("provenance/original_states", H5T_NATIVE_DOUBLE, 7, [](auto& s) { s[0] = kNaN; });
+  EXPECT_NE(original.find("dataset provenance/original_states: row 0 is not finite"), std::string::npos) << original;
+  const auto rotation = errorAfter<double>("states", H5T_NATIVE_DOUBLE, 7, [](auto& s) { s[6] *= 2; });
+  EXPECT_NE(rotation.find("quaternion not of unit norm"), std::string::npos) << rotation;
+}
+
+TEST(RoadmapH5, EdgesMustBeSortedPairsWithTheSmallerEndFirst) {
+  const auto flipped = errorAfter<std::uint32_t>("edges", H5T_NATIVE_UINT32, 2, [](auto& e) { std::swap(e[0], e[1]); });
+  EXPECT_NE(flipped.find("dataset edges: row 0: rows must be (u, v) with u < v"), std::string::npos) << flipped;
+  const auto repeated = errorAfter<std::uint32_t>("edges", H5T_NATIVE_UINT32, 2, [](auto& e) {
+    e[2] = e[0];
+    e[3] = e[1];
+  });
+  EXPECT_NE(repeated.find("row 1: rows must be (u, v) with u < v, sorted and distinct"), std::string::npos) << repeated;
+}
+
+TEST(RoadmapH5, AncestorsMustPartitionTheOriginalsInOrder) {
+  // The sample's last vertex is the contraction, with ancestors {1, 2}.
+  const auto unsorted =
+      errorAfter<std::uint32_t>("provenance/ancestors", H5T_NATIVE_UINT32, 1, [](auto& a) { std::swap(a[4], a[5]); });
+  EXPECT_NE(unsorted.find("dataset provenance/ancestors: vertex 4"), std::string::npos) << unsorted;
+  const auto repeated =
+      errorAfter<std::uint32_t>("provenance/ancestors", H5T_NATIVE_UINT32, 1, [](auto& a) { a[4] = a[0]; });
+  EXPECT_NE(repeated.find("vertex 4"), std::string::npos) << repeated;
+}
+
+TEST(RoadmapH5, TheGeneratorMustBeKnownAndFitTheProvenance) {
+  test::TempDir dir;
+  RoadmapInfo info = kInfo;
+  info.generator = "magic";
+  saveRoadmap(dir.file("magic.h5"), sample(), info);
+  EXPECT_NE(loadError(dir.file("magic.h5")).find("attribute generator: unknown 'magic'"), std::string::npos);
+  info.generator = "prm_star";  // an RSEC result relabelled
+  saveRoadmap(dir.file("relabelled.h5"), sample(), info);
+  EXPECT_NE(loadError(dir.file("relabelled.h5")).find("attribute generator: prm_star"), std::string::npos);
+}
+
+TEST(RoadmapH5, ACorruptSizeIsRefusedBeforeAllocating) {
+  test::TempDir dir;
+  const std::string file = dir.file("a.h5");
+  saveRoadmap(file, sample(), kInfo);
+  {  // 2^40 rows claimed, nothing stored: a chunked dataset never written
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    H5Ldelete(f, "states", H5P_DEFAULT);
+    const hsize_t dims[2] = {hsize_t{1} << 40, 7}, chunk[2] = {1024, 7};
+    const hid_t space = H5Screate_simple(2, dims, nullptr);
+    const hid_t props = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(props, 2, chunk);
+    H5Dclose(H5Dcreate2(f, "states", H5T_IEEE_F64LE, space, H5P_DEFAULT, props, H5P_DEFAULT));
+    H5Pclose(props);
+    H5Sclose(space);
+    H5Fclose(f);
+  }
+  EXPECT_NE(loadError(file).find("dataset states: 1099511627776 rows, more than the file holds"), std::string::npos)
+      << loadError(file);
+}
+
+TEST(RoadmapH5, AnImageInMemoryReadsAsItsFile) {
+  test::TempDir dir;
+  saveRoadmap(dir.file("a.h5"), sample(), kInfo);
+  const std::string image = test::readText(dir.file("a.h5"));
+  const auto loaded = loadRoadmapImage("a.h5", std::as_bytes(std::span(image)));
+  EXPECT_EQ(loaded.roadmap.edgeCount(), loadRoadmap(dir.file("a.h5")).roadmap.edgeCount());
+  const std::string half = image.substr(0, image.size() / 2);
+  EXPECT_THROW(loadRoadmapImage("half.h5", std::as_bytes(std::span(half))), InputError);
 }
 
 }  // namespace

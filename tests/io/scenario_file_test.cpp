@@ -1,7 +1,7 @@
 // OMPL.app-style .cfg files: the good case and every kind of bad input.
 #include <gtest/gtest.h>
 
-#include "input_error.h"
+#include "errors.h"
 #include "scenario_file.h"
 #include "worlds.h"
 
@@ -80,11 +80,49 @@ TEST_F(CfgFiles, AMeshWithoutTrianglesOrGarbageIsRefused) {
 }
 
 TEST_F(CfgFiles, MissingFileAndMissingSection) {
-  EXPECT_NE(errorOf(dir.file("absent.cfg")).find("cannot open file"), std::string::npos);
+  EXPECT_NE(errorOf(dir.file("absent.cfg")).find("file not found"), std::string::npos);
+  EXPECT_NE(errorOf(dir.file("")).find("not a regular file"), std::string::npos);  // a directory
   dir.write("empty.cfg", "[solver]\nplanner=x\n");
   EXPECT_NE(errorOf(dir.file("empty.cfg")).find("[problem]: section missing"), std::string::npos);
   dir.write("broken.cfg", "[problem\nrobot=x\n");
   EXPECT_NE(errorOf(dir.file("broken.cfg")).find("line 1: malformed section header"), std::string::npos);
+}
+
+TEST_F(CfgFiles, AMeshErrorNamesTheCfgItsKeyAndTheMesh) {
+  const std::string message = errorOf(cfg("world=nowhere.obj"));
+  EXPECT_NE(message.find("s.cfg: world: "), std::string::npos) << message;
+  EXPECT_NE(message.find("nowhere.obj: mesh file not found"), std::string::npos) << message;
+}
+
+TEST_F(CfgFiles, NonFiniteOrDegenerateMeshesAreRefused) {
+  // A NaN vertex, or one that overflows a float, once left collision checking silently broken.
+  for (const char* bad : {"v nan nan nan\n", "v 1e39 0 0\n"}) {
+    dir.write("bad.obj", std::string(kCube) + bad + "f 1 2 9\n");
+    const std::string message = errorOf(cfg("robot=bad.obj"));
+    EXPECT_NE(message.find("s.cfg: robot: "), std::string::npos) << message;
+    EXPECT_NE(message.find("not finite"), std::string::npos) << bad << " gave: " << message;
+  }
+  dir.write("line.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+  EXPECT_NE(errorOf(cfg("world=line.obj")).find("degenerate"), std::string::npos) << errorOf(cfg("world=line.obj"));
+}
+
+TEST_F(CfgFiles, VolumesThatOverflowAreRefused) {
+  std::string text = test::readText(cfg());
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"volume.min.x=-10\n", "volume.min.x=-1e308\n"},
+                                    {"volume.max.x=10\n", "volume.max.x=1e308\n"}})
+    text.replace(text.find(key), key.size(), value);
+  dir.write("huge.cfg", text);
+  EXPECT_NE(errorOf(dir.file("huge.cfg")).find("volume.min.x, volume.max.x: extent overflows"), std::string::npos)
+      << errorOf(dir.file("huge.cfg"));
+}
+
+TEST_F(CfgFiles, ARepeatedKeyOrSectionIsRefused) {
+  dir.write("twice.cfg", test::readText(cfg()) + "[problem]\nstart.x=1\n");
+  EXPECT_NE(errorOf(dir.file("twice.cfg")).find("a second [problem] section"), std::string::npos);
+  std::string text = test::readText(cfg());
+  text.insert(text.find("start.y"), "start.x=7\n");
+  dir.write("dup.cfg", text);
+  EXPECT_NE(errorOf(dir.file("dup.cfg")).find("start.x: set twice (lines"), std::string::npos) << errorOf(dir.file("dup.cfg"));
 }
 
 }  // namespace

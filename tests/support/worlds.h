@@ -5,11 +5,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "input_error.h"
+#include "errors.h"
 #include "scenario.h"
 
 namespace rsec::test {
@@ -46,6 +47,12 @@ std::string inputErrorOf(F&& f) {
     return e.what();
   }
   return "no error";
+}
+
+// A file's whole content.
+inline std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 // A fresh directory under the system temp dir, removed at the end of the test.
