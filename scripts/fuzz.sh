@@ -2,7 +2,8 @@
 # Runs one libFuzzer target for SECONDS: scripts/fuzz.sh scenario|roadmap SECONDS
 # Builds it first (clang, ASan + UBSan) in build-fuzz/. Starts from the
 # committed corpus (tests/fuzz/corpus/TARGET) and fails on any crash, leak,
-# input slower than 5 s or using more than 2 GB; the failing input is left in
+# input slower than 5 s or using more than 2 GB (assimp's own leak on
+# malformed meshes is suppressed: .ci/lsan.supp); the failing input is left in
 # build-fuzz/artifacts/ (add it to the corpus and to a regression test).
 # New inputs it finds go to build-fuzz/corpus-TARGET, never to the committed one.
 set -euo pipefail
@@ -19,7 +20,7 @@ cmake --build build-fuzz --target "fuzz_$target" -j "$(nproc)" >/dev/null
 work=build-fuzz/corpus-$target
 mkdir -p "$work" build-fuzz/artifacts
 echo "fuzz.sh: fuzz_$target for ${seconds} s" >&2
-UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 LSAN_OPTIONS=suppressions=$PWD/.ci/lsan.supp \
   "build-fuzz/tests/fuzz/fuzz_$target" "$work" "tests/fuzz/corpus/$target" \
   -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 -print_final_stats=1 \
   -artifact_prefix=build-fuzz/artifacts/ 2>build-fuzz/fuzz-$target.log || {

@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   # OMPL 1.5's CMake config links these by path; libompl-dev does not pull them in.
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  # scripts/fuzz.sh: clang with libFuzzer (libclang-common-14-dev)
+  clang
 )
 # Plots of `rsec batch`; it skips them with a warning when gnuplot is absent.
 optional=(gnuplot-nox)

@@ -2,7 +2,8 @@
 # RSEC_FUZZ (clang), also the libFuzzer targets that scripts/fuzz.sh runs.
 add_library(rsec_fuzz_inputs STATIC fuzz_inputs.cpp)
 target_include_directories(rsec_fuzz_inputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rsec_fuzz_inputs PUBLIC rsec_io)
+target_include_directories(rsec_fuzz_inputs SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(rsec_fuzz_inputs PUBLIC rsec_io PRIVATE ${HDF5_C_LIBRARIES})
 
 if(RSEC_FUZZ)
   foreach(input scenario roadmap)
@@ -12,6 +13,8 @@ if(RSEC_FUZZ)
     target_link_options(fuzz_${input} PRIVATE -fsanitize=fuzzer)
   endforeach()
 else()
+  add_executable(make_roadmap_seeds make_roadmap_seeds.cpp)
+  target_link_libraries(make_roadmap_seeds PRIVATE rsec_fuzz_inputs)
   rsec_test_suite(fuzz_corpus_tests corpus_test.cpp)
   target_link_libraries(fuzz_corpus_tests PRIVATE rsec_fuzz_inputs)
   target_compile_definitions(fuzz_corpus_tests PRIVATE RSEC_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")

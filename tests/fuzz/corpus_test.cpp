@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 #include <string>
 
 #include "fuzz_inputs.h"
@@ -12,19 +13,28 @@
 namespace rsec::fuzz {
 namespace {
 
-void replay(const char* target, void (*input)(const std::uint8_t*, std::size_t)) {
+// Replays every file of a corpus directory; returns which ones read.
+std::set<std::string> replay(const char* target, bool (*input)(const std::uint8_t*, std::size_t)) {
+  std::set<std::string> read;
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(std::string(RSEC_FUZZ_CORPUS) + "/" + target)) {
     const std::string bytes = test::readText(e.path().string());
     SCOPED_TRACE(e.path().string());
-    input(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    if (input(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size())) read.insert(e.path().stem().string());
     ++files;
   }
   EXPECT_GT(files, 3u) << target;
+  return read;
 }
 
-TEST(FuzzCorpus, ScenarioInputsAllReadOrFailCleanly) { replay("scenario", scenarioInput); }
-TEST(FuzzCorpus, RoadmapInputsAllReadOrFailCleanly) { replay("roadmap", roadmapInput); }
+// The good seeds read, and every input that once crashed or hung is refused.
+const std::set<std::string> kGood{"prm", "rsec", "spanner", "greedy"};
+
+TEST(FuzzCorpus, ScenarioInputsAllReadOrFailCleanly) {
+  EXPECT_EQ(replay("scenario", scenarioInput), (std::set<std::string>{"valid", "robot-mesh", "outside-path"}));
+}
+TEST(FuzzCorpus, RoadmapRecordsAllReadOrFailCleanly) { EXPECT_EQ(replay("roadmap", roadmapInput), kGood); }
+TEST(FuzzCorpus, RoadmapFilesAllReadOrFailCleanly) { EXPECT_EQ(replay("roadmap-files", roadmapImageInput), kGood); }
 
 }  // namespace
 }  // namespace rsec::fuzz
