@@ -12,7 +12,11 @@
 #include "batch_rows.h"
 #include "console.h"
 #include "errors.h"
-#include "pipeline.h"
+#include "json_records.h"
+#include "roadmap_files.h"
+#include "rsec.h"
+#include "prm_star.h"
+#include "evaluation.h"
 #include "roadmap_h5.h"
 #include "scenario_file.h"
 #include "spanner.h"
@@ -31,12 +35,7 @@ double since(std::chrono::steady_clock::time_point t0) {
 }
 
 PrmSettings prmSettingsOf(const BatchSettings& b, std::uint64_t seed) {
-  PrmSettings p = PrmSettings::preset(b.setting);
-  if (b.vertices) {
-    p.vertices = *b.vertices;
-    p.k.reset();
-  }
-  if (b.k) p.k = b.k;
+  PrmSettings p = PrmSettings::preset(b.setting, b.vertices, b.k);
   p.seed = seed;
   p.certificates = b.certificates;
   p.validate();
@@ -205,7 +204,7 @@ void BatchRunner::runOne(const BatchRun& run, std::size_t& done, std::size_t tot
         } else {
           sparse = baswanaSenSpanner(original, job.k, job.seed);
           row["kind"] = "spanner";
-          row["parameters"] = {{"method", "spanner"}, {"k", job.k}, {"seed", job.seed}};
+          row["parameters"] = spannerParameters("spanner", {job.k, SpannerSettings{}.stretch, job.seed});
           row["collision_checks"] = 0;
           row["distance_queries"] = 0;
         }

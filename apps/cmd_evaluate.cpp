@@ -6,7 +6,9 @@
 #include "atomic_file.h"
 #include "commands.h"
 #include "errors.h"
-#include "pipeline.h"
+#include "json_records.h"
+#include "roadmap_files.h"
+#include "evaluation.h"
 #include "tbb_executor.h"
 
 namespace rsec::app {

@@ -4,7 +4,9 @@
 
 #include "commands.h"
 #include "console.h"
-#include "pipeline.h"
+#include "json_records.h"
+#include "roadmap_files.h"
+#include "prm_star.h"
 #include "scenario_file.h"
 #include "tbb_executor.h"
 
@@ -24,12 +26,7 @@ struct Options {
 
 int generate(const Options& o) {
   checkOutputs({o.output}, {});
-  PrmSettings settings = PrmSettings::preset(o.preset);
-  if (o.vertices) {
-    settings.vertices = *o.vertices;
-    if (!o.k) settings.k.reset();  // the PRM* default for the new size
-  }
-  if (o.k) settings.k = o.k;
+  PrmSettings settings = PrmSettings::preset(o.preset, o.vertices, o.k);
   if (o.radius) {
     settings.radius = o.radius;
     settings.k.reset();

@@ -4,7 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "pipeline.h"
+#include "json_records.h"
+#include "roadmap_files.h"
 #include "roadmap_check.h"
 #include "tbb_executor.h"
 

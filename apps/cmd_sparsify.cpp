@@ -5,7 +5,9 @@
 
 #include "commands.h"
 #include "console.h"
-#include "pipeline.h"
+#include "json_records.h"
+#include "roadmap_files.h"
+#include "rsec.h"
 #include "spanner.h"
 #include "tbb_executor.h"
 
@@ -41,10 +43,7 @@ int spanner(const Options& o, StoredRoadmap stored, const Scenario& scenario) {
   const Roadmap sparse = greedy ? greedySpanner(stored.roadmap, o.spanner.stretch)
                                 : baswanaSenSpanner(stored.roadmap, o.spanner.k, o.spanner.seed);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  saveSparse(o, stored.info, scenario, sparse, o.method,
-             greedy ? nlohmann::json{{"method", o.method}, {"stretch", o.spanner.stretch}}
-                    : nlohmann::json{{"method", o.method}, {"k", o.spanner.k}, {"seed", o.spanner.seed}},
-             o.spanner.seed);
+  saveSparse(o, stored.info, scenario, sparse, o.method, spannerParameters(o.method, o.spanner), o.spanner.seed);
   std::printf("sparsified %s with %s: |E| %zu -> %zu, |V| %zu, compression %.2f, %.2f s -> %s\n", o.input.c_str(),
               o.method.c_str(), stored.roadmap.edgeCount(), sparse.edgeCount(), sparse.vertexCount(),
               roadmapSize(stored.roadmap) / roadmapSize(sparse), seconds, o.output.c_str());

@@ -66,6 +66,17 @@ PrmSettings PrmSettings::preset(const std::string& name) {
   return s;
 }
 
+PrmSettings PrmSettings::preset(const std::string& name, std::optional<std::size_t> vertices,
+                                std::optional<unsigned> k) {
+  PrmSettings s = preset(name);
+  if (vertices) {
+    s.vertices = *vertices;
+    s.k.reset();
+  }
+  if (k) s.k = k;
+  return s;
+}
+
 std::vector<std::string> PrmSettings::presetNames() { return namesOf(kPresets); }
 
 State sampleValidState(const Scenario& scenario, const LocalPlanner& planner, std::uint64_t seed, std::uint64_t salt,

@@ -37,6 +37,9 @@ struct PrmSettings {
   // "normal": 5,000 vertices, default k; "dense": 20,000 vertices, k calibrated
   // for about 1.2 million edges on cubicles; "quick": 1,000 vertices.
   static PrmSettings preset(const std::string& name);  // one of presetNames()
+  // The preset with a user's overrides: a new vertex count takes PRM*'s own k
+  // for it unless k is given too.
+  static PrmSettings preset(const std::string& name, std::optional<std::size_t> vertices, std::optional<unsigned> k);
   static std::vector<std::string> presetNames();
 };
 

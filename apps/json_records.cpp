@@ -1,0 +1,43 @@
+#include "json_records.h"
+
+namespace rsec::app {
+
+nlohmann::json toJson(const PrmSettings& s) {
+  nlohmann::json j{{"vertices", s.vertices}, {"seed", s.seed}};
+  if (s.radius) j["radius"] = *s.radius;
+  else j["k"] = s.effectiveK();
+  return j;
+}
+
+nlohmann::json toJson(const RsecSettings& s) {
+  nlohmann::json j{{"method", "rsec"},
+                   {"drift", s.drift},
+                   {"point", toString(s.point)},
+                   {"heuristic", toString(s.heuristic)},
+                   {"reinsert", s.reinsert},
+                   {"seed", s.seed}};
+  if (s.target_compression) j["target_compression"] = *s.target_compression;
+  if (s.max_seconds) j["max_seconds"] = *s.max_seconds;
+  return j;
+}
+
+nlohmann::json spannerParameters(const std::string& method, const SpannerSettings& s) {
+  if (method == "greedy_spanner") return {{"method", method}, {"stretch", s.stretch}};
+  return {{"method", method}, {"k", s.k}, {"seed", s.seed}};
+}
+
+nlohmann::json toJson(const RoadmapEvaluation& e) {
+  return {{"vertices", e.vertices},         {"edges", e.edges},
+          {"size", e.size},                 {"answered_share", e.answered_share},
+          {"connectivity", e.connectivity}, {"mean_query_seconds", e.mean_query_seconds},
+          {"collision_checks", e.checks.collision}, {"distance_queries", e.checks.distance}};
+}
+
+nlohmann::json toJson(const Comparison& c) {
+  return {{"path_degradation", c.path_degradation}, {"mean_query_ratio", c.mean_query_ratio},
+          {"worst_query_ratio", c.worst_query_ratio}, {"common_answered", c.common_answered},
+          {"compression", c.compression},           {"vertex_share", c.vertex_share},
+          {"edge_share", c.edge_share}};
+}
+
+}  // namespace rsec::app

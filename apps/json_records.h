@@ -1,0 +1,22 @@
+#pragma once
+// Settings, spanner parameters, evaluations and comparisons as the JSON that
+// roadmap files (`parameters`), job files and `evaluate --json` record
+// (docs/FORMAT.md). One converter per type, shared by every command.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "evaluation.h"
+#include "prm_star.h"
+#include "rsec_settings.h"
+#include "spanner.h"
+
+namespace rsec::app {
+
+nlohmann::json toJson(const PrmSettings& s);
+nlohmann::json toJson(const RsecSettings& s);
+// `method` is spanner or greedy_spanner.
+nlohmann::json spannerParameters(const std::string& method, const SpannerSettings& s);
+nlohmann::json toJson(const RoadmapEvaluation& e);
+nlohmann::json toJson(const Comparison& c);
+
+}  // namespace rsec::app

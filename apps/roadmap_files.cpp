@@ -1,0 +1,52 @@
+#include "roadmap_files.h"
+
+#include <filesystem>
+
+#include "atomic_file.h"
+#include "errors.h"
+#include "scenario_file.h"
+
+namespace rsec::app {
+
+void checkOutputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs) {
+  for (const auto& out : outputs) {
+    checkOutputTarget(out);
+    std::error_code ec;
+    for (const auto& in : inputs)
+      if (std::filesystem::equivalent(out, in, ec))
+        throw InputError(out, "", "is also an input of this command: refusing to overwrite it");
+  }
+}
+
+RoadmapInfo roadmapInfo(const std::string& scenario_as_given, const Scenario& scenario, const std::string& generator,
+                        const std::string& parameters, std::uint64_t seed) {
+  return {scenario_as_given, scenario.hash, generator, parameters, seed, RSEC_VERSION,
+          std::filesystem::absolute(scenario.source).lexically_normal().string()};
+}
+
+Scenario scenarioOf(const StoredRoadmap& stored, const std::string& roadmap_path,
+                    const std::optional<std::string>& override) {
+  const RoadmapInfo& info = stored.info;
+  const auto beside = (std::filesystem::path(roadmap_path).parent_path() / info.scenario).string();
+  const std::vector<std::string> candidates =
+      override ? std::vector{*override} : std::vector{info.scenario, info.scenario_path, beside};
+  std::string tried, mismatch;
+  for (const auto& c : candidates) {
+    if (c.empty() || !std::filesystem::is_regular_file(resolveScenarioPath(c))) continue;
+    Scenario s = loadScenario(c);
+    if (s.hash == info.scenario_hash) return s;
+    mismatch = s.source;
+  }
+  if (!mismatch.empty())
+    throw InputError(roadmap_path, "attribute scenario_hash",
+                     "roadmap was built for another scenario than '" + mismatch + "' (or its files changed)");
+  for (const auto& c : candidates) tried += (tried.empty() ? "" : ", ") + c;
+  throw InputError(roadmap_path, "attribute scenario", "scenario not found (tried " + tried + ")");
+}
+
+RoadmapSummary summarize(const Roadmap& g) {
+  const double n = static_cast<double>(g.vertexCount());
+  return {g.vertexCount(), g.edgeCount(), n > 0 ? 2.0 * static_cast<double>(g.edgeCount()) / n : 0.0};
+}
+
+}  // namespace rsec::app
