@@ -39,8 +39,9 @@ add_library(ompl_imported INTERFACE)
 target_include_directories(ompl_imported SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(ompl_imported INTERFACE ${OMPL_LIBRARIES})
 
-add_compile_definitions(RSEC_VERSION="${PROJECT_VERSION}"
-                        RSEC_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+include(GNUInstallDirs)
+# Where the built-in scenarios are found: the source tree, then the install.
+set(RSEC_DATA_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/data:${CMAKE_INSTALL_FULL_DATADIR}/rsec")
 
 add_subdirectory(core)
 add_subdirectory(parallel)
@@ -57,3 +58,18 @@ endif()
 if(RSEC_BUILD_PERF AND NOT RSEC_FUZZ)
   add_subdirectory(perf)
 endif()
+
+# The library for other projects: find_package(rsec) gives rsec::core,
+# rsec::parallel and rsec::io (tests/consumer shows one).
+include(CMakePackageConfigHelpers)
+install(TARGETS rsec_core rsec_parallel rsec_io EXPORT rsecTargets)
+foreach(layer core parallel io)
+  install(DIRECTORY ${layer}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+install(DIRECTORY data/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/rsec)
+install(EXPORT rsecTargets NAMESPACE rsec:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rsec)
+configure_package_config_file(cmake/rsecConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rsecConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rsec)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rsecConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rsecConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/rsecConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rsec)

@@ -5,9 +5,9 @@
 #include <map>
 #include <stdexcept>
 
-#include "prm_star.h"
-#include "scenario_file.h"
-#include "settings_error.h"
+#include "rsec/core/prm_star.h"
+#include "rsec/io/scenario_file.h"
+#include "rsec/core/settings_error.h"
 
 namespace rsec::app {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "certificates.h"
+#include "rsec/core/certificates.h"
 
 namespace rsec::app {
 

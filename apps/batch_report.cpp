@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-#include "atomic_file.h"
+#include "rsec/io/atomic_file.h"
 #include "batch_plots.h"
 #include "batch_rows.h"
 #include "batch_tables.h"

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <set>
 
-#include "errors.h"
+#include "rsec/io/errors.h"
 
 namespace rsec::app {
 

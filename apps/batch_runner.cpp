@@ -8,19 +8,19 @@
 #include <mutex>
 #include <thread>
 
-#include "atomic_file.h"
+#include "rsec/io/atomic_file.h"
 #include "batch_rows.h"
 #include "console.h"
-#include "errors.h"
+#include "rsec/io/errors.h"
 #include "json_records.h"
 #include "roadmap_files.h"
-#include "rsec.h"
-#include "prm_star.h"
-#include "evaluation.h"
-#include "roadmap_h5.h"
-#include "scenario_file.h"
-#include "spanner.h"
-#include "tbb_executor.h"
+#include "rsec/core/rsec.h"
+#include "rsec/core/prm_star.h"
+#include "rsec/core/evaluation.h"
+#include "rsec/io/roadmap_h5.h"
+#include "rsec/io/scenario_file.h"
+#include "rsec/core/spanner.h"
+#include "rsec/parallel/tbb_executor.h"
 
 namespace rsec::app {
 

@@ -7,8 +7,8 @@
 #include "batch_runner.h"
 #include "commands.h"
 #include "console.h"
-#include "prm_star.h"
-#include "rsec_settings.h"
+#include "rsec/core/prm_star.h"
+#include "rsec/core/rsec_settings.h"
 
 namespace rsec::app {
 

@@ -3,13 +3,13 @@
 #include <cstdio>
 #include <memory>
 
-#include "atomic_file.h"
+#include "rsec/io/atomic_file.h"
 #include "commands.h"
-#include "errors.h"
+#include "rsec/io/errors.h"
 #include "json_records.h"
 #include "roadmap_files.h"
-#include "evaluation.h"
-#include "tbb_executor.h"
+#include "rsec/core/evaluation.h"
+#include "rsec/parallel/tbb_executor.h"
 
 namespace rsec::app {
 

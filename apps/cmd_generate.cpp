@@ -6,9 +6,9 @@
 #include "console.h"
 #include "json_records.h"
 #include "roadmap_files.h"
-#include "prm_star.h"
-#include "scenario_file.h"
-#include "tbb_executor.h"
+#include "rsec/core/prm_star.h"
+#include "rsec/io/scenario_file.h"
+#include "rsec/parallel/tbb_executor.h"
 
 namespace rsec::app {
 

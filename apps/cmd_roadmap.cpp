@@ -6,8 +6,8 @@
 #include "commands.h"
 #include "json_records.h"
 #include "roadmap_files.h"
-#include "roadmap_check.h"
-#include "tbb_executor.h"
+#include "rsec/core/roadmap_check.h"
+#include "rsec/parallel/tbb_executor.h"
 
 namespace rsec::app {
 

@@ -3,8 +3,8 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "errors.h"
-#include "scenario_file.h"
+#include "rsec/io/errors.h"
+#include "rsec/io/scenario_file.h"
 
 namespace rsec::app {
 

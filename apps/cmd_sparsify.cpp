@@ -7,9 +7,9 @@
 #include "console.h"
 #include "json_records.h"
 #include "roadmap_files.h"
-#include "rsec.h"
-#include "spanner.h"
-#include "tbb_executor.h"
+#include "rsec/core/rsec.h"
+#include "rsec/core/spanner.h"
+#include "rsec/parallel/tbb_executor.h"
 
 namespace rsec::app {
 

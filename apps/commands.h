@@ -6,7 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
-#include "certificates.h"
+#include "rsec/core/certificates.h"
 
 namespace rsec::app {
 

@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "progress.h"
+#include "rsec/core/progress.h"
 
 namespace rsec::app {
 

@@ -5,10 +5,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "evaluation.h"
-#include "prm_star.h"
-#include "rsec_settings.h"
-#include "spanner.h"
+#include "rsec/core/evaluation.h"
+#include "rsec/core/prm_star.h"
+#include "rsec/core/rsec_settings.h"
+#include "rsec/core/spanner.h"
 
 namespace rsec::app {
 

@@ -2,9 +2,9 @@
 
 #include <filesystem>
 
-#include "atomic_file.h"
-#include "errors.h"
-#include "scenario_file.h"
+#include "rsec/io/atomic_file.h"
+#include "rsec/io/errors.h"
+#include "rsec/io/scenario_file.h"
 
 namespace rsec::app {
 
@@ -20,7 +20,7 @@ void checkOutputs(const std::vector<std::string>& outputs, const std::vector<std
 
 RoadmapInfo roadmapInfo(const std::string& scenario_as_given, const Scenario& scenario, const std::string& generator,
                         const std::string& parameters, std::uint64_t seed) {
-  return {scenario_as_given, scenario.hash, generator, parameters, seed, RSEC_VERSION,
+  return {scenario_as_given, scenario.hash, generator, parameters, seed, rsecVersion(),
           std::filesystem::absolute(scenario.source).lexically_normal().string()};
 }
 

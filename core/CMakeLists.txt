@@ -4,5 +4,8 @@ add_library(rsec_core
   certificates.cpp collision_world.cpp contractibility.cpp executor.cpp local_planner.cpp mesh.cpp
   nearest.cpp prm_star.cpp roadmap.cpp roadmap_check.cpp rsec.cpp rsec_queue.cpp rsec_settings.cpp speculation_window.cpp
   se3_space.cpp spanner.cpp evaluation.cpp)
-target_include_directories(rsec_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(rsec::core ALIAS rsec_core)
+set_target_properties(rsec_core PROPERTIES EXPORT_NAME core)
+target_include_directories(rsec_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rsec_core PUBLIC Eigen3::Eigen fcl)

@@ -1,11 +1,11 @@
-#include "certificates.h"
+#include "rsec/core/certificates.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
-#include "enum_names.h"
-#include "scenario.h"
+#include "rsec/core/enum_names.h"
+#include "rsec/core/scenario.h"
 
 namespace rsec {
 

@@ -1,4 +1,4 @@
-#include "collision_world.h"
+#include "rsec/core/collision_world.h"
 
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>

@@ -1,4 +1,4 @@
-#include "contractibility.h"
+#include "rsec/core/contractibility.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,11 @@
-#include "evaluation.h"
+#include "rsec/core/evaluation.h"
 
 #include <chrono>
 #include <limits>
 #include <queue>
 
-#include "nearest.h"
-#include "prm_star.h"
+#include "rsec/core/nearest.h"
+#include "rsec/core/prm_star.h"
 
 namespace rsec {
 

@@ -1,4 +1,4 @@
-#include "executor.h"
+#include "rsec/core/executor.h"
 
 namespace rsec {
 

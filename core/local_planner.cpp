@@ -1,4 +1,4 @@
-#include "local_planner.h"
+#include "rsec/core/local_planner.h"
 
 #include <cmath>
 #include <utility>

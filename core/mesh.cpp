@@ -1,4 +1,4 @@
-#include "mesh.h"
+#include "rsec/core/mesh.h"
 
 namespace rsec {
 

@@ -1,4 +1,4 @@
-#include "nearest.h"
+#include "rsec/core/nearest.h"
 
 #include <algorithm>
 #include <queue>

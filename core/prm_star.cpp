@@ -1,4 +1,4 @@
-#include "prm_star.h"
+#include "rsec/core/prm_star.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,9 +6,9 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "enum_names.h"
-#include "nearest.h"
-#include "settings_error.h"
+#include "rsec/core/enum_names.h"
+#include "rsec/core/nearest.h"
+#include "rsec/core/settings_error.h"
 
 namespace rsec {
 

@@ -1,4 +1,4 @@
-#include "roadmap.h"
+#include "rsec/core/roadmap.h"
 
 #include <algorithm>
 #include <stdexcept>

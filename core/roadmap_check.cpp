@@ -1,10 +1,10 @@
-#include "roadmap_check.h"
+#include "rsec/core/roadmap_check.h"
 
 #include <cmath>
 #include <numeric>
 #include <optional>
 
-#include "local_planner.h"
+#include "rsec/core/local_planner.h"
 
 namespace rsec {
 

@@ -1,8 +1,8 @@
-#include "rsec.h"
+#include "rsec/core/rsec.h"
 
 #include <cstdio>
 
-#include "speculation_window.h"
+#include "rsec/core/speculation_window.h"
 
 namespace rsec {
 

@@ -1,4 +1,4 @@
-#include "rsec_queue.h"
+#include "rsec/core/rsec_queue.h"
 
 #include <algorithm>
 #include <unordered_set>

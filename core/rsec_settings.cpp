@@ -1,10 +1,10 @@
-#include "rsec_settings.h"
+#include "rsec/core/rsec_settings.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "enum_names.h"
-#include "settings_error.h"
+#include "rsec/core/enum_names.h"
+#include "rsec/core/settings_error.h"
 
 namespace rsec {
 

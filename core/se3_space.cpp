@@ -1,4 +1,4 @@
-#include "se3_space.h"
+#include "rsec/core/se3_space.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "spanner.h"
+#include "rsec/core/spanner.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "random.h"
-#include "settings_error.h"
+#include "rsec/core/random.h"
+#include "rsec/core/settings_error.h"
 
 namespace rsec {
 

@@ -1,4 +1,4 @@
-#include "speculation_window.h"
+#include "rsec/core/speculation_window.h"
 
 #include <algorithm>
 

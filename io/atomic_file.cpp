@@ -1,4 +1,4 @@
-#include "atomic_file.h"
+#include "rsec/io/atomic_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -11,7 +11,7 @@
 #include <fstream>
 #include <mutex>
 
-#include "errors.h"
+#include "rsec/io/errors.h"
 
 namespace rsec {
 

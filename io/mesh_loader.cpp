@@ -1,4 +1,4 @@
-#include "mesh_loader.h"
+#include "rsec/io/mesh_loader.h"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "errors.h"
+#include "rsec/io/errors.h"
 
 namespace rsec {
 

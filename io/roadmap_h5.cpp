@@ -1,4 +1,4 @@
-#include "roadmap_h5.h"
+#include "rsec/io/roadmap_h5.h"
 
 #include <hdf5.h>
 
@@ -10,8 +10,8 @@
 #include <span>
 #include <vector>
 
-#include "atomic_file.h"
-#include "errors.h"
+#include "rsec/io/atomic_file.h"
+#include "rsec/io/errors.h"
 
 namespace rsec {
 
@@ -294,6 +294,8 @@ StoredRoadmap readRoadmap(const Reader& r) {
 }
 
 }  // namespace
+
+std::string rsecVersion() { return RSEC_VERSION; }
 
 void saveRoadmap(const std::string& path, const Roadmap& input, const RoadmapInfo& info) {
   silenceHdf5();

@@ -1,4 +1,4 @@
-#include "scenario_file.h"
+#include "rsec/io/scenario_file.h"
 
 #include <charconv>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <map>
 #include <sstream>
 
-#include "errors.h"
-#include "mesh_loader.h"
+#include "rsec/io/errors.h"
+#include "rsec/io/mesh_loader.h"
 
 namespace rsec {
 
@@ -150,9 +150,12 @@ ScenarioFile parseScenarioFile(const std::string& path) {
 }
 
 std::string resolveScenarioPath(const std::string& name_or_path) {
-  const fs::path builtin = fs::path(RSEC_DATA_DIR) / "scenarios" / (name_or_path + ".cfg");
-  if (name_or_path.find('/') == std::string::npos && !name_or_path.ends_with(".cfg") && fs::exists(builtin))
-    return builtin.string();
+  if (name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".cfg")) return name_or_path;
+  std::istringstream dirs(RSEC_DATA_DIRS);  // the source tree's data/, then the installed one
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const fs::path builtin = fs::path(dir) / "scenarios" / (name_or_path + ".cfg");
+    if (fs::exists(builtin)) return builtin.string();
+  }
   return name_or_path;
 }
 

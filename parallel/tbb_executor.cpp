@@ -1,4 +1,4 @@
-#include "tbb_executor.h"
+#include "rsec/parallel/tbb_executor.h"
 
 #include <algorithm>
 

@@ -14,10 +14,10 @@
 #include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/util/Console.h>
 
-#include "ompl_bridge.h"
-#include "prm_star.h"
-#include "scenario_file.h"
-#include "tbb_executor.h"
+#include "rsec/core/ompl_bridge.h"
+#include "rsec/core/prm_star.h"
+#include "rsec/io/scenario_file.h"
+#include "rsec/parallel/tbb_executor.h"
 
 namespace rsec::perf {
 namespace {

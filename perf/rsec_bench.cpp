@@ -16,11 +16,11 @@
 #include <fstream>
 #include <string>
 
-#include "prm_star.h"
-#include "roadmap_h5.h"
-#include "rsec.h"
-#include "scenario_file.h"
-#include "tbb_executor.h"
+#include "rsec/core/prm_star.h"
+#include "rsec/io/roadmap_h5.h"
+#include "rsec/core/rsec.h"
+#include "rsec/io/scenario_file.h"
+#include "rsec/parallel/tbb_executor.h"
 
 namespace rsec::perf {
 namespace {

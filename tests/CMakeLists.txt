@@ -1,11 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test binary per layer folder; each test file is one concept.
+# One test binary per layer folder, linking only that layer (with those it
+# builds on): core's tests build without TBB, HDF5 or assimp. Each test file
+# is one concept.
 function(rsec_test_suite name)
-  add_executable(${name} ${ARGN})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
-  target_link_libraries(${name} PRIVATE GTest::gtest_main rsec_core rsec_parallel rsec_io ompl_imported)
+  cmake_parse_arguments(T "" "" "LINK;SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ${T_LINK})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh.h"
+#include "rsec/core/mesh.h"
 
 namespace {
 

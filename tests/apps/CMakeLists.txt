@@ -1,4 +1,3 @@
-rsec_test_suite(apps_tests batch_tables_test.cpp batch_test.cpp cli_test.cpp)
-target_link_libraries(apps_tests PRIVATE rsec_app_lib)
+rsec_test_suite(apps_tests LINK rsec_app_lib SOURCES batch_tables_test.cpp batch_test.cpp cli_test.cpp)
 target_compile_definitions(apps_tests PRIVATE RSEC_BINARY="$<TARGET_FILE:rsec>")
 add_dependencies(apps_tests rsec)

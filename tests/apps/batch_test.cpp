@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "files.h"
 #include "worlds.h"
 
 namespace {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "files.h"
 #include "worlds.h"
 
 namespace {

@@ -2,8 +2,8 @@
 // validation gives the plain discrete check's answers with fewer checks.
 #include <gtest/gtest.h>
 
-#include "contractibility.h"
-#include "local_planner.h"
+#include "rsec/core/contractibility.h"
+#include "rsec/core/local_planner.h"
 #include "worlds.h"
 
 namespace rsec {

@@ -1,7 +1,7 @@
 // The collision world and the local planner on a tiny hand-made world.
 #include <gtest/gtest.h>
 
-#include "local_planner.h"
+#include "rsec/core/local_planner.h"
 #include "worlds.h"
 
 namespace rsec {

@@ -1,8 +1,8 @@
 // Evaluation: path degradation, compression, answered share, connectivity.
 #include <gtest/gtest.h>
 
-#include "evaluation.h"
-#include "prm_star.h"
+#include "rsec/core/evaluation.h"
+#include "rsec/core/prm_star.h"
 #include "worlds.h"
 
 namespace rsec {

@@ -1,8 +1,8 @@
 // The roadmap graph and its contraction primitive.
 #include <gtest/gtest.h>
 
-#include "roadmap.h"
-#include "roadmap_check.h"
+#include "rsec/core/roadmap.h"
+#include "rsec/core/roadmap_check.h"
 #include "worlds.h"
 
 namespace rsec {

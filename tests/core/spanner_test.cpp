@@ -4,9 +4,9 @@
 
 #include <limits>
 
-#include "settings_error.h"
-#include "roadmap_check.h"
-#include "spanner.h"
+#include "rsec/core/settings_error.h"
+#include "rsec/core/roadmap_check.h"
+#include "rsec/core/spanner.h"
 #include "worlds.h"
 
 namespace rsec {

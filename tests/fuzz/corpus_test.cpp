@@ -8,6 +8,7 @@
 #include <string>
 
 #include "fuzz_inputs.h"
+#include "files.h"
 #include "worlds.h"
 
 namespace rsec::fuzz {

@@ -12,9 +12,9 @@
 #include <span>
 #include <string>
 
-#include "errors.h"
-#include "roadmap_h5.h"
-#include "scenario_file.h"
+#include "rsec/io/errors.h"
+#include "rsec/io/roadmap_h5.h"
+#include "rsec/io/scenario_file.h"
 
 namespace rsec::fuzz {
 

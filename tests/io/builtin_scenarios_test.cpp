@@ -8,9 +8,9 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "errors.h"
-#include "ompl_bridge.h"
-#include "scenario_file.h"
+#include "rsec/io/errors.h"
+#include "rsec/core/ompl_bridge.h"
+#include "rsec/io/scenario_file.h"
 
 namespace rsec {
 namespace {

@@ -1,8 +1,9 @@
 // Meshes through assimp: node transforms are applied, as OMPL.app does.
 #include <gtest/gtest.h>
 
-#include "errors.h"
-#include "mesh_loader.h"
+#include "rsec/io/errors.h"
+#include "rsec/io/mesh_loader.h"
+#include "files.h"
 #include "worlds.h"
 
 namespace rsec {

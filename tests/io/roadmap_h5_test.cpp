@@ -8,8 +8,9 @@
 #include <limits>
 #include <span>
 
-#include "errors.h"
-#include "roadmap_h5.h"
+#include "rsec/io/errors.h"
+#include "rsec/io/roadmap_h5.h"
+#include "files.h"
 #include "worlds.h"
 
 namespace rsec {
@@ -29,7 +30,7 @@ Roadmap sample() {
   return g;
 }
 
-const RoadmapInfo kInfo{"cubicles", 123456789, "rsec", R"({"drift":0.4})", 7, RSEC_VERSION, "/data/cubicles.cfg"};
+const RoadmapInfo kInfo{"cubicles", 123456789, "rsec", R"({"drift":0.4})", 7, rsecVersion(), "/data/cubicles.cfg"};
 
 TEST(RoadmapH5, RoundTripIsExact) {
   test::TempDir dir;

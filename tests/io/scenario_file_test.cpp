@@ -1,8 +1,9 @@
 // OMPL.app-style .cfg files: the good case and every kind of bad input.
 #include <gtest/gtest.h>
 
-#include "errors.h"
-#include "scenario_file.h"
+#include "rsec/io/errors.h"
+#include "rsec/io/scenario_file.h"
+#include "files.h"
 #include "worlds.h"
 
 namespace rsec {

@@ -6,12 +6,12 @@
 
 #include <map>
 
-#include "prm_star.h"
-#include "roadmap_check.h"
+#include "rsec/core/prm_star.h"
+#include "rsec/core/roadmap_check.h"
 #include "roadmaps.h"
-#include "rsec.h"
-#include "scenario_file.h"
-#include "tbb_executor.h"
+#include "rsec/core/rsec.h"
+#include "rsec/io/scenario_file.h"
+#include "rsec/parallel/tbb_executor.h"
 
 namespace rsec {
 namespace {

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "roadmap.h"
+#include "rsec/core/roadmap.h"
 
 namespace rsec::test {
 

@@ -15,9 +15,9 @@
 #include <atomic>
 #include <cstdint>
 
-#include "certificates.h"
-#include "collision_world.h"
-#include "se3_space.h"
+#include "rsec/core/certificates.h"
+#include "rsec/core/collision_world.h"
+#include "rsec/core/se3_space.h"
 
 namespace rsec {
 

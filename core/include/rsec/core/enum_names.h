@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "settings_error.h"
+#include "rsec/core/settings_error.h"
 
 namespace rsec {
 

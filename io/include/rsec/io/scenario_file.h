@@ -5,7 +5,7 @@
 // Other sections and keys are ignored.
 #include <string>
 
-#include "scenario.h"
+#include "rsec/core/scenario.h"
 
 namespace rsec {
 

@@ -11,7 +11,7 @@
 #include <span>
 #include <vector>
 
-#include "se3_space.h"
+#include "rsec/core/se3_space.h"
 
 namespace rsec {
 

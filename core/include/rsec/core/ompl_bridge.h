@@ -8,7 +8,7 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 
-#include "scenario.h"
+#include "rsec/core/scenario.h"
 
 namespace rsec::ompl_bridge {
 

@@ -5,7 +5,7 @@
 #include <Eigen/Geometry>
 #include <numbers>
 
-#include "random.h"
+#include "rsec/core/random.h"
 
 namespace rsec {
 

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <memory>
 
-#include "mesh.h"
-#include "se3_space.h"
+#include "rsec/core/mesh.h"
+#include "rsec/core/se3_space.h"
 
 namespace rsec {
 

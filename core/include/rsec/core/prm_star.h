@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "executor.h"
-#include "local_planner.h"
-#include "progress.h"
-#include "roadmap.h"
-#include "scenario.h"
+#include "rsec/core/executor.h"
+#include "rsec/core/local_planner.h"
+#include "rsec/core/progress.h"
+#include "rsec/core/roadmap.h"
+#include "rsec/core/scenario.h"
 
 namespace rsec {
 

@@ -19,12 +19,12 @@
 #include <cstdint>
 #include <functional>
 
-#include "contractibility.h"
-#include "executor.h"
-#include "progress.h"
-#include "roadmap.h"
-#include "rsec_settings.h"
-#include "scenario.h"
+#include "rsec/core/contractibility.h"
+#include "rsec/core/executor.h"
+#include "rsec/core/progress.h"
+#include "rsec/core/roadmap.h"
+#include "rsec/core/rsec_settings.h"
+#include "rsec/core/scenario.h"
 
 namespace rsec {
 

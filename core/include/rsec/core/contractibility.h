@@ -11,9 +11,9 @@
 #include <span>
 #include <vector>
 
-#include "executor.h"
-#include "local_planner.h"
-#include "roadmap.h"
+#include "rsec/core/executor.h"
+#include "rsec/core/local_planner.h"
+#include "rsec/core/roadmap.h"
 
 namespace rsec {
 

@@ -7,7 +7,7 @@
 // subset of its edges.
 #include <cstdint>
 
-#include "roadmap.h"
+#include "rsec/core/roadmap.h"
 
 namespace rsec {
 

@@ -8,9 +8,12 @@
 #include <span>
 #include <string>
 
-#include "roadmap.h"
+#include "rsec/core/roadmap.h"
 
 namespace rsec {
+
+// The version of rsec that writes a file.
+std::string rsecVersion();
 
 struct RoadmapInfo {
   std::string scenario;             // as the user gave it: a built-in name or a .cfg path
@@ -18,7 +21,7 @@ struct RoadmapInfo {
   std::string generator;            // one of kGenerators
   std::string parameters = "{}";    // JSON text of the settings that made it
   std::uint64_t seed = 0;
-  std::string rsec_version = RSEC_VERSION;
+  std::string rsec_version = rsecVersion();
   std::string scenario_path;        // the .cfg, absolute (empty in files of rsec 0.1.0)
 };
 

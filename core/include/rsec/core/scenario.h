@@ -4,8 +4,8 @@
 #include <memory>
 #include <string>
 
-#include "collision_world.h"
-#include "se3_space.h"
+#include "rsec/core/collision_world.h"
+#include "rsec/core/se3_space.h"
 
 namespace rsec {
 

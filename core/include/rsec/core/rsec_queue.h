@@ -14,7 +14,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "roadmap.h"
+#include "rsec/core/roadmap.h"
 
 namespace rsec {
 

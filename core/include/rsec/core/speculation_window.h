@@ -11,9 +11,9 @@
 #include <functional>
 #include <vector>
 
-#include "contractibility.h"
-#include "executor.h"
-#include "rsec_queue.h"
+#include "rsec/core/contractibility.h"
+#include "rsec/core/executor.h"
+#include "rsec/core/rsec_queue.h"
 
 namespace rsec {
 

@@ -2,7 +2,7 @@
 // The TBB implementation of core's Executor seam: pieces run as tasks of the
 // current arena; allOf runs them speculatively, workers taking pieces in
 // order from a shared cursor, and the first failure stops the rest.
-#include "executor.h"
+#include "rsec/core/executor.h"
 
 namespace rsec {
 

@@ -9,10 +9,10 @@
 #include <optional>
 #include <vector>
 
-#include "executor.h"
-#include "local_planner.h"
-#include "roadmap.h"
-#include "scenario.h"
+#include "rsec/core/executor.h"
+#include "rsec/core/local_planner.h"
+#include "rsec/core/roadmap.h"
+#include "rsec/core/scenario.h"
 
 namespace rsec {
 

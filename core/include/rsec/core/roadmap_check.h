@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "executor.h"
-#include "roadmap.h"
-#include "scenario.h"
+#include "rsec/core/executor.h"
+#include "rsec/core/roadmap.h"
+#include "rsec/core/scenario.h"
 
 namespace rsec {
 

@@ -1,0 +1,9 @@
+# A project outside rsec's tree that uses the installed library, as another
+# planner would: .ci/run installs rsec, then configures, builds and runs this.
+cmake_minimum_required(VERSION 3.25)
+project(rsec_consumer LANGUAGES C CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(rsec 0.1 REQUIRED)
+add_executable(sparsify_easy main.cpp)
+target_link_libraries(sparsify_easy PRIVATE rsec::core rsec::parallel rsec::io)
