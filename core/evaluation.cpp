@@ -2,9 +2,9 @@
 
 #include <chrono>
 #include <limits>
-#include <queue>
 
 #include "rsec/core/nearest.h"
+#include "rsec/core/path_search.h"
 #include "rsec/core/prm_star.h"
 
 namespace rsec {
@@ -59,28 +59,7 @@ std::optional<double> RoadmapQuerier::shortestPath(const Query& q) const {
   if (from.empty()) return std::nullopt;
   const auto to = connect(q.goal);
   if (to.empty()) return std::nullopt;
-  std::vector<double> dist(g_.idBound(), kInf), to_goal(g_.idBound(), kInf);
-  for (const auto& c : to) to_goal[c.vertex] = c.cost;
-  using Item = std::pair<double, VertexId>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  for (const auto& c : from) {
-    dist[c.vertex] = c.cost;
-    open.push({c.cost, c.vertex});
-  }
-  double best = kInf;
-  while (!open.empty() && open.top().first < best) {
-    const auto [d, x] = open.top();
-    open.pop();
-    if (d > dist[x]) continue;
-    best = std::min(best, d + to_goal[x]);
-    for (const auto& n : g_.neighbors(x))
-      if (d + n.weight < dist[n.id]) {
-        dist[n.id] = d + n.weight;
-        open.push({dist[n.id], n.id});
-      }
-  }
-  if (best == kInf) return std::nullopt;
-  return best;
+  return PathSearch(g_).length(from, to, q.goal);
 }
 
 RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std::vector<Query>& queries,

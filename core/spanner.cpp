@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <stdexcept>
 #include <unordered_map>
 
+#include "rsec/core/path_search.h"
 #include "rsec/core/random.h"
 #include "rsec/core/settings_error.h"
 
@@ -128,46 +128,6 @@ class BaswanaSen {
   VertexId n_;
 };
 
-// Dijkstra from s in the spanner, stopping beyond `limit`: is t within it?
-class BoundedDijkstra {
- public:
-  explicit BoundedDijkstra(std::size_t n) : dist_(n, kInf), adj_(n) {}
-  void add(VertexId u, VertexId v, double w) {
-    adj_[u].push_back({v, w});
-    adj_[v].push_back({u, w});
-  }
-  bool within(VertexId s, VertexId t, double limit) {
-    using Item = std::pair<double, VertexId>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-    bool found = false;
-    set(s, 0.0), open.push({0.0, s});
-    while (!open.empty()) {
-      const auto [d, x] = open.top();
-      open.pop();
-      if (d > dist_[x]) continue;
-      if (x == t) {
-        found = true;
-        break;
-      }
-      for (const auto& n : adj_[x])
-        if (d + n.weight <= limit && d + n.weight < dist_[n.id]) set(n.id, d + n.weight), open.push({d + n.weight, n.id});
-    }
-    for (VertexId x : touched_) dist_[x] = kInf;
-    touched_.clear();
-    return found;
-  }
-
- private:
-  static constexpr double kInf = std::numeric_limits<double>::infinity();
-  void set(VertexId x, double d) {
-    if (dist_[x] == kInf) touched_.push_back(x);
-    dist_[x] = d;
-  }
-  std::vector<double> dist_;
-  std::vector<VertexId> touched_;
-  std::vector<std::vector<Neighbor>> adj_;
-};
-
 }  // namespace
 
 void SpannerSettings::validate() const {
@@ -197,14 +157,14 @@ Roadmap greedySpanner(const Roadmap& input, double stretch) {
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return edges[a].w != edges[b].w ? edges[a].w < edges[b].w : a < b;
   });
-  BoundedDijkstra spanner(g.idBound());
-  std::vector<char> keep(edges.size(), 0);
+  Roadmap spanner = withEdges(g, edges, std::vector<char>(edges.size(), 0));  // the vertices, no edges yet
+  PathSearch search(spanner);
   for (std::size_t e : order) {
-    if (spanner.within(edges[e].u, edges[e].v, stretch * edges[e].w)) continue;
-    keep[e] = 1;
-    spanner.add(edges[e].u, edges[e].v, edges[e].w);
+    const auto [u, v, w] = edges[e];
+    const PathEnd from{u, 0.0}, to{v, 0.0};
+    if (!search.length({&from, 1}, {&to, 1}, spanner.state(v), stretch * w)) spanner.addEdge(u, v, w);
   }
-  return withEdges(g, edges, keep);
+  return spanner;
 }
 
 }  // namespace rsec

@@ -3,14 +3,15 @@
 // answered the way OMPL's PRM answers them: a query state becomes a temporary
 // vertex joined to each of its k nearest roadmap vertices whose straight
 // motion is valid (k = prmStarK(|V|) of that roadmap, the same rule for every
-// roadmap), and Dijkstra over edge weights finds the shortest path; its
-// length includes both connection segments.
+// roadmap), and A* over edge weights (PathSearch) finds the shortest path;
+// its length includes both connection segments.
 #include <cstdint>
 #include <optional>
 #include <vector>
 
 #include "rsec/core/executor.h"
 #include "rsec/core/local_planner.h"
+#include "rsec/core/path_search.h"
 #include "rsec/core/roadmap.h"
 #include "rsec/core/scenario.h"
 
@@ -33,10 +34,7 @@ class RoadmapQuerier {
                  CertificateMode certificates = CertificateMode::Auto);
   RoadmapQuerier(const Scenario&, Roadmap&&, const Executor&, CertificateMode = {}) = delete;  // the roadmap must outlive it
 
-  struct Connection {
-    VertexId vertex;
-    double cost;
-  };
+  using Connection = PathEnd;
   std::vector<Connection> connect(const State& q) const;
   // Shortest path length, or nothing when the query is not answered.
   std::optional<double> shortestPath(const Query& q) const;

@@ -1,0 +1,45 @@
+#pragma once
+// Shortest paths over a roadmap's edge weights, as OMPL's PRM answers a
+// query: A* with the SE(3) distance to the goal as its heuristic. Edge
+// weights are SE(3) distances, so that distance never overestimates what is
+// left, and the lengths found are Dijkstra's.
+#include <limits>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "rsec/core/roadmap.h"
+
+namespace rsec {
+
+// Where a path starts or ends: a vertex and the cost of the motion joining it
+// to the query's state (0 when the vertex is the end itself).
+struct PathEnd {
+  VertexId vertex;
+  double cost;
+};
+
+class PathSearch {
+ public:
+  // Keeps working memory for the roadmap's ids; g may gain edges between
+  // searches (the greedy spanner grows it) but no vertices.
+  explicit PathSearch(const Roadmap& g);
+
+  // The length of the shortest path from any source to any target, or
+  // nothing when none is at most `limit`. `goal` is the state the targets
+  // lead to: the heuristic is the distance to it, so each target's cost must
+  // be at least its vertex's distance to `goal` (as a straight motion's is).
+  std::optional<double> length(std::span<const PathEnd> from, std::span<const PathEnd> to, const State& goal,
+                               double limit = std::numeric_limits<double>::infinity());
+
+ private:
+  double heuristic(VertexId x, const State& goal) const;
+  void settle(VertexId x, double d);
+
+  const Roadmap& g_;
+  double margin_;  // see heuristic()
+  std::vector<double> dist_, to_goal_;
+  std::vector<VertexId> touched_;
+};
+
+}  // namespace rsec

@@ -1,0 +1,67 @@
+#include "rsec/core/path_search.h"
+
+#include <cmath>
+#include <queue>
+#include <tuple>
+
+namespace rsec {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// SE3Space::rotationDistance reads angles below acos(1 - 1e-9) = 4.47e-5 as 0,
+// so a weight may fall short of the true metric by that much per edge.
+constexpr double kClampPerEdge = 4.5e-5;
+}  // namespace
+
+PathSearch::PathSearch(const Roadmap& g)
+    : g_(g),
+      margin_(kClampPerEdge * static_cast<double>(g.idBound() + 1)),
+      dist_(g.idBound(), kInf),
+      to_goal_(g.idBound(), kInf) {}
+
+// A lower bound on any path's length from x to the goal: the true SE(3)
+// metric (unclamped angle) less the clamp's loss on at most |V| + 1 edges,
+// and less a relative 1e-12 for rounding.
+double PathSearch::heuristic(VertexId x, const State& goal) const {
+  const State& s = g_.state(x);
+  const double angle = std::acos(std::min(1.0, std::fabs(s.q.coeffs().dot(goal.q.coeffs()))));
+  return std::max(0.0, ((s.t - goal.t).norm() + angle) * (1 - 1e-12) - margin_);
+}
+
+void PathSearch::settle(VertexId x, double d) {
+  if (dist_[x] == kInf && to_goal_[x] == kInf) touched_.push_back(x);
+  dist_[x] = d;
+}
+
+std::optional<double> PathSearch::length(std::span<const PathEnd> from, std::span<const PathEnd> to,
+                                         const State& goal, double limit) {
+  for (const auto& t : to) {
+    if (dist_[t.vertex] == kInf && to_goal_[t.vertex] == kInf) touched_.push_back(t.vertex);
+    to_goal_[t.vertex] = std::min(to_goal_[t.vertex], t.cost);
+  }
+  using Item = std::tuple<double, double, VertexId>;  // f = g + h, g, vertex
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  for (const auto& s : from)
+    if (s.cost < dist_[s.vertex]) settle(s.vertex, s.cost), open.push({s.cost + heuristic(s.vertex, goal), s.cost, s.vertex});
+  double best = kInf;
+  while (!open.empty() && std::get<0>(open.top()) < best) {
+    const auto [f, d, x] = open.top();
+    open.pop();
+    if (d > dist_[x]) continue;
+    best = std::min(best, d + to_goal_[x]);
+    for (const auto& n : g_.neighbors(x)) {
+      const double nd = d + n.weight;
+      if (nd >= dist_[n.id]) continue;
+      const double nf = nd + heuristic(n.id, goal);
+      if (nf > limit) continue;  // every path through n is longer than the limit
+      settle(n.id, nd);
+      open.push({nf, nd, n.id});
+    }
+  }
+  for (VertexId x : touched_) dist_[x] = to_goal_[x] = kInf;
+  touched_.clear();
+  if (best == kInf || best > limit) return std::nullopt;
+  return best;
+}
+
+}  // namespace rsec
