@@ -1,7 +1,6 @@
 #include "rsec/core/evaluation.h"
 
 #include <chrono>
-#include <limits>
 
 #include "rsec/core/nearest.h"
 #include "rsec/core/path_search.h"
@@ -11,7 +10,6 @@ namespace rsec {
 
 namespace {
 constexpr std::uint64_t kQuerySalt = 0x9e1, kSampleSalt = 0xc0;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 std::vector<Query> drawQueries(const Scenario& s, std::size_t n, std::uint64_t seed) {
