@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "rsec/core/prm_star.h"
-#include "rsec/io/scenario_file.h"
 #include "rsec/core/settings_error.h"
+#include "rsec/io/scenario_file.h"
 
 namespace rsec::app {
 

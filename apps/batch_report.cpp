@@ -5,10 +5,10 @@
 #include <map>
 #include <set>
 
-#include "rsec/io/atomic_file.h"
 #include "batch_plots.h"
 #include "batch_rows.h"
 #include "batch_tables.h"
+#include "rsec/io/atomic_file.h"
 
 namespace rsec::app {
 

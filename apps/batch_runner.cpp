@@ -8,18 +8,18 @@
 #include <mutex>
 #include <thread>
 
-#include "rsec/io/atomic_file.h"
 #include "batch_rows.h"
 #include "console.h"
-#include "rsec/io/errors.h"
 #include "json_records.h"
 #include "roadmap_files.h"
-#include "rsec/core/rsec.h"
-#include "rsec/core/prm_star.h"
 #include "rsec/core/evaluation.h"
+#include "rsec/core/prm_star.h"
+#include "rsec/core/rsec.h"
+#include "rsec/core/spanner.h"
+#include "rsec/io/atomic_file.h"
+#include "rsec/io/errors.h"
 #include "rsec/io/roadmap_h5.h"
 #include "rsec/io/scenario_file.h"
-#include "rsec/core/spanner.h"
 #include "rsec/parallel/tbb_executor.h"
 
 namespace rsec::app {

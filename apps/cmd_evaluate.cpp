@@ -3,12 +3,12 @@
 #include <cstdio>
 #include <memory>
 
-#include "rsec/io/atomic_file.h"
 #include "commands.h"
-#include "rsec/io/errors.h"
 #include "json_records.h"
 #include "roadmap_files.h"
 #include "rsec/core/evaluation.h"
+#include "rsec/io/atomic_file.h"
+#include "rsec/io/errors.h"
 #include "rsec/parallel/tbb_executor.h"
 
 namespace rsec::app {

@@ -6,8 +6,8 @@
 #include <memory>
 
 #include "commands.h"
-#include "rsec/io/errors.h"
 #include "rsec/core/settings_error.h"
+#include "rsec/io/errors.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"rsec: roadmap sparsification by edge contraction (RSEC), with PRM* generation, the SPANNER "

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "rsec/io/roadmap_h5.h"
 #include "rsec/core/scenario.h"
+#include "rsec/io/roadmap_h5.h"
 
 namespace rsec::app {
 

@@ -17,8 +17,8 @@
 #include <string>
 
 #include "rsec/core/prm_star.h"
-#include "rsec/io/roadmap_h5.h"
 #include "rsec/core/rsec.h"
+#include "rsec/io/roadmap_h5.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"
 

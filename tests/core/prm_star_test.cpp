@@ -1,9 +1,9 @@
 // Serial PRM* on a small world: the reference the parallel builder must match.
 #include <gtest/gtest.h>
 
-#include "rsec/core/settings_error.h"
 #include "rsec/core/prm_star.h"
 #include "rsec/core/roadmap_check.h"
+#include "rsec/core/settings_error.h"
 #include "worlds.h"
 
 namespace rsec {

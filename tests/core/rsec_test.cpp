@@ -1,10 +1,10 @@
 // RSEC: the primitives on hand-made cases, and the guarantees on PRM* roadmaps.
 #include <gtest/gtest.h>
 
-#include "rsec/core/settings_error.h"
 #include "rsec/core/prm_star.h"
 #include "rsec/core/roadmap_check.h"
 #include "rsec/core/rsec.h"
+#include "rsec/core/settings_error.h"
 #include "worlds.h"
 
 namespace rsec {

@@ -4,8 +4,8 @@
 
 #include <limits>
 
-#include "rsec/core/settings_error.h"
 #include "rsec/core/roadmap_check.h"
+#include "rsec/core/settings_error.h"
 #include "rsec/core/spanner.h"
 #include "worlds.h"
 

@@ -7,8 +7,8 @@
 #include <set>
 #include <string>
 
-#include "fuzz_inputs.h"
 #include "files.h"
+#include "fuzz_inputs.h"
 #include "worlds.h"
 
 namespace rsec::fuzz {

@@ -1,9 +1,9 @@
 // Meshes through assimp: node transforms are applied, as OMPL.app does.
 #include <gtest/gtest.h>
 
+#include "files.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/mesh_loader.h"
-#include "files.h"
 #include "worlds.h"
 
 namespace rsec {

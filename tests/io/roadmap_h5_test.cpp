@@ -8,9 +8,9 @@
 #include <limits>
 #include <span>
 
+#include "files.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/roadmap_h5.h"
-#include "files.h"
 #include "worlds.h"
 
 namespace rsec {

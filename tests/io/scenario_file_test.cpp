@@ -1,9 +1,9 @@
 // OMPL.app-style .cfg files: the good case and every kind of bad input.
 #include <gtest/gtest.h>
 
+#include "files.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/scenario_file.h"
-#include "files.h"
 #include "worlds.h"
 
 namespace rsec {

@@ -6,9 +6,9 @@
 
 #include <map>
 
+#include "roadmaps.h"
 #include "rsec/core/prm_star.h"
 #include "rsec/core/roadmap_check.h"
-#include "roadmaps.h"
 #include "rsec/core/rsec.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"

@@ -4,13 +4,13 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include "roadmaps.h"
 #include "rsec/core/evaluation.h"
 #include "rsec/core/prm_star.h"
 #include "rsec/core/roadmap_check.h"
 #include "rsec/core/rsec.h"
-#include "rsec/io/scenario_file.h"
 #include "rsec/core/spanner.h"
-#include "roadmaps.h"
+#include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"
 
 namespace rsec {
