@@ -33,6 +33,12 @@ find_package(assimp REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# `rsec batch` under mpirun/srun (docs/CLUSTER.md); on by default when found.
+find_package(MPI COMPONENTS CXX QUIET)
+option(RSEC_MPI "Build rsec batch with MPI (Open MPI: libopenmpi-dev)" ${MPI_CXX_FOUND})
+if(RSEC_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "RSEC_MPI=ON but no MPI found: install libopenmpi-dev or configure with -DRSEC_MPI=OFF")
+endif()
 
 # OMPL 1.5 exports variables, not a target.
 add_library(ompl_imported INTERFACE)

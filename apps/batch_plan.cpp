@@ -1,6 +1,8 @@
 #include "batch_plan.h"
 
+#include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cstdio>
 #include <map>
 #include <stdexcept>
@@ -10,6 +12,20 @@
 #include "rsec/io/scenario_file.h"
 
 namespace rsec::app {
+
+Shard parseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  Shard s;
+  const auto number = [&](std::string_view part, unsigned& value) {
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+    return !part.empty() && ec == std::errc{} && end == part.data() + part.size();
+  };
+  const std::string_view all(text);
+  if (slash == std::string::npos || !number(all.substr(0, slash), s.index) || !number(all.substr(slash + 1), s.count) ||
+      s.count == 0 || s.index >= s.count)
+    throw SettingsError("--shard: expected I/N with 0 <= I < N (e.g. 0/4), got '" + text + "'");
+  return s;
+}
 
 void BatchSettings::applyQuick() {
   setting = "quick";
@@ -28,6 +44,43 @@ void BatchSettings::validate() const {
     if (!(d > 0)) throw SettingsError("--drifts: every drift bound must be positive");
   for (unsigned k : spanner_k)
     if (k == 0) throw SettingsError("--spanner-k: every k must be at least 1");
+  if (!(rank_timeout > 0)) throw SettingsError("--rank-timeout: must be positive");
+}
+
+double estimatedChecks(const Job& job, const BatchSettings& s) {
+  const PrmSettings prm = PrmSettings::preset(s.setting, s.vertices, s.k);
+  const double k = prm.effectiveK();
+  const double generate = 0.8 * static_cast<double>(prm.vertices) * k * 40;
+  const double evaluate = (2.0 * static_cast<double>(s.queries) + static_cast<double>(s.connectivity)) * k * 40;
+  switch (job.kind) {
+    case JobKind::Original: return generate + evaluate;
+    case JobKind::Rsec: return (2 + k / 40) * generate + evaluate;
+    case JobKind::Spanner: return evaluate;
+  }
+  return evaluate;
+}
+
+std::vector<JobRef> allJobs(const std::vector<BatchRun>& plan) {
+  std::vector<JobRef> refs;
+  for (std::size_t r = 0; r < plan.size(); ++r)
+    for (std::size_t j = 0; j < plan[r].jobs.size(); ++j) refs.push_back({r, j});
+  return refs;
+}
+
+std::vector<JobRef> shardJobs(const std::vector<BatchRun>& plan, const BatchSettings& s) {
+  std::vector<JobRef> refs = allJobs(plan);
+  if (s.shard.count == 1) return refs;
+  const auto cost = [&](JobRef r) { return estimatedChecks(plan[r.run].jobs[r.job], s); };
+  std::stable_sort(refs.begin(), refs.end(), [&](JobRef a, JobRef b) { return cost(a) > cost(b); });
+  std::vector<double> load(s.shard.count, 0.0);
+  std::vector<JobRef> mine;
+  for (JobRef r : refs) {
+    const auto least = static_cast<unsigned>(std::min_element(load.begin(), load.end()) - load.begin());
+    load[least] += cost(r);
+    if (least == s.shard.index) mine.push_back(r);
+  }
+  std::sort(mine.begin(), mine.end(), [](JobRef a, JobRef b) { return a.run != b.run ? a.run < b.run : a.job < b.job; });
+  return mine;
 }
 
 std::string settingName(const BatchSettings& s) {

@@ -12,6 +12,12 @@
 
 namespace rsec::app {
 
+// --shard I/N: this process runs part I of N of the job list (Slurm job arrays).
+struct Shard {
+  unsigned index = 0, count = 1;
+};
+Shard parseShard(const std::string& text);  // "I/N" with I < N; SettingsError otherwise
+
 struct BatchSettings {
   std::vector<std::string> scenarios{"easy", "cubicles", "bugtrap", "alpha"};
   std::string setting = "normal";  // normal, dense, quick: vertices, k and defaults below
@@ -26,6 +32,8 @@ struct BatchSettings {
   std::string out = "batch";
   unsigned jobs = 1;  // jobs run at once; each also uses TBB inside
   CertificateMode certificates = CertificateMode::Auto;
+  Shard shard;
+  double rank_timeout = 60;  // seconds of silence after which MPI rank 0 counts a rank as dead
 
   // Applies the --quick setting's smaller defaults (1,000 vertices, 2 runs, 30 queries).
   void applyQuick();
@@ -52,6 +60,25 @@ struct BatchRun {
   std::uint64_t seed;
   std::vector<Job> jobs;  // jobs[0] is the run's Original job
 };
+
+// Where a job sits in the plan: plan[run].jobs[job].
+struct JobRef {
+  std::size_t run, job;
+  bool operator==(const JobRef&) const = default;
+};
+
+// A job's estimated cost in collision checks, the --dry-run model (~40 checks
+// per motion, candidate edges ~0.8·N·k; an RSEC job costs (2 + k/40) PRM*
+// builds: measured on cubicles as 2.7-3.6 at k = 28 and 4.7 at k = 110). It
+// does not depend on the machine, so every process ranks and splits alike.
+double estimatedChecks(const Job& job, const BatchSettings& s);
+
+// Every job of the plan, in plan order.
+std::vector<JobRef> allJobs(const std::vector<BatchRun>& plan);
+// The jobs of `shard`, in plan order: the whole list (done or not, so that
+// shards started at different times agree) split by estimated cost, largest
+// first, each to the least loaded shard.
+std::vector<JobRef> shardJobs(const std::vector<BatchRun>& plan, const BatchSettings& s);
 
 // Reads each scenario's name from its .cfg (InputError when it cannot).
 std::vector<BatchRun> planBatch(const BatchSettings& s);

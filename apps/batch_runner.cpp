@@ -6,11 +6,13 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "batch_rows.h"
 #include "console.h"
 #include "json_records.h"
+#include "roadmap_cache.h"
 #include "roadmap_files.h"
 #include "rsec/core/evaluation.h"
 #include "rsec/core/prm_star.h"
@@ -51,18 +53,39 @@ void removeTemporaries(const std::string& dir) {
 
 // Forwards a job's inner progress (PRM* stages, RSEC contractions) under the
 // job's name. Only with one job at a time: concurrent jobs would interleave.
-ProgressFn innerProgress(const BatchSettings& b, ProgressPrinter& printer, const std::string& what) {
-  if (b.jobs != 1) return {};
-  return [&printer, what](const Progress& p) { printer(Progress{what + " " + p.stage, p.done, p.total, p.detail}); };
+ProgressFn innerProgress(const BatchSettings& b, ProgressPrinter* printer, const std::string& what) {
+  if (b.jobs != 1 || !printer) return {};
+  return [printer, what](const Progress& p) { (*printer)(Progress{what + " " + p.stage, p.done, p.total, p.detail}); };
 }
 
 }  // namespace
+
+struct RunContext {
+  RunContext(const BatchRun* r, Scenario s) : run(r), scenario(std::move(s)) {}
+  const BatchRun* run;
+  Scenario scenario;
+  Roadmap original;
+  PrmStats generated;  // zero when the roadmap came from the cache
+  std::vector<Query> queries;
+  std::vector<State> samples;
+  RoadmapEvaluation base;
+  nlohmann::json original_row;
+};
 
 BatchRunner::BatchRunner(BatchSettings settings) : settings_(std::move(settings)), plan_(planBatch(settings_)) {
   settings_.validate();
 }
 
+BatchRunner::~BatchRunner() = default;
+RunCache::RunCache() = default;
+RunCache::~RunCache() = default;
+
 std::string BatchRunner::jobsDir() const { return settings_.out + "/" + settingName(settings_) + "/jobs"; }
+
+std::string BatchRunner::roadmapPath(const BatchRun& run) const {
+  return settings_.out + "/roadmaps/" + run.label + "-" + settingName(settings_) + "-run" + std::to_string(run.run) +
+         ".h5";
+}
 
 // A job is done when its file reads back whole: a truncated one is rerun.
 bool BatchRunner::finished(const Job& job) const {
@@ -79,142 +102,155 @@ bool BatchRunner::finished(const Job& job) const {
 void BatchRunner::dryRun() const {
   std::size_t todo = 0, total = 0;
   double estimate = 0;
-  for (const BatchRun& run : plan_) {
-    const PrmSettings prm = prmSettingsOf(settings_, run.seed);
-    // Rough model from this machine's single-thread checks/s: ~40 checks per
-    // motion, candidate edges ~0.8·N·k. An RSEC job costs (2 + k/40) PRM*
-    // builds: measured on cubicles as 2.7-3.6 at k = 28 and 4.7 at k = 110.
-    const Scenario s = loadScenario(run.scenario);
-    Rng rng(1);
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < 2000; ++i) s.world->isValid(s.space.sampleUniform(rng));
-    const double rate = 2000 / since(t0) * kExecutor.concurrency();
-    const double generate = 0.8 * prm.vertices * prm.effectiveK() * 40 / rate;
-    const double evaluate = (2.0 * settings_.queries + settings_.connectivity) * prm.effectiveK() * 40 / rate;
-    for (const Job& job : run.jobs) {
-      ++total;
-      const bool done = finished(job);
-      std::printf("%-6s %s\n", done ? "done" : "todo", job.id().c_str());
-      if (done) continue;
-      ++todo;
-      estimate += job.kind == JobKind::Original ? generate + evaluate
-                  : job.kind == JobKind::Rsec   ? (2 + prm.effectiveK() / 40.0) * generate + evaluate
-                                                : evaluate;
+  std::optional<std::size_t> rated_run;
+  double rate = 0;  // collision checks per second on this machine, per scenario
+  for (const JobRef ref : shardJobs(plan_, settings_)) {
+    const Job& j = job(ref);
+    ++total;
+    const bool done = finished(j);
+    std::printf("%-6s %s\n", done ? "done" : "todo", j.id().c_str());
+    if (done) continue;
+    ++todo;
+    if (rated_run != ref.run) {
+      const Scenario s = loadScenario(plan_[ref.run].scenario);
+      Rng rng(1);
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int i = 0; i < 2000; ++i) s.world->isValid(s.space.sampleUniform(rng));
+      rate = 2000 / since(t0) * kExecutor.concurrency();
+      rated_run = ref.run;
     }
+    estimate += estimatedChecks(j, settings_) / rate;
   }
   std::printf("dry run: %zu jobs, %zu to do, estimated %s with threads %d (rough: RSEC time grows with the drift)\n",
               total, todo, formatSeconds(estimate).c_str(), kExecutor.concurrency());
 }
 
-std::size_t BatchRunner::run() {
+void BatchRunner::prepareOutput(bool remove_temporaries) const {
   fs::create_directories(jobsDir());
   fs::create_directories(settings_.out + "/roadmaps");
-  removeTemporaries(settings_.out);
+  if (remove_temporaries) removeTemporaries(settings_.out);
+}
+
+std::size_t BatchRunner::run() {
+  // Another shard may be writing to the same directory at this moment.
+  prepareOutput(settings_.shard.count == 1);
+  std::vector<std::vector<const Job*>> todo(plan_.size());
   std::size_t total = 0, done = 0;
-  for (const BatchRun& r : plan_)
-    for (const Job& j : r.jobs) total += !finished(j);
+  for (const JobRef ref : shardJobs(plan_, settings_))
+    if (!finished(job(ref))) todo[ref.run].push_back(&job(ref)), ++total;
   ProgressPrinter progress;
-  for (const BatchRun& r : plan_) runOne(r, done, total, progress);
+  for (std::size_t r = 0; r < plan_.size(); ++r)
+    if (!todo[r].empty()) runOne(*loadRun(plan_[r], &progress), todo[r], done, total, progress);
   progress.finish();
   return done;
 }
 
-void BatchRunner::runOne(const BatchRun& run, std::size_t& done, std::size_t total, ProgressPrinter& progress) {
-  std::vector<const Job*> todo;
-  for (const Job& j : run.jobs)
-    if (!finished(j)) todo.push_back(&j);
-  if (todo.empty()) return;
+void BatchRunner::runJob(JobRef ref, RunCache& cache) const {
+  auto& context = cache.context_;
+  if (!context || context->run != &plan_[ref.run]) {
+    context.reset();  // one run's roadmap in memory at a time
+    context = loadRun(plan_[ref.run], nullptr);
+  }
+  runJob(*context, job(ref), nullptr);
+}
 
-  const Scenario scenario = loadScenario(run.scenario);
+std::unique_ptr<RunContext> BatchRunner::loadRun(const BatchRun& run, ProgressPrinter* progress) const {
+  auto c = std::make_unique<RunContext>(&run, loadScenario(run.scenario));
   const PrmSettings prm = prmSettingsOf(settings_, run.seed);
-  const std::string roadmap_path = settings_.out + "/roadmaps/" + run.label + "-" + settingName(settings_) + "-run" +
-                                   std::to_string(run.run) + ".h5";
+  const std::string roadmap_path = roadmapPath(run);
   checkOutputTarget(roadmap_path);  // before PRM* spends its time
   const std::string params = toJson(prm).dump();
-  Roadmap original;
-  double generate_seconds = 0;
-  std::uint64_t generate_checks = 0, generate_distances = 0;
-  if (fs::exists(roadmap_path)) {
+  const bool built = buildOnce(
+      roadmap_path,
+      [&] {
+        PrmStar builder(c->scenario, prm, kExecutor);
+        c->original = builder.build(
+            innerProgress(settings_, progress, run.label + " run " + std::to_string(run.run) + " PRM*"));
+        c->generated = builder.stats();
+        saveRoadmap(roadmap_path, c->original, roadmapInfo(run.scenario, c->scenario, "prm_star", params, run.seed));
+      },
+      settings_.rank_timeout);
+  if (!built) {
     StoredRoadmap stored = loadRoadmap(roadmap_path);
-    if (stored.info.scenario_hash != scenario.hash || stored.info.parameters != params)
+    if (stored.info.scenario_hash != c->scenario.hash || stored.info.parameters != params)
       throw InputError(roadmap_path, "attributes", "cached roadmap does not match this batch (delete it to rebuild)");
-    original = std::move(stored.roadmap);
-  } else {
-    PrmStar builder(scenario, prm, kExecutor);
-    original = builder.build(innerProgress(settings_, progress, run.label + " run " + std::to_string(run.run) + " PRM*"));
-    generate_seconds = builder.stats().seconds;
-    generate_checks = builder.stats().collision_checks;
-    generate_distances = builder.stats().distance_queries;
-    saveRoadmap(roadmap_path, original, roadmapInfo(run.scenario, scenario, "prm_star", params, run.seed));
+    c->original = std::move(stored.roadmap);
   }
-  const auto queries = drawQueries(scenario, settings_.queries, run.seed);
-  const auto samples = drawConnectivitySamples(scenario, settings_.connectivity, run.seed);
-  const RoadmapEvaluation base = evaluateRoadmap(scenario, original, queries, samples, kExecutor, settings_.certificates);
+  c->queries = drawQueries(c->scenario, settings_.queries, run.seed);
+  c->samples = drawConnectivitySamples(c->scenario, settings_.connectivity, run.seed);
+  c->base = evaluateRoadmap(c->scenario, c->original, c->queries, c->samples, kExecutor, settings_.certificates);
   double mean_length = 0;
   std::size_t answered = 0;
-  for (const auto& l : base.lengths)
+  for (const auto& l : c->base.lengths)
     if (l) mean_length += *l, ++answered;
-  const nlohmann::json original_row = {{"scenario", run.label},
-                      {"setting", settingName(settings_)},
-                      {"run", run.run},
-                      {"seed", run.seed},
-                      {"prm", toJson(prm)},
-                      {"vertices", original.vertexCount()},
-                      {"edges", original.edgeCount()},
-                      {"mean_length", answered ? mean_length / answered : 0.0},
-                      {"answered_share", base.answered_share},
-                      {"connectivity", base.connectivity},
-                      {"mean_query_seconds", base.mean_query_seconds}};
+  c->original_row = {{"scenario", run.label},
+                     {"setting", settingName(settings_)},
+                     {"run", run.run},
+                     {"seed", run.seed},
+                     {"prm", toJson(prm)},
+                     {"vertices", c->original.vertexCount()},
+                     {"edges", c->original.edgeCount()},
+                     {"mean_length", answered ? mean_length / answered : 0.0},
+                     {"answered_share", c->base.answered_share},
+                     {"connectivity", c->base.connectivity},
+                     {"mean_query_seconds", c->base.mean_query_seconds}};
+  return c;
+}
 
+void BatchRunner::runJob(const RunContext& c, const Job& job, ProgressPrinter* progress) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  nlohmann::json row{{"id", job.id()}, {"original", c.original_row}};
+  if (job.kind == JobKind::Original) {
+    row["kind"] = "original";
+    row["generate_seconds"] = c.generated.seconds;
+    row["generate_collision_checks"] = c.generated.collision_checks;
+    row["generate_distance_queries"] = c.generated.distance_queries;
+    nlohmann::json lengths = nlohmann::json::array();
+    for (const auto& l : c.base.lengths) lengths.push_back(l ? nlohmann::json(*l) : nlohmann::json(nullptr));
+    row["lengths"] = lengths;
+  } else {
+    Roadmap sparse;
+    if (job.kind == JobKind::Rsec) {
+      RsecSettings st;
+      st.drift = job.drift;
+      st.heuristic = parseEdgeOrder(job.heuristic);
+      st.seed = job.seed;
+      st.certificates = settings_.certificates;
+      Rsec rsec(c.scenario, st, kExecutor);
+      sparse = rsec.run(c.original, innerProgress(settings_, progress, job.id()));
+      row["kind"] = "rsec";
+      row["parameters"] = toJson(st);
+      row["collision_checks"] = rsec.stats().collision_checks;
+      row["distance_queries"] = rsec.stats().distance_queries;
+      row["attempts"] = rsec.stats().attempts;
+      row["contractions"] = rsec.stats().contractions;
+    } else {
+      sparse = baswanaSenSpanner(c.original, job.k, job.seed);
+      row["kind"] = "spanner";
+      row["parameters"] = spannerParameters("spanner", {job.k, SpannerSettings{}.stretch, job.seed});
+      row["collision_checks"] = 0;
+      row["distance_queries"] = 0;
+    }
+    row["sparsify_seconds"] = since(t0);
+    const RoadmapEvaluation e = evaluateRoadmap(c.scenario, sparse, c.queries, c.samples, kExecutor, settings_.certificates);
+    row["evaluation"] = toJson(e);
+    row["comparison"] = toJson(compare(c.base, e));
+  }
+  row["seconds"] = since(t0);
+  writeFileAtomically(jobsDir() + "/" + job.id() + ".json", row.dump() + "\n");
+}
+
+void BatchRunner::runOne(const RunContext& context, const std::vector<const Job*>& todo, std::size_t& done,
+                         std::size_t total, ProgressPrinter& progress) const {
   std::mutex mutex;
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
     for (std::size_t i; (i = next++) < todo.size();) {
-      const Job& job = *todo[i];
       {
         std::lock_guard lock(mutex);
-        progress(Progress{"batch jobs", done, total, "now " + job.id()});
+        progress(Progress{"batch jobs", done, total, "now " + todo[i]->id()});
       }
-      const auto t0 = std::chrono::steady_clock::now();
-      nlohmann::json row{{"id", job.id()}, {"original", original_row}};
-      if (job.kind == JobKind::Original) {
-        row["kind"] = "original";
-        row["generate_seconds"] = generate_seconds;
-        row["generate_collision_checks"] = generate_checks;
-        row["generate_distance_queries"] = generate_distances;
-        nlohmann::json lengths = nlohmann::json::array();
-        for (const auto& l : base.lengths) lengths.push_back(l ? nlohmann::json(*l) : nlohmann::json(nullptr));
-        row["lengths"] = lengths;
-      } else {
-        Roadmap sparse;
-        if (job.kind == JobKind::Rsec) {
-          RsecSettings st;
-          st.drift = job.drift;
-          st.heuristic = parseEdgeOrder(job.heuristic);
-          st.seed = job.seed;
-          st.certificates = settings_.certificates;
-          Rsec rsec(scenario, st, kExecutor);
-          sparse = rsec.run(original, innerProgress(settings_, progress, job.id()));
-          row["kind"] = "rsec";
-          row["parameters"] = toJson(st);
-          row["collision_checks"] = rsec.stats().collision_checks;
-          row["distance_queries"] = rsec.stats().distance_queries;
-          row["attempts"] = rsec.stats().attempts;
-          row["contractions"] = rsec.stats().contractions;
-        } else {
-          sparse = baswanaSenSpanner(original, job.k, job.seed);
-          row["kind"] = "spanner";
-          row["parameters"] = spannerParameters("spanner", {job.k, SpannerSettings{}.stretch, job.seed});
-          row["collision_checks"] = 0;
-          row["distance_queries"] = 0;
-        }
-        row["sparsify_seconds"] = since(t0);
-        const RoadmapEvaluation e = evaluateRoadmap(scenario, sparse, queries, samples, kExecutor, settings_.certificates);
-        row["evaluation"] = toJson(e);
-        row["comparison"] = toJson(compare(base, e));
-      }
-      row["seconds"] = since(t0);
-      writeFileAtomically(jobsDir() + "/" + job.id() + ".json", row.dump() + "\n");
+      runJob(context, *todo[i], &progress);
       std::lock_guard lock(mutex);
       ++done;
     }

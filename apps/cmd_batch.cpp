@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "batch_mpi.h"
 #include "batch_report.h"
 #include "batch_runner.h"
 #include "commands.h"
@@ -19,7 +20,19 @@ struct Options {
   bool quick = false, dry_run = false, report_only = false;
   bool runs_given = false, queries_given = false, connectivity_given = false;  // on the command line
   std::optional<double> table2_drift;
+  std::string shard;
 };
+
+int report(const Options& o, std::size_t ran, std::chrono::steady_clock::time_point t0) {
+  const auto& d = o.batch.drifts;
+  const double drift = o.table2_drift.value_or(d.empty() ? 0.0 : *std::max_element(d.begin(), d.end()));
+  const ReportFiles report = writeBatchReport(o.batch.out, drift);
+  std::printf("batch %s: %zu jobs run, %zu results in %s (tables.md, */results.csv%s), %zu job files skipped, %s\n",
+              o.report_only ? "report" : settingName(o.batch).c_str(), ran, report.rows, o.batch.out.c_str(),
+              report.plotted ? ", plots/" : "", report.skipped,
+              formatSeconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()).c_str());
+  return report.skipped ? 1 : 0;  // the tables lack what was skipped
+}
 
 int batch(Options o) {
   if (o.quick) {  // its smaller defaults, except for what the user gave
@@ -29,21 +42,24 @@ int batch(Options o) {
     if (o.queries_given) o.batch.queries = chosen.queries;
     if (o.connectivity_given) o.batch.connectivity = chosen.connectivity;
   }
+  if (!o.shard.empty()) o.batch.shard = parseShard(o.shard);
   const auto t0 = std::chrono::steady_clock::now();
   BatchRunner runner(o.batch);
   if (o.dry_run) {
     runner.dryRun();
     return 0;
   }
+  if (!o.report_only && launchedByMpi())
+    return runBatchMpi(runner, [&](std::size_t ran) { return report(o, ran, t0); });
   const std::size_t ran = o.report_only ? 0 : runner.run();
-  const auto& d = o.batch.drifts;
-  const double drift = o.table2_drift.value_or(d.empty() ? 0.0 : *std::max_element(d.begin(), d.end()));
-  const ReportFiles report = writeBatchReport(o.batch.out, drift);
-  std::printf("batch %s: %zu jobs run, %zu results in %s (tables.md, */results.csv%s), %zu job files skipped, %s\n",
-              o.report_only ? "report" : settingName(o.batch).c_str(), ran, report.rows, o.batch.out.c_str(),
-              report.plotted ? ", plots/" : "", report.skipped,
-              formatSeconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()).c_str());
-  return report.skipped ? 1 : 0;  // the tables lack what was skipped
+  // A shard reports its own jobs; the tables wait for --report-only after the last.
+  if (o.batch.shard.count != 1) {
+    std::printf("batch %s shard %u/%u: %zu jobs run in %s; when every shard is done: rsec batch --report-only\n",
+                settingName(o.batch).c_str(), o.batch.shard.index, o.batch.shard.count, ran,
+                formatSeconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()).c_str());
+    return 0;
+  }
+  return report(o, ran, t0);
 }
 
 }  // namespace
@@ -55,7 +71,8 @@ void addBatchCommand(CLI::App& app, Run& run) {
       "batch",
       "Run the paper's experiment: per scenario and run, a PRM* roadmap (cached), RSEC for every heuristic and "
       "drift bound, SPANNER for every k, all evaluated on the run's queries. Resumable: finished jobs are kept and "
-      "skipped on a rerun; Ctrl-C loses at most the jobs in progress. Writes tables.md, results.csv/.jsonl and plots");
+      "skipped on a rerun; Ctrl-C loses at most the jobs in progress. Writes tables.md, results.csv/.jsonl and plots. "
+      "Under MPI (mpirun -np N rsec batch ...) rank 0 hands out the jobs to every rank; see docs/CLUSTER.md");
   cmd->add_option("--scenarios", b.scenarios, "Scenarios (built-in names or .cfg paths)")->delimiter(',')->capture_default_str();
   cmd->add_option("--setting", b.setting, "normal (5,000 vertices), dense (20,000 vertices, ~1.2M edges) or quick")
       ->capture_default_str()
@@ -93,6 +110,13 @@ void addBatchCommand(CLI::App& app, Run& run) {
       ->check(wholeNumber())
       ->capture_default_str();
   addCertificatesOption(*cmd, b.certificates);
+  cmd->add_option("--shard", o->shard,
+                  "Run only part I of N of the job list (I/N, 0 <= I < N; e.g. Slurm's $SLURM_ARRAY_TASK_ID/N): "
+                  "a fixed split balanced by estimated cost; then --report-only writes the tables");
+  cmd->add_option("--rank-timeout", b.rank_timeout,
+                  "Seconds without a sign of life after which an MPI rank, or a process building a shared PRM* "
+                  "roadmap, counts as dead (its job is lost; the roadmap is built again)")
+      ->capture_default_str();
   cmd->add_flag("--dry-run", o->dry_run, "List the jobs, done or to do, and estimate the time");
   cmd->add_flag("--report-only", o->report_only, "Rebuild tables and plots from the finished jobs");
   cmd->callback([&run, o, cmd] {

@@ -13,7 +13,7 @@ target=${1:?usage: scripts/fuzz.sh scenario|roadmap SECONDS}
 seconds=${2:?usage: scripts/fuzz.sh scenario|roadmap SECONDS}
 case "$target" in scenario|roadmap) ;; *) echo "fuzz.sh: unknown target '$target' (scenario, roadmap)" >&2; exit 2 ;; esac
 
-cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DRSEC_MPI=OFF \
   -DRSEC_FUZZ=ON >/dev/null
 cmake --build build-fuzz --target "fuzz_$target" -j "$(nproc)" >/dev/null
 

@@ -11,6 +11,8 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   # scripts/fuzz.sh: clang with libFuzzer (libclang-common-14-dev)
   clang
+  # rsec batch under mpirun (docs/CLUSTER.md), and the tests that run it
+  libopenmpi-dev openmpi-bin python3
 )
 # Plots of `rsec batch`; it skips them with a warning when gnuplot is absent.
 optional=(gnuplot-nox)
