@@ -1,5 +1,7 @@
 // rsec roadmap check FILE: re-validate a stored roadmap independently.
+// rsec roadmap info FILE: what a file holds.
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -40,6 +42,39 @@ int check(const Options& o) {
   return problems.empty() ? 0 : 1;
 }
 
+// Compression against the roadmap it was made from, when the file records that one's size.
+std::string compressionText(const StoredRoadmap& stored) {
+  const auto c = recordedCompression(stored);
+  if (!c) return "unknown (the file does not record its input's size)";
+  if (stored.info.generator == "prm_star" || stored.info.generator == "ompl_import") return "1 (an original roadmap)";
+  const auto params = nlohmann::json::parse(stored.info.parameters);
+  char text[256];
+  std::snprintf(text, sizeof text, "%.2f against its input (%s: %zu vertices, %zu edges)", *c,
+                params.value("input", std::string("?")).c_str(), params["input_vertices"].get<std::size_t>(),
+                params["input_edges"].get<std::size_t>());
+  return text;
+}
+
+int info(const Options& o) {
+  const StoredRoadmap stored = loadRoadmap(o.file);
+  const auto sum = summarize(stored.roadmap);
+  const auto bytes = std::filesystem::file_size(o.file);
+  std::printf("%s\n", o.file.c_str());
+  std::printf("  vertices     %zu (descending from %zu original vertices)\n", sum.vertices,
+              stored.roadmap.originalCount());
+  std::printf("  edges        %zu, average degree %.1f, %zu connected components\n", sum.edges, sum.average_degree,
+              componentCount(stored.roadmap));
+  std::printf("  compression  %s\n", compressionText(stored).c_str());
+  std::printf("  generator    %s (rsec %s), seed %llu\n", stored.info.generator.c_str(), stored.info.rsec_version.c_str(),
+              static_cast<unsigned long long>(stored.info.seed));
+  std::printf("  parameters   %s\n", stored.info.parameters.c_str());
+  std::printf("  scenario     %s (hash %016llx%s%s)\n", stored.info.scenario.c_str(),
+              static_cast<unsigned long long>(stored.info.scenario_hash), stored.info.scenario_path.empty() ? "" : ", ",
+              stored.info.scenario_path.c_str());
+  std::printf("  on disk      %.2f MB (%ju bytes)\n", static_cast<double>(bytes) / 1e6, static_cast<std::uintmax_t>(bytes));
+  return 0;
+}
+
 }  // namespace
 
 void addRoadmapCommand(CLI::App& app, Run& run) {
@@ -53,6 +88,11 @@ void addRoadmapCommand(CLI::App& app, Run& run) {
   check_cmd->add_option("--scenario,-s", o->scenario, "Scenario to check against (default: the one the file names)");
   check_cmd->add_flag("--structure-only", o->structure_only, "Skip the collision checks");
   check_cmd->callback([&run, o] { run = [o] { return check(*o); }; });
+  auto* info_cmd = cmd->add_subcommand(
+      "info", "What a roadmap file holds: counts, average degree, components, compression against its input, "
+              "generator and parameters, scenario and hash, size on disk");
+  info_cmd->add_option("file", o->file, "Roadmap file (.h5)")->required();
+  info_cmd->callback([&run, o] { run = [o] { return info(*o); }; });
 }
 
 }  // namespace rsec::app

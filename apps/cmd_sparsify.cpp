@@ -25,10 +25,12 @@ struct Options {
 };
 
 // Writes the result with its provenance: the method's parameters and where the input came from.
-void saveSparse(const Options& o, const RoadmapInfo& input, const Scenario& scenario, const Roadmap& sparse,
-                const std::string& generator, nlohmann::json params, std::uint64_t seed) {
+void saveSparse(const Options& o, const RoadmapInfo& input, const RoadmapSummary& before, const Scenario& scenario,
+                const Roadmap& sparse, const std::string& generator, nlohmann::json params, std::uint64_t seed) {
   params["input"] = o.input;
   params["input_generator"] = input.generator;
+  params["input_vertices"] = before.vertices;  // for `rsec roadmap info`'s compression
+  params["input_edges"] = before.edges;
   saveRoadmap(o.output, sparse, roadmapInfo(input.scenario, scenario, generator, params.dump(), seed));
 }
 
@@ -38,12 +40,12 @@ int spanner(const Options& o, StoredRoadmap stored, const Scenario& scenario) {
   const auto t0 = std::chrono::steady_clock::now();
   const bool greedy = o.method == "greedy_spanner";
   if (const unsigned k = effectiveSpannerK(o.spanner.k, stored.roadmap.vertexCount()); !greedy && k < o.spanner.k)
-    std::fprintf(stderr, "rsec sparsify: note: --k %u is clamped to %u (= ceil(log2 |V|)): a larger k gives no sparser "
-                 "spanner\n", o.spanner.k, k);
+    std::fprintf(stderr, "rsec sparsify: note: --k %u is clamped to %u (= ceil(|V|/2)): from there on the stretch "
+                 "bound 2k-1 promises no more than a minimum spanning forest does\n", o.spanner.k, k);
   const Roadmap sparse = greedy ? greedySpanner(stored.roadmap, o.spanner.stretch)
                                 : baswanaSenSpanner(stored.roadmap, o.spanner.k, o.spanner.seed);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  saveSparse(o, stored.info, scenario, sparse, o.method, spannerParameters(o.method, o.spanner), o.spanner.seed);
+  saveSparse(o, stored.info, summarize(stored.roadmap), scenario, sparse, o.method, spannerParameters(o.method, o.spanner), o.spanner.seed);
   std::printf("sparsified %s with %s: |E| %zu -> %zu, |V| %zu, compression %.2f, %.2f s -> %s\n", o.input.c_str(),
               o.method.c_str(), stored.roadmap.edgeCount(), sparse.edgeCount(), sparse.vertexCount(),
               roadmapSize(stored.roadmap) / roadmapSize(sparse), seconds, o.output.c_str());
@@ -62,7 +64,7 @@ int rsecMethod(Options o, StoredRoadmap stored, const Scenario& scenario) {
   ProgressPrinter progress(o.quiet);
   const Roadmap sparse = rsec.run(std::move(stored.roadmap), progress.fn());
   progress.finish();
-  saveSparse(o, stored.info, scenario, sparse, "rsec", toJson(o.rsec), o.rsec.seed);
+  saveSparse(o, stored.info, before, scenario, sparse, "rsec", toJson(o.rsec), o.rsec.seed);
   const auto after = summarize(sparse);
   const auto& st = rsec.stats();
   const auto n = [](std::uint64_t x) { return static_cast<unsigned long long>(x); };

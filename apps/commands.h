@@ -18,6 +18,8 @@ void addRoadmapCommand(CLI::App& app, Run& run);
 void addSparsifyCommand(CLI::App& app, Run& run);
 void addEvaluateCommand(CLI::App& app, Run& run);
 void addBatchCommand(CLI::App& app, Run& run);
+void addInteropCommands(CLI::App& app, Run& run);  // import, export
+void addViewCommand(CLI::App& app, Run& run);
 
 // Accepts a whole number from 0 to 2^64 - 1 written in digits only: CLI11's
 // own conversion would wrap "-1" and saturate larger numbers.

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   rsec::app::addSparsifyCommand(app, run);
   rsec::app::addEvaluateCommand(app, run);
   rsec::app::addBatchCommand(app, run);
+  rsec::app::addInteropCommands(app, run);
+  rsec::app::addViewCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
 #include "roadmap_files.h"
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "rsec/io/atomic_file.h"
 #include "rsec/io/errors.h"
@@ -47,6 +48,14 @@ Scenario scenarioOf(const StoredRoadmap& stored, const std::string& roadmap_path
 RoadmapSummary summarize(const Roadmap& g) {
   const double n = static_cast<double>(g.vertexCount());
   return {g.vertexCount(), g.edgeCount(), n > 0 ? 2.0 * static_cast<double>(g.edgeCount()) / n : 0.0};
+}
+
+std::optional<double> recordedCompression(const StoredRoadmap& stored) {
+  if (stored.info.generator == "prm_star" || stored.info.generator == "ompl_import") return 1.0;
+  const auto params = nlohmann::json::parse(stored.info.parameters, nullptr, false);
+  if (!params.is_object() || !params.contains("input_vertices") || !params.contains("input_edges")) return std::nullopt;
+  const double input = SE3Space::kDof * params["input_vertices"].get<double>() + 3 * params["input_edges"].get<double>();
+  return input / roadmapSize(stored.roadmap);
 }
 
 }  // namespace rsec::app

@@ -26,6 +26,10 @@ RoadmapInfo roadmapInfo(const std::string& scenario_as_given, const Scenario& sc
 Scenario scenarioOf(const StoredRoadmap& stored, const std::string& roadmap_path,
                     const std::optional<std::string>& override = std::nullopt);
 
+// size(input) / size(this) from the sizes a sparsifier records of its input;
+// 1 for an original roadmap; nothing when the file does not record them.
+std::optional<double> recordedCompression(const StoredRoadmap& stored);
+
 struct RoadmapSummary {
   std::size_t vertices, edges;
   double average_degree;

@@ -60,6 +60,18 @@ std::optional<double> RoadmapQuerier::shortestPath(const Query& q) const {
   return PathSearch(g_).length(from, to, q.goal);
 }
 
+std::optional<std::vector<State>> RoadmapQuerier::pathStates(const Query& q) const {
+  const auto from = connect(q.start);
+  const auto to = from.empty() ? from : connect(q.goal);
+  if (to.empty()) return std::nullopt;
+  const auto vertices = PathSearch(g_).path(from, to, q.goal);
+  if (!vertices) return std::nullopt;
+  std::vector<State> out{q.start};
+  for (VertexId v : *vertices) out.push_back(g_.state(v));
+  out.push_back(q.goal);
+  return out;
+}
+
 RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std::vector<Query>& queries,
                                   const std::vector<State>& samples, const Executor& executor,
                                   CertificateMode certificates) {

@@ -1,5 +1,6 @@
 #include "rsec/core/path_search.h"
 
+#include <algorithm>
 #include <cmath>
 #include <queue>
 #include <tuple>
@@ -11,13 +12,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // SE3Space::rotationDistance reads angles below acos(1 - 1e-9) = 4.47e-5 as 0,
 // so a weight may fall short of the true metric by that much per edge.
 constexpr double kClampPerEdge = 4.5e-5;
+constexpr VertexId kNoVertex = std::numeric_limits<VertexId>::max();
 }  // namespace
 
 PathSearch::PathSearch(const Roadmap& g)
     : g_(g),
       margin_(kClampPerEdge * static_cast<double>(g.idBound() + 1)),
       dist_(g.idBound(), kInf),
-      to_goal_(g.idBound(), kInf) {}
+      to_goal_(g.idBound(), kInf),
+      parent_(g.idBound(), kNoVertex) {}
 
 // A lower bound on any path's length from x to the goal: the true SE(3)
 // metric (unclamped angle) less the clamp's loss on at most |V| + 1 edges,
@@ -35,33 +38,60 @@ void PathSearch::settle(VertexId x, double d) {
 
 std::optional<double> PathSearch::length(std::span<const PathEnd> from, std::span<const PathEnd> to,
                                          const State& goal, double limit) {
+  const auto best = search(from, to, goal, limit);
+  reset();
+  return best;
+}
+
+std::optional<std::vector<VertexId>> PathSearch::path(std::span<const PathEnd> from, std::span<const PathEnd> to,
+                                                      const State& goal) {
+  std::optional<std::vector<VertexId>> out;
+  if (search(from, to, goal, kInf)) {
+    out.emplace();
+    for (VertexId x = best_target_; x != kNoVertex; x = parent_[x]) out->push_back(x);
+    std::reverse(out->begin(), out->end());
+  }
+  reset();
+  return out;
+}
+
+std::optional<double> PathSearch::search(std::span<const PathEnd> from, std::span<const PathEnd> to,
+                                         const State& goal, double limit) {
   for (const auto& t : to) {
     if (dist_[t.vertex] == kInf && to_goal_[t.vertex] == kInf) touched_.push_back(t.vertex);
     to_goal_[t.vertex] = std::min(to_goal_[t.vertex], t.cost);
   }
   using Item = std::tuple<double, double, VertexId>;  // f = g + h, g, vertex
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  for (const auto& s : from)
-    if (s.cost < dist_[s.vertex]) settle(s.vertex, s.cost), open.push({s.cost + heuristic(s.vertex, goal), s.cost, s.vertex});
+  for (const auto& s : from) {
+    if (s.cost >= dist_[s.vertex]) continue;
+    settle(s.vertex, s.cost);
+    parent_[s.vertex] = kNoVertex;
+    open.push({s.cost + heuristic(s.vertex, goal), s.cost, s.vertex});
+  }
   double best = kInf;
   while (!open.empty() && std::get<0>(open.top()) < best) {
     const auto [f, d, x] = open.top();
     open.pop();
     if (d > dist_[x]) continue;
-    best = std::min(best, d + to_goal_[x]);
+    if (d + to_goal_[x] < best) best = d + to_goal_[x], best_target_ = x;
     for (const auto& n : g_.neighbors(x)) {
       const double nd = d + n.weight;
       if (nd >= dist_[n.id]) continue;
       const double nf = nd + heuristic(n.id, goal);
       if (nf > limit) continue;  // every path through n is longer than the limit
       settle(n.id, nd);
+      parent_[n.id] = x;
       open.push({nf, nd, n.id});
     }
   }
-  for (VertexId x : touched_) dist_[x] = to_goal_[x] = kInf;
-  touched_.clear();
   if (best == kInf || best > limit) return std::nullopt;
   return best;
+}
+
+void PathSearch::reset() {
+  for (VertexId x : touched_) dist_[x] = to_goal_[x] = kInf, parent_[x] = kNoVertex;
+  touched_.clear();
 }
 
 }  // namespace rsec

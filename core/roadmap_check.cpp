@@ -1,6 +1,7 @@
 #include "rsec/core/roadmap_check.h"
 
 #include <cmath>
+#include <algorithm>
 #include <numeric>
 #include <optional>
 
@@ -79,22 +80,39 @@ std::vector<std::string> checkRoadmap(const Scenario& scenario, const Roadmap& g
   return problems;
 }
 
-std::size_t componentCount(const Roadmap& g) {
+namespace {
+
+// Each live vertex's component representative (union-find over the edges).
+std::vector<VertexId> componentRoots(const Roadmap& g) {
   std::vector<VertexId> parent(g.idBound());
   std::iota(parent.begin(), parent.end(), 0);
   const auto find = [&](VertexId x) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
   };
-  std::size_t components = g.vertexCount();
-  g.forEachEdge([&](VertexId u, VertexId v, double) {
-    const VertexId a = find(u), b = find(v);
-    if (a != b) {
-      parent[a] = b;
-      --components;
-    }
-  });
+  g.forEachEdge([&](VertexId u, VertexId v, double) { parent[find(u)] = find(v); });
+  for (VertexId x = 0; x < parent.size(); ++x) parent[x] = find(x);
+  return parent;
+}
+
+}  // namespace
+
+std::size_t componentCount(const Roadmap& g) {
+  const auto roots = componentRoots(g);
+  std::size_t components = 0;
+  for (VertexId v : g.vertexIds()) components += roots[v] == v;
   return components;
+}
+
+Roadmap largestComponent(const Roadmap& g) {
+  const auto roots = componentRoots(g);
+  std::vector<std::size_t> size(g.idBound(), 0);
+  for (VertexId v : g.vertexIds()) ++size[roots[v]];
+  const auto largest = static_cast<VertexId>(std::max_element(size.begin(), size.end()) - size.begin());
+  Roadmap out = g;
+  for (VertexId v : g.vertexIds())
+    if (roots[v] != largest) out.removeVertex(v);
+  return out;
 }
 
 }  // namespace rsec

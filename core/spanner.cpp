@@ -136,8 +136,7 @@ void SpannerSettings::validate() const {
 }
 
 unsigned effectiveSpannerK(unsigned k, std::size_t vertices) {
-  const auto log2_ceil = static_cast<unsigned>(std::ceil(std::log2(std::max<std::size_t>(vertices, 2))));
-  return std::min(k, log2_ceil);
+  return static_cast<unsigned>(std::min<std::size_t>(k, std::max<std::size_t>(1, (vertices + 1) / 2)));
 }
 
 Roadmap baswanaSenSpanner(const Roadmap& input, unsigned k, std::uint64_t seed) {

@@ -282,10 +282,11 @@ StoredRoadmap readRoadmap(const Reader& r) {
   auto originals = statesFrom(r, "dataset provenance/original_states",
                               r.dataset<double>("provenance/original_states", H5T_FLOAT, 7, H5T_NATIVE_DOUBLE));
   auto lists = ancestorsFrom(r, offsets, ancestors, originals.size());
-  if (out.info.generator == "prm_star")
+  if (out.info.generator == "prm_star" || out.info.generator == "ompl_import")
     for (std::size_t v = 0; v < lists.size(); ++v)
       if (lists[v] != std::vector<VertexId>{static_cast<VertexId>(v)})
-        r.fail("attribute generator", "prm_star, but vertex " + std::to_string(v) + " is not its own single ancestor");
+        r.fail("attribute generator",
+               out.info.generator + ", but vertex " + std::to_string(v) + " is not its own single ancestor");
   Roadmap& g = out.roadmap;
   for (std::size_t v = 0; v < states.size(); ++v) g.addVertex(states[v], std::move(lists[v]));
   g.setOriginals(std::move(originals));

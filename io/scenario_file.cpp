@@ -159,11 +159,15 @@ std::string resolveScenarioPath(const std::string& name_or_path) {
   return name_or_path;
 }
 
+ScenarioMeshes loadScenarioMeshes(const ScenarioFile& f) {
+  ScenarioMeshes m{meshOf(f, "robot", f.robot_mesh), meshOf(f, "world", f.world_mesh)};
+  m.robot.translate(-m.robot.vertexMean());  // as OMPL.app: a state places the robot's vertex mean
+  return m;
+}
+
 Scenario loadScenario(const std::string& name_or_path, EndpointCheck check) {
   const ScenarioFile f = parseScenarioFile(resolveScenarioPath(name_or_path));
-  TriangleMesh robot = meshOf(f, "robot", f.robot_mesh);
-  const TriangleMesh world = meshOf(f, "world", f.world_mesh);
-  robot.translate(-robot.vertexMean());  // as OMPL.app: a state places the robot's vertex mean
+  const auto [robot, world] = loadScenarioMeshes(f);
   Scenario s{f.name,
              f.path,
              fnv1a(readFile(f.world_mesh), fnv1a(readFile(f.robot_mesh), fnv1a(readFile(f.path), 0xcbf29ce484222325ULL))),

@@ -9,10 +9,16 @@ packages=(
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   # OMPL 1.5's CMake config links these by path; libompl-dev does not pull them in.
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  # rsec import --graphml (boost::read_graphml)
+  libboost-graph-dev
   # scripts/fuzz.sh: clang with libFuzzer (libclang-common-14-dev)
   clang
   # rsec batch under mpirun (docs/CLUSTER.md), and the tests that run it
   libopenmpi-dev openmpi-bin python3
+  # the h5py example of docs/FORMAT.md, run by the tests
+  python3-h5py python3-scipy
+  # rsec view embeds Debian's three.js; the tests open its page in headless Chromium
+  libjs-three chromium
 )
 # Plots of `rsec batch`; it skips them with a warning when gnuplot is absent.
 optional=(gnuplot-nox)

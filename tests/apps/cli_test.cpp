@@ -6,25 +6,14 @@
 #include <filesystem>
 #include <memory>
 
+#include "command.h"
 #include "files.h"
 #include "worlds.h"
 
 namespace {
 
-struct Result {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-Result rsec(const std::string& args) {
-  const std::string cmd = std::string(RSEC_BINARY) + " " + args + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe.get())) out += buf.data();
-  const int status = pclose(pipe.release());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using Result = rsec::test::CommandResult;
+Result rsec(const std::string& args) { return ::rsec::test::runRsec(args); }
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
@@ -129,12 +118,12 @@ TEST_F(Cli, OutputsNeverReplaceInputsDirectoriesOrDevices) {
   EXPECT_TRUE(std::filesystem::is_directory(dir.file("sub")));
 }
 
-TEST_F(Cli, ASpannerKBeyondLogVIsClamped) {
+TEST_F(Cli, ASpannerKBeyondHalfTheVerticesIsClamped) {
   const std::string prm = dir.file("easy.h5"), out = dir.file("sp.h5");
   ASSERT_EQ(rsec("generate -s easy -n 100 -q -o " + prm).code, 0);
   const Result r = rsec("sparsify " + prm + " -o " + out + " --method spanner --k 100000");
   EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "--k 100000 is clamped to 7")) << r.output;
+  EXPECT_TRUE(contains(r.output, "--k 100000 is clamped to 50")) << r.output;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // distance's small-angle clamp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <queue>
 
 #include "rsec/core/path_search.h"
@@ -70,6 +71,33 @@ TEST(PathSearch, LengthsAreDijkstras) {
     }
     EXPECT_GT(answered, 150);
   }
+}
+
+TEST(PathSearch, PathIsAChainOfEdgesAsLongAsTheLength) {
+  const Roadmap g = randomRoadmap(8, 3.0);
+  PathSearch search(g);
+  Rng rng(9);
+  int answered = 0;
+  for (int q = 0; q < 100; ++q) {
+    const VertexId s = rng() % 400, t = rng() % 400;
+    const std::vector<PathEnd> from{{s, 0.25}}, to{{t, 0.5}};
+    const auto length = search.length(from, to, g.state(t));
+    const auto path = search.path(from, to, g.state(t));
+    ASSERT_EQ(path.has_value(), length.has_value()) << q;
+    if (!path) continue;
+    ++answered;
+    ASSERT_EQ(path->front(), s);
+    ASSERT_EQ(path->back(), t);
+    double sum = 0.25 + 0.5;
+    for (std::size_t i = 1; i < path->size(); ++i) {
+      const auto n = g.neighbors((*path)[i - 1]);
+      const auto edge = std::find_if(n.begin(), n.end(), [&](const Neighbor& x) { return x.id == (*path)[i]; });
+      ASSERT_NE(edge, n.end()) << "no edge " << (*path)[i - 1] << "-" << (*path)[i];
+      sum += edge->weight;
+    }
+    EXPECT_NEAR(sum, *length, 1e-9 * *length) << q;
+  }
+  EXPECT_GT(answered, 50);
 }
 
 }  // namespace

@@ -38,6 +38,8 @@ class RoadmapQuerier {
   std::vector<Connection> connect(const State& q) const;
   // Shortest path length, or nothing when the query is not answered.
   std::optional<double> shortestPath(const Query& q) const;
+  // The states of a shortest path, start and goal included, or nothing.
+  std::optional<std::vector<State>> pathStates(const Query& q) const;
   CheckCounts counts() const { return planner_.counts(); }
 
  private:

@@ -31,14 +31,22 @@ class PathSearch {
   // be at least its vertex's distance to `goal` (as a straight motion's is).
   std::optional<double> length(std::span<const PathEnd> from, std::span<const PathEnd> to, const State& goal,
                                double limit = std::numeric_limits<double>::infinity());
+  // The same search; the vertices of a shortest path, from a source to a target.
+  std::optional<std::vector<VertexId>> path(std::span<const PathEnd> from, std::span<const PathEnd> to,
+                                            const State& goal);
 
  private:
+  std::optional<double> search(std::span<const PathEnd> from, std::span<const PathEnd> to, const State& goal,
+                               double limit);
+  void reset();
   double heuristic(VertexId x, const State& goal) const;
   void settle(VertexId x, double d);
 
   const Roadmap& g_;
   double margin_;  // see heuristic()
   std::vector<double> dist_, to_goal_;
+  std::vector<VertexId> parent_;  // on the best path found so far to each vertex
+  VertexId best_target_ = 0;      // the target the last search's best path ends at
   std::vector<VertexId> touched_;
 };
 

@@ -23,5 +23,8 @@ std::vector<std::string> checkRoadmap(const Scenario& scenario, const Roadmap& g
 
 // Connected components (union-find over the edges).
 std::size_t componentCount(const Roadmap& g);
+// The roadmap without every vertex outside its largest connected component
+// (the first such, by representative, when several are as large).
+Roadmap largestComponent(const Roadmap& g);
 
 }  // namespace rsec

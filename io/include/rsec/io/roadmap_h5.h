@@ -31,9 +31,9 @@ struct StoredRoadmap {
 };
 
 inline constexpr const char* kRoadmapFormat = "rsec-roadmap";
-// The `generator` attribute's values; a prm_star roadmap's vertices are its
-// originals (each its own single ancestor).
-inline constexpr std::array<const char*, 4> kGenerators{"prm_star", "rsec", "spanner", "greedy_spanner"};
+// The `generator` attribute's values; the vertices of a prm_star roadmap, or
+// of one imported from OMPL, are its originals (each its own single ancestor).
+inline constexpr std::array<const char*, 5> kGenerators{"prm_star", "rsec", "spanner", "greedy_spanner", "ompl_import"};
 inline constexpr int kRoadmapFormatVersion = 1;
 
 // Compacts the ids; writes to a temporary file and renames it into place.

@@ -5,6 +5,7 @@
 // Other sections and keys are ignored.
 #include <string>
 
+#include "rsec/core/mesh.h"
 #include "rsec/core/scenario.h"
 
 namespace rsec {
@@ -24,6 +25,13 @@ ScenarioFile parseScenarioFile(const std::string& path);
 
 // A built-in name (easy, cubicles, bugtrap, alpha) or a path to a .cfg.
 std::string resolveScenarioPath(const std::string& name_or_path);
+
+// The robot and world meshes of a scenario as the collision world holds them:
+// the robot shifted so that its vertex mean is the origin a state places.
+struct ScenarioMeshes {
+  TriangleMesh robot, world;
+};
+ScenarioMeshes loadScenarioMeshes(const ScenarioFile& f);
 
 enum class EndpointCheck { Require, Skip };
 // Loads meshes and builds the collision world; with Require, a start or goal

@@ -1,0 +1,172 @@
+// Roadmaps to and from OMPL, with OMPL's own classes on the other side:
+// PlannerDataStorage reads what `rsec export` writes and seeds og::PRM, which
+// then solves the scenario's query; a roadmap made by og::PRMstar goes
+// through `rsec import`, `sparsify` and `export` and back into OMPL.
+#include <gtest/gtest.h>
+#include <ompl/base/PlannerDataStorage.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+
+#include "command.h"
+#include "files.h"
+#include "rsec/core/ompl_bridge.h"
+#include "rsec/core/roadmap_check.h"
+#include "rsec/io/ompl_files.h"
+#include "rsec/io/roadmap_h5.h"
+#include "rsec/io/scenario_file.h"
+
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using rsec::test::runRsec;
+
+// OMPL's PRM on the scenario, seeded with an exported archive; true when it
+// solves the start/goal query. `milestones` is how many vertices it loaded.
+bool prmSolvesWith(const rsec::Scenario& s, const std::string& archive, std::size_t& milestones) {
+  const auto si = rsec::ompl_bridge::omplSpaceFor(s);
+  ob::PlannerData data(si);
+  ob::PlannerDataStorage().load(archive.c_str(), data);
+  og::PRM prm(data);
+  milestones = prm.milestoneCount();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> start(si), goal(si);
+  rsec::ompl_bridge::toOmpl(s.start, start.get());
+  rsec::ompl_bridge::toOmpl(s.goal, goal.get());
+  pdef->setStartAndGoalStates(start, goal);
+  prm.setProblemDefinition(pdef);
+  prm.setup();
+  try {
+    if (prm.solve(ob::timedPlannerTerminationCondition(20.0)) != ob::PlannerStatus::EXACT_SOLUTION) return false;
+  } catch (const ompl::Exception& e) {  // "Could not find solution path": ompl#1112 on a disconnected roadmap
+    ADD_FAILURE() << e.what();
+    return false;
+  }
+  return pdef->getSolutionPath()->as<og::PathGeometric>()->check();
+}
+
+// OMPL 1.5's PRM merges a loaded roadmap's components (ompl#1112): only a
+// connected one means the same to it as to us, so the tests export the largest.
+std::size_t largestComponentSize(const std::string& h5) {
+  return rsec::largestComponent(rsec::loadRoadmap(h5).roadmap).vertexCount();
+}
+
+TEST(OmplInterop, OmplPrmSeededWithOurSparseRoadmapSolvesEveryBuiltIn) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const rsec::test::TempDir dir;
+  for (const char* name : {"easy", "cubicles", "bugtrap", "alpha"}) {
+    const std::string h5 = dir.file(std::string(name) + ".h5"), sparse = dir.file(std::string(name) + "-sparse.h5"),
+                      archive = dir.file(std::string(name) + ".ompl");
+    ASSERT_EQ(runRsec("generate -q -s " + std::string(name) + " -n 1000 -o " + h5).code, 0);
+    ASSERT_EQ(runRsec("sparsify -q " + h5 + " -o " + sparse + " --drift 0.04").code, 0);
+    const auto r = runRsec("export " + sparse + " --ompl " + archive + " --largest-component");
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::size_t milestones = 0;
+    EXPECT_TRUE(prmSolvesWith(rsec::loadScenario(name), archive, milestones)) << name;
+    EXPECT_EQ(milestones, largestComponentSize(sparse)) << name;
+  }
+}
+
+TEST(OmplInterop, PrmStarRoadmapThroughRsecAndBackIntoOmpl) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const rsec::test::TempDir dir;
+  const rsec::Scenario s = rsec::loadScenario("easy");
+  const auto si = rsec::ompl_bridge::omplSpaceFor(s);
+  og::PRMstar planner(si);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> start(si), goal(si);
+  rsec::ompl_bridge::toOmpl(s.start, start.get());
+  rsec::ompl_bridge::toOmpl(s.goal, goal.get());
+  pdef->setStartAndGoalStates(start, goal);
+  planner.setProblemDefinition(pdef);
+  planner.setup();
+  planner.solve(ob::PlannerTerminationCondition([&] { return planner.milestoneCount() >= 1500; }));
+  ob::PlannerData data(si);
+  planner.getPlannerData(data);
+  const std::string archive = dir.file("prmstar.ompl");
+  ob::PlannerDataStorage().store(data, archive.c_str());
+
+  const std::string imported = dir.file("imported.h5"), sparse = dir.file("sparse.h5"), back = dir.file("back.ompl");
+  auto r = runRsec("import --ompl " + archive + " -s easy -o " + imported);
+  ASSERT_EQ(r.code, 0) << r.output;
+  // PRM's getPlannerData adds its edges without a cost (weight 1): every weight is recomputed.
+  EXPECT_NE(r.output.find(std::to_string(data.numEdges() / 2) + " differed"), std::string::npos) << r.output;
+  const auto stored = rsec::loadRoadmap(imported);
+  EXPECT_EQ(stored.roadmap.vertexCount(), data.numVertices());
+  EXPECT_EQ(2 * stored.roadmap.edgeCount(), data.numEdges());  // OMPL stores each edge both ways
+  r = runRsec("roadmap check " + imported);
+  EXPECT_EQ(r.code, 0) << r.output;  // OMPL's motions pass our local planner
+  ASSERT_EQ(runRsec("sparsify -q " + imported + " -o " + sparse + " --drift 0.04").code, 0);
+  ASSERT_EQ(runRsec("export " + sparse + " --ompl " + back + " --largest-component").code, 0);
+  std::size_t milestones = 0;
+  EXPECT_TRUE(prmSolvesWith(s, back, milestones));
+  EXPECT_EQ(milestones, largestComponentSize(sparse));
+}
+
+TEST(OmplInterop, GraphMLRoundTripKeepsTheGraphAndTheStatesToSixDigits) {
+  const rsec::test::TempDir dir;
+  const rsec::Scenario s = rsec::loadScenario("easy");
+  const std::string h5 = dir.file("easy.h5"), graphml = dir.file("easy.graphml"), back = dir.file("back.h5");
+  ASSERT_EQ(runRsec("generate -q -s easy -n 200 -o " + h5).code, 0);
+  ASSERT_EQ(runRsec("export " + h5 + " --graphml " + graphml).code, 0);
+  const auto r = runRsec("import --graphml " + graphml + " -s easy -o " + back);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto a = rsec::loadRoadmap(h5).roadmap, b = rsec::loadRoadmap(back).roadmap;
+  ASSERT_EQ(a.vertexCount(), b.vertexCount());
+  ASSERT_EQ(a.edgeCount(), b.edgeCount());
+  for (rsec::VertexId v = 0; v < a.idBound(); ++v) {
+    EXPECT_LT((a.state(v).t - b.state(v).t).norm(), 1e-5 * s.workspaceDiagonal()) << v;
+    EXPECT_LT(a.state(v).q.angularDistance(b.state(v).q), 1e-4) << v;
+  }
+  a.forEachEdge([&](rsec::VertexId u, rsec::VertexId v, double) { EXPECT_TRUE(b.hasEdge(u, v)) << u << "-" << v; });
+  const std::string text = rsec::test::readText(graphml), coords = "<data key=\"key0\">";  // node n0's, the first
+  const std::size_t at = text.find(coords) + coords.size();
+  dir.write("bad.graphml", text.substr(0, at) + "x" + text.substr(at));
+  EXPECT_NE(rsec::test::inputErrorOf([&] { rsec::importGraphML(dir.file("bad.graphml"), s); }).find("node 0: coords"),
+            std::string::npos);
+  dir.write("bad2.graphml", "<graphml><graph><node id=");
+  EXPECT_NE(rsec::test::inputErrorOf([&] { rsec::importGraphML(dir.file("bad2.graphml"), s); }).find("not GraphML"),
+            std::string::npos);
+}
+
+TEST(OmplInterop, ImportRefusesWhatIsNotAnSe3PlannerDataArchive) {
+  const rsec::test::TempDir dir;
+  const rsec::Scenario s = rsec::loadScenario("easy");
+  dir.write("text.ompl", "<graphml/>");
+  dir.write("empty.ompl", "");
+  EXPECT_NE(rsec::test::inputErrorOf([&] { rsec::importPlannerData(dir.file("text.ompl"), s); })
+                .find("not a Boost binary archive"),
+            std::string::npos);
+  EXPECT_NE(rsec::test::inputErrorOf([&] { rsec::importPlannerData(dir.file("empty.ompl"), s); }).find("empty.ompl"),
+            std::string::npos);
+  EXPECT_NE(rsec::test::inputErrorOf([&] { rsec::importPlannerData(dir.file("missing.ompl"), s); }).find("no such file"),
+            std::string::npos);
+  // An SE(2) roadmap, as OMPL writes it.
+  auto se2 = std::make_shared<ob::SE2StateSpace>();
+  ob::RealVectorBounds b(2);
+  b.setLow(0), b.setHigh(1);
+  se2->setBounds(b);
+  auto si = std::make_shared<ob::SpaceInformation>(se2);
+  si->setup();
+  ob::PlannerData data(si);
+  ob::ScopedState<> a(si);
+  a.random();
+  data.addVertex(ob::PlannerDataVertex(a.get()));
+  ob::PlannerDataStorage().store(data, dir.file("se2.ompl").c_str());
+  EXPECT_NE(rsec::test::inputErrorOf([&] { rsec::importPlannerData(dir.file("se2.ompl"), s); }).find("not SE(3)"),
+            std::string::npos);
+  // Cut short: the header promises more than follows.
+  rsec::Roadmap g;
+  for (int i = 0; i < 50; ++i) g.addVertex(s.start);
+  rsec::exportPlannerData(dir.file("good.ompl"), g, s);
+  const std::string good = rsec::test::readText(dir.file("good.ompl"));
+  for (std::size_t cut : {good.size() / 2, good.size() - 3}) {
+    dir.write("cut.ompl", good.substr(0, cut));
+    EXPECT_NE(rsec::test::inputErrorOf([&] { rsec::importPlannerData(dir.file("cut.ompl"), s); }).find("cut.ompl"),
+              std::string::npos)
+        << cut;
+  }
+}
+
+}  // namespace
