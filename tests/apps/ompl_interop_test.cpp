@@ -22,6 +22,16 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using rsec::test::runRsec;
 
+// The scenario's start/goal query as an OMPL problem.
+ob::ProblemDefinitionPtr scenarioQuery(const ob::SpaceInformationPtr& si, const rsec::Scenario& s) {
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> start(si), goal(si);
+  rsec::ompl_bridge::toOmpl(s.start, start.get());
+  rsec::ompl_bridge::toOmpl(s.goal, goal.get());
+  pdef->setStartAndGoalStates(start, goal);
+  return pdef;
+}
+
 // OMPL's PRM on the scenario, seeded with an exported archive; true when it
 // solves the start/goal query. `milestones` is how many vertices it loaded.
 bool prmSolvesWith(const rsec::Scenario& s, const std::string& archive, std::size_t& milestones) {
@@ -30,11 +40,7 @@ bool prmSolvesWith(const rsec::Scenario& s, const std::string& archive, std::siz
   ob::PlannerDataStorage().load(archive.c_str(), data);
   og::PRM prm(data);
   milestones = prm.milestoneCount();
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<> start(si), goal(si);
-  rsec::ompl_bridge::toOmpl(s.start, start.get());
-  rsec::ompl_bridge::toOmpl(s.goal, goal.get());
-  pdef->setStartAndGoalStates(start, goal);
+  const auto pdef = scenarioQuery(si, s);
   prm.setProblemDefinition(pdef);
   prm.setup();
   try {
@@ -74,12 +80,7 @@ TEST(OmplInterop, PrmStarRoadmapThroughRsecAndBackIntoOmpl) {
   const rsec::Scenario s = rsec::loadScenario("easy");
   const auto si = rsec::ompl_bridge::omplSpaceFor(s);
   og::PRMstar planner(si);
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<> start(si), goal(si);
-  rsec::ompl_bridge::toOmpl(s.start, start.get());
-  rsec::ompl_bridge::toOmpl(s.goal, goal.get());
-  pdef->setStartAndGoalStates(start, goal);
-  planner.setProblemDefinition(pdef);
+  planner.setProblemDefinition(scenarioQuery(si, s));
   planner.setup();
   planner.solve(ob::PlannerTerminationCondition([&] { return planner.milestoneCount() >= 1500; }));
   ob::PlannerData data(si);
