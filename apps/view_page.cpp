@@ -1,5 +1,6 @@
 #include "view_page.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 namespace rsec::app {
@@ -36,6 +37,9 @@ nlohmann::json meshJson(const TriangleMesh& m) {
   return {{"positions", base64(positions)}, {"indices", base64(indices)}};
 }
 
+// Every stride-th edge is drawn: 1 up to kMaxViewEdges edges.
+std::size_t edgeStride(std::size_t edges) { return std::max<std::size_t>(1, (edges + kMaxViewEdges - 1) / kMaxViewEdges); }
+
 void appendState(std::vector<float>& out, const State& s) {
   out.insert(out.end(), {float(s.t.x()), float(s.t.y()), float(s.t.z()), float(s.q.x()), float(s.q.y()),
                          float(s.q.z()), float(s.q.w())});
@@ -49,11 +53,11 @@ nlohmann::json roadmapJson(const ViewRoadmap& v, const SE3Space& space) {
     positions.insert(positions.end(), {float(s.t.x()), float(s.t.y()), float(s.t.z())});
     rotations.insert(rotations.end(), {float(s.q.x()), float(s.q.y()), float(s.q.z()), float(s.q.w())});
   }
-  const std::size_t stride = (g.edgeCount() + kMaxViewEdges - 1) / kMaxViewEdges;
+  const std::size_t stride = edgeStride(g.edgeCount());
   std::vector<std::uint32_t> edges;
   std::size_t i = 0;
   g.forEachEdge([&](VertexId a, VertexId b, double) {
-    if (i++ % std::max<std::size_t>(stride, 1) == 0) edges.insert(edges.end(), {a, b});
+    if (i++ % stride == 0) edges.insert(edges.end(), {a, b});
   });
   nlohmann::json j = {{"name", v.name},
                       {"positions", base64(positions)},
@@ -94,9 +98,11 @@ std::string viewPage(const Scenario& s, const TriangleMesh& robot, const Triangl
                          {"notes", nlohmann::json::array()}};
   for (const auto& r : roadmaps) {
     data["roadmaps"].push_back(roadmapJson(r, s.space));
-    if (r.roadmap->edgeCount() > kMaxViewEdges)
-      data["notes"].push_back(r.name + ": edges thinned to about " + std::to_string(kMaxViewEdges) + " of " +
-                              std::to_string(r.roadmap->edgeCount()) + " (every k-th, evenly)");
+    const auto& j = data["roadmaps"].back();
+    if (j["edges_shown"] < j["edge_count"])
+      data["notes"].push_back(r.name + ": showing " + j["edges_shown"].dump() + " of " + j["edge_count"].dump() +
+                              " edges (one in " + std::to_string(edgeStride(r.roadmap->edgeCount())) +
+                              "), to keep the page responsive");
   }
   std::string page = kViewTemplate;
   // The data first: three.js's source could contain the other marker.
