@@ -40,11 +40,13 @@ class CapturedOmplErrors : public ompl::msg::OutputHandler {
   std::string first_;
 };
 
-// Reads the archive's header before OMPL does: Boost would otherwise try to
-// read as many vertices as a corrupt count says.
+// Reads the whole archive once before OMPL does, so that OMPL's own load
+// never meets a bad one: Boost would try to read as many vertices as a
+// corrupt count says, and PlannerDataStorage::loadVertices leaks the states
+// it has allocated when the archive ends early.
 class CheckedStorage : public ob::PlannerDataStorage {
  public:
-  void checkHeader(const std::string& path, const ob::StateSpace& space) const {
+  void check(const std::string& path, const ob::StateSpace& space) const {
     std::ifstream in(path, std::ios::binary);
     // Boost's binary archives open with their signature: the length 22 (a
     // 64-bit little-endian size), then "serialization::archive".
@@ -53,13 +55,48 @@ class CheckedStorage : public ob::PlannerDataStorage {
     if (!in.read(start, sizeof start) || !std::equal(start, start + sizeof start, kBoostSignature))
       throw InputError(path, "", "not an OMPL PlannerData archive (not a Boost binary archive)");
     in.seekg(0);
-    Header h;
+    const char* part = "header";
     try {
       boost::archive::binary_iarchive ia(in);
+      Header h;
       ia >> h;
+      checkHeader(path, h, space);
+      part = "vertices";
+      for (std::size_t i = 0; i < h.vertex_count; ++i) {
+        OwnedVertex v;
+        ia >> v;
+        if (v.state_.size() != space.getSerializationLength())
+          throw InputError(path, "vertex " + std::to_string(i), "its state is not an SE(3) state's size");
+      }
+      part = "edges";
+      for (std::size_t i = 0; i < h.edge_count; ++i) {
+        OwnedEdge e;
+        ia >> e;
+        if (e.endpoints_.first >= h.vertex_count || e.endpoints_.second >= h.vertex_count)
+          throw InputError(path, "edge " + std::to_string(i), "an end is not a vertex");
+      }
+    } catch (const InputError&) {
+      throw;
     } catch (const std::exception& e) {
-      throw InputError(path, "header", std::string("unreadable (") + e.what() + ")");
+      throw InputError(path, part, std::string("unreadable (") + e.what() + ")");
     }
+  }
+
+ private:
+  static constexpr std::uint_fast32_t kMarker = 0x5044414D;  // OMPL_PLANNER_DATA_ARCHIVE_MARKER ("PDAM")
+
+  // The archive's records, owning what Boost allocates for them even when a
+  // read fails half-way.
+  struct OwnedVertex : PlannerDataVertexData {
+    OwnedVertex() { v_ = nullptr; }
+    ~OwnedVertex() { delete v_; }
+  };
+  struct OwnedEdge : PlannerDataEdgeData {
+    OwnedEdge() { e_ = nullptr; }
+    ~OwnedEdge() { delete e_; }
+  };
+
+  static void checkHeader(const std::string& path, const Header& h, const ob::StateSpace& space) {
     if (h.marker != kMarker) throw InputError(path, "header", "not an OMPL PlannerData archive (no marker)");
     std::vector<int> signature;
     space.computeSignature(signature);
@@ -71,9 +108,6 @@ class CheckedStorage : public ob::PlannerDataStorage {
       throw InputError(path, "header", "claims " + std::to_string(h.vertex_count) + " vertices and " +
                                            std::to_string(h.edge_count) + " edges, more than the file can hold");
   }
-
- private:
-  static constexpr std::uint_fast32_t kMarker = 0x5044414D;  // OMPL_PLANNER_DATA_ARCHIVE_MARKER ("PDAM")
 };
 
 // `tolerance`: how far from 1 the quaternion's norm may be before it is normalised.
@@ -99,7 +133,7 @@ ImportedRoadmap importPlannerData(const std::string& path, const Scenario& s) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path, "", "no such file");
   const auto si = ompl_bridge::omplSpaceFor(s);
   CheckedStorage storage;
-  storage.checkHeader(path, *si->getStateSpace());
+  storage.check(path, *si->getStateSpace());
   ob::PlannerData pd(si);
   {
     const CapturedOmplErrors errors;
