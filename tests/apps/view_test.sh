@@ -38,4 +38,10 @@ PY
 "${browser[@]}" --screenshot="$work/shot.png" "file://$work/view.html#show=1" 2>> "$work/chromium.log" > /dev/null ||
   fail "chromium screenshot: $(tail -5 "$work/chromium.log")"
 python3 "$here/png_stats.py" "$work/shot.png" || fail "the screenshot is blank or uniform"
+# A page that fails reports it: three.js replaced by a stand-in that logs an error and lacks the classes.
+echo 'console.error("three.js stand-in"); window.THREE = {};' > "$work/bad.js"
+"$rsec" view -s cubicles "$work/rsec.h5" --three-js "$work/bad.js" -o "$work/bad.html" > /dev/null
+"${browser[@]}" --dump-dom "file://$work/bad.html" 2>> "$work/chromium.log" > "$work/bad-dom.html"
+grep -q 'three.js stand-in' "$work/bad-dom.html" || fail "a logged error was not reported"
+grep -q 'not a constructor' "$work/bad-dom.html" || fail "a thrown error was not reported"
 echo PASS
