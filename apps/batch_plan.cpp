@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <stdexcept>
@@ -44,6 +45,13 @@ void BatchSettings::validate() const {
     if (!(d > 0)) throw SettingsError("--drifts: every drift bound must be positive");
   for (unsigned k : spanner_k)
     if (k == 0) throw SettingsError("--spanner-k: every k must be at least 1");
+  for (const auto& m : methods)
+    if (m != "rsec" && m != "spanner" && m != "hybrid" && m != "spars2")
+      throw SettingsError("--methods: unknown '" + m + "' (rsec, spanner, hybrid, spars2)");
+  if (hybrid_k == 0) throw SettingsError("--hybrid-k: must be at least 1");
+  for (double d : spars2_deltas)
+    if (!(d > 0 && d <= 1)) throw SettingsError("--spars2-deltas: every sparse delta must be in (0, 1]");
+  if (spars2_max_failures == 0) throw SettingsError("--spars2-max-failures: must be at least 1");
   if (!(rank_timeout > 0)) throw SettingsError("--rank-timeout: must be positive");
 }
 
@@ -54,8 +62,12 @@ double estimatedChecks(const Job& job, const BatchSettings& s) {
   const double evaluate = (2.0 * static_cast<double>(s.queries) + static_cast<double>(s.connectivity)) * k * 40;
   switch (job.kind) {
     case JobKind::Original: return generate + evaluate;
-    case JobKind::Rsec: return (2 + k / 40) * generate + evaluate;
+    case JobKind::Rsec:
+    case JobKind::Hybrid: return (2 + k / 40) * generate + evaluate;
     case JobKind::Spanner: return evaluate;
+    // ~1,300 checks per sample (easy: 5.3 M for 4,000 samples at delta 0.25),
+    // and a sample count growing as delta^-3 (78 k at 0.1).
+    case JobKind::Spars2: return 1300.0 * s.spars2_max_failures * 4 * std::pow(0.25 / job.delta, 3) + evaluate;
   }
   return evaluate;
 }
@@ -99,6 +111,12 @@ std::string Job::id() const {
     case JobKind::Original: return base + "-original";
     case JobKind::Rsec: return base + "-rsec-" + heuristic + "-d" + drift_text;
     case JobKind::Spanner: return base + "-spanner-k" + std::to_string(k);
+    case JobKind::Hybrid: return base + "-hybrid-k" + std::to_string(k) + "-" + heuristic + "-d" + drift_text;
+    case JobKind::Spars2: {
+      char delta_text[32];
+      std::snprintf(delta_text, sizeof delta_text, "%g", delta);
+      return base + "-spars2-delta" + delta_text;
+    }
   }
   return base;
 }
@@ -131,10 +149,18 @@ std::vector<BatchRun> planBatch(const BatchSettings& s) {
     for (std::size_t i = 0; i < s.scenarios.size(); ++i) {
       const std::string& label = labels[i];
       BatchRun run{s.scenarios[i], label, r, s.seed + r, {}};
-      run.jobs.push_back({JobKind::Original, label, r, run.seed, {}, 0, 0});
-      for (const auto& h : s.heuristics)
-        for (double d : s.drifts) run.jobs.push_back({JobKind::Rsec, label, r, run.seed, h, d, 0});
-      for (unsigned k : s.spanner_k) run.jobs.push_back({JobKind::Spanner, label, r, run.seed, {}, 0, k});
+      run.jobs.push_back({JobKind::Original, label, r, run.seed, {}, 0, 0, 0});
+      if (s.runsMethod("rsec"))
+        for (const auto& h : s.heuristics)
+          for (double d : s.drifts) run.jobs.push_back({JobKind::Rsec, label, r, run.seed, h, d, 0, 0});
+      if (s.runsMethod("spanner"))
+        for (unsigned k : s.spanner_k) run.jobs.push_back({JobKind::Spanner, label, r, run.seed, {}, 0, k, 0});
+      if (s.runsMethod("hybrid"))
+        for (const auto& h : s.heuristics)
+          for (double d : s.drifts) run.jobs.push_back({JobKind::Hybrid, label, r, run.seed, h, d, s.hybrid_k, 0});
+      if (s.runsMethod("spars2"))
+        for (double delta : s.spars2_deltas)
+          run.jobs.push_back({JobKind::Spars2, label, r, run.seed, {}, 0, 0, delta});
       runs.push_back(std::move(run));
     }
   return runs;

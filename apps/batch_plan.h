@@ -1,8 +1,10 @@
 #pragma once
 // The batch experiment (paper, Section IV) as a list of jobs. A run is one
 // (scenario, seed): its PRM* roadmap (cached as HDF5), the evaluation of that
-// roadmap on the run's queries, then one job per RSEC (heuristic, drift) and
-// per SPANNER k, each sparsifying and evaluating against the run's original.
+// roadmap on the run's queries, then one job per RSEC (heuristic, drift), per
+// SPANNER k and, when asked for, per hybrid (heuristic, drift) and per SPARS2
+// sparse delta, each sparsifying and evaluating against the run's original.
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -28,6 +30,13 @@ struct BatchSettings {
   std::vector<double> drifts{0.01, 0.02, 0.04, 0.08, 0.16};  // the paper's Table I
   std::vector<std::string> heuristics{"deg_sum"};
   std::vector<unsigned> spanner_k{1, 2, 3, 4, 6, 8, 12, 16, 24};
+  // Which methods run: rsec and spanner (the paper's), hybrid (spanner with
+  // hybrid_k, then RSEC at every drift and heuristic), spars2 (OMPL's SPARStwo
+  // at every sparse delta).
+  std::vector<std::string> methods{"rsec", "spanner"};
+  unsigned hybrid_k = 2;
+  std::vector<double> spars2_deltas{0.25, 0.15};
+  unsigned spars2_max_failures = 1000;
   std::size_t queries = 150, connectivity = 1000;
   std::string out = "batch";
   unsigned jobs = 1;  // jobs run at once; each also uses TBB inside
@@ -38,18 +47,22 @@ struct BatchSettings {
   // Applies the --quick setting's smaller defaults (1,000 vertices, 2 runs, 30 queries).
   void applyQuick();
   void validate() const;  // throws SettingsError naming the option
+  bool runsMethod(const std::string& method) const {
+    return std::find(methods.begin(), methods.end(), method) != methods.end();
+  }
 };
 
-enum class JobKind { Original, Rsec, Spanner };
+enum class JobKind { Original, Rsec, Spanner, Hybrid, Spars2 };
 
 struct Job {
   JobKind kind;
   std::string scenario;  // the run's label
   unsigned run;
   std::uint64_t seed;
-  std::string heuristic;  // Rsec
-  double drift = 0;       // Rsec
-  unsigned k = 0;         // Spanner
+  std::string heuristic;  // Rsec, Hybrid
+  double drift = 0;       // Rsec, Hybrid
+  unsigned k = 0;         // Spanner, Hybrid
+  double delta = 0;       // Spars2: sparse delta
   std::string id() const; // unique, also the file name of its result
 };
 

@@ -13,6 +13,9 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
+
+#include "batch_rows.h"
 
 namespace rsec::app {
 
@@ -20,12 +23,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Averaged (x, y) points per series, as gnuplot data blocks.
+// Averaged (x, y) points per series, as gnuplot data blocks, by increasing x
+// (so that a curve of compressions does not double back).
 std::string dataBlock(const std::map<std::string, std::map<double, std::pair<Mean, Mean>>>& series) {
   std::ostringstream s;
   for (const auto& [name, points] : series) {
+    std::vector<std::pair<double, double>> xy;
+    for (const auto& [_, p] : points) xy.emplace_back(p.first.get(), p.second.get());
+    std::sort(xy.begin(), xy.end());
     s << "# " << name << "\n";
-    for (const auto& [_, p] : points) s << p.first.get() << ' ' << p.second.get() << '\n';
+    for (const auto& [x, y] : xy) s << x << ' ' << y << '\n';
     s << "\n\n";
   }
   return s.str();
@@ -69,9 +76,9 @@ bool runGnuplot(const std::string& script) {
 }
 
 void plot(const std::string& dir, const std::string& name, const std::string& script) {
-  for (const auto& [term, ext] : {std::pair{"pngcairo size 1000,800", "png"}, std::pair{"svg size 1000,800", "svg"}}) {
+  for (const auto& [term, ext] : {std::pair{"pngcairo size 1400,700", "png"}, std::pair{"svg size 1400,700", "svg"}}) {
     const std::string output = dir + "/" + name + "." + ext;
-    if (!runGnuplot("set terminal " + std::string(term) + "\nset output " + quoted(output) + "\n" + script))
+    if (!runGnuplot("set terminal " + std::string(term) + " noenhanced\nset output " + quoted(output) + "\n" + script))
       std::fprintf(stderr, "rsec batch: warning: gnuplot failed on %s\n", output.c_str());
   }
 }
@@ -86,26 +93,28 @@ bool haveGnuplot() {
   return false;
 }
 
-// Compression against drift (RSEC) and against k (SPANNER); degradation
-// against compression for both, one panel per scenario.
+// Compression against drift (RSEC) and against k (SPANNER); per scenario,
+// the Pareto view: average path length and worst query ratio against
+// compression, every method on the same axes.
 void plots(const BatchRows& rows, const std::string& dir, const std::string& setting) {
   using Series = std::map<std::string, std::map<double, std::pair<Mean, Mean>>>;
   Series by_drift, by_k;
-  std::map<std::string, Series> tradeoff;  // scenario -> {RSEC, SPANNER} -> points
+  std::map<std::string, std::pair<Series, Series>> pareto;  // scenario -> (path length, worst ratio) per method
   for (const auto& [_, r] : rows) {
-    if (r.setting != setting) continue;
+    if (r.setting != setting || r.kind == "original") continue;
     if (r.kind == "rsec" && r.heuristic == "deg_sum") {
       auto& p = by_drift[r.scenario][r.drift];
       p.first.add(r.drift), p.second.add(r.compression);
-      auto& t = tradeoff[r.scenario]["RSEC"][r.drift];
-      t.first.add(r.compression), t.second.add(100 * r.degradation);
     }
     if (r.kind == "spanner") {
       auto& p = by_k[r.scenario][r.k];
       p.first.add(r.k), p.second.add(r.compression);
-      auto& t = tradeoff[r.scenario]["SPANNER"][r.k];
-      t.first.add(r.compression), t.second.add(100 * r.degradation);
     }
+    auto& [length, worst] = pareto[r.scenario];
+    auto& l = length[seriesOf(r)][sweepOf(r)];
+    l.first.add(r.compression), l.second.add(100 * r.degradation);
+    auto& w = worst[seriesOf(r)][sweepOf(r)];
+    w.first.add(r.compression), w.second.add(r.worst_ratio);
   }
   const auto lines = [](const std::string& data_file, const Series& s) {
     std::string cmd = "plot ";
@@ -122,22 +131,23 @@ void plots(const BatchRows& rows, const std::string& dir, const std::string& set
     plot(dir, name, setup + lines(data, s));
   };
   figure("compression-vs-drift-" + setting, by_drift,
-         "set title 'RSEC (deg\\_sum), " + setting + " setting'\nset xlabel 'drift bound'\nset ylabel 'compression factor'\n"
+         "set title 'RSEC (deg_sum), " + setting + " setting'\nset xlabel 'drift bound'\nset ylabel 'compression factor'\n"
          "set logscale xy\nset key left top\n");
   figure("compression-vs-k-" + setting, by_k,
          "set title 'SPANNER, " + setting + " setting'\nset xlabel 'k'\nset ylabel 'compression factor'\nset key left top\n");
-  if (tradeoff.empty()) return;
-  // Two panels a row, as many rows as needed (one scenario: one panel).
-  const std::size_t columns = std::min<std::size_t>(2, tradeoff.size()), rows_needed = (tradeoff.size() + 1) / 2;
-  std::string script = "set multiplot layout " + std::to_string(rows_needed) + "," + std::to_string(columns) +
-                       " title 'Path degradation against compression, " + setting + " setting'\n";
-  for (const auto& [sc, s] : tradeoff) {
-    const std::string data = dir + "/tradeoff-" + setting + "-" + sc + ".dat";
-    std::ofstream(data) << dataBlock(s);
-    script += "set title " + quoted(sc) + "\nset xlabel 'compression factor'\nset ylabel 'average path length (%)'\n"
-              "set logscale x\nset key left top\n" + lines(data, s);
+  for (const auto& [sc, panels] : pareto) {
+    const std::string name = "pareto-" + setting + "-" + sc;
+    std::string script = "set multiplot layout 1,2 title " +
+                         quoted("Methods on " + sc + ", " + setting + " setting (lower right is better)") +
+                         "\nset xlabel 'compression factor'\nset logscale x\nset key left top\n";
+    const std::string length_data = dir + "/" + name + "-length.dat", worst_data = dir + "/" + name + "-worst.dat";
+    std::ofstream(length_data) << dataBlock(panels.first);
+    std::ofstream(worst_data) << dataBlock(panels.second);
+    script += "set title 'average path length'\nset ylabel 'average path length (% of the original)'\n" +
+              lines(length_data, panels.first);
+    script += "set title 'worst query'\nset ylabel 'worst query ratio'\n" + lines(worst_data, panels.second);
+    plot(dir, name, script + "unset multiplot\n");
   }
-  plot(dir, "degradation-vs-compression-" + setting, script + "unset multiplot\n");
 }
 
 }  // namespace rsec::app

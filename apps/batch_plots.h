@@ -1,7 +1,8 @@
 #pragma once
 // The batch's figures, rendered by gnuplot as PNG and SVG in the manner of the
 // paper's Figs. 5-7: compression against drift (RSEC) and against k
-// (SPANNER), and path degradation against compression, one panel per scenario.
+// (SPANNER), and per scenario a Pareto figure: average path length and worst
+// query ratio against compression, one curve per method (seriesOf).
 #include <string>
 
 #include "batch_rows.h"

@@ -32,6 +32,7 @@ ReportFiles writeBatchReport(const std::string& out, double table2_drift) {
     writeFileAtomically(out + "/" + st + "/results.csv", csv(mine));
     for (const auto& h : heuristics[st]) tables += tableOne(rows, st, h);
     tables += spannerTable(rows, st);
+    tables += methodsTable(rows, st);
   }
   tables += tableTwo(rows, table2_drift);
   if (!results.skipped.empty()) {

@@ -63,12 +63,10 @@ JobResult flatten(const Fields& j) {
     return r;
   }
   const Fields p = j.at("parameters");
-  if (r.kind == "rsec") {
-    r.heuristic = p.text("heuristic");
-    r.drift = p.number("drift");
-  } else {
-    r.k = p.number("k");
-  }
+  if (r.kind == "rsec" || r.kind == "hybrid") r.heuristic = p.text("heuristic"), r.drift = p.number("drift");
+  if (r.kind == "spanner") r.k = p.number("k");
+  if (r.kind == "hybrid") r.k = p.number("spanner_k");
+  if (r.kind == "spars2") r.delta = p.number("sparse_delta");
   const Fields e = j.at("evaluation");
   const Fields c = j.at("comparison");
   r.vertices = e.number("vertices"), r.edges = e.number("edges"), r.answered = e.number("answered_share");
@@ -106,6 +104,20 @@ BatchResults readRows(const std::string& out) {
     }
   }
   return results;
+}
+
+std::string seriesOf(const JobResult& r) {
+  if (r.kind == "rsec") return "RSEC " + r.heuristic;
+  if (r.kind == "hybrid") return "hybrid k=" + std::to_string(static_cast<int>(r.k)) + " " + r.heuristic;
+  if (r.kind == "spanner") return "SPANNER";
+  if (r.kind == "spars2") return "SPARS2";
+  return r.kind;
+}
+
+double sweepOf(const JobResult& r) {
+  if (r.kind == "rsec" || r.kind == "hybrid") return r.drift;
+  if (r.kind == "spanner") return r.k;
+  return r.delta;
 }
 
 std::vector<std::string> settingsOf(const BatchRows& rows) {

@@ -13,11 +13,17 @@ struct JobResult {
   std::string setting, scenario, kind, heuristic;
   unsigned run = 0;
   std::uint64_t seed = 0;
-  double drift = 0, k = 0;
+  double drift = 0, k = 0, delta = 0;  // rsec and hybrid: drift; spanner and hybrid: k; spars2: sparse delta
   double vertices = 0, edges = 0, compression = 1, degradation = 1, mean_ratio = 1, worst_ratio = 1;
   double answered = 0, connectivity = 0, query_seconds = 0, sparsify_seconds = 0, collision_checks = 0;
   double original_vertices = 0, original_edges = 0, original_length = 0, original_connectivity = 0;
 };
+
+// A sparsifying job's method as a curve of the plots and a row of the
+// methods table ("RSEC deg_sum", "SPANNER", "hybrid k=2 deg_sum", "SPARS2"),
+// and its place along that curve (drift, k or sparse delta).
+std::string seriesOf(const JobResult& r);
+double sweepOf(const JobResult& r);
 
 using BatchRows = std::vector<std::pair<nlohmann::json, JobResult>>;  // the job's JSON (without lengths) and its result
 

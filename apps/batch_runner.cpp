@@ -14,10 +14,9 @@
 #include "json_records.h"
 #include "roadmap_cache.h"
 #include "roadmap_files.h"
+#include "sparsifiers.h"
 #include "rsec/core/evaluation.h"
 #include "rsec/core/prm_star.h"
-#include "rsec/core/rsec.h"
-#include "rsec/core/spanner.h"
 #include "rsec/io/atomic_file.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/roadmap_h5.h"
@@ -56,6 +55,27 @@ void removeTemporaries(const std::string& dir) {
 ProgressFn innerProgress(const BatchSettings& b, ProgressPrinter* printer, const std::string& what) {
   if (b.jobs != 1 || !printer) return {};
   return [printer, what](const Progress& p) { (*printer)(Progress{what + " " + p.stage, p.done, p.total, p.detail}); };
+}
+
+// A job's method and settings, as `rsec sparsify` would run them.
+MethodSettings methodOf(const Job& job, const BatchSettings& b) {
+  MethodSettings m;
+  m.rsec.drift = job.drift;
+  if (!job.heuristic.empty()) m.rsec.heuristic = parseEdgeOrder(job.heuristic);
+  m.rsec.seed = m.spanner.seed = job.seed;
+  m.rsec.certificates = b.certificates;
+  m.spanner.k = job.k;
+  m.spars2.sparse_delta = job.delta;
+  m.spars2.max_failures = b.spars2_max_failures;
+  m.spars2.seed = job.seed;
+  switch (job.kind) {
+    case JobKind::Rsec: m.method = Method::Rsec; break;
+    case JobKind::Spanner: m.method = Method::Spanner; break;
+    case JobKind::Hybrid: m.method = Method::Hybrid; break;
+    case JobKind::Spars2: m.method = Method::Spars2; break;
+    case JobKind::Original: throw std::logic_error("an original job sparsifies nothing");
+  }
+  return m;
 }
 
 }  // namespace
@@ -209,30 +229,16 @@ void BatchRunner::runJob(const RunContext& c, const Job& job, ProgressPrinter* p
     for (const auto& l : c.base.lengths) lengths.push_back(l ? nlohmann::json(*l) : nlohmann::json(nullptr));
     row["lengths"] = lengths;
   } else {
-    Roadmap sparse;
-    if (job.kind == JobKind::Rsec) {
-      RsecSettings st;
-      st.drift = job.drift;
-      st.heuristic = parseEdgeOrder(job.heuristic);
-      st.seed = job.seed;
-      st.certificates = settings_.certificates;
-      Rsec rsec(c.scenario, st, kExecutor);
-      sparse = rsec.run(c.original, innerProgress(settings_, progress, job.id()));
-      row["kind"] = "rsec";
-      row["parameters"] = toJson(st);
-      row["collision_checks"] = rsec.stats().collision_checks;
-      row["distance_queries"] = rsec.stats().distance_queries;
-      row["attempts"] = rsec.stats().attempts;
-      row["contractions"] = rsec.stats().contractions;
-    } else {
-      sparse = baswanaSenSpanner(c.original, job.k, job.seed);
-      row["kind"] = "spanner";
-      row["parameters"] = spannerParameters("spanner", {job.k, SpannerSettings{}.stretch, job.seed});
-      row["collision_checks"] = 0;
-      row["distance_queries"] = 0;
-    }
-    row["sparsify_seconds"] = since(t0);
-    const RoadmapEvaluation e = evaluateRoadmap(c.scenario, sparse, c.queries, c.samples, kExecutor, settings_.certificates);
+    const Sparsified sparse =
+        sparsifyWith(methodOf(job, settings_), c.scenario, c.original, kExecutor, innerProgress(settings_, progress, job.id()));
+    row["kind"] = sparse.parameters["method"];
+    row["parameters"] = sparse.parameters;
+    row["collision_checks"] = sparse.collisionChecks();
+    row["distance_queries"] = sparse.distanceQueries();
+    if (sparse.rsec) row["attempts"] = sparse.rsec->attempts, row["contractions"] = sparse.rsec->contractions;
+    if (sparse.spars2) row["spars2_samples"] = sparse.spars2->iterations;
+    row["sparsify_seconds"] = sparse.seconds;
+    const RoadmapEvaluation e = evaluateRoadmap(c.scenario, sparse.roadmap, c.queries, c.samples, kExecutor, settings_.certificates);
     row["evaluation"] = toJson(e);
     row["comparison"] = toJson(compare(c.base, e));
   }

@@ -22,12 +22,12 @@ std::string fmt(const char* f, double v) {
 std::string csv(const BatchRows& rows) {
   std::ostringstream s;
   s << std::setprecision(10);  // the default 6 digits would round counts such as 1,203,164 edges
-  s << "setting,scenario,run,seed,kind,heuristic,drift,k,vertices,edges,compression,path_degradation,"
+  s << "setting,scenario,run,seed,kind,heuristic,drift,k,sparse_delta,vertices,edges,compression,path_degradation,"
        "mean_query_ratio,worst_query_ratio,answered_share,connectivity,mean_query_seconds,seconds,"
        "collision_checks,original_vertices,original_edges,original_mean_length\n";
   for (const auto& [_, r] : rows)
     s << r.setting << ',' << r.scenario << ',' << r.run << ',' << r.seed << ',' << r.kind << ',' << r.heuristic << ','
-      << r.drift << ',' << r.k << ',' << r.vertices << ',' << r.edges << ',' << r.compression << ',' << r.degradation
+      << r.drift << ',' << r.k << ',' << r.delta << ',' << r.vertices << ',' << r.edges << ',' << r.compression << ',' << r.degradation
       << ',' << r.mean_ratio << ',' << r.worst_ratio << ',' << r.answered << ',' << r.connectivity << ','
       << r.query_seconds << ',' << r.sparsify_seconds << ',' << r.collision_checks << ',' << r.original_vertices
       << ',' << r.original_edges << ',' << r.original_length << '\n';
@@ -90,6 +90,60 @@ std::string spannerTable(const BatchRows& rows, const std::string& setting) {
     for (auto& [k, m] : ks) s << " k=" << k << ": " << fmt("%.2f", m.first.get()) << ", " << fmt("%.1f%%", 100 * m.second.get()) << ";";
     s << " |\n";
   }
+  return s.str();
+}
+
+namespace {
+
+// One point of a method's sweep, averaged over runs.
+struct SweepPoint {
+  Mean compression, degradation, worst, connectivity;
+};
+using Sweeps = std::map<std::string, std::map<std::string, std::map<double, SweepPoint>>>;  // scenario, series, sweep
+
+Sweeps sweepsOf(const BatchRows& rows, const std::string& setting) {
+  Sweeps by;
+  for (const auto& [_, r] : rows) {
+    if (r.setting != setting || r.kind == "original") continue;
+    SweepPoint& p = by[r.scenario][seriesOf(r)][sweepOf(r)];
+    p.compression.add(r.compression), p.degradation.add(r.degradation), p.worst.add(r.worst_ratio);
+    p.connectivity.add(r.connectivity);
+  }
+  return by;
+}
+
+// The most compressed point whose figures pass `keep`, as "C (path %, worst W)".
+template <typename Keep>
+std::string best(const std::map<double, SweepPoint>& sweep, Keep keep) {
+  const SweepPoint* found = nullptr;
+  for (const auto& [_, p] : sweep)
+    if (keep(p) && (!found || p.compression.get() > found->compression.get())) found = &p;
+  if (!found) return "-";
+  return fmt("%.1f", found->compression.get()) + " (" + fmt("%.1f%%", 100 * found->degradation.get()) + ", worst " +
+         fmt("%.2f", found->worst.get()) + ")";
+}
+
+}  // namespace
+
+std::string methodsTable(const BatchRows& rows, const std::string& setting) {
+  const Sweeps by = sweepsOf(rows, setting);
+  if (by.empty()) return {};
+  std::ostringstream s;
+  s << "\n### Methods (" << setting << " setting): the best compression at a bounded average path length\n\n"
+       "Each cell: the largest compression factor (averaged over runs) of a point of the method's sweep whose "
+       "average path length is within the bound, with that path length and the worst query ratio. The goal "
+       "column also asks for a worst query ratio <= 1.5 and connectivity >= 99 %.\n\n"
+       "| scenario | method | <= 101 % | <= 102 % | <= 105 % | goal: <= 102 %, worst <= 1.5, connectivity >= 99 % |\n"
+       "|---|---|---|---|---|---|\n";
+  for (const auto& [sc, series] : by)
+    for (const auto& [name, sweep] : series) {
+      s << "| " << sc << " | " << name << " |";
+      for (double bound : {1.01, 1.02, 1.05})
+        s << ' ' << best(sweep, [&](const SweepPoint& p) { return p.degradation.get() <= bound + 1e-12; }) << " |";
+      s << ' ' << best(sweep, [](const SweepPoint& p) {
+        return p.degradation.get() <= 1.02 + 1e-12 && p.worst.get() <= 1.5 && p.connectivity.get() >= 0.99;
+      }) << " |\n";
+    }
   return s.str();
 }
 

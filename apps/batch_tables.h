@@ -1,7 +1,8 @@
 #pragma once
 // The batch's text outputs: the CSV of all rows and Markdown tables in the
 // layout of the paper's Table I (per setting and heuristic), a SPANNER sweep
-// table, and Table II (connectivity, every setting side by side).
+// table, the methods compared at bounded path length, and Table II
+// (connectivity, every setting side by side).
 #include <string>
 
 #include "batch_rows.h"
@@ -11,6 +12,9 @@ namespace rsec::app {
 std::string csv(const BatchRows& rows);
 std::string tableOne(const BatchRows& rows, const std::string& setting, const std::string& heuristic);
 std::string spannerTable(const BatchRows& rows, const std::string& setting);
+// Per scenario and method (seriesOf), the best compression each reaches at
+// <= 101, 102 and 105 % average path length, and at the goal of issue 12.
+std::string methodsTable(const BatchRows& rows, const std::string& setting);
 // `drift`: the RSEC (deg_sum) drift bound whose connectivity is shown.
 std::string tableTwo(const BatchRows& rows, double drift);
 

@@ -70,7 +70,8 @@ void addBatchCommand(CLI::App& app, Run& run) {
   auto* cmd = app.add_subcommand(
       "batch",
       "Run the paper's experiment: per scenario and run, a PRM* roadmap (cached), RSEC for every heuristic and "
-      "drift bound, SPANNER for every k, all evaluated on the run's queries. Resumable: finished jobs are kept and "
+      "drift bound, SPANNER for every k (and, with --methods, the hybrid and SPARS2), all evaluated on the run's "
+      "queries. Resumable: finished jobs are kept and "
       "skipped on a rerun; Ctrl-C loses at most the jobs in progress. Writes tables.md, results.csv/.jsonl and plots. "
       "Under MPI (mpirun -np N rsec batch ...) rank 0 hands out the jobs to every rank; see docs/CLUSTER.md");
   cmd->add_option("--scenarios", b.scenarios, "Scenarios (built-in names or .cfg paths)")->delimiter(',')->capture_default_str();
@@ -98,6 +99,25 @@ void addBatchCommand(CLI::App& app, Run& run) {
       ->capture_default_str()
       ->check(CLI::IsMember(edgeOrderNames()));
   cmd->add_option("--spanner-k", b.spanner_k, "SPANNER k values (stretch 2k-1)")->delimiter(',')->capture_default_str();
+  cmd->add_option("--methods", b.methods,
+                  "Methods to run: rsec (every heuristic and drift), spanner (every k), hybrid (spanner with "
+                  "--hybrid-k, then rsec at every heuristic and drift), spars2 (OMPL's SPARStwo at every "
+                  "--spars2-deltas)")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::IsMember({"rsec", "spanner", "hybrid", "spars2"}));
+  cmd->add_option("--hybrid-k", b.hybrid_k, "hybrid: the spanner's k before RSEC")
+      ->check(wholeNumber())
+      ->capture_default_str();
+  cmd->add_option("--spars2-deltas", b.spars2_deltas,
+                  "spars2: sparse delta fractions (visibility range; smaller: more vertices, shorter paths, "
+                  "far longer runs)")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--spars2-max-failures", b.spars2_max_failures,
+                  "spars2: stop after this many samples in a row add nothing")
+      ->check(wholeNumber())
+      ->capture_default_str();
   cmd->add_option("--queries", b.queries, "Query pairs per run")
       ->check(wholeNumber())
       ->capture_default_str();

@@ -19,6 +19,7 @@ struct Options {
   std::optional<std::size_t> vertices;
   std::optional<unsigned> k;
   std::optional<double> radius;
+  std::string connect = "knearest";
   std::uint64_t seed = 1;
   CertificateMode certificates = CertificateMode::Auto;
   bool quiet = false;
@@ -31,6 +32,8 @@ int generate(const Options& o) {
     settings.radius = o.radius;
     settings.k.reset();
   }
+  settings.connect = parsePrmConnect(o.connect);
+  if (settings.connect == PrmConnect::Ompl) settings.k = o.k;  // not the preset's; one given is refused
   settings.seed = o.seed;
   settings.certificates = o.certificates;
   settings.validate();
@@ -72,6 +75,12 @@ void addGenerateCommand(CLI::App& app, Run& run) {
       ->check(wholeNumber());
   cmd->add_option("--radius", o->radius, "Connect all pairs within this SE(3) distance instead of k-nearest")
       ->excludes("--k");
+  cmd->add_option("--connect", o->connect,
+                  "knearest: each vertex with its k nearest (edges from both ends: average degree above k); ompl: "
+                  "OMPL PRMstar's edge set, vertex i with its ceil(e(1+1/6) ln(i+1)) nearest earlier vertices "
+                  "(sparser; no --k or --radius)")
+      ->capture_default_str()
+      ->check(CLI::IsMember(prmConnectNames()));
   cmd->add_option("--seed", o->seed, "Random seed: the same seed gives the same roadmap with any thread count")
       ->check(wholeNumber())
       ->capture_default_str();

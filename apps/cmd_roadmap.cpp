@@ -24,7 +24,7 @@ struct Options {
 // The drift bound a sparsified roadmap promises, from its recorded parameters.
 std::optional<double> recordedDrift(const StoredRoadmap& stored, const Scenario& s) {
   const auto params = nlohmann::json::parse(stored.info.parameters, nullptr, false);
-  if (stored.info.generator != "rsec" || !params.is_object() || !params.contains("drift")) return std::nullopt;
+  if ((stored.info.generator != "rsec" && stored.info.generator != "hybrid") || !params.is_object() || !params.contains("drift")) return std::nullopt;
   return params["drift"].get<double>() * s.workspaceDiagonal();
 }
 
@@ -46,8 +46,8 @@ int check(const Options& o) {
 std::string compressionText(const StoredRoadmap& stored) {
   const auto c = recordedCompression(stored);
   if (!c) return "unknown (the file does not record its input's size)";
-  if (stored.info.generator == "prm_star" || stored.info.generator == "ompl_import") return "1 (an original roadmap)";
   const auto params = nlohmann::json::parse(stored.info.parameters);
+  if (!params.contains("input_vertices")) return "1 (an original roadmap)";
   char text[256];
   std::snprintf(text, sizeof text, "%.2f against its input (%s: %zu vertices, %zu edges)", *c,
                 params.value("input", std::string("?")).c_str(), params["input_vertices"].get<std::size_t>(),

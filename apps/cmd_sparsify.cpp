@@ -1,5 +1,4 @@
-// rsec sparsify IN -o OUT: RSEC (or a spanner baseline) on a stored roadmap.
-#include <chrono>
+// rsec sparsify IN -o OUT: RSEC, a hybrid or a baseline on a stored roadmap (sparsifiers.h).
 #include <cstdio>
 #include <memory>
 
@@ -7,8 +6,7 @@
 #include "console.h"
 #include "json_records.h"
 #include "roadmap_files.h"
-#include "rsec/core/rsec.h"
-#include "rsec/core/spanner.h"
+#include "sparsifiers.h"
 #include "rsec/parallel/tbb_executor.h"
 
 namespace rsec::app {
@@ -18,79 +16,87 @@ namespace {
 struct Options {
   std::string input, output, method = "rsec";
   std::optional<std::string> scenario;
-  RsecSettings rsec;
-  SpannerSettings spanner;
+  MethodSettings m;
+  std::optional<double> max_seconds;  // rsec's or spars2's time limit
+  double stretch = 3.0;               // greedy_spanner's or spars2's
   std::string point = "random", heuristic = "deg_sum", reinsert = "on";
   bool quiet = false;
 };
 
 // Writes the result with its provenance: the method's parameters and where the input came from.
-void saveSparse(const Options& o, const RoadmapInfo& input, const RoadmapSummary& before, const Scenario& scenario,
-                const Roadmap& sparse, const std::string& generator, nlohmann::json params, std::uint64_t seed) {
+void saveSparse(const Options& o, const StoredRoadmap& input, const Scenario& scenario, const Sparsified& s) {
+  nlohmann::json params = s.parameters;
   params["input"] = o.input;
-  params["input_generator"] = input.generator;
-  params["input_vertices"] = before.vertices;  // for `rsec roadmap info`'s compression
-  params["input_edges"] = before.edges;
-  saveRoadmap(o.output, sparse, roadmapInfo(input.scenario, scenario, generator, params.dump(), seed));
+  params["input_generator"] = input.info.generator;
+  params["input_vertices"] = input.roadmap.vertexCount();  // for `rsec roadmap info`'s compression
+  params["input_edges"] = input.roadmap.edgeCount();
+  const std::uint64_t seed = o.m.method == Method::Spars2 ? o.m.spars2.seed : o.m.rsec.seed;
+  saveRoadmap(o.output, s.roadmap, roadmapInfo(input.info.scenario, scenario, toString(o.m.method), params.dump(), seed));
 }
 
-// The baselines: edges removed, vertices kept; no collision checks.
-int spanner(const Options& o, StoredRoadmap stored, const Scenario& scenario) {
-  o.spanner.validate();
-  const auto t0 = std::chrono::steady_clock::now();
-  const bool greedy = o.method == "greedy_spanner";
-  if (const unsigned k = effectiveSpannerK(o.spanner.k, stored.roadmap.vertexCount()); !greedy && k < o.spanner.k)
-    std::fprintf(stderr, "rsec sparsify: note: --k %u is clamped to %u (= ceil(|V|/2)): from there on the stretch "
-                 "bound 2k-1 promises no more than a minimum spanning forest does\n", o.spanner.k, k);
-  const Roadmap sparse = greedy ? greedySpanner(stored.roadmap, o.spanner.stretch)
-                                : baswanaSenSpanner(stored.roadmap, o.spanner.k, o.spanner.seed);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  saveSparse(o, stored.info, summarize(stored.roadmap), scenario, sparse, o.method, spannerParameters(o.method, o.spanner), o.spanner.seed);
-  std::printf("sparsified %s with %s: |E| %zu -> %zu, |V| %zu, compression %.2f, %.2f s -> %s\n", o.input.c_str(),
-              o.method.c_str(), stored.roadmap.edgeCount(), sparse.edgeCount(), sparse.vertexCount(),
-              roadmapSize(stored.roadmap) / roadmapSize(sparse), seconds, o.output.c_str());
-  return 0;
-}
-
-int rsecMethod(Options o, StoredRoadmap stored, const Scenario& scenario) {
-  o.rsec.point = parseContractionPoint(o.point);
-  o.rsec.heuristic = parseEdgeOrder(o.heuristic);
-  o.rsec.reinsert = o.reinsert == "on";
-  o.rsec.validate();
-  const auto before = summarize(stored.roadmap);
-  const double size_before = roadmapSize(stored.roadmap);
-  const TbbExecutor executor;
-  Rsec rsec(scenario, o.rsec, executor);
-  ProgressPrinter progress(o.quiet);
-  const Roadmap sparse = rsec.run(std::move(stored.roadmap), progress.fn());
-  progress.finish();
-  saveSparse(o, stored.info, before, scenario, sparse, "rsec", toJson(o.rsec), o.rsec.seed);
-  const auto after = summarize(sparse);
-  const auto& st = rsec.stats();
+void printRsecStats(const RsecStats& st) {
   const auto n = [](std::uint64_t x) { return static_cast<unsigned long long>(x); };
-  std::printf(
-      "sparsified %s with rsec (drift %g, %s, %s): |V| %zu -> %zu, |E| %zu -> %zu, compression %.2f, "
-      "%llu attempts, %llu contractions, %llu reinsertions, %llu local-planner calls (%llu skipped), "
-      "%llu collision checks, %llu distance queries, %.2f s, threads %d%s -> %s\n",
-      o.input.c_str(), o.rsec.drift, o.heuristic.c_str(), o.point.c_str(), before.vertices, after.vertices,
-      before.edges, after.edges, size_before / roadmapSize(sparse), n(st.attempts), n(st.contractions),
-      n(st.reinsertions), n(st.local_planner_calls), n(st.checks.motions_skipped), n(st.collision_checks),
-      n(st.distance_queries), st.seconds, executor.concurrency(), st.stopped_early ? ", stopped early" : "",
-      o.output.c_str());
+  std::printf("  %llu attempts, %llu contractions, %llu reinsertions, %llu local-planner calls (%llu skipped), "
+              "%llu collision checks, %llu distance queries%s\n",
+              n(st.attempts), n(st.contractions), n(st.reinsertions), n(st.local_planner_calls),
+              n(st.checks.motions_skipped), n(st.collision_checks), n(st.distance_queries),
+              st.stopped_early ? ", stopped early" : "");
   std::printf("  attempts failed: %llu drift (%llu ancestor scans), %llu point in collision, %llu motion; "
               "%llu point clearances; %llu speculative evaluations thrown away (%llu motions)\n",
               n(st.checks.drift_failures), n(st.checks.drift_scans), n(st.checks.point_failures),
               n(st.checks.motion_failures), n(st.checks.point_clearances), n(st.wasted_evaluations),
               n(st.wasted_motion_checks));
-  return 0;
+}
+
+// What the method is, in the summary line.
+std::string described(const Options& o) {
+  char text[160];
+  switch (o.m.method) {
+    case Method::Rsec: std::snprintf(text, sizeof text, "rsec (drift %g, %s, %s)", o.m.rsec.drift, o.heuristic.c_str(), o.point.c_str()); break;
+    case Method::Spanner: std::snprintf(text, sizeof text, "spanner (k %u)", o.m.spanner.k); break;
+    case Method::GreedySpanner: std::snprintf(text, sizeof text, "greedy_spanner (stretch %g)", o.m.spanner.stretch); break;
+    case Method::Hybrid: std::snprintf(text, sizeof text, "hybrid (spanner k %u, then rsec drift %g, %s)", o.m.spanner.k, o.m.rsec.drift, o.heuristic.c_str()); break;
+    case Method::Spars2:
+      std::snprintf(text, sizeof text, "spars2 (stretch %g, sparse delta %g, dense delta %g, %u failures)",
+                    o.m.spars2.stretch, o.m.spars2.sparse_delta, o.m.spars2.dense_delta, o.m.spars2.max_failures);
+      break;
+  }
+  return text;
 }
 
 int sparsify(Options o) {
   checkOutputs({o.output}, {o.input});
-  o.spanner.seed = o.rsec.seed;
-  StoredRoadmap stored = loadRoadmap(o.input);
+  o.m.method = parseMethod(o.method);
+  o.m.rsec.point = parseContractionPoint(o.point);
+  o.m.rsec.heuristic = parseEdgeOrder(o.heuristic);
+  o.m.rsec.reinsert = o.reinsert == "on";
+  o.m.rsec.max_seconds = o.m.spars2.max_seconds = o.max_seconds;
+  o.m.spanner.stretch = o.m.spars2.stretch = o.stretch;
+  o.m.spanner.seed = o.m.rsec.seed;
+  o.m.spars2.seed = o.m.rsec.seed;
+  o.m.validate();  // before the input is read
+  const StoredRoadmap stored = loadRoadmap(o.input);
   const Scenario scenario = scenarioOf(stored, o.input, o.scenario);
-  return o.method == "rsec" ? rsecMethod(o, std::move(stored), scenario) : spanner(o, std::move(stored), scenario);
+  if (const unsigned k = effectiveSpannerK(o.m.spanner.k, stored.roadmap.vertexCount());
+      (o.m.method == Method::Spanner || o.m.method == Method::Hybrid) && k < o.m.spanner.k)
+    std::fprintf(stderr, "rsec sparsify: note: --k %u is clamped to %u (= ceil(|V|/2)): from there on the stretch "
+                 "bound 2k-1 promises no more than a minimum spanning forest does\n", o.m.spanner.k, k);
+  const TbbExecutor executor;
+  ProgressPrinter progress(o.quiet);
+  const Sparsified s = sparsifyWith(o.m, scenario, stored.roadmap, executor, progress.fn());
+  progress.finish();
+  saveSparse(o, stored, scenario, s);
+  const auto before = summarize(stored.roadmap), after = summarize(s.roadmap);
+  std::printf("sparsified %s with %s: |V| %zu -> %zu, |E| %zu -> %zu, compression %.2f, %.2f s, threads %d -> %s\n",
+              o.input.c_str(), described(o).c_str(), before.vertices, after.vertices, before.edges, after.edges,
+              roadmapSize(stored.roadmap) / roadmapSize(s.roadmap), s.seconds, executor.concurrency(), o.output.c_str());
+  if (o.m.method == Method::Hybrid) std::printf("  spanner stage: |E| %zu -> %zu\n", before.edges, s.spanner_edges);
+  if (s.rsec) printRsecStats(*s.rsec);
+  if (s.spars2)
+    std::printf("  %llu samples, %llu collision checks%s\n", static_cast<unsigned long long>(s.spars2->iterations),
+                static_cast<unsigned long long>(s.spars2->collision_checks),
+                s.spars2->stopped_by_time ? ", stopped by --max-seconds (the roadmap depends on timing)" : "");
+  return 0;
 }
 
 }  // namespace
@@ -102,14 +108,27 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
   cmd->add_option("--output,-o", o->output, "Output roadmap (.h5), keeping provenance")->required();
   cmd->add_option("--scenario,-s", o->scenario, "Scenario (default: the one the input names)");
   cmd->add_option("--method,-m", o->method,
-                  "rsec (edge contraction), spanner (Baswana-Sen (2k-1)-spanner) or greedy_spanner (greedy t-spanner); the output's generator attribute")
+                  "rsec (edge contraction), spanner (Baswana-Sen (2k-1)-spanner), greedy_spanner (greedy t-spanner), "
+                  "hybrid (spanner with --k, then rsec), spars2 (OMPL's SPARStwo on the scenario; reads only the "
+                  "input's scenario and size); the output's generator attribute")
       ->capture_default_str()
-      ->check(CLI::IsMember(std::vector<std::string>(kGenerators.begin() + 1, kGenerators.end())));  // all but prm_star
-  cmd->add_option("--k", o->spanner.k, "spanner: stretch parameter k >= 1 (stretch 2k-1; k = 1 keeps every edge)")
+      ->check(CLI::IsMember(methodNames()));
+  cmd->add_option("--k", o->m.spanner.k, "spanner, hybrid: stretch parameter k >= 1 (stretch 2k-1; k = 1 keeps every edge)")
       ->check(wholeNumber())
       ->capture_default_str();
-  cmd->add_option("--stretch", o->spanner.stretch, "greedy_spanner: stretch t >= 1")->capture_default_str();
-  cmd->add_option("--drift,-d", o->rsec.drift,
+  cmd->add_option("--stretch", o->stretch, "greedy_spanner: stretch t >= 1; spars2: stretch factor t > 1")
+      ->capture_default_str();
+  cmd->add_option("--sparse-delta", o->m.spars2.sparse_delta,
+                  "spars2: visibility range, a share of the space's maximum extent (OMPL's default)")
+      ->capture_default_str();
+  cmd->add_option("--dense-delta", o->m.spars2.dense_delta,
+                  "spars2: interface range, a share of the maximum extent (OMPL's default)")
+      ->capture_default_str();
+  cmd->add_option("--max-failures", o->m.spars2.max_failures,
+                  "spars2: stop after this many samples in a row add nothing (the deterministic stop)")
+      ->check(wholeNumber())
+      ->capture_default_str();
+  cmd->add_option("--drift,-d", o->m.rsec.drift,
                   "Drift bound as a share of the workspace bounding-box diagonal (the paper's tables: 0.01 ... "
                   "0.16, see results/README.md)")
       ->capture_default_str();
@@ -126,16 +145,16 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
                   "Retry a failed edge after a contraction changes its endpoints' neighbours")
       ->capture_default_str()
       ->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--seed", o->rsec.seed, "Seed of the random contraction points (rsec) or cluster sampling (spanner)")
+  cmd->add_option("--seed", o->m.rsec.seed, "Seed of the random contraction points (rsec, hybrid), cluster sampling (spanner, hybrid) or OMPL's sampling (spars2)")
       ->check(wholeNumber())
       ->capture_default_str();
-  cmd->add_option("--window", o->rsec.window,
+  cmd->add_option("--window", o->m.rsec.window,
                   "rsec: attempts evaluated ahead of the commit (default: 8 per thread, 1 with one thread); any size "
                   "gives the same roadmap")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--target-compression", o->rsec.target_compression, "Stop once this compression factor is reached");
-  cmd->add_option("--max-seconds", o->rsec.max_seconds, "Stop after this many seconds");
-  addCertificatesOption(*cmd, o->rsec.certificates);
+  cmd->add_option("--target-compression", o->m.rsec.target_compression, "Stop once this compression factor is reached");
+  cmd->add_option("--max-seconds", o->max_seconds, "rsec, hybrid, spars2: stop after this many seconds");
+  addCertificatesOption(*cmd, o->m.rsec.certificates);
   cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
   cmd->callback([&run, o] { run = [o] { return sparsify(*o); }; });
 }

@@ -4,7 +4,9 @@ namespace rsec::app {
 
 nlohmann::json toJson(const PrmSettings& s) {
   nlohmann::json j{{"vertices", s.vertices}, {"seed", s.seed}};
-  if (s.radius) j["radius"] = *s.radius;
+  // `connect` only when it is not the k-nearest default, so that older files' parameters still match.
+  if (s.connect != PrmConnect::KNearest) j["connect"] = toString(s.connect);
+  else if (s.radius) j["radius"] = *s.radius;
   else j["k"] = s.effectiveK();
   return j;
 }
@@ -17,6 +19,17 @@ nlohmann::json toJson(const RsecSettings& s) {
                    {"reinsert", s.reinsert},
                    {"seed", s.seed}};
   if (s.target_compression) j["target_compression"] = *s.target_compression;
+  if (s.max_seconds) j["max_seconds"] = *s.max_seconds;
+  return j;
+}
+
+nlohmann::json toJson(const Spars2Settings& s) {
+  nlohmann::json j{{"method", "spars2"},
+                   {"stretch", s.stretch},
+                   {"sparse_delta", s.sparse_delta},
+                   {"dense_delta", s.dense_delta},
+                   {"max_failures", s.max_failures},
+                   {"seed", s.seed}};
   if (s.max_seconds) j["max_seconds"] = *s.max_seconds;
   return j;
 }

@@ -9,11 +9,13 @@
 #include "rsec/core/prm_star.h"
 #include "rsec/core/rsec_settings.h"
 #include "rsec/core/spanner.h"
+#include "rsec/core/spars2.h"
 
 namespace rsec::app {
 
 nlohmann::json toJson(const PrmSettings& s);
 nlohmann::json toJson(const RsecSettings& s);
+nlohmann::json toJson(const Spars2Settings& s);
 // `method` is spanner or greedy_spanner.
 nlohmann::json spannerParameters(const std::string& method, const SpannerSettings& s);
 nlohmann::json toJson(const RoadmapEvaluation& e);

@@ -51,9 +51,9 @@ RoadmapSummary summarize(const Roadmap& g) {
 }
 
 std::optional<double> recordedCompression(const StoredRoadmap& stored) {
-  if (stored.info.generator == "prm_star" || stored.info.generator == "ompl_import") return 1.0;
   const auto params = nlohmann::json::parse(stored.info.parameters, nullptr, false);
-  if (!params.is_object() || !params.contains("input_vertices") || !params.contains("input_edges")) return std::nullopt;
+  if (!params.is_object() || !params.contains("input_vertices") || !params.contains("input_edges"))
+    return isOriginalGenerator(stored.info.generator) ? std::optional(1.0) : std::nullopt;
   const double input = SE3Space::kDof * params["input_vertices"].get<double>() + 3 * params["input_edges"].get<double>();
   return input / roadmapSize(stored.roadmap);
 }

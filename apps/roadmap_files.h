@@ -26,8 +26,9 @@ RoadmapInfo roadmapInfo(const std::string& scenario_as_given, const Scenario& sc
 Scenario scenarioOf(const StoredRoadmap& stored, const std::string& roadmap_path,
                     const std::optional<std::string>& override = std::nullopt);
 
-// size(input) / size(this) from the sizes a sparsifier records of its input;
-// 1 for an original roadmap; nothing when the file does not record them.
+// size(input) / size(this) from the sizes a sparsifier records of its input
+// (SPARS2 too, though it makes its own vertices); else 1 for an original
+// roadmap, nothing for any other.
 std::optional<double> recordedCompression(const StoredRoadmap& stored);
 
 struct RoadmapSummary {

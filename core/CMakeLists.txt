@@ -9,3 +9,8 @@ set_target_properties(rsec_core PROPERTIES EXPORT_NAME core)
 target_include_directories(rsec_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rsec_core PUBLIC Eigen3::Eigen fcl)
+
+# OMPL's SPARS2 on an rsec scenario (the baseline): apps and tests only, so
+# that the installed rsec::core does not depend on OMPL.
+add_library(rsec_core_ompl spars2.cpp)
+target_link_libraries(rsec_core_ompl PUBLIC rsec_core PRIVATE ompl_imported)

@@ -42,11 +42,15 @@ void PrmSettings::validate() const {
   if (vertices < 2) throw SettingsError("vertices: must be at least 2");
   if (k && *k == 0) throw SettingsError("k: must be at least 1");
   if (k && radius) throw SettingsError("k, radius: give one of them, not both");
+  if (connect == PrmConnect::Ompl && (k || radius))
+    throw SettingsError("connect: ompl computes each vertex's k itself; give neither k nor radius");
   if (radius && !(*radius > 0.0)) throw SettingsError("radius: must be positive");
   if (max_attempts_per_sample == 0) throw SettingsError("max_attempts_per_sample: must be positive");
 }
 
 namespace {
+
+constexpr NameTable<PrmConnect, 2> kConnects{{{PrmConnect::KNearest, "knearest"}, {PrmConnect::Ompl, "ompl"}}};
 
 enum class Preset { Normal, Dense, Quick };
 constexpr NameTable<Preset, 3> kPresets{{{Preset::Normal, "normal"}, {Preset::Dense, "dense"}, {Preset::Quick, "quick"}}};
@@ -78,6 +82,10 @@ PrmSettings PrmSettings::preset(const std::string& name, std::optional<std::size
 }
 
 std::vector<std::string> PrmSettings::presetNames() { return namesOf(kPresets); }
+
+std::string toString(PrmConnect c) { return nameOf(kConnects, c); }
+PrmConnect parsePrmConnect(const std::string& s) { return parseName(kConnects, s, "connect"); }
+std::vector<std::string> prmConnectNames() { return namesOf(kConnects); }
 
 State sampleValidState(const Scenario& scenario, const LocalPlanner& planner, std::uint64_t seed, std::uint64_t salt,
                        std::uint64_t index, std::size_t max_attempts) {
@@ -111,8 +119,10 @@ std::vector<std::vector<VertexId>> PrmStar::nearest(const std::vector<State>& st
   const unsigned k = settings_.effectiveK();
   executor_.forEach(states.size(), [&](std::size_t i) {
     const auto self = static_cast<std::uint32_t>(i);
-    const auto found = settings_.radius ? withinRadius(states, states[i], *settings_.radius, self)
-                                        : kNearest(states, states[i], k, self);
+    const std::span<const State> earlier(states.data(), i);
+    const auto found = settings_.connect == PrmConnect::Ompl ? kNearest(earlier, states[i], i ? prmStarK(i + 1) : 0)
+                       : settings_.radius                    ? withinRadius(states, states[i], *settings_.radius, self)
+                                                             : kNearest(states, states[i], k, self);
     nn[i].reserve(found.size());
     for (const auto& c : found) nn[i].push_back(c.index);
   });

@@ -282,7 +282,7 @@ StoredRoadmap readRoadmap(const Reader& r) {
   auto originals = statesFrom(r, "dataset provenance/original_states",
                               r.dataset<double>("provenance/original_states", H5T_FLOAT, 7, H5T_NATIVE_DOUBLE));
   auto lists = ancestorsFrom(r, offsets, ancestors, originals.size());
-  if (out.info.generator == "prm_star" || out.info.generator == "ompl_import")
+  if (isOriginalGenerator(out.info.generator))
     for (std::size_t v = 0; v < lists.size(); ++v)
       if (lists[v] != std::vector<VertexId>{static_cast<VertexId>(v)})
         r.fail("attribute generator",
@@ -297,6 +297,10 @@ StoredRoadmap readRoadmap(const Reader& r) {
 }  // namespace
 
 std::string rsecVersion() { return RSEC_VERSION; }
+
+bool isOriginalGenerator(std::string_view generator) {
+  return generator == "prm_star" || generator == "ompl_import" || generator == "spars2";
+}
 
 void saveRoadmap(const std::string& path, const Roadmap& input, const RoadmapInfo& info) {
   silenceHdf5();

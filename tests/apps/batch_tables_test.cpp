@@ -33,6 +33,27 @@ TEST(BatchTables, TableOneMarksMissingDriftsAndCountsRuns) {
   EXPECT_NE(text.find("| cubicles | runs | 1 | 1 | 0 |"), std::string::npos) << text;
 }
 
+// The best compression within each path-length bound, per method; the goal
+// column also needs the worst query and the connectivity.
+TEST(BatchTables, MethodsTablePicksTheBestPointWithinEachBound) {
+  const auto point = [](std::string kind, double sweep, double compression, double degradation, double worst) {
+    JobResult r = denseOriginal();
+    r.kind = std::move(kind), r.heuristic = "deg_sum", r.drift = r.k = r.delta = sweep;
+    r.compression = compression, r.degradation = degradation, r.worst_ratio = worst;
+    return std::pair{nlohmann::json::object(), r};
+  };
+  const std::string text = methodsTable({{{}, denseOriginal()},
+                                         point("rsec", 0.01, 3, 1.005, 1.2),
+                                         point("rsec", 0.04, 9, 1.018, 1.6),
+                                         point("rsec", 0.16, 800, 1.13, 2.1),
+                                         point("spars2", 0.25, 120, 1.019, 1.4)},
+                                        "dense");
+  EXPECT_NE(text.find("| cubicles | RSEC deg_sum | 3.0 (100.5%, worst 1.20) | 9.0 (101.8%, worst 1.60) | 9.0 "
+                      "(101.8%, worst 1.60) | 3.0 (100.5%, worst 1.20) |"), std::string::npos) << text;
+  EXPECT_NE(text.find("| cubicles | SPARS2 | - | 120.0 (101.9%, worst 1.40) |"), std::string::npos) << text;
+  EXPECT_EQ(methodsTable({{{}, denseOriginal()}}, "dense"), "");
+}
+
 TEST(BatchTables, TableTwoPutsNormalFirstAndMarksMissingSettings) {
   JobResult normal = denseOriginal();
   normal.setting = "normal", normal.scenario = "easy";

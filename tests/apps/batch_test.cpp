@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "files.h"
 #include "worlds.h"
@@ -82,6 +83,32 @@ TEST(Batch, QuickGridProducesSaneTablesAndResumes) {
   EXPECT_NE(log.find("1 jobs run, 5 results"), std::string::npos) << log;
 }
 
+// Every method in one batch, compared in the methods table and the Pareto plots.
+TEST(Batch, MethodsRunSideBySide) {
+  rsec::test::TempDir dir;
+  const std::string out = dir.file("m");
+  std::string log;
+  ASSERT_EQ(run("batch --quick --vertices 300 --scenarios easy --runs 1 --queries 15 --connectivity 40 --drifts 0.08 "
+                "--spanner-k 2 --methods rsec,spanner,hybrid,spars2 --hybrid-k 3 --spars2-deltas 0.3 "
+                "--spars2-max-failures 100 --out " + out, &log), 0) << log;
+  EXPECT_NE(log.find("5 jobs run"), std::string::npos) << log;
+  std::set<std::string> kinds;
+  for (const auto& r : rows(out + "/quick-n300/results.jsonl")) {
+    kinds.insert(r["kind"].get<std::string>());
+    if (r["kind"] == "hybrid") {
+      EXPECT_EQ(r["parameters"]["spanner_k"], 3);
+    }
+    if (r["kind"] == "spars2") {
+      EXPECT_GT(r["collision_checks"].get<double>(), 0);
+    }
+  }
+  EXPECT_EQ(kinds, (std::set<std::string>{"original", "rsec", "spanner", "hybrid", "spars2"}));
+  const std::string text = rsec::test::readText(out + "/tables.md");
+  for (const char* series : {"| easy | RSEC deg_sum |", "| easy | SPANNER |", "| easy | hybrid k=3 deg_sum |", "| easy | SPARS2 |"})
+    EXPECT_NE(text.find(series), std::string::npos) << series << "\n" << text;
+  EXPECT_TRUE(std::filesystem::exists(out + "/plots/pareto-quick-n300-easy.png"));
+}
+
 TEST(Batch, QuickKeepsWhatTheUserGave) {
   rsec::test::TempDir dir;
   const std::string args = "batch --quick --scenarios easy --drifts 0.1 --spanner-k 1 --dry-run --out " + dir.file("q");
@@ -97,6 +124,8 @@ TEST(Batch, NonsenseOptionsExitTwo) {
   EXPECT_EQ(run("batch --runs 0 --out " + dir.file("x")), 2);
   EXPECT_EQ(run("batch --drifts 0.1,-1 --out " + dir.file("x")), 2);
   EXPECT_EQ(run("batch --heuristics best --out " + dir.file("x")), 2);
+  EXPECT_EQ(run("batch --methods rsec,best --out " + dir.file("x")), 2);
+  EXPECT_EQ(run("batch --methods spars2 --spars2-deltas 0 --out " + dir.file("x")), 2);
   EXPECT_FALSE(std::filesystem::exists(dir.file("x")));
 }
 

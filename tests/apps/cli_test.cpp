@@ -55,6 +55,24 @@ TEST_F(Cli, GenerateSparsifyCheckPipeline) {
   EXPECT_TRUE(contains(c.output, "ok ")) << c.output;
 }
 
+// The hybrid's output promises RSEC's drift bound, which `roadmap check`
+// verifies; `roadmap info` gives its compression against the input.
+TEST_F(Cli, HybridAndOmplConnectedRoadmaps) {
+  const std::string prm = dir.file("easy.h5"), sparse = dir.file("easy-hybrid.h5");
+  const Result g = rsec("generate -s easy -n 300 --connect ompl -q -o " + prm);
+  ASSERT_EQ(g.code, 0) << g.output;
+  const Result s = rsec("sparsify " + prm + " -o " + sparse + " --method hybrid --k 3 --drift 0.1 -q");
+  ASSERT_EQ(s.code, 0) << s.output;
+  EXPECT_TRUE(contains(s.output, "with hybrid (spanner k 3, then rsec drift 0.1")) << s.output;
+  EXPECT_TRUE(contains(s.output, "spanner stage: |E| ")) << s.output;
+  const Result c = rsec("roadmap check " + sparse);
+  EXPECT_EQ(c.code, 0) << c.output;
+  EXPECT_TRUE(contains(c.output, "generator hybrid, 0 problems")) << c.output;
+  const Result i = rsec("roadmap info " + prm);
+  EXPECT_TRUE(contains(i.output, "\"connect\":\"ompl\"")) << i.output;
+  EXPECT_TRUE(contains(rsec("roadmap info " + sparse).output, "against its input"));
+}
+
 TEST_F(Cli, EvaluateComparesAndRefusesAnotherScenario) {
   const std::string easy = dir.file("easy.h5"), sparse = dir.file("sparse.h5"), other = dir.file("bug.h5");
   ASSERT_EQ(rsec("generate -s easy -n 200 -q -o " + easy).code, 0);
@@ -80,6 +98,10 @@ TEST_F(Cli, NonsenseParametersExitTwoAndWriteNothing) {
                                   "sparsify " + prm + " -o " + out + " --seed abc",
                                   "sparsify " + prm + " -o " + out + " --seed 99999999999999999999",
                                   "sparsify " + prm + " -o " + out + " --certificates maybe",
+                                  "sparsify " + prm + " -o " + out + " --method spars2 --stretch 1",
+                                  "sparsify " + prm + " -o " + out + " --method spars2 --sparse-delta 2",
+                                  "sparsify " + prm + " -o " + out + " --method hybrid --k 0",
+                                  "generate -s easy --connect ompl --k 5 -o " + out,
                                   "generate -s easy --seed -1 -o " + out, "generate -s easy -n 1 -o " + out,
                                   "generate -s easy --preset huge -o " + out}) {
     const Result r = rsec(args);

@@ -1,6 +1,9 @@
 // Serial PRM* on a small world: the reference the parallel builder must match.
 #include <gtest/gtest.h>
 
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/planners/prm/ConnectionStrategy.h>
+
 #include "rsec/core/prm_star.h"
 #include "rsec/core/roadmap_check.h"
 #include "rsec/core/settings_error.h"
@@ -47,6 +50,41 @@ TEST(PrmStar, EveryVertexHasItsKNearestAsCandidates) {
       }
     }
   }
+}
+
+// --connect ompl: the candidate pairs are the ones OMPL's own KStarStrategy
+// picks when PRM::addMilestone adds the states in order (the new milestone
+// counts in n, and is not yet among the neighbours searched).
+TEST(PrmStar, OmplConnectionIsKStarStrategysEdgeSet) {
+  const Scenario s = test::flatWorld({});
+  PrmSettings settings;
+  settings.vertices = 400;
+  settings.connect = PrmConnect::Ompl;
+  const PrmStar prm(s, settings, kSerial);
+  const auto states = prm.sample();
+  const auto ours = PrmStar::candidateEdges(prm.nearest(states));
+
+  auto nn = std::make_shared<ompl::NearestNeighborsLinear<VertexId>>();
+  nn->setDistanceFunction([&](VertexId a, VertexId b) { return SE3Space::distance(states[a], states[b]); });
+  std::size_t milestones = 0;
+  ompl::geometric::KStarStrategy<VertexId> strategy([&] { return static_cast<unsigned>(milestones); }, nn,
+                                                    SE3Space::kDof);
+  std::vector<std::pair<VertexId, VertexId>> omplEdges;
+  for (VertexId i = 0; i < states.size(); ++i) {
+    ++milestones;
+    for (VertexId j : strategy(i)) omplEdges.emplace_back(std::min(i, j), std::max(i, j));
+    nn->add(i);
+  }
+  std::sort(omplEdges.begin(), omplEdges.end());
+  EXPECT_EQ(ours, omplEdges);
+  EXPECT_GT(ours.size(), 400u * 10);
+}
+
+TEST(PrmStar, OmplConnectionRefusesAGivenK) {
+  PrmSettings settings;
+  settings.connect = PrmConnect::Ompl;
+  settings.k = 10;
+  EXPECT_THROW(settings.validate(), SettingsError);
 }
 
 TEST(PrmStar, SameSeedSameRoadmapOtherSeedOther) {

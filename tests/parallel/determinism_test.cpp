@@ -27,10 +27,12 @@ class Parallel : public ::testing::Test {
   static void SetUpTestSuite() { scenario_ = std::make_unique<Scenario>(loadScenario("cubicles")); }
   static void TearDownTestSuite() { scenario_.reset(); }
   static const Scenario& scenario() { return *scenario_; }
-  static Roadmap prm(const Executor& ex, std::size_t n = 400, std::uint64_t seed = 1) {
+  static Roadmap prm(const Executor& ex, std::size_t n = 400, std::uint64_t seed = 1,
+                     PrmConnect connect = PrmConnect::KNearest) {
     PrmSettings st;
     st.vertices = n;
     st.seed = seed;
+    st.connect = connect;
     return PrmStar(scenario(), st, ex).build();
   }
   static inline std::unique_ptr<Scenario> scenario_;
@@ -48,6 +50,15 @@ TEST_F(Parallel, PrmStarIsTheSameAtAnyThreadCount) {
   for (int threads : {1, 2, 4}) {
     SCOPED_TRACE(threads);
     expectIdentical(serial, withThreads(threads, [] { return prm(kTbb); }));
+  }
+}
+
+TEST_F(Parallel, OmplConnectedPrmStarIsTheSameAtAnyThreadCount) {
+  const Roadmap serial = prm(kSerial, 400, 1, PrmConnect::Ompl);
+  EXPECT_GT(serial.edgeCount(), 2000u);
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE(threads);
+    expectIdentical(serial, withThreads(threads, [] { return prm(kTbb, 400, 1, PrmConnect::Ompl); }));
   }
 }
 

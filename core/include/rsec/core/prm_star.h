@@ -21,9 +21,21 @@ namespace rsec {
 // OMPL PRMstar's k: ceil(e·(1 + 1/dof)·ln n).
 unsigned prmStarK(std::size_t n, int dof = SE3Space::kDof);
 
+// Which candidate edges PRM* validates.
+//  - KNearest: each vertex with its k nearest among all (the union over both
+//    ends: average degree above k).
+//  - Ompl: OMPL's PRMstar edge set: vertex i (0-based) with its
+//    ceil(e(1 + 1/6) ln(i + 1)) nearest among vertices 0 ... i-1, as
+//    KStarStrategy computes it; sparser, the density users get from OMPL.
+enum class PrmConnect { KNearest, Ompl };
+std::string toString(PrmConnect c);
+PrmConnect parsePrmConnect(const std::string& s);  // SettingsError listing the names
+std::vector<std::string> prmConnectNames();
+
 struct PrmSettings {
   std::size_t vertices = 5000;
-  std::optional<unsigned> k;        // nearest neighbours; default prmStarK(vertices)
+  PrmConnect connect = PrmConnect::KNearest;
+  std::optional<unsigned> k;        // nearest neighbours (KNearest); default prmStarK(vertices)
   std::optional<double> radius;     // connect all within this SE(3) distance instead of k-nearest
   std::uint64_t seed = 1;
   std::size_t max_attempts_per_sample = 100000;

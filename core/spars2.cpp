@@ -1,0 +1,93 @@
+#include "rsec/core/spars2.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/planners/prm/SPARStwo.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "rsec/core/ompl_bridge.h"
+#include "rsec/core/settings_error.h"
+
+namespace rsec {
+
+namespace ob = ompl::base;
+
+void Spars2Settings::validate() const {
+  if (!(stretch > 1.0) || !std::isfinite(stretch)) throw SettingsError("stretch: SPARS2 needs a stretch factor > 1");
+  if (!(sparse_delta > 0.0 && sparse_delta <= 1.0)) throw SettingsError("sparse_delta: must be in (0, 1]");
+  if (!(dense_delta > 0.0 && dense_delta < sparse_delta))
+    throw SettingsError("dense_delta: must be positive and below sparse_delta");
+  if (max_failures == 0) throw SettingsError("max_failures: must be at least 1");
+  if (max_seconds && !(*max_seconds > 0.0)) throw SettingsError("max_seconds: must be positive");
+  if (seed == 0 || seed > std::numeric_limits<std::uint32_t>::max())
+    throw SettingsError("seed: OMPL's seed must be in 1 ... 4294967295");
+}
+
+namespace {
+
+// OMPL's generator of seeds is process-wide: reseeding it and drawing the
+// planner's generators must not interleave with another SPARS2.
+std::mutex& omplSeedMutex() {
+  static std::mutex m;
+  return m;
+}
+
+// OMPL logs an error when the seed changes after generators were drawn,
+// although the reseed itself takes effect (RandomNumbers.cpp, setSeed).
+void reseedOmpl(std::uint64_t seed) {
+  ompl::msg::noOutputHandler();
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+  ompl::msg::restorePreviousOutputHandler();
+}
+
+Roadmap toRoadmap(const ob::PlannerData& data) {
+  Roadmap g;
+  for (unsigned i = 0; i < data.numVertices(); ++i) {
+    State s = ompl_bridge::fromOmpl(data.getVertex(i).getState());
+    s.q.normalize();
+    g.addVertex(s);
+  }
+  for (unsigned i = 0; i < data.numVertices(); ++i) {
+    std::vector<unsigned> out;
+    data.getEdges(i, out);
+    for (unsigned j : out) g.addEdge(i, j);  // each undirected edge appears twice; addEdge keeps one
+  }
+  return g;
+}
+
+}  // namespace
+
+Roadmap spars2Roadmap(const Scenario& scenario, const Spars2Settings& settings, Spars2Stats* stats) {
+  settings.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::atomic<std::uint64_t> checks{0};
+  const auto si = ompl_bridge::omplSpaceFor(scenario, &checks);
+  std::lock_guard lock(omplSeedMutex());
+  reseedOmpl(settings.seed);
+  ompl::geometric::SPARStwo planner(si);
+  planner.setProblemDefinition(std::make_shared<ob::ProblemDefinition>(si));
+  planner.setStretchFactor(settings.stretch);
+  planner.setSparseDeltaFraction(settings.sparse_delta);
+  planner.setDenseDeltaFraction(settings.dense_delta);
+  planner.setMaxFailures(settings.max_failures);
+  planner.setup();
+  const ob::PlannerTerminationCondition ptc =
+      settings.max_seconds ? ob::timedPlannerTerminationCondition(*settings.max_seconds) : ob::plannerNonTerminatingCondition();
+  planner.constructRoadmap(ptc, true);
+  ob::PlannerData data(si);
+  planner.getPlannerData(data);
+  if (stats) {
+    stats->collision_checks = checks.load();
+    stats->iterations = std::stoull(planner.getIterationCount());
+    stats->stopped_by_time = settings.max_seconds && ptc();
+    stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return toRoadmap(data);
+}
+
+}  // namespace rsec
