@@ -52,6 +52,7 @@ void BatchSettings::validate() const {
   for (double d : spars2_deltas)
     if (!(d > 0 && d <= 1)) throw SettingsError("--spars2-deltas: every sparse delta must be in (0, 1]");
   if (spars2_max_failures == 0) throw SettingsError("--spars2-max-failures: must be at least 1");
+  if (spars2_max_seconds && !(*spars2_max_seconds > 0)) throw SettingsError("--spars2-max-seconds: must be positive");
   if (!(rank_timeout > 0)) throw SettingsError("--rank-timeout: must be positive");
 }
 

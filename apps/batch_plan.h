@@ -37,6 +37,7 @@ struct BatchSettings {
   unsigned hybrid_k = 2;
   std::vector<double> spars2_deltas{0.25, 0.15};
   unsigned spars2_max_failures = 1000;
+  std::optional<double> spars2_max_seconds;  // a cap: the roadmap then depends on timing
   std::size_t queries = 150, connectivity = 1000;
   std::string out = "batch";
   unsigned jobs = 1;  // jobs run at once; each also uses TBB inside

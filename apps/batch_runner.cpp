@@ -67,6 +67,7 @@ MethodSettings methodOf(const Job& job, const BatchSettings& b) {
   m.spanner.k = job.k;
   m.spars2.sparse_delta = job.delta;
   m.spars2.max_failures = b.spars2_max_failures;
+  m.spars2.max_seconds = b.spars2_max_seconds;
   m.spars2.seed = job.seed;
   switch (job.kind) {
     case JobKind::Rsec: m.method = Method::Rsec; break;
@@ -236,7 +237,8 @@ void BatchRunner::runJob(const RunContext& c, const Job& job, ProgressPrinter* p
     row["collision_checks"] = sparse.collisionChecks();
     row["distance_queries"] = sparse.distanceQueries();
     if (sparse.rsec) row["attempts"] = sparse.rsec->attempts, row["contractions"] = sparse.rsec->contractions;
-    if (sparse.spars2) row["spars2_samples"] = sparse.spars2->iterations;
+    if (sparse.spars2)
+      row["spars2_samples"] = sparse.spars2->iterations, row["spars2_stopped_by_time"] = sparse.spars2->stopped_by_time;
     row["sparsify_seconds"] = sparse.seconds;
     const RoadmapEvaluation e = evaluateRoadmap(c.scenario, sparse.roadmap, c.queries, c.samples, kExecutor, settings_.certificates);
     row["evaluation"] = toJson(e);

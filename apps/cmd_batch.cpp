@@ -118,6 +118,9 @@ void addBatchCommand(CLI::App& app, Run& run) {
                   "spars2: stop after this many samples in a row add nothing")
       ->check(wholeNumber())
       ->capture_default_str();
+  cmd->add_option("--spars2-max-seconds", b.spars2_max_seconds,
+                  "spars2: also stop after this long (in mazes such as cubicles the failure budget can take hours; "
+                  "a roadmap stopped by time depends on the machine, and its job file says so)");
   cmd->add_option("--queries", b.queries, "Query pairs per run")
       ->check(wholeNumber())
       ->capture_default_str();

@@ -45,6 +45,17 @@ void reseedOmpl(std::uint64_t seed) {
   ompl::msg::restorePreviousOutputHandler();
 }
 
+// SPARStwo whose random generators are all drawn before it runs: each takes
+// its seed from OMPL's process-wide generator when constructed (the planner's
+// own, the nearest-neighbour structure's at set-up, and the sampler's, which
+// SPARStwo would otherwise allocate lazily on its first iteration). So only
+// the set-up holds the lock, and SPARS2 jobs can run side by side.
+class SeededSpars2 : public ompl::geometric::SPARStwo {
+ public:
+  using SPARStwo::SPARStwo;
+  void drawSampler() { sampler_ = si_->allocValidStateSampler(); }
+};
+
 Roadmap toRoadmap(const ob::PlannerData& data) {
   Roadmap g;
   for (unsigned i = 0; i < data.numVertices(); ++i) {
@@ -66,16 +77,18 @@ Roadmap spars2Roadmap(const Scenario& scenario, const Spars2Settings& settings, 
   settings.validate();
   const auto t0 = std::chrono::steady_clock::now();
   std::atomic<std::uint64_t> checks{0};
-  const auto si = ompl_bridge::omplSpaceFor(scenario, &checks);
-  std::lock_guard lock(omplSeedMutex());
+  std::unique_lock lock(omplSeedMutex());
   reseedOmpl(settings.seed);
-  ompl::geometric::SPARStwo planner(si);
+  const auto si = ompl_bridge::omplSpaceFor(scenario, &checks);
+  SeededSpars2 planner(si);
   planner.setProblemDefinition(std::make_shared<ob::ProblemDefinition>(si));
   planner.setStretchFactor(settings.stretch);
   planner.setSparseDeltaFraction(settings.sparse_delta);
   planner.setDenseDeltaFraction(settings.dense_delta);
   planner.setMaxFailures(settings.max_failures);
   planner.setup();
+  planner.drawSampler();
+  lock.unlock();
   const ob::PlannerTerminationCondition ptc =
       settings.max_seconds ? ob::timedPlannerTerminationCondition(*settings.max_seconds) : ob::plannerNonTerminatingCondition();
   planner.constructRoadmap(ptc, true);

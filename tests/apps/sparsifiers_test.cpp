@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "rsec/core/prm_star.h"
 #include "rsec/core/roadmap_check.h"
 #include "rsec/core/settings_error.h"
@@ -78,6 +80,28 @@ TEST_F(Sparsifiers, Spars2IsValidAndFixedByItsSeed) {
   test::expectIdentical(a.roadmap, sparsifyWith(m, *easy_, *original_, kTbb).roadmap);
   m.spars2.seed = 8;
   EXPECT_NE(test::structureDigest(a.roadmap), test::structureDigest(sparsifyWith(m, *easy_, *original_, kTbb).roadmap));
+}
+
+// OMPL's seed is process-wide; SPARS2 runs side by side still give each
+// seed's roadmap.
+TEST_F(Sparsifiers, Spars2RunsSideBySideAsAlone) {
+  MethodSettings m;
+  m.method = Method::Spars2;
+  m.spars2.max_failures = 60;
+  m.spars2.sparse_delta = 0.3;
+  std::vector<Roadmap> alone, together(3);
+  for (std::uint64_t seed : {1, 2, 3}) {
+    m.spars2.seed = seed;
+    alone.push_back(sparsifyWith(m, *easy_, *original_, kTbb).roadmap);
+  }
+  std::vector<std::thread> threads;
+  for (std::uint64_t seed : {1, 2, 3})
+    threads.emplace_back([&, seed, m]() mutable {
+      m.spars2.seed = seed;
+      together[seed - 1] = sparsifyWith(m, *easy_, *original_, kTbb).roadmap;
+    });
+  for (auto& t : threads) t.join();
+  for (std::size_t i = 0; i < alone.size(); ++i) test::expectIdentical(alone[i], together[i]);
 }
 
 TEST(Spars2Settings, RefusesNonsense) {

@@ -31,8 +31,8 @@ struct Spars2Stats {
   bool stopped_by_time = false;        // max_seconds ended it before max_failures did
 };
 
-// Deterministic for a seed unless max_seconds stops it. One SPARS2 runs at a
-// time per process (OMPL's seed is process-wide); calls from other threads wait.
+// Deterministic for a seed unless max_seconds stops it, also when several
+// run at once: OMPL's seed is process-wide, so their set-ups take turns.
 Roadmap spars2Roadmap(const Scenario& scenario, const Spars2Settings& settings, Spars2Stats* stats = nullptr);
 
 }  // namespace rsec
