@@ -46,8 +46,8 @@ int check(const Options& o) {
 std::string compressionText(const StoredRoadmap& stored) {
   const auto c = recordedCompression(stored);
   if (!c) return "unknown (the file does not record its input's size)";
-  const auto params = nlohmann::json::parse(stored.info.parameters);
-  if (!params.contains("input_vertices")) return "1 (an original roadmap)";
+  const auto params = nlohmann::json::parse(stored.info.parameters, nullptr, false);
+  if (!params.is_object() || !params.contains("input_vertices")) return "1 (an original roadmap)";
   char text[256];
   std::snprintf(text, sizeof text, "%.2f against its input (%s: %zu vertices, %zu edges)", *c,
                 params.value("input", std::string("?")).c_str(), params["input_vertices"].get<std::size_t>(),
