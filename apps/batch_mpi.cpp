@@ -133,7 +133,7 @@ JobDispatcher coordinate(const BatchRunner& runner, const std::vector<JobRef>& j
   for (const JobRef ref : jobs)
     if (!runner.finished(runner.job(ref)))
       todo.push_back({ref, estimatedChecks(runner.job(ref), runner.settings()),
-                      runner.job(ref).kind == JobKind::Original});
+                      runner.job(ref).original()});
   std::vector<bool> on_disk;
   for (const BatchRun& run : runner.plan()) on_disk.push_back(std::filesystem::exists(runner.roadmapPath(run)));
   JobDispatcher d(std::move(todo), std::move(on_disk), static_cast<unsigned>(ranks));

@@ -45,10 +45,18 @@ void BatchSettings::validate() const {
     if (!(d > 0)) throw SettingsError("--drifts: every drift bound must be positive");
   for (unsigned k : spanner_k)
     if (k == 0) throw SettingsError("--spanner-k: every k must be at least 1");
+  const auto names = batchMethodNames();
   for (const auto& m : methods)
-    if (m != "rsec" && m != "spanner" && m != "hybrid" && m != "spars2")
-      throw SettingsError("--methods: unknown '" + m + "' (rsec, spanner, hybrid, spars2)");
+    if (std::ranges::find(names, m) == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      throw SettingsError("--methods: unknown '" + m + "' (" + list + ")");
+    }
   if (hybrid_k == 0) throw SettingsError("--hybrid-k: must be at least 1");
+  if (relax == 0) throw SettingsError("--relax: must be at least 1");
+  if (!(relax_stretch >= 1) || !std::isfinite(relax_stretch)) throw SettingsError("--relax-stretch: must be at least 1");
+  if (max_stretch && (!(*max_stretch >= 1) || !std::isfinite(*max_stretch)))
+    throw SettingsError("--max-stretch: must be at least 1");
   for (double d : spars2_deltas)
     if (!(d > 0 && d <= 1)) throw SettingsError("--spars2-deltas: every sparse delta must be in (0, 1]");
   if (spars2_max_failures == 0) throw SettingsError("--spars2-max-failures: must be at least 1");
@@ -56,20 +64,22 @@ void BatchSettings::validate() const {
   if (!(rank_timeout > 0)) throw SettingsError("--rank-timeout: must be positive");
 }
 
+std::vector<std::string> batchMethodNames() {
+  auto names = methodNames();
+  std::erase(names, toString(Method::GreedySpanner));
+  return names;
+}
+
 double estimatedChecks(const Job& job, const BatchSettings& s) {
   const PrmSettings prm = PrmSettings::preset(s.setting, s.vertices, s.k);
   const double k = prm.effectiveK();
   const double generate = 0.8 * static_cast<double>(prm.vertices) * k * 40;
   const double evaluate = (2.0 * static_cast<double>(s.queries) + static_cast<double>(s.connectivity)) * k * 40;
-  switch (job.kind) {
-    case JobKind::Original: return generate + evaluate;
-    case JobKind::Rsec:
-    case JobKind::Hybrid: return (2 + k / 40) * generate + evaluate;
-    case JobKind::Spanner: return evaluate;
-    // ~1,300 checks per sample (easy: 5.3 M for 4,000 samples at delta 0.25),
-    // and a sample count growing as delta^-3 (78 k at 0.1).
-    case JobKind::Spars2: return 1300.0 * s.spars2_max_failures * 4 * std::pow(0.25 / job.delta, 3) + evaluate;
-  }
+  if (job.original()) return generate + evaluate;
+  if (contracts(*job.method)) return (2 + k / 40) * generate + evaluate;
+  // ~1,300 checks per sample (easy: 5.3 M for 4,000 samples at delta 0.25),
+  // and a sample count growing as delta^-3 (78 k at 0.1).
+  if (job.method == Method::Spars2) return 1300.0 * s.spars2_max_failures * 4 * std::pow(0.25 / job.delta, 3) + evaluate;
   return evaluate;
 }
 
@@ -104,20 +114,25 @@ std::string settingName(const BatchSettings& s) {
   return name;
 }
 
+namespace {
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+}  // namespace
+
 std::string Job::id() const {
-  char drift_text[32];
-  std::snprintf(drift_text, sizeof drift_text, "%g", drift);
   const std::string base = scenario + "-run" + std::to_string(run);
-  switch (kind) {
-    case JobKind::Original: return base + "-original";
-    case JobKind::Rsec: return base + "-rsec-" + heuristic + "-d" + drift_text;
-    case JobKind::Spanner: return base + "-spanner-k" + std::to_string(k);
-    case JobKind::Hybrid: return base + "-hybrid-k" + std::to_string(k) + "-" + heuristic + "-d" + drift_text;
-    case JobKind::Spars2: {
-      char delta_text[32];
-      std::snprintf(delta_text, sizeof delta_text, "%g", delta);
-      return base + "-spars2-delta" + delta_text;
-    }
+  if (original()) return base + "-original";
+  const std::string sweep = "-" + heuristic + "-d" + number(drift) + (max_stretch ? "-g" + number(*max_stretch) : "");
+  switch (*method) {
+    case Method::Rsec: return base + "-rsec" + sweep;
+    case Method::Spanner:
+    case Method::GreedySpanner: return base + "-spanner-k" + std::to_string(k);
+    case Method::Hybrid: return base + "-hybrid-k" + std::to_string(k) + sweep;
+    case Method::Relaxed: return base + "-relaxed-n" + std::to_string(relax) + "-s" + number(relax_stretch) + sweep;
+    case Method::Spars2: return base + "-spars2-delta" + number(delta);
   }
   return base;
 }
@@ -150,18 +165,34 @@ std::vector<BatchRun> planBatch(const BatchSettings& s) {
     for (std::size_t i = 0; i < s.scenarios.size(); ++i) {
       const std::string& label = labels[i];
       BatchRun run{s.scenarios[i], label, r, s.seed + r, {}};
-      run.jobs.push_back({JobKind::Original, label, r, run.seed, {}, 0, 0, 0});
-      if (s.runsMethod("rsec"))
+      const Job base{.scenario = label, .run = r, .seed = run.seed};
+      run.jobs.push_back(base);
+      const auto contracting = [&](Method m) {
+        if (!s.runsMethod(m)) return;
         for (const auto& h : s.heuristics)
-          for (double d : s.drifts) run.jobs.push_back({JobKind::Rsec, label, r, run.seed, h, d, 0, 0});
-      if (s.runsMethod("spanner"))
-        for (unsigned k : s.spanner_k) run.jobs.push_back({JobKind::Spanner, label, r, run.seed, {}, 0, k, 0});
-      if (s.runsMethod("hybrid"))
-        for (const auto& h : s.heuristics)
-          for (double d : s.drifts) run.jobs.push_back({JobKind::Hybrid, label, r, run.seed, h, d, s.hybrid_k, 0});
-      if (s.runsMethod("spars2"))
-        for (double delta : s.spars2_deltas)
-          run.jobs.push_back({JobKind::Spars2, label, r, run.seed, {}, 0, 0, delta});
+          for (double d : s.drifts) {
+            Job job = base;
+            job.method = m, job.heuristic = h, job.drift = d, job.max_stretch = s.max_stretch;
+            if (m == Method::Hybrid) job.k = s.hybrid_k;
+            if (m == Method::Relaxed) job.relax = s.relax, job.relax_stretch = s.relax_stretch;
+            run.jobs.push_back(job);
+          }
+      };
+      contracting(Method::Rsec);
+      if (s.runsMethod(Method::Spanner))
+        for (unsigned k : s.spanner_k) {
+          Job job = base;
+          job.method = Method::Spanner, job.k = k;
+          run.jobs.push_back(job);
+        }
+      contracting(Method::Hybrid);
+      contracting(Method::Relaxed);
+      if (s.runsMethod(Method::Spars2))
+        for (double delta : s.spars2_deltas) {
+          Job job = base;
+          job.method = Method::Spars2, job.delta = delta;
+          run.jobs.push_back(job);
+        }
       runs.push_back(std::move(run));
     }
   return runs;

@@ -2,8 +2,9 @@
 // The batch experiment (paper, Section IV) as a list of jobs. A run is one
 // (scenario, seed): its PRM* roadmap (cached as HDF5), the evaluation of that
 // roadmap on the run's queries, then one job per RSEC (heuristic, drift), per
-// SPANNER k and, when asked for, per hybrid (heuristic, drift) and per SPARS2
-// sparse delta, each sparsifying and evaluating against the run's original.
+// SPANNER k and, when asked for, per hybrid or relaxed (heuristic, drift) and
+// per SPARS2 sparse delta, each sparsifying and evaluating against the run's
+// original.
 #include <algorithm>
 #include <cstdint>
 #include <optional>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "rsec/core/certificates.h"
+#include "sparsifiers.h"
 
 namespace rsec::app {
 
@@ -31,10 +33,14 @@ struct BatchSettings {
   std::vector<std::string> heuristics{"deg_sum"};
   std::vector<unsigned> spanner_k{1, 2, 3, 4, 6, 8, 12, 16, 24};
   // Which methods run: rsec and spanner (the paper's), hybrid (spanner with
-  // hybrid_k, then RSEC at every drift and heuristic), spars2 (OMPL's SPARStwo
-  // at every sparse delta).
+  // hybrid_k, then RSEC at every drift and heuristic), relaxed (RSEC with
+  // relax and relax_stretch at every drift and heuristic), spars2 (OMPL's
+  // SPARStwo at every sparse delta). max_stretch guards every contracting one.
   std::vector<std::string> methods{"rsec", "spanner"};
   unsigned hybrid_k = 2;
+  std::size_t relax = 2;
+  double relax_stretch = 1.5;
+  std::optional<double> max_stretch;
   std::vector<double> spars2_deltas{0.25, 0.15};
   unsigned spars2_max_failures = 1000;
   std::optional<double> spars2_max_seconds;  // a cap: the roadmap then depends on timing
@@ -48,23 +54,29 @@ struct BatchSettings {
   // Applies the --quick setting's smaller defaults (1,000 vertices, 2 runs, 30 queries).
   void applyQuick();
   void validate() const;  // throws SettingsError naming the option
-  bool runsMethod(const std::string& method) const {
-    return std::find(methods.begin(), methods.end(), method) != methods.end();
+  bool runsMethod(Method m) const {
+    return std::find(methods.begin(), methods.end(), toString(m)) != methods.end();
   }
 };
 
-enum class JobKind { Original, Rsec, Spanner, Hybrid, Spars2 };
+// The methods a batch can run: every one but greedy_spanner (whose stretch
+// sweep the batch has no option for).
+std::vector<std::string> batchMethodNames();
 
 struct Job {
-  JobKind kind;
-  std::string scenario;  // the run's label
-  unsigned run;
-  std::uint64_t seed;
-  std::string heuristic;  // Rsec, Hybrid
-  double drift = 0;       // Rsec, Hybrid
-  unsigned k = 0;         // Spanner, Hybrid
-  double delta = 0;       // Spars2: sparse delta
-  std::string id() const; // unique, also the file name of its result
+  std::optional<Method> method{};  // nothing: the run's original roadmap, built and evaluated
+  std::string scenario{};         // the run's label
+  unsigned run = 0;
+  std::uint64_t seed = 0;
+  std::string heuristic{};  // contracting methods
+  double drift = 0;       // contracting methods
+  unsigned k = 0;         // spanner, hybrid
+  double delta = 0;       // spars2: sparse delta
+  std::size_t relax = 0;  // relaxed
+  double relax_stretch = 0;
+  std::optional<double> max_stretch{};  // contracting methods
+  bool original() const { return !method; }
+  std::string id() const;  // unique, also the file name of its result
 };
 
 struct BatchRun {

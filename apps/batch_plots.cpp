@@ -102,7 +102,7 @@ void plots(const BatchRows& rows, const std::string& dir, const std::string& set
   std::map<std::string, std::pair<Series, Series>> pareto;  // scenario -> (path length, worst ratio) per method
   for (const auto& [_, r] : rows) {
     if (r.setting != setting || r.kind == "original") continue;
-    if (r.kind == "rsec" && r.heuristic == "deg_sum") {
+    if (isPaperRsec(r) && r.heuristic == "deg_sum") {
       auto& p = by_drift[r.scenario][r.drift];
       p.first.add(r.drift), p.second.add(r.compression);
     }

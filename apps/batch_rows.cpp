@@ -5,7 +5,9 @@
 #include <fstream>
 #include <set>
 
+#include "rsec/core/settings_error.h"
 #include "rsec/io/errors.h"
+#include "sparsifiers.h"
 
 namespace rsec::app {
 
@@ -36,13 +38,27 @@ class Fields {
     return j_[key].get<std::string>();
   }
   bool has(const char* key) const { return j_.contains(key); }
+  [[noreturn]] void fail(const char* key, const std::string& what) const { throw InputError(file_, prefix_ + key, what); }
 
  private:
-  [[noreturn]] void fail(const char* key, const char* what) const { throw InputError(file_, prefix_ + key, what); }
   const std::string& file_;
   const json& j_;
   std::string prefix_;
 };
+
+Method methodOf(const Fields& j, const std::string& kind) {
+  try {
+    return parseMethod(kind);
+  } catch (const SettingsError& e) {
+    j.fail("kind", e.what());
+  }
+}
+
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
 
 JobResult flatten(const Fields& j) {
   const Fields o = j.at("original");
@@ -63,10 +79,15 @@ JobResult flatten(const Fields& j) {
     return r;
   }
   const Fields p = j.at("parameters");
-  if (r.kind == "rsec" || r.kind == "hybrid") r.heuristic = p.text("heuristic"), r.drift = p.number("drift");
-  if (r.kind == "spanner") r.k = p.number("k");
-  if (r.kind == "hybrid") r.k = p.number("spanner_k");
-  if (r.kind == "spars2") r.delta = p.number("sparse_delta");
+  const Method m = methodOf(j, r.kind);
+  if (contracts(m)) {
+    r.heuristic = p.text("heuristic"), r.drift = p.number("drift");
+    if (p.has("max_stretch")) r.max_stretch = p.number("max_stretch");
+  }
+  if (m == Method::Spanner) r.k = p.number("k");
+  if (m == Method::Hybrid) r.k = p.number("spanner_k");
+  if (m == Method::Relaxed) r.relax = p.number("relax"), r.relax_stretch = p.number("relax_stretch");
+  if (m == Method::Spars2) r.delta = p.number("sparse_delta");
   const Fields e = j.at("evaluation");
   const Fields c = j.at("comparison");
   r.vertices = e.number("vertices"), r.edges = e.number("edges"), r.answered = e.number("answered_share");
@@ -107,18 +128,28 @@ BatchResults readRows(const std::string& out) {
 }
 
 std::string seriesOf(const JobResult& r) {
-  if (r.kind == "rsec") return "RSEC " + r.heuristic;
-  if (r.kind == "hybrid") return "hybrid k=" + std::to_string(static_cast<int>(r.k)) + " " + r.heuristic;
-  if (r.kind == "spanner") return "SPANNER";
-  if (r.kind == "spars2") return "SPARS2";
+  if (r.kind == "original") return r.kind;
+  const Method m = parseMethod(r.kind);
+  const std::string guard = r.max_stretch > 0 ? " guard " + number(r.max_stretch) : "";
+  switch (m) {
+    case Method::Rsec: return "RSEC " + r.heuristic + guard;
+    case Method::Spanner: return "SPANNER";
+    case Method::GreedySpanner: return "greedy spanner";
+    case Method::Hybrid: return "hybrid k=" + number(r.k) + " " + r.heuristic + guard;
+    case Method::Relaxed: return "relaxed n=" + number(r.relax) + " s=" + number(r.relax_stretch) + " " + r.heuristic + guard;
+    case Method::Spars2: return "SPARS2";
+  }
   return r.kind;
 }
 
 double sweepOf(const JobResult& r) {
-  if (r.kind == "rsec" || r.kind == "hybrid") return r.drift;
-  if (r.kind == "spanner") return r.k;
-  return r.delta;
+  if (r.kind == "original") return 0;
+  const Method m = parseMethod(r.kind);
+  if (contracts(m)) return r.drift;
+  return m == Method::Spars2 ? r.delta : r.k;
 }
+
+bool isPaperRsec(const JobResult& r) { return r.kind == "rsec" && r.max_stretch == 0; }
 
 std::vector<std::string> settingsOf(const BatchRows& rows) {
   std::set<std::string> names;

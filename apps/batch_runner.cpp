@@ -69,13 +69,11 @@ MethodSettings methodOf(const Job& job, const BatchSettings& b) {
   m.spars2.max_failures = b.spars2_max_failures;
   m.spars2.max_seconds = b.spars2_max_seconds;
   m.spars2.seed = job.seed;
-  switch (job.kind) {
-    case JobKind::Rsec: m.method = Method::Rsec; break;
-    case JobKind::Spanner: m.method = Method::Spanner; break;
-    case JobKind::Hybrid: m.method = Method::Hybrid; break;
-    case JobKind::Spars2: m.method = Method::Spars2; break;
-    case JobKind::Original: throw std::logic_error("an original job sparsifies nothing");
-  }
+  m.rsec.relax = job.relax;
+  m.rsec.relax_stretch = job.relax ? job.relax_stretch : m.rsec.relax_stretch;
+  m.rsec.max_stretch = job.max_stretch;
+  if (job.original()) throw std::logic_error("an original job sparsifies nothing");
+  m.method = *job.method;
   return m;
 }
 
@@ -221,7 +219,7 @@ std::unique_ptr<RunContext> BatchRunner::loadRun(const BatchRun& run, ProgressPr
 void BatchRunner::runJob(const RunContext& c, const Job& job, ProgressPrinter* progress) const {
   const auto t0 = std::chrono::steady_clock::now();
   nlohmann::json row{{"id", job.id()}, {"original", c.original_row}};
-  if (job.kind == JobKind::Original) {
+  if (job.original()) {
     row["kind"] = "original";
     row["generate_seconds"] = c.generated.seconds;
     row["generate_collision_checks"] = c.generated.collision_checks;
@@ -236,7 +234,12 @@ void BatchRunner::runJob(const RunContext& c, const Job& job, ProgressPrinter* p
     row["parameters"] = sparse.parameters;
     row["collision_checks"] = sparse.collisionChecks();
     row["distance_queries"] = sparse.distanceQueries();
-    if (sparse.rsec) row["attempts"] = sparse.rsec->attempts, row["contractions"] = sparse.rsec->contractions;
+    if (sparse.rsec) {
+      const RsecStats& st = *sparse.rsec;
+      row["attempts"] = st.attempts, row["contractions"] = st.contractions;
+      row["relaxed_contractions"] = st.relaxed_contractions, row["unjoined_neighbors"] = st.unjoined_neighbors;
+      row["relax_refusals"] = st.relax_refusals, row["stretch_refusals"] = st.stretch_refusals;
+    }
     if (sparse.spars2)
       row["spars2_samples"] = sparse.spars2->iterations, row["spars2_stopped_by_time"] = sparse.spars2->stopped_by_time;
     row["sparsify_seconds"] = sparse.seconds;

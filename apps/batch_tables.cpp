@@ -22,12 +22,13 @@ std::string fmt(const char* f, double v) {
 std::string csv(const BatchRows& rows) {
   std::ostringstream s;
   s << std::setprecision(10);  // the default 6 digits would round counts such as 1,203,164 edges
-  s << "setting,scenario,run,seed,kind,heuristic,drift,k,sparse_delta,vertices,edges,compression,path_degradation,"
+  s << "setting,scenario,run,seed,kind,heuristic,drift,k,sparse_delta,relax,relax_stretch,max_stretch,vertices,edges,compression,path_degradation,"
        "mean_query_ratio,worst_query_ratio,answered_share,connectivity,mean_query_seconds,seconds,"
        "collision_checks,original_vertices,original_edges,original_mean_length\n";
   for (const auto& [_, r] : rows)
     s << r.setting << ',' << r.scenario << ',' << r.run << ',' << r.seed << ',' << r.kind << ',' << r.heuristic << ','
-      << r.drift << ',' << r.k << ',' << r.delta << ',' << r.vertices << ',' << r.edges << ',' << r.compression << ',' << r.degradation
+      << r.drift << ',' << r.k << ',' << r.delta << ',' << r.relax << ',' << r.relax_stretch << ',' << r.max_stretch
+      << ',' << r.vertices << ',' << r.edges << ',' << r.compression << ',' << r.degradation
       << ',' << r.mean_ratio << ',' << r.worst_ratio << ',' << r.answered << ',' << r.connectivity << ','
       << r.query_seconds << ',' << r.sparsify_seconds << ',' << r.collision_checks << ',' << r.original_vertices
       << ',' << r.original_edges << ',' << r.original_length << '\n';
@@ -40,7 +41,7 @@ std::string tableOne(const BatchRows& rows, const std::string& setting,
   std::set<double> drifts;
   std::set<std::string> scenarios;
   for (const auto& [_, r] : rows)
-    if (r.setting == setting && r.kind == "rsec" && r.heuristic == heuristic) drifts.insert(r.drift), scenarios.insert(r.scenario);
+    if (r.setting == setting && isPaperRsec(r) && r.heuristic == heuristic) drifts.insert(r.drift), scenarios.insert(r.scenario);
   if (drifts.empty()) return {};
   std::ostringstream s;
   s << "\n### Table I (" << setting << " setting, " << heuristic << "): RSEC against the original, averaged over runs\n\n";
@@ -55,7 +56,7 @@ std::string tableOne(const BatchRows& rows, const std::string& setting,
     for (const auto& [_, r] : rows) {
       if (r.setting != setting || r.scenario != sc) continue;
       if (r.kind == "original") length.add(r.original_length), vertices.add(r.vertices), edges.add(r.edges);
-      if (r.kind != "rsec" || r.heuristic != heuristic) continue;
+      if (!isPaperRsec(r) || r.heuristic != heuristic) continue;
       deg[r.drift].add(r.degradation), comp[r.drift].add(r.compression);
       vshare[r.drift].add(r.vertices / r.original_vertices), eshare[r.drift].add(r.edges / r.original_edges);
     }
@@ -155,7 +156,7 @@ std::string tableTwo(const BatchRows& rows, double drift) {
   for (const auto& [_, r] : rows) {
     const auto key = std::pair{r.setting, r.scenario};
     if (r.kind == "original") m[key].first.add(r.connectivity), scenarios.insert(r.scenario);
-    if (r.kind == "rsec" && r.heuristic == "deg_sum" && std::abs(r.drift - drift) < 1e-12) m[key].second.add(r.connectivity);
+    if (isPaperRsec(r) && r.heuristic == "deg_sum" && std::abs(r.drift - drift) < 1e-12) m[key].second.add(r.connectivity);
   }
   if (settings.empty()) return {};
   std::ostringstream s;

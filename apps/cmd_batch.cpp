@@ -101,14 +101,23 @@ void addBatchCommand(CLI::App& app, Run& run) {
   cmd->add_option("--spanner-k", b.spanner_k, "SPANNER k values (stretch 2k-1)")->delimiter(',')->capture_default_str();
   cmd->add_option("--methods", b.methods,
                   "Methods to run: rsec (every heuristic and drift), spanner (every k), hybrid (spanner with "
-                  "--hybrid-k, then rsec at every heuristic and drift), spars2 (OMPL's SPARStwo at every "
-                  "--spars2-deltas)")
+                  "--hybrid-k, then rsec at every heuristic and drift), relaxed (rsec with --relax and "
+                  "--relax-stretch at every heuristic and drift), spars2 (OMPL's SPARStwo at every --spars2-deltas)")
       ->delimiter(',')
       ->capture_default_str()
-      ->check(CLI::IsMember({"rsec", "spanner", "hybrid", "spars2"}));
+      ->check(CLI::IsMember(batchMethodNames()));
   cmd->add_option("--hybrid-k", b.hybrid_k, "hybrid: the spanner's k before RSEC")
       ->check(wholeNumber())
       ->capture_default_str();
+  cmd->add_option("--relax", b.relax, "relaxed: neighbours a contraction may leave unjoined (see rsec sparsify)")
+      ->check(wholeNumber())
+      ->capture_default_str();
+  cmd->add_option("--relax-stretch", b.relax_stretch,
+                  "relaxed: how much longer an unjoined neighbour's path to the new vertex may be (>= 1)")
+      ->capture_default_str();
+  cmd->add_option("--max-stretch", b.max_stretch,
+                  "rsec, hybrid, relaxed: the stretch guard's bound (see rsec sparsify; default: no guard); job ids "
+                  "then end in -gT");
   cmd->add_option("--spars2-deltas", b.spars2_deltas,
                   "spars2: sparse delta fractions (visibility range; smaller: more vertices, shorter paths, "
                   "far longer runs)")

@@ -24,7 +24,7 @@ struct Options {
 // The drift bound a sparsified roadmap promises, from its recorded parameters.
 std::optional<double> recordedDrift(const StoredRoadmap& stored, const Scenario& s) {
   const auto params = nlohmann::json::parse(stored.info.parameters, nullptr, false);
-  if ((stored.info.generator != "rsec" && stored.info.generator != "hybrid") || !params.is_object() || !params.contains("drift")) return std::nullopt;
+  if (!contractsVertices(stored.info.generator) || !params.is_object() || !params.contains("drift")) return std::nullopt;
   return params["drift"].get<double>() * s.workspaceDiagonal();
 }
 

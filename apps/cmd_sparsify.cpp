@@ -18,20 +18,22 @@ struct Options {
   std::optional<std::string> scenario;
   MethodSettings m;
   std::optional<double> max_seconds;  // rsec's or spars2's time limit
+  std::optional<std::size_t> relax;   // relaxed's unjoined neighbours (default 2)
   double stretch = 3.0;               // greedy_spanner's or spars2's
   std::string point = "random", heuristic = "deg_sum", reinsert = "on";
   bool quiet = false;
 };
 
 // Writes the result with its provenance: the method's parameters and where the input came from.
-void saveSparse(const Options& o, const StoredRoadmap& input, const Scenario& scenario, const Sparsified& s) {
+void saveSparse(const Options& o, const RoadmapInfo& input, const RoadmapSummary& size, const Scenario& scenario,
+                const Sparsified& s) {
   nlohmann::json params = s.parameters;
   params["input"] = o.input;
-  params["input_generator"] = input.info.generator;
-  params["input_vertices"] = input.roadmap.vertexCount();  // for `rsec roadmap info`'s compression
-  params["input_edges"] = input.roadmap.edgeCount();
+  params["input_generator"] = input.generator;
+  params["input_vertices"] = size.vertices;  // for `rsec roadmap info`'s compression
+  params["input_edges"] = size.edges;
   const std::uint64_t seed = o.m.method == Method::Spars2 ? o.m.spars2.seed : o.m.rsec.seed;
-  saveRoadmap(o.output, s.roadmap, roadmapInfo(input.info.scenario, scenario, toString(o.m.method), params.dump(), seed));
+  saveRoadmap(o.output, s.roadmap, roadmapInfo(input.scenario, scenario, toString(o.m.method), params.dump(), seed));
 }
 
 void printRsecStats(const RsecStats& st) {
@@ -46,6 +48,10 @@ void printRsecStats(const RsecStats& st) {
               n(st.checks.drift_failures), n(st.checks.drift_scans), n(st.checks.point_failures),
               n(st.checks.motion_failures), n(st.checks.point_clearances), n(st.wasted_evaluations),
               n(st.wasted_motion_checks));
+  if (st.relaxed_contractions || st.relax_refusals)
+    std::printf("  relaxed: %llu contractions left %llu neighbours unjoined; %llu refused (a detour too long)\n",
+                n(st.relaxed_contractions), n(st.unjoined_neighbors), n(st.relax_refusals));
+  if (st.stretch_refusals) std::printf("  stretch guard: %llu contractions refused\n", n(st.stretch_refusals));
 }
 
 // What the method is, in the summary line.
@@ -56,12 +62,21 @@ std::string described(const Options& o) {
     case Method::Spanner: std::snprintf(text, sizeof text, "spanner (k %u)", o.m.spanner.k); break;
     case Method::GreedySpanner: std::snprintf(text, sizeof text, "greedy_spanner (stretch %g)", o.m.spanner.stretch); break;
     case Method::Hybrid: std::snprintf(text, sizeof text, "hybrid (spanner k %u, then rsec drift %g, %s)", o.m.spanner.k, o.m.rsec.drift, o.heuristic.c_str()); break;
+    case Method::Relaxed:
+      std::snprintf(text, sizeof text, "relaxed (drift %g, %s, %s, up to %zu unjoined within stretch %g)", o.m.rsec.drift,
+                    o.heuristic.c_str(), o.point.c_str(), o.m.rsec.relax, o.m.rsec.relax_stretch);
+      break;
     case Method::Spars2:
       std::snprintf(text, sizeof text, "spars2 (stretch %g, sparse delta %g, dense delta %g, %u failures)",
                     o.m.spars2.stretch, o.m.spars2.sparse_delta, o.m.spars2.dense_delta, o.m.spars2.max_failures);
       break;
   }
-  return text;
+  std::string out = text;
+  if (o.m.rsec.max_stretch && contracts(o.m.method)) {
+    std::snprintf(text, sizeof text, ", stretch guard %g", *o.m.rsec.max_stretch);
+    out += text;
+  }
+  return out;
 }
 
 int sparsify(Options o) {
@@ -74,8 +89,9 @@ int sparsify(Options o) {
   o.m.spanner.stretch = o.m.spars2.stretch = o.stretch;
   o.m.spanner.seed = o.m.rsec.seed;
   o.m.spars2.seed = o.m.rsec.seed;
+  o.m.rsec.relax = o.relax.value_or(o.m.method == Method::Relaxed ? 2 : 0);
   o.m.validate();  // before the input is read
-  const StoredRoadmap stored = loadRoadmap(o.input);
+  StoredRoadmap stored = loadRoadmap(o.input);
   const Scenario scenario = scenarioOf(stored, o.input, o.scenario);
   if (const unsigned k = effectiveSpannerK(o.m.spanner.k, stored.roadmap.vertexCount());
       (o.m.method == Method::Spanner || o.m.method == Method::Hybrid) && k < o.m.spanner.k)
@@ -83,13 +99,15 @@ int sparsify(Options o) {
                  "bound 2k-1 promises no more than a minimum spanning forest does\n", o.m.spanner.k, k);
   const TbbExecutor executor;
   ProgressPrinter progress(o.quiet);
-  const Sparsified s = sparsifyWith(o.m, scenario, stored.roadmap, executor, progress.fn());
+  const auto before = summarize(stored.roadmap);
+  const double size_before = roadmapSize(stored.roadmap);
+  const Sparsified s = sparsifyWith(o.m, scenario, std::move(stored.roadmap), executor, progress.fn());
   progress.finish();
-  saveSparse(o, stored, scenario, s);
-  const auto before = summarize(stored.roadmap), after = summarize(s.roadmap);
+  saveSparse(o, stored.info, before, scenario, s);
+  const auto after = summarize(s.roadmap);
   std::printf("sparsified %s with %s: |V| %zu -> %zu, |E| %zu -> %zu, compression %.2f, %.2f s, threads %d -> %s\n",
               o.input.c_str(), described(o).c_str(), before.vertices, after.vertices, before.edges, after.edges,
-              roadmapSize(stored.roadmap) / roadmapSize(s.roadmap), s.seconds, executor.concurrency(), o.output.c_str());
+              size_before / roadmapSize(s.roadmap), s.seconds, executor.concurrency(), o.output.c_str());
   if (o.m.method == Method::Hybrid) std::printf("  spanner stage: |E| %zu -> %zu\n", before.edges, s.spanner_edges);
   if (s.rsec) printRsecStats(*s.rsec);
   if (s.spars2)
@@ -109,7 +127,7 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
   cmd->add_option("--scenario,-s", o->scenario, "Scenario (default: the one the input names)");
   cmd->add_option("--method,-m", o->method,
                   "rsec (edge contraction), spanner (Baswana-Sen (2k-1)-spanner), greedy_spanner (greedy t-spanner), "
-                  "hybrid (spanner with --k, then rsec), spars2 (OMPL's SPARStwo on the scenario; reads only the "
+                  "hybrid (spanner with --k, then rsec), relaxed (rsec leaving up to --relax neighbours unjoined), spars2 (OMPL's SPARStwo on the scenario; reads only the "
                   "input's scenario and size); the output's generator attribute")
       ->capture_default_str()
       ->check(CLI::IsMember(methodNames()));
@@ -148,6 +166,19 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
   cmd->add_option("--seed", o->m.rsec.seed, "Seed of the random contraction points (rsec, hybrid), cluster sampling (spanner, hybrid) or OMPL's sampling (spars2)")
       ->check(wholeNumber())
       ->capture_default_str();
+  cmd->add_option("--relax", o->relax,
+                  "relaxed: a contraction may leave up to this many neighbours of u and v unjoined to the new vertex "
+                  "(when its motion is blocked), if each still reaches it within --relax-stretch of its old distance "
+                  "(default 2)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--relax-stretch", o->m.rsec.relax_stretch,
+                  "relaxed: how much longer an unjoined neighbour's shortest path to the new vertex may be than its "
+                  "old one to u or v (>= 1)")
+      ->capture_default_str();
+  cmd->add_option("--max-stretch", o->m.rsec.max_stretch,
+                  "rsec, hybrid, relaxed: stretch guard. A contraction may lengthen the shortest path between two of "
+                  "the new vertex's neighbours by a factor s only while s times the stretch already spent around it "
+                  "stays within this bound (>= 1; default: no guard)");
   cmd->add_option("--window", o->m.rsec.window,
                   "rsec: attempts evaluated ahead of the commit (default: 8 per thread, 1 with one thread); any size "
                   "gives the same roadmap")

@@ -18,6 +18,8 @@ nlohmann::json toJson(const RsecSettings& s) {
                    {"heuristic", toString(s.heuristic)},
                    {"reinsert", s.reinsert},
                    {"seed", s.seed}};
+  if (s.relax > 0) j["relax"] = s.relax, j["relax_stretch"] = s.relax_stretch;
+  if (s.max_stretch) j["max_stretch"] = *s.max_stretch;
   if (s.target_compression) j["target_compression"] = *s.target_compression;
   if (s.max_seconds) j["max_seconds"] = *s.max_seconds;
   return j;
@@ -48,7 +50,8 @@ nlohmann::json toJson(const RoadmapEvaluation& e) {
 
 nlohmann::json toJson(const Comparison& c) {
   return {{"path_degradation", c.path_degradation}, {"mean_query_ratio", c.mean_query_ratio},
-          {"worst_query_ratio", c.worst_query_ratio}, {"common_answered", c.common_answered},
+          {"worst_query_ratio", c.worst_query_ratio},
+          {"worst_query_share", c.worst_query_share}, {"common_answered", c.common_answered},
           {"compression", c.compression},           {"vertex_share", c.vertex_share},
           {"edge_share", c.edge_share}};
 }

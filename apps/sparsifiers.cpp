@@ -4,15 +4,17 @@
 
 #include "json_records.h"
 #include "rsec/core/enum_names.h"
+#include "rsec/core/settings_error.h"
 
 namespace rsec::app {
 
 namespace {
 
-constexpr NameTable<Method, 5> kMethods{{{Method::Rsec, "rsec"},
+constexpr NameTable<Method, 6> kMethods{{{Method::Rsec, "rsec"},
                                          {Method::Spanner, "spanner"},
                                          {Method::GreedySpanner, "greedy_spanner"},
                                          {Method::Hybrid, "hybrid"},
+                                         {Method::Relaxed, "relaxed"},
                                          {Method::Spars2, "spars2"}}};
 
 Roadmap runRsec(const MethodSettings& m, const Scenario& scenario, Roadmap g, const Executor& executor,
@@ -28,15 +30,17 @@ Roadmap runRsec(const MethodSettings& m, const Scenario& scenario, Roadmap g, co
 std::string toString(Method m) { return nameOf(kMethods, m); }
 Method parseMethod(const std::string& name) { return parseName(kMethods, name, "method"); }
 std::vector<std::string> methodNames() { return namesOf(kMethods); }
+bool contracts(Method m) { return m == Method::Rsec || m == Method::Hybrid || m == Method::Relaxed; }
 
 void MethodSettings::validate() const {
-  switch (method) {
-    case Method::Rsec: rsec.validate(); break;
-    case Method::Spanner:
-    case Method::GreedySpanner: spanner.validate(); break;
-    case Method::Hybrid: rsec.validate(), spanner.validate(); break;
-    case Method::Spars2: spars2.validate(); break;
-  }
+  if (contracts(method)) rsec.validate();
+  if (method == Method::Spanner || method == Method::GreedySpanner || method == Method::Hybrid) spanner.validate();
+  if (method == Method::Spars2) spars2.validate();
+  // One name per roadmap kind: only `relaxed` leaves neighbours unjoined.
+  if (method == Method::Relaxed && rsec.relax == 0) throw SettingsError("relax: the relaxed method needs at least 1");
+  if (method != Method::Relaxed && rsec.relax > 0) throw SettingsError("relax: only the relaxed method relaxes");
+  if (!contracts(method) && rsec.max_stretch)
+    throw SettingsError("max_stretch: only the contracting methods (rsec, hybrid, relaxed) take the stretch guard");
 }
 
 std::uint64_t Sparsified::collisionChecks() const {
@@ -44,15 +48,17 @@ std::uint64_t Sparsified::collisionChecks() const {
 }
 std::uint64_t Sparsified::distanceQueries() const { return rsec ? rsec->distance_queries : 0; }
 
-Sparsified sparsifyWith(const MethodSettings& m, const Scenario& scenario, const Roadmap& input,
+Sparsified sparsifyWith(const MethodSettings& m, const Scenario& scenario, Roadmap input,
                         const Executor& executor, const ProgressFn& progress) {
   m.validate();
   const auto t0 = std::chrono::steady_clock::now();
   Sparsified out;
   switch (m.method) {
     case Method::Rsec:
-      out.roadmap = runRsec(m, scenario, input, executor, progress, out);
+    case Method::Relaxed:
+      out.roadmap = runRsec(m, scenario, std::move(input), executor, progress, out);
       out.parameters = toJson(m.rsec);
+      out.parameters["method"] = toString(m.method);
       break;
     case Method::Spanner:
       out.roadmap = baswanaSenSpanner(input, m.spanner.k, m.spanner.seed);

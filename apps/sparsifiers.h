@@ -7,6 +7,10 @@
 //  - hybrid: the spanner with a small k, then RSEC on its output (the paper's
 //    proposal for dense roadmaps, Section V). The spanner keeps every vertex,
 //    so RSEC's ancestors and drift bound hold against the original roadmap.
+//  - relaxed: RSEC whose contractions may leave up to `relax` neighbours
+//    unjoined (the paper's other proposal; RsecSettings::relax).
+//  Every contracting method (rsec, hybrid, relaxed) takes the stretch guard
+//  (RsecSettings::max_stretch).
 //  - spars2: OMPL's SPARStwo on the scenario; it reads no input roadmap.
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -21,14 +25,15 @@
 
 namespace rsec::app {
 
-enum class Method { Rsec, Spanner, GreedySpanner, Hybrid, Spars2 };
+enum class Method { Rsec, Spanner, GreedySpanner, Hybrid, Relaxed, Spars2 };
 std::string toString(Method m);
 Method parseMethod(const std::string& name);  // SettingsError listing the names
 std::vector<std::string> methodNames();
+bool contracts(Method m);  // rsec, hybrid, relaxed: RSEC runs, with its drift bound and guard
 
 struct MethodSettings {
   Method method = Method::Rsec;
-  RsecSettings rsec;        // rsec, hybrid
+  RsecSettings rsec;        // rsec, hybrid, relaxed
   SpannerSettings spanner;  // spanner (k), greedy_spanner (stretch), hybrid (k)
   Spars2Settings spars2;
   void validate() const;    // the method's own settings; SettingsError naming the field
@@ -37,7 +42,7 @@ struct MethodSettings {
 struct Sparsified {
   Roadmap roadmap;
   nlohmann::json parameters;          // what the output records: the method and its settings
-  std::optional<RsecStats> rsec;      // rsec, hybrid
+  std::optional<RsecStats> rsec;      // rsec, hybrid, relaxed
   std::optional<Spars2Stats> spars2;  // spars2
   std::size_t spanner_edges = 0;      // hybrid: edges left by its spanner stage
   double seconds = 0;
@@ -46,7 +51,7 @@ struct Sparsified {
 };
 
 // Runs `m` on `input` (spars2 ignores it). Throws SettingsError for bad settings.
-Sparsified sparsifyWith(const MethodSettings& m, const Scenario& scenario, const Roadmap& input,
+Sparsified sparsifyWith(const MethodSettings& m, const Scenario& scenario, Roadmap input,
                         const Executor& executor, const ProgressFn& progress = {});
 
 }  // namespace rsec::app

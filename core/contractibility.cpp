@@ -21,8 +21,13 @@ CheckStats& CheckStats::operator+=(const CheckStats& o) {
   return *this;
 }
 
-ContractibilityChecker::ContractibilityChecker(const LocalPlanner& planner, const Executor& executor, double drift_bound)
-    : planner_(planner), executor_(executor), drift_bound_(drift_bound), margin_(kPretestMargin + 1e-9 * drift_bound) {}
+ContractibilityChecker::ContractibilityChecker(const LocalPlanner& planner, const Executor& executor, double drift_bound,
+                                               std::size_t relax)
+    : planner_(planner),
+      executor_(executor),
+      drift_bound_(drift_bound),
+      margin_(kPretestMargin + 1e-9 * drift_bound),
+      relax_(relax) {}
 
 double ContractibilityChecker::ancestorRadius(const Roadmap& g, std::span<const VertexId> ancestors, const State& s) {
   double r = 0;
@@ -90,22 +95,27 @@ Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts
   if (!driftHolds(g, c.u, facts.ancestor_radius[c.u], c.p, stats) ||
       !driftHolds(g, c.v, facts.ancestor_radius[c.v], c.p, stats)) {
     ++stats.drift_failures;
-    return {CheckResult::DriftViolated};
+    return {CheckResult::DriftViolated, 0, {}};
   }
   if (!c.p_is_u && !planner_.isValid(c.p)) {
     ++stats.point_failures;
-    return {CheckResult::PointInvalid};
+    return {CheckResult::PointInvalid, 0, {}};
   }
   const auto order = checkOrder(g, c.p, toConnect(g, c));
   const auto known = [&](VertexId w) { return facts.clearance.empty() ? 0.0 : facts.clearance[w]; };
   Verdict verdict;
+  std::vector<char> blocked(relax_ > 0 ? order.size() : 0, 0);
+  std::atomic<std::size_t> blocked_count{0};
   const auto motions = [&](std::size_t first, std::size_t last, bool probe) {
     std::size_t started = 0;
     const bool ok = executor_.allOf(
         last - first,
         [&](std::size_t i, const std::atomic<bool>& cancelled) {
           const VertexId w = order[first + i];
-          return planner_.motionValid(g.state(w), known(w), c.p, verdict.clearance_p, &cancelled, probe);
+          if (planner_.motionValid(g.state(w), known(w), c.p, verdict.clearance_p, &cancelled, probe)) return true;
+          if (relax_ == 0) return false;
+          blocked[first + i] = 1;
+          return blocked_count.fetch_add(1) < relax_;
         },
         &started);
     stats.motion_checks += started;
@@ -129,7 +139,11 @@ Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts
   if (!ok) {
     ++stats.motion_failures;
     verdict.result = CheckResult::MotionBlocked;
+    return verdict;
   }
+  for (std::size_t i = 0; i < blocked.size(); ++i)
+    if (blocked[i]) verdict.unjoined.push_back(order[i]);
+  std::ranges::sort(verdict.unjoined);
   return verdict;
 }
 

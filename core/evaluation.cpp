@@ -106,7 +106,7 @@ RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std
 
 Comparison compare(const RoadmapEvaluation& original, const RoadmapEvaluation& sparse) {
   Comparison c;
-  double sum_original = 0, sum_sparse = 0, sum_ratio = 0;
+  double sum_original = 0, sum_sparse = 0, sum_ratio = 0, worst_length = 0;
   for (std::size_t i = 0; i < std::min(original.lengths.size(), sparse.lengths.size()); ++i) {
     if (!original.lengths[i] || !sparse.lengths[i]) continue;
     ++c.common_answered;
@@ -114,9 +114,10 @@ Comparison compare(const RoadmapEvaluation& original, const RoadmapEvaluation& s
     sum_sparse += *sparse.lengths[i];
     const double ratio = *sparse.lengths[i] / *original.lengths[i];
     sum_ratio += ratio;
-    c.worst_query_ratio = std::max(c.worst_query_ratio, ratio);
+    if (ratio > c.worst_query_ratio) c.worst_query_ratio = ratio, worst_length = *original.lengths[i];
   }
   if (c.common_answered) {
+    c.worst_query_share = worst_length / (sum_original / static_cast<double>(c.common_answered));
     c.path_degradation = sum_sparse / sum_original;
     c.mean_query_ratio = sum_ratio / static_cast<double>(c.common_answered);
   }

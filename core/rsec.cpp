@@ -1,7 +1,9 @@
 #include "rsec/core/rsec.h"
 
+#include <algorithm>
 #include <cstdio>
 
+#include "rsec/core/local_paths.h"
 #include "rsec/core/speculation_window.h"
 
 namespace rsec {
@@ -24,7 +26,8 @@ class Rsec::Loop {
         stats_(stats),
         g_(g),
         planner_(sc.space, *sc.world, calibrateCertificates(sc, st.certificates, clearanceSlack(st))),
-        checker_(planner_, ex, st.drift * sc.workspaceDiagonal()),
+        executor_(ex),
+        checker_(planner_, ex, st.drift * sc.workspaceDiagonal(), st.relax),
         queue_(st.reinsert),
         window_(windowSize(st, ex), ex, [this](Attempt& a) { evaluate(a); }) {
     const auto ids = g.vertexIds();
@@ -133,7 +136,7 @@ class Rsec::Loop {
     stats_.checks += a.stats;
     const auto [u, v, p, p_is_u] = a.candidate;
     queue_.countTry(u, v);
-    if (a.verdict.result != CheckResult::Contractible) {
+    if (a.verdict.result != CheckResult::Contractible || !pathsAllow(a)) {
       queue_.park(g_, a.entry.u, a.entry.v);
       window_.committed({});
       return;
@@ -141,11 +144,12 @@ class Rsec::Loop {
     const auto common = settings_.heuristic == EdgeOrder::DegSum ? g_.commonNeighbors(u, v) : std::vector<VertexId>{};
     queue_.forget(g_, u);
     queue_.forget(g_, v);
-    const VertexId id = g_.contract(u, v, p);
+    const VertexId id = g_.contract(u, v, p, a.verdict.unjoined);
     ++stats_.contractions;
+    if (!a.verdict.unjoined.empty()) ++stats_.relaxed_contractions, stats_.unjoined_neighbors += a.verdict.unjoined.size();
     radius_.push_back(ContractibilityChecker::ancestorRadius(g_, g_.ancestors(id), p));
     if (keepsClearances()) clearance_.push_back(a.verdict.clearance_p > 0 ? a.verdict.clearance_p : planner_.clearance(p));
-    if (observe) observe(u, v, id);
+    if (observe) observe(g_, u, v, id);
     reinsertAround(id);
     rekeyAround(id, common);
     std::vector<VertexId> changed{u, v};
@@ -154,6 +158,27 @@ class Rsec::Loop {
       changed.push_back(n.id);
     }
     window_.committed(changed);
+  }
+
+  // The relaxed contraction's and the stretch guard's tests (issue 12). They
+  // read paths beyond N(u) ∪ N(v), which the window's staleness test does
+  // not watch, so they run here, at commit, on the graph as it stands.
+  bool pathsAllow(const Attempt& a) {
+    const auto& unjoined = a.verdict.unjoined;
+    if (unjoined.empty() && !settings_.max_stretch) return true;
+    const auto& c = a.candidate;
+    auto joined = g_.neighborUnion(c.u, c.v);
+    std::erase_if(joined, [&](VertexId w) { return std::ranges::binary_search(unjoined, w); });
+    const ContractedView view{g_, c.u, c.v, c.p, joined};
+    if (!unjoined.empty() && !unjoinedStayClose(view, unjoined, settings_.relax_stretch)) {
+      ++stats_.relax_refusals;
+      return false;
+    }
+    if (settings_.max_stretch && !pathsStayShort(view, *settings_.max_stretch, executor_)) {
+      ++stats_.stretch_refusals;
+      return false;
+    }
+    return true;
   }
 
   // A contraction to p changed the neighbour sets of p's neighbours: their
@@ -195,6 +220,7 @@ class Rsec::Loop {
   RsecStats& stats_;
   Roadmap& g_;
   LocalPlanner planner_;
+  const Executor& executor_;
   ContractibilityChecker checker_;
   EdgeQueue queue_;
   SpeculationWindow window_;

@@ -24,6 +24,10 @@ void RsecSettings::validate() const {
   if (target_compression && !(*target_compression >= 1.0))
     throw SettingsError("target_compression: must be at least 1");
   if (max_seconds && !(*max_seconds > 0.0)) throw SettingsError("max_seconds: must be positive");
+  if (!(relax_stretch >= 1.0) || !std::isfinite(relax_stretch))
+    throw SettingsError("relax_stretch: must be a number of at least 1");
+  if (max_stretch && (!(*max_stretch >= 1.0) || !std::isfinite(*max_stretch)))
+    throw SettingsError("max_stretch: must be a number of at least 1");
   if (window && *window == 0) throw SettingsError("window: must be at least 1");
 }
 

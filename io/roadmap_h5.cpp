@@ -302,6 +302,10 @@ bool isOriginalGenerator(std::string_view generator) {
   return generator == "prm_star" || generator == "ompl_import" || generator == "spars2";
 }
 
+bool contractsVertices(std::string_view generator) {
+  return generator == "rsec" || generator == "hybrid" || generator == "relaxed";
+}
+
 void saveRoadmap(const std::string& path, const Roadmap& input, const RoadmapInfo& info) {
   silenceHdf5();
   const Roadmap g = input.compacted();

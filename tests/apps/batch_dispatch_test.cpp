@@ -92,9 +92,11 @@ TEST(Shard, SplitsEveryJobOnceAndBalancesTheCost) {
   std::vector<rsec::app::BatchRun> plan;
   for (unsigned r = 0; r < 3; ++r) {
     rsec::app::BatchRun run{"easy", "easy", r, r + 1, {}};
-    run.jobs.push_back({rsec::app::JobKind::Original, "easy", r, r + 1, {}, 0, 0});
-    for (double d : {0.01, 0.02, 0.04}) run.jobs.push_back({rsec::app::JobKind::Rsec, "easy", r, r + 1, "deg_sum", d, 0});
-    run.jobs.push_back({rsec::app::JobKind::Spanner, "easy", r, r + 1, {}, 0, 2});
+    using rsec::app::Method;
+    run.jobs.push_back({.scenario = "easy", .run = r, .seed = r + 1});
+    for (double d : {0.01, 0.02, 0.04})
+      run.jobs.push_back({.method = Method::Rsec, .scenario = "easy", .run = r, .seed = r + 1, .heuristic = "deg_sum", .drift = d});
+    run.jobs.push_back({.method = Method::Spanner, .scenario = "easy", .run = r, .seed = r + 1, .k = 2});
     plan.push_back(run);
   }
   for (unsigned n : {1u, 2u, 3u, 5u}) {

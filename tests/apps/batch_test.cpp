@@ -87,24 +87,34 @@ TEST(Batch, QuickGridProducesSaneTablesAndResumes) {
 TEST(Batch, MethodsRunSideBySide) {
   rsec::test::TempDir dir;
   const std::string out = dir.file("m");
+  const std::string common = "batch --quick --vertices 300 --scenarios easy --runs 1 --queries 15 --connectivity 40 "
+                             "--drifts 0.08 --out " + out;
   std::string log;
-  ASSERT_EQ(run("batch --quick --vertices 300 --scenarios easy --runs 1 --queries 15 --connectivity 40 --drifts 0.08 "
-                "--spanner-k 2 --methods rsec,spanner,hybrid,spars2 --hybrid-k 3 --spars2-deltas 0.3 "
-                "--spars2-max-failures 100 --out " + out, &log), 0) << log;
-  EXPECT_NE(log.find("5 jobs run"), std::string::npos) << log;
+  ASSERT_EQ(run(common + " --spanner-k 2 --methods rsec,spanner,hybrid,relaxed,spars2 --hybrid-k 3 --relax 3 "
+                "--spars2-deltas 0.3 --spars2-max-failures 100", &log), 0) << log;
+  EXPECT_NE(log.find("6 jobs run"), std::string::npos) << log;
+  // The stretch guard on top: one more job, its own series.
+  ASSERT_EQ(run(common + " --methods rsec --max-stretch 1.3", &log), 0) << log;
+  EXPECT_NE(log.find("1 jobs run"), std::string::npos) << log;
   std::set<std::string> kinds;
   for (const auto& r : rows(out + "/quick-n300/results.jsonl")) {
     kinds.insert(r["kind"].get<std::string>());
     if (r["kind"] == "hybrid") {
       EXPECT_EQ(r["parameters"]["spanner_k"], 3);
     }
+    if (r["kind"] == "relaxed") {
+      EXPECT_EQ(r["parameters"]["relax"], 3);
+      EXPECT_TRUE(r.contains("relaxed_contractions"));
+    }
     if (r["kind"] == "spars2") {
       EXPECT_GT(r["collision_checks"].get<double>(), 0);
     }
   }
-  EXPECT_EQ(kinds, (std::set<std::string>{"original", "rsec", "spanner", "hybrid", "spars2"}));
+  EXPECT_EQ(kinds, (std::set<std::string>{"original", "rsec", "spanner", "hybrid", "relaxed", "spars2"}));
+  EXPECT_TRUE(std::filesystem::exists(out + "/quick-n300/jobs/easy-run0-rsec-deg_sum-d0.08-g1.3.json"));
   const std::string text = rsec::test::readText(out + "/tables.md");
-  for (const char* series : {"| easy | RSEC deg_sum |", "| easy | SPANNER |", "| easy | hybrid k=3 deg_sum |", "| easy | SPARS2 |"})
+  for (const char* series : {"| easy | RSEC deg_sum |", "| easy | SPANNER |", "| easy | hybrid k=3 deg_sum |",
+                             "| easy | relaxed n=3 s=1.5 deg_sum |", "| easy | RSEC deg_sum guard 1.3 |", "| easy | SPARS2 |"})
     EXPECT_NE(text.find(series), std::string::npos) << series << "\n" << text;
   EXPECT_TRUE(std::filesystem::exists(out + "/plots/pareto-quick-n300-easy.png"));
 }
@@ -126,6 +136,9 @@ TEST(Batch, NonsenseOptionsExitTwo) {
   EXPECT_EQ(run("batch --heuristics best --out " + dir.file("x")), 2);
   EXPECT_EQ(run("batch --methods rsec,best --out " + dir.file("x")), 2);
   EXPECT_EQ(run("batch --methods spars2 --spars2-deltas 0 --out " + dir.file("x")), 2);
+  EXPECT_EQ(run("batch --methods greedy_spanner --out " + dir.file("x")), 2);
+  EXPECT_EQ(run("batch --methods relaxed --relax 0 --out " + dir.file("x")), 2);
+  EXPECT_EQ(run("batch --max-stretch 0.5 --out " + dir.file("x")), 2);
   EXPECT_FALSE(std::filesystem::exists(dir.file("x")));
 }
 

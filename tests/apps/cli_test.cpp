@@ -73,6 +73,24 @@ TEST_F(Cli, HybridAndOmplConnectedRoadmaps) {
   EXPECT_TRUE(contains(rsec("roadmap info " + sparse).output, "against its input"));
 }
 
+// Relaxed and stretch-guarded outputs pass `roadmap check` (drift included).
+TEST_F(Cli, RelaxedAndGuardedRoadmapsPassTheCheck) {
+  const std::string prm = dir.file("cubicles.h5");
+  ASSERT_EQ(rsec("generate -s cubicles -n 400 -q -o " + prm).code, 0);
+  for (const std::string method : {"--method relaxed --relax 3 --relax-stretch 2", "--max-stretch 1.3",
+                                    "--method relaxed --max-stretch 1.3"}) {
+    const std::string out = dir.file("sparse.h5");
+    const Result s = rsec("sparsify " + prm + " -o " + out + " --drift 0.1 -q " + method);
+    ASSERT_EQ(s.code, 0) << method << "\n" << s.output;
+    const Result c = rsec("roadmap check " + out);
+    EXPECT_EQ(c.code, 0) << method << "\n" << c.output;
+    EXPECT_TRUE(contains(c.output, " 0 problems")) << c.output;
+    EXPECT_TRUE(contains(rsec("roadmap info " + out).output, method.starts_with("--max") ? "\"max_stretch\":1.3" : "\"relax\":"))
+        << method;
+    std::filesystem::remove(out);
+  }
+}
+
 TEST_F(Cli, EvaluateComparesAndRefusesAnotherScenario) {
   const std::string easy = dir.file("easy.h5"), sparse = dir.file("sparse.h5"), other = dir.file("bug.h5");
   ASSERT_EQ(rsec("generate -s easy -n 200 -q -o " + easy).code, 0);
@@ -101,6 +119,10 @@ TEST_F(Cli, NonsenseParametersExitTwoAndWriteNothing) {
                                   "sparsify " + prm + " -o " + out + " --method spars2 --stretch 1",
                                   "sparsify " + prm + " -o " + out + " --method spars2 --sparse-delta 2",
                                   "sparsify " + prm + " -o " + out + " --method hybrid --k 0",
+                                  "sparsify " + prm + " -o " + out + " --relax 2",
+                                  "sparsify " + prm + " -o " + out + " --method relaxed --relax-stretch 0.5",
+                                  "sparsify " + prm + " -o " + out + " --method spanner --max-stretch 1.5",
+                                  "sparsify " + prm + " -o " + out + " --max-stretch 0.9",
                                   "generate -s easy --connect ompl --k 5 -o " + out,
                                   "generate -s easy --seed -1 -o " + out, "generate -s easy -n 1 -o " + out,
                                   "generate -s easy --preset huge -o " + out}) {

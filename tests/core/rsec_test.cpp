@@ -84,7 +84,7 @@ TEST(Rsec, PrioritiesFollowTheCurrentDegrees) {
     g.addEdge(static_cast<VertexId>(u), static_cast<VertexId>(v));
   std::vector<std::pair<VertexId, VertexId>> order;
   Rsec rsec(s, absoluteDrift(s, 1.0), kSerial);
-  rsec.run(std::move(g), {}, [&](VertexId u, VertexId v, VertexId) { order.emplace_back(std::min(u, v), std::max(u, v)); });
+  rsec.run(std::move(g), {}, [&](const Roadmap&, VertexId u, VertexId v, VertexId) { order.emplace_back(std::min(u, v), std::max(u, v)); });
   const std::vector<std::pair<VertexId, VertexId>> want{{0, 1}, {2, 3}, {6, 7}};
   EXPECT_EQ(order, want);
 }

@@ -81,6 +81,22 @@ TEST_F(Parallel, RsecIsTheSameAtAnyThreadCountAndWindow) {
   }
 }
 
+// The relaxed checker's blocked set and the guard's parallel searches.
+TEST_F(Parallel, RelaxedAndGuardedRsecAreTheSameAtAnyThreadCountAndWindow) {
+  const Roadmap original = prm(kSerial, 150);
+  RsecSettings st;
+  st.drift = 0.2;
+  st.relax = 2;
+  st.max_stretch = 1.3;
+  const Roadmap serial = Rsec(scenario(), st, kSerial).run(original);
+  for (int threads : {2, 4})
+    for (std::size_t window : {1, 32}) {
+      SCOPED_TRACE(testing::Message() << "threads " << threads << ", window " << window);
+      st.window = window;
+      expectIdentical(serial, withThreads(threads, [&] { return Rsec(scenario(), st, kTbb).run(original); }));
+    }
+}
+
 TEST_F(Parallel, SpeculativeAndSerialCheckersAgreeOnEveryQuery) {
   const Roadmap g = prm(kSerial, 300, 9);
   const LocalPlanner planner(scenario().space, *scenario().world);

@@ -7,6 +7,10 @@
 // serially they stop at the first failure; on TBB the workers take them from
 // a shared cursor and the first failure cancels the rest. Either way the
 // answer is the same, because it is the conjunction of the same predicates.
+// A relaxed checker (issue 12) tolerates up to `relax` blocked motions: the
+// answer is then Contractible with those neighbours left unjoined, and it is
+// still the same either way, because it is decided only once every motion
+// has run (or once more than `relax` have failed).
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -46,12 +50,14 @@ struct VertexFacts {
 
 struct Verdict {
   CheckResult result = CheckResult::Contractible;
-  double clearance_p = 0;  // computed on the way (0: not computed)
+  double clearance_p = 0;           // computed on the way (0: not computed)
+  std::vector<VertexId> unjoined;  // relaxed: the neighbours p cannot join (sorted)
 };
 
 class ContractibilityChecker {
  public:
-  ContractibilityChecker(const LocalPlanner& planner, const Executor& executor, double drift_bound);
+  ContractibilityChecker(const LocalPlanner& planner, const Executor& executor, double drift_bound,
+                         std::size_t relax = 0);
 
   Verdict check(const Roadmap& g, const VertexFacts& facts, const Candidate& c, CheckStats& stats) const;
 
@@ -81,6 +87,7 @@ class ContractibilityChecker {
   const Executor& executor_;
   double drift_bound_;  // absolute: already multiplied by the workspace diagonal
   double margin_;       // of the pre-tests: covers rounding, so they never contradict a scan
+  std::size_t relax_;   // blocked motions tolerated
 };
 
 }  // namespace rsec

@@ -69,6 +69,7 @@ struct Comparison {
   double path_degradation = 0;  // mean length sparse / mean length original, over queries both answer
   double mean_query_ratio = 0;  // mean of per-query ratios
   double worst_query_ratio = 0;
+  double worst_query_share = 0;  // the worst query's original length / the mean original length (short queries stretch most)
   std::size_t common_answered = 0;
   double compression = 0;       // size(original) / size(sparse)
   double vertex_share = 0;      // |V'| / |V|

@@ -38,9 +38,10 @@ class Roadmap {
   bool addEdge(VertexId u, VertexId v, double weight);
   void removeEdge(VertexId u, VertexId v);
   void removeVertex(VertexId v);
-  // Edge contraction of (u, v) to p: p joins every neighbour of u and v,
-  // common neighbours' edges merge, u and v go; p inherits their ancestors.
-  VertexId contract(VertexId u, VertexId v, const State& p);
+  // Edge contraction of (u, v) to p: p joins every neighbour of u and v
+  // except those in `unjoined` (sorted; a relaxed contraction's), common
+  // neighbours' edges merge, u and v go; p inherits their ancestors.
+  VertexId contract(VertexId u, VertexId v, const State& p, std::span<const VertexId> unjoined = {});
 
   bool alive(VertexId v) const { return v < slots_.size() && slots_[v].alive; }
   const State& state(VertexId v) const { return slots_[v].state; }

@@ -31,6 +31,10 @@ namespace rsec {
 struct RsecStats {
   std::uint64_t attempts = 0;          // edges popped and checked
   std::uint64_t contractions = 0;      // successful ones
+  std::uint64_t relaxed_contractions = 0;  // contractions that left neighbours unjoined
+  std::uint64_t unjoined_neighbors = 0;    // neighbours they left
+  std::uint64_t relax_refusals = 0;        // an unjoined neighbour would have strayed too far from p
+  std::uint64_t stretch_refusals = 0;      // refused by the stretch guard
   std::uint64_t reinsertions = 0;      // parked edges pushed again
   std::uint64_t rekeys = 0;            // entries pushed again with a changed key
   std::uint64_t wasted_evaluations = 0;   // speculative evaluations thrown away (made again, or never committed)
@@ -45,8 +49,9 @@ struct RsecStats {
   bool stopped_early = false;          // by target compression or time limit
 };
 
-// Called after each contraction of (u, v) to the new vertex p, in commit order.
-using ContractionObserver = std::function<void(VertexId u, VertexId v, VertexId p)>;
+// Called after each contraction of (u, v) to the new vertex p, in commit
+// order, with the graph as it stands after it.
+using ContractionObserver = std::function<void(const Roadmap& g, VertexId u, VertexId v, VertexId p)>;
 
 class Rsec {
  public:

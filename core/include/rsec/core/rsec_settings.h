@@ -23,6 +23,18 @@ struct RsecSettings {
   // Attempts evaluated ahead of the commit (default: 8 per thread; 1 serially).
   // Any size gives the same roadmap.
   std::optional<std::size_t> window;
+  // Beyond the paper (issue 12), both off by default.
+  // Relaxed contraction: up to `relax` neighbours of u and v may be left
+  // unjoined to p, when each still reaches p within relax_stretch times its
+  // old distance to u or v.
+  std::size_t relax = 0;
+  double relax_stretch = 1.5;
+  // Stretch guard: after a contraction, every two of p's neighbours a and b
+  // are joined by a path of at most max_stretch·|ab|, or of at most what they
+  // had before when that was longer already. The straight-line distance is
+  // the reference because it does not move: a bound against the previous
+  // graph would compound from one contraction to the next.
+  std::optional<double> max_stretch;
   std::optional<double> target_compression;  // stop once size(original)/size(current) reaches it
   std::optional<double> max_seconds;         // stop after this much time
 

@@ -34,11 +34,14 @@ struct StoredRoadmap {
 inline constexpr const char* kRoadmapFormat = "rsec-roadmap";
 // The `generator` attribute's values; the vertices of a prm_star roadmap, or
 // of one imported from OMPL, are its originals (each its own single ancestor).
-inline constexpr std::array<const char*, 7> kGenerators{"prm_star", "rsec",        "spanner", "greedy_spanner",
-                                                        "hybrid",   "ompl_import", "spars2"};
+inline constexpr std::array<const char*, 8> kGenerators{"prm_star", "rsec",    "spanner",     "greedy_spanner",
+                                                        "hybrid",   "relaxed", "ompl_import", "spars2"};
 // Generators that make their own vertices (each is its own single ancestor,
 // which the reader checks): the original roadmaps a sparsifier starts from.
 bool isOriginalGenerator(std::string_view generator);
+// Generators that contract vertices: their parameters record a drift bound
+// that every vertex keeps to its ancestors.
+bool contractsVertices(std::string_view generator);
 inline constexpr int kRoadmapFormatVersion = 1;
 
 // Compacts the ids; writes to a temporary file and renames it into place.

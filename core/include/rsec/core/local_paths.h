@@ -1,0 +1,46 @@
+#pragma once
+// Shortest paths around one proposed contraction, in the graph as it is and
+// as it would be after contracting u and v to p, without changing the graph:
+// what the relaxed contraction and the stretch guard compare (issue 12).
+// Both are Dijkstra's searches over the edge weights that stop once every
+// target is settled or the limit is passed, so they stay near the contraction.
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "rsec/core/executor.h"
+#include "rsec/core/roadmap.h"
+
+namespace rsec {
+
+inline constexpr double kUnreached = std::numeric_limits<double>::infinity();
+
+// The graph after contracting u and v to p, where p joins `joined` (sorted,
+// without u and v).
+struct ContractedView {
+  const Roadmap& g;
+  VertexId u, v;
+  const State& p;
+  std::span<const VertexId> joined;
+  // p's id in the view: no vertex of g has it.
+  VertexId pId() const { return static_cast<VertexId>(g.idBound()); }
+};
+
+// Shortest-path lengths from `source` to each target before (in view.g) and
+// after the contraction; kUnreached for a target farther than `limit`.
+std::vector<double> distancesBefore(const ContractedView& view, VertexId source, std::span<const VertexId> targets,
+                                    double limit = kUnreached);
+std::vector<double> distancesAfter(const ContractedView& view, VertexId source, std::span<const VertexId> targets,
+                                   double limit = kUnreached);
+
+// The stretch guard's test: after the contraction, every two of p's
+// neighbours a and b are joined by a path of at most t·|ab| (their distance
+// in the space), or of at most what they had before when that was longer
+// already. Sources run in parallel on the executor.
+bool pathsStayShort(const ContractedView& view, double t, const Executor& executor);
+
+// Whether each vertex of `unjoined` (neighbours of u or v that p does not
+// join) still reaches p within `stretch` times its distance to u or v before.
+bool unjoinedStayClose(const ContractedView& view, std::span<const VertexId> unjoined, double stretch);
+
+}  // namespace rsec
