@@ -93,10 +93,11 @@ int sparsify(Options o) {
   o.m.validate();  // before the input is read
   StoredRoadmap stored = loadRoadmap(o.input);
   const Scenario scenario = scenarioOf(stored, o.input, o.scenario);
-  if (const unsigned k = effectiveSpannerK(o.m.spanner.k, stored.roadmap.vertexCount());
-      (o.m.method == Method::Spanner || o.m.method == Method::Hybrid) && k < o.m.spanner.k)
+  if (const bool clustered = o.m.method == Method::Spanner || o.m.method == Method::Hybrid;
+      clustered && effectiveSpannerK(o.m.spanner.k, stored.roadmap.vertexCount()) < o.m.spanner.k)
     std::fprintf(stderr, "rsec sparsify: note: --k %u is clamped to %u (= ceil(|V|/2)): from there on the stretch "
-                 "bound 2k-1 promises no more than a minimum spanning forest does\n", o.m.spanner.k, k);
+                 "bound 2k-1 promises no more than a minimum spanning forest does\n", o.m.spanner.k,
+                 effectiveSpannerK(o.m.spanner.k, stored.roadmap.vertexCount()));
   const TbbExecutor executor;
   ProgressPrinter progress(o.quiet);
   const auto before = summarize(stored.roadmap);
