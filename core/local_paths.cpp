@@ -26,7 +26,8 @@ std::vector<double> boundedDijkstra(std::size_t id_bound, VertexId source, std::
   dist[source] = 0, touched.push_back(source);
   open.push({0.0, source});
   while (!open.empty() && remaining > 0) {
-    const auto [d, x] = open.top();
+    const double d = open.top().first;  // not a structured binding: clang 14 cannot capture one in a lambda
+    const VertexId x = open.top().second;
     open.pop();
     if (d > dist[x]) continue;
     if (is_target[x] == 1) is_target[x] = 2, --remaining;  // settled
