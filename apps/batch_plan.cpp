@@ -167,32 +167,29 @@ std::vector<BatchRun> planBatch(const BatchSettings& s) {
       BatchRun run{s.scenarios[i], label, r, s.seed + r, {}};
       const Job base{.scenario = label, .run = r, .seed = run.seed};
       run.jobs.push_back(base);
-      const auto contracting = [&](Method m) {
+      // One job per value of a method's sweep; `set` fills in the value.
+      const auto sweep = [&](Method m, const auto& values, const auto& set) {
         if (!s.runsMethod(m)) return;
+        for (const auto& x : values) {
+          Job job = base;
+          job.method = m;
+          set(job, x);
+          run.jobs.push_back(job);
+        }
+      };
+      const auto contracting = [&](Method m) {
         for (const auto& h : s.heuristics)
-          for (double d : s.drifts) {
-            Job job = base;
-            job.method = m, job.heuristic = h, job.drift = d, job.max_stretch = s.max_stretch;
+          sweep(m, s.drifts, [&](Job& job, double d) {
+            job.heuristic = h, job.drift = d, job.max_stretch = s.max_stretch;
             if (m == Method::Hybrid) job.k = s.hybrid_k;
             if (m == Method::Relaxed) job.relax = s.relax, job.relax_stretch = s.relax_stretch;
-            run.jobs.push_back(job);
-          }
+          });
       };
       contracting(Method::Rsec);
-      if (s.runsMethod(Method::Spanner))
-        for (unsigned k : s.spanner_k) {
-          Job job = base;
-          job.method = Method::Spanner, job.k = k;
-          run.jobs.push_back(job);
-        }
+      sweep(Method::Spanner, s.spanner_k, [](Job& job, unsigned k) { job.k = k; });
       contracting(Method::Hybrid);
       contracting(Method::Relaxed);
-      if (s.runsMethod(Method::Spars2))
-        for (double delta : s.spars2_deltas) {
-          Job job = base;
-          job.method = Method::Spars2, job.delta = delta;
-          run.jobs.push_back(job);
-        }
+      sweep(Method::Spars2, s.spars2_deltas, [](Job& job, double delta) { job.delta = delta; });
       runs.push_back(std::move(run));
     }
   return runs;

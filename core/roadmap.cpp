@@ -66,12 +66,10 @@ void Roadmap::removeVertex(VertexId v) {
   --vertex_count_;
 }
 
-VertexId Roadmap::contract(VertexId u, VertexId v, const State& p, std::span<const VertexId> unjoined) {
+VertexId Roadmap::contract(VertexId u, VertexId v, const State& p, std::span<const VertexId> joined) {
   if (!hasEdge(u, v)) throw std::logic_error("contract: (u, v) is not an edge");
   std::vector<VertexId> ancestors;
   std::ranges::merge(slots_[u].ancestors, slots_[v].ancestors, std::back_inserter(ancestors));
-  auto joined = neighborUnion(u, v);
-  if (!unjoined.empty()) std::erase_if(joined, [&](VertexId w) { return std::ranges::binary_search(unjoined, w); });
   removeVertex(u);
   removeVertex(v);
   const VertexId id = addVertex(p, std::move(ancestors));

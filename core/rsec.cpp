@@ -136,15 +136,19 @@ class Rsec::Loop {
     stats_.checks += a.stats;
     const auto [u, v, p, p_is_u] = a.candidate;
     queue_.countTry(u, v);
-    if (a.verdict.result != CheckResult::Contractible || !pathsAllow(a)) {
+    const auto refuse = [&] {
       queue_.park(g_, a.entry.u, a.entry.v);
       window_.committed({});
-      return;
-    }
+    };
+    if (a.verdict.result != CheckResult::Contractible) return refuse();
+    const auto& unjoined = a.verdict.unjoined;
+    auto joined = g_.neighborUnion(u, v);
+    if (!unjoined.empty()) std::erase_if(joined, [&](VertexId w) { return std::ranges::binary_search(unjoined, w); });
+    if (!pathsAllow(a, joined)) return refuse();
     const auto common = settings_.heuristic == EdgeOrder::DegSum ? g_.commonNeighbors(u, v) : std::vector<VertexId>{};
     queue_.forget(g_, u);
     queue_.forget(g_, v);
-    const VertexId id = g_.contract(u, v, p, a.verdict.unjoined);
+    const VertexId id = g_.contract(u, v, p, joined);
     ++stats_.contractions;
     if (!a.verdict.unjoined.empty()) ++stats_.relaxed_contractions, stats_.unjoined_neighbors += a.verdict.unjoined.size();
     radius_.push_back(ContractibilityChecker::ancestorRadius(g_, g_.ancestors(id), p));
@@ -163,12 +167,10 @@ class Rsec::Loop {
   // The relaxed contraction's and the stretch guard's tests (issue 12). They
   // read paths beyond N(u) ∪ N(v), which the window's staleness test does
   // not watch, so they run here, at commit, on the graph as it stands.
-  bool pathsAllow(const Attempt& a) {
+  bool pathsAllow(const Attempt& a, std::span<const VertexId> joined) {
     const auto& unjoined = a.verdict.unjoined;
     if (unjoined.empty() && !settings_.max_stretch) return true;
     const auto& c = a.candidate;
-    auto joined = g_.neighborUnion(c.u, c.v);
-    std::erase_if(joined, [&](VertexId w) { return std::ranges::binary_search(unjoined, w); });
     const ContractedView view{g_, c.u, c.v, c.p, joined};
     if (!unjoined.empty() && !unjoinedStayClose(view, unjoined, settings_.relax_stretch)) {
       ++stats_.relax_refusals;

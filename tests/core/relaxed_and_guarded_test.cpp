@@ -49,10 +49,11 @@ TEST_F(LocalPathsOnPrm, TheViewsDistancesAreThoseOfTheContractedGraph) {
     const VertexId v = g.neighbors(u)[rng() % g.degree(u)].id;
     const State p = SE3Space::interpolate(g.state(u), g.state(v), 0.3);
     const auto all = g.neighborUnion(u, v);
-    std::vector<VertexId> unjoined, joined;
-    for (VertexId w : all) (trial % 2 && rng() % 4 == 0 ? unjoined : joined).push_back(w);
+    std::vector<VertexId> joined;  // odd trials leave about a quarter unjoined
+    for (VertexId w : all)
+      if (!(trial % 2 && rng() % 4 == 0)) joined.push_back(w);
     Roadmap after = g;
-    const VertexId pid = after.contract(u, v, p, unjoined);
+    const VertexId pid = after.contract(u, v, p, joined);
     const ContractedView view{g, u, v, p, joined};
     ASSERT_EQ(pid, view.pId());
     std::vector<VertexId> targets(all.begin(), all.end());

@@ -38,10 +38,12 @@ class Roadmap {
   bool addEdge(VertexId u, VertexId v, double weight);
   void removeEdge(VertexId u, VertexId v);
   void removeVertex(VertexId v);
-  // Edge contraction of (u, v) to p: p joins every neighbour of u and v
-  // except those in `unjoined` (sorted; a relaxed contraction's), common
-  // neighbours' edges merge, u and v go; p inherits their ancestors.
-  VertexId contract(VertexId u, VertexId v, const State& p, std::span<const VertexId> unjoined = {});
+  // Edge contraction of (u, v) to p: p joins the vertices in `joined`
+  // (sorted, a subset of neighborUnion(u, v); a relaxed contraction leaves
+  // some out), u and v go, p inherits their ancestors.
+  VertexId contract(VertexId u, VertexId v, const State& p, std::span<const VertexId> joined);
+  // The paper's contraction: p joins every neighbour of u and v.
+  VertexId contract(VertexId u, VertexId v, const State& p) { return contract(u, v, p, neighborUnion(u, v)); }
 
   bool alive(VertexId v) const { return v < slots_.size() && slots_[v].alive; }
   const State& state(VertexId v) const { return slots_[v].state; }
