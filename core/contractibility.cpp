@@ -104,38 +104,42 @@ Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts
   const auto order = checkOrder(g, c.p, toConnect(g, c));
   const auto known = [&](VertexId w) { return facts.clearance.empty() ? 0.0 : facts.clearance[w]; };
   Verdict verdict;
+  if (c.p_is_u) verdict.clearance_p = known(c.u);
   std::vector<char> blocked(relax_ > 0 ? order.size() : 0, 0);
   std::atomic<std::size_t> blocked_count{0};
-  const auto motions = [&](std::size_t first, std::size_t last, bool probe) {
-    std::size_t started = 0;
-    const bool ok = executor_.allOf(
-        last - first,
-        [&](std::size_t i, const std::atomic<bool>& cancelled) {
-          const VertexId w = order[first + i];
-          if (planner_.motionValid(g.state(w), known(w), c.p, verdict.clearance_p, &cancelled, probe)) return true;
-          if (relax_ == 0) return false;
-          blocked[first + i] = 1;
-          return blocked_count.fetch_add(1) < relax_;
-        },
-        &started);
-    stats.motion_checks += started;
-    stats.motions_skipped += last - first - started;
-    return ok;
+  // True to go on: the motion to order[i] is valid, or a relaxed contraction may leave it unjoined.
+  const auto settle = [&](std::size_t i, bool valid) {
+    if (valid) return true;
+    if (relax_ == 0) return false;
+    blocked[i] = 1;
+    return blocked_count.fetch_add(1) < relax_;
   };
+  std::size_t started = 0;
   bool ok = true;
-  if (!c.p_is_u && planner_.certificates().enabled && order.size() > 1) {
-    // The farthest motion fails most often: it is probed by plain checks, and
-    // p's clearance pays only once it has passed.
-    ok = motions(0, 1, true);
-    if (ok) {
+  if (!order.empty()) {
+    // The farthest motion fails most often: every worker helps refute it by
+    // plain checks, and p's clearance pays only once it has passed.
+    const VertexId w = order[0];
+    ok = settle(0, planner_.probeValid(g.state(w), known(w), c.p, verdict.clearance_p, executor_));
+    started = 1;
+  }
+  if (ok && order.size() > 1) {
+    if (!c.p_is_u && planner_.certificates().enabled) {
       verdict.clearance_p = planner_.clearance(c.p);
       ++stats.point_clearances;
-      ok = motions(1, order.size(), false);
     }
-  } else {
-    if (c.p_is_u) verdict.clearance_p = known(c.u);
-    ok = motions(0, order.size(), false);
+    std::size_t rest = 0;
+    ok = executor_.allOf(
+        order.size() - 1,
+        [&](std::size_t i, const std::atomic<bool>& cancelled) {
+          const VertexId w = order[1 + i];
+          return settle(1 + i, planner_.motionValid(g.state(w), known(w), c.p, verdict.clearance_p, &cancelled));
+        },
+        &rest);
+    started += rest;
   }
+  stats.motion_checks += started;
+  stats.motions_skipped += order.size() - started;
   if (!ok) {
     ++stats.motion_failures;
     verdict.result = CheckResult::MotionBlocked;

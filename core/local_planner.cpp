@@ -29,37 +29,68 @@ int LocalPlanner::certifiedSegments(double c, double segment_displacement, int n
   return static_cast<int>(std::min<double>(n, std::floor(c * (1.0 - kCertificateMargin) / segment_displacement)));
 }
 
-bool LocalPlanner::motionValid(const State& a, double clearance_a, const State& b, double clearance_b,
-                               const std::atomic<bool>* cancelled, bool probe) const {
-  calls_.fetch_add(1, std::memory_order_relaxed);
+// The interior indices [lo, hi] of a's and b's motion that the ends' known
+// clearances do not certify, out of n segments.
+LocalPlanner::Interior LocalPlanner::interior(const State& a, double clearance_a, const State& b,
+                                              double clearance_b) const {
   const int n = static_cast<int>(space_.validSegmentCount(a, b));
-  if (n < 2) return true;
-  const bool certify = certificates_.enabled;
-  const double step = certify ? SE3Space::displacementBound(a, b, world_.robotRadius()) / n : 0.0;
-  const int lo = 1 + (certify ? certifiedSegments(clearance_a, step, n) : 0);
-  const double lag = certify ? SE3Space::rotationLag(a, b, world_.robotRadius()) : 0.0;
-  const int hi = n - 1 - (certify ? certifiedSegments(clearance_b - lag, step, n) : 0);
-  // Breadth-first bisection of the uncertified interior indices, as OMPL does.
+  if (!certificates_.enabled || n < 2) return {n, 1, n - 1, 0.0};
+  const double step = SE3Space::displacementBound(a, b, world_.robotRadius()) / n;
+  const double lag = SE3Space::rotationLag(a, b, world_.robotRadius());
+  return {n, 1 + certifiedSegments(clearance_a, step, n), n - 1 - certifiedSegments(clearance_b - lag, step, n), step};
+}
+
+// Breadth-first bisection of [lo, hi], as OMPL does: visit(mid) returns how
+// many indices on each side of mid are settled with it, or -1 to stop.
+template <typename Visit>
+bool LocalPlanner::bisect(int lo, int hi, Visit&& visit) {
+  if (lo > hi) return true;
   std::vector<std::pair<int, int>> ranges;
-  if (lo <= hi) ranges.emplace_back(lo, hi);
-  ranges.reserve(static_cast<std::size_t>(n));
+  ranges.reserve(static_cast<std::size_t>(hi - lo + 1));
+  ranges.emplace_back(lo, hi);
   for (std::size_t head = 0; head < ranges.size(); ++head) {
-    if (cancelled && cancelled->load(std::memory_order_relaxed)) return false;
     const auto [first, last] = ranges[head];
     const int mid = (first + last) / 2;
-    const State s = SE3Space::interpolate(a, b, static_cast<double>(mid) / n);
-    int covered = 0;  // segments on each side of mid that its own certificate covers
-    if (certify && !probe && last - first + 1 > certificates_.stretch_cutoff) {
-      const double c = space_.inBounds(s) ? clearance(s) : 0.0;
-      covered = certifiedSegments(c, step, n);
-      if (c <= kMinClearance && !isValid(s)) return false;  // near contact: the plain check decides
-    } else if (!isValid(s)) {
-      return false;
-    }
+    const int covered = visit(mid, last - first + 1);
+    if (covered < 0) return false;
     if (first <= mid - 1 - covered) ranges.emplace_back(first, mid - 1 - covered);
     if (mid + 1 + covered <= last) ranges.emplace_back(mid + 1 + covered, last);
   }
   return true;
+}
+
+bool LocalPlanner::motionValid(const State& a, double clearance_a, const State& b, double clearance_b,
+                               const std::atomic<bool>* cancelled) const {
+  calls_.fetch_add(1, std::memory_order_relaxed);
+  const Interior in = interior(a, clearance_a, b, clearance_b);
+  if (in.n < 2) return true;
+  const bool certify = certificates_.enabled;
+  return bisect(in.lo, in.hi, [&](int mid, int stretch) {
+    if (cancelled && cancelled->load(std::memory_order_relaxed)) return -1;
+    const State s = SE3Space::interpolate(a, b, static_cast<double>(mid) / in.n);
+    if (certify && stretch > certificates_.stretch_cutoff) {
+      // A long uncertified stretch: a clearance at its middle settles more than one check.
+      const double c = space_.inBounds(s) ? clearance(s) : 0.0;
+      if (c <= kMinClearance && !isValid(s)) return -1;  // near contact: the plain check decides
+      return certifiedSegments(c, in.step, in.n);
+    }
+    return isValid(s) ? 0 : -1;
+  });
+}
+
+bool LocalPlanner::probeValid(const State& a, double clearance_a, const State& b, double clearance_b,
+                              const Executor& executor) const {
+  calls_.fetch_add(1, std::memory_order_relaxed);
+  const Interior in = interior(a, clearance_a, b, clearance_b);
+  if (in.n < 2) return true;
+  std::vector<int> order;
+  bisect(in.lo, in.hi, [&](int mid, int) {
+    order.push_back(mid);
+    return 0;
+  });
+  return executor.allOf(order.size(), [&](std::size_t i, const std::atomic<bool>&) {
+    return isValid(SE3Space::interpolate(a, b, static_cast<double>(order[i]) / in.n));
+  });
 }
 
 }  // namespace rsec

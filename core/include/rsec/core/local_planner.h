@@ -17,6 +17,7 @@
 
 #include "rsec/core/certificates.h"
 #include "rsec/core/collision_world.h"
+#include "rsec/core/executor.h"
 #include "rsec/core/se3_space.h"
 
 namespace rsec {
@@ -39,14 +40,18 @@ class LocalPlanner {
   // True when every interior state is valid. `clearance_a` and `clearance_b`
   // are the ends' known clearances (0: unknown); with certificates on, states
   // they certify are skipped, and a long uncertified stretch gets a clearance
-  // at its middle rather than plain checks (unless `probe`: a motion likely to
-  // fail is cheapest to refute by plain checks). Stops early (returning false)
+  // at its middle rather than plain checks. Stops early (returning false)
   // once `cancelled` is set by another task that already found a failure.
   bool motionValid(const State& a, double clearance_a, const State& b, double clearance_b,
-                   const std::atomic<bool>* cancelled = nullptr, bool probe = false) const;
+                   const std::atomic<bool>* cancelled = nullptr) const;
   bool motionValid(const State& a, const State& b, const std::atomic<bool>* cancelled = nullptr) const {
     return motionValid(a, 0.0, b, 0.0, cancelled);
   }
+  // The same answer by plain checks only, in the same bisection order, taken
+  // by the executor's workers from a shared cursor: a motion likely to fail
+  // is cheapest to refute this way, and every worker helps refute it.
+  bool probeValid(const State& a, double clearance_a, const State& b, double clearance_b,
+                  const Executor& executor) const;
 
   const CertificatePolicy& certificates() const { return certificates_; }
   std::uint64_t callCount() const { return calls_.load(std::memory_order_relaxed); }
@@ -55,6 +60,14 @@ class LocalPlanner {
   }
 
  private:
+  struct Interior {
+    int n;            // segments
+    int lo, hi;       // the interior indices left to check
+    double step;      // a segment's displacement bound (certificates only)
+  };
+  Interior interior(const State& a, double clearance_a, const State& b, double clearance_b) const;
+  template <typename Visit>
+  static bool bisect(int lo, int hi, Visit&& visit);
   // How many segments from a state of clearance c its certificate covers.
   int certifiedSegments(double c, double segment_displacement, int n) const;
 
