@@ -68,8 +68,14 @@ void Roadmap::removeVertex(VertexId v) {
 
 VertexId Roadmap::contract(VertexId u, VertexId v, const State& p, std::span<const VertexId> joined) {
   if (!hasEdge(u, v)) throw std::logic_error("contract: (u, v) is not an edge");
-  std::vector<VertexId> ancestors;
-  std::ranges::merge(slots_[u].ancestors, slots_[v].ancestors, std::back_inserter(ancestors));
+  // The larger list is moved, not copied, and the smaller appended: each
+  // original id is then copied O(log n) times over a whole sparsification,
+  // where a sorted merge copied a growing vertex's whole list every time.
+  auto* larger = &slots_[u].ancestors;
+  auto* smaller = &slots_[v].ancestors;
+  if (larger->size() < smaller->size()) std::swap(larger, smaller);
+  std::vector<VertexId> ancestors = std::move(*larger);
+  ancestors.insert(ancestors.end(), smaller->begin(), smaller->end());
   removeVertex(u);
   removeVertex(v);
   const VertexId id = addVertex(p, std::move(ancestors));
@@ -160,7 +166,9 @@ Roadmap Roadmap::compacted() const {
   out.originals_ = originals_;
   for (VertexId v = 0; v < slots_.size(); ++v) {
     if (!slots_[v].alive) continue;
-    renumber[v] = out.addVertex(slots_[v].state, slots_[v].ancestors);
+    std::vector<VertexId> ancestors = slots_[v].ancestors;
+    std::ranges::sort(ancestors);
+    renumber[v] = out.addVertex(slots_[v].state, std::move(ancestors));
   }
   for (VertexId u = 0; u < slots_.size(); ++u) {
     if (!slots_[u].alive) continue;

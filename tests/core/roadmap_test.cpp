@@ -48,6 +48,18 @@ TEST(Roadmap, ContractionOfATriangleMergesTheCommonNeighboursEdges) {
   EXPECT_EQ(std::vector<VertexId>(g.ancestors(p).begin(), g.ancestors(p).end()), (std::vector<VertexId>{0, 1}));
 }
 
+// The larger ancestor list is kept and the smaller appended (no copy of the
+// larger, no sort); compaction sorts them, as files store them.
+TEST(Roadmap, ContractionAppendsTheSmallerAncestorListAndCompactionSortsIt) {
+  Roadmap g = triangleWithTails();
+  const VertexId p = g.contract(1, 2, at(0.75, 0.5));
+  const VertexId q = g.contract(0, p, at(0.5, 0.25));
+  using Ids = std::vector<VertexId>;
+  EXPECT_EQ(Ids(g.ancestors(q).begin(), g.ancestors(q).end()), (Ids{1, 2, 0}));
+  const Roadmap c = g.compacted();
+  EXPECT_EQ(Ids(c.ancestors(2).begin(), c.ancestors(2).end()), (Ids{0, 1, 2}));  // q, last
+}
+
 TEST(Roadmap, CompactionRenumbersDenselyAndKeepsProvenance) {
   Roadmap g = triangleWithTails();
   g.contract(0, 1, at(0.5, 0));

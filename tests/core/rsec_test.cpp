@@ -1,6 +1,8 @@
 // RSEC: the primitives on hand-made cases, and the guarantees on PRM* roadmaps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "rsec/core/prm_star.h"
 #include "rsec/core/roadmap_check.h"
 #include "rsec/core/rsec.h"
@@ -21,9 +23,13 @@ RsecSettings absoluteDrift(const Scenario& s, double bound) {
   return st;
 }
 
+// want sorted; a vertex's ancestors are a set, kept in merge order.
 bool hasVertexWithAncestors(const Roadmap& g, std::vector<VertexId> want) {
-  for (VertexId v : g.vertexIds())
-    if (std::vector<VertexId>(g.ancestors(v).begin(), g.ancestors(v).end()) == want) return true;
+  for (VertexId v : g.vertexIds()) {
+    std::vector<VertexId> have(g.ancestors(v).begin(), g.ancestors(v).end());
+    std::ranges::sort(have);
+    if (have == want) return true;
+  }
   return false;
 }
 

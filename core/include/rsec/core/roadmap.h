@@ -30,7 +30,7 @@ class Roadmap {
  public:
   // An original vertex: its own single ancestor, numbered by insertion order.
   VertexId addVertex(const State& s);
-  // A vertex with the given original ancestors (sorted, as in a loaded file).
+  // A vertex with the given original ancestors.
   VertexId addVertex(const State& s, std::vector<VertexId> ancestors);
   // False (and no change) for a self-loop or an existing edge.
   bool addEdge(VertexId u, VertexId v);
@@ -48,6 +48,8 @@ class Roadmap {
   bool alive(VertexId v) const { return v < slots_.size() && slots_[v].alive; }
   const State& state(VertexId v) const { return slots_[v].state; }
   std::span<const Neighbor> neighbors(VertexId v) const { return slots_[v].adjacency; }
+  // v's original ancestors: sorted after compacted() (and in a loaded file),
+  // in merge order while contractions run.
   std::span<const VertexId> ancestors(VertexId v) const { return slots_[v].ancestors; }
   std::size_t degree(VertexId v) const { return slots_[v].adjacency.size(); }
   bool hasEdge(VertexId u, VertexId v) const;
@@ -68,7 +70,7 @@ class Roadmap {
   // Sorted N(u) ∩ N(v).
   std::vector<VertexId> commonNeighbors(VertexId u, VertexId v) const;
 
-  // Dense renumbering in id order; ancestors keep their original numbers.
+  // Dense renumbering in id order; ancestors keep their original numbers, sorted.
   Roadmap compacted() const;
   // The original vertices a loaded roadmap descends from.
   void setOriginals(std::vector<State> originals) { originals_ = std::move(originals); }
@@ -78,7 +80,7 @@ class Roadmap {
   struct Slot {
     State state;
     std::vector<Neighbor> adjacency;  // sorted by id
-    std::vector<VertexId> ancestors;  // sorted original ids
+    std::vector<VertexId> ancestors;  // original ids (see ancestors())
     bool alive = true;
   };
   void unlink(VertexId from, VertexId gone);
