@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rsec {
 
@@ -12,6 +13,7 @@ constexpr std::size_t kDriftBlock = 4096;
 // SE3Space::rotationDistance reads angles below ~4.5e-5 as 0, so computed
 // distances may break the triangle inequality by about 1e-4.
 constexpr double kPretestMargin = 4e-4;
+constexpr VertexId kNoVertex = std::numeric_limits<VertexId>::max();
 }  // namespace
 
 CheckStats& CheckStats::operator+=(const CheckStats& o) {
@@ -73,10 +75,12 @@ bool ContractibilityChecker::driftUnreachable(const Roadmap& g, const VertexFact
 }
 
 std::vector<VertexId> ContractibilityChecker::checkOrder(const Roadmap& g, const State& p,
-                                                         std::span<const VertexId> to_connect) {
+                                                         std::span<const VertexId> to_connect,
+                                                         std::optional<VertexId> suspect) {
   std::vector<std::pair<double, VertexId>> keyed;
   keyed.reserve(to_connect.size());
-  for (VertexId w : to_connect) keyed.emplace_back(-SE3Space::distance(g.state(w), p), w);
+  for (VertexId w : to_connect)
+    keyed.emplace_back(w == suspect ? -std::numeric_limits<double>::infinity() : -SE3Space::distance(g.state(w), p), w);
   std::sort(keyed.begin(), keyed.end());
   std::vector<VertexId> order;
   order.reserve(keyed.size());
@@ -91,25 +95,27 @@ std::vector<VertexId> ContractibilityChecker::toConnect(const Roadmap& g, const 
 }
 
 Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts, const Candidate& c,
-                                      CheckStats& stats) const {
+                                      CheckStats& stats, std::optional<VertexId> suspect) const {
   if (!driftHolds(g, c.u, facts.ancestor_radius[c.u], c.p, stats) ||
       !driftHolds(g, c.v, facts.ancestor_radius[c.v], c.p, stats)) {
     ++stats.drift_failures;
-    return {CheckResult::DriftViolated, 0, {}};
+    return {CheckResult::DriftViolated, 0, {}, {}};
   }
   if (!c.p_is_u && !planner_.isValid(c.p)) {
     ++stats.point_failures;
-    return {CheckResult::PointInvalid, 0, {}};
+    return {CheckResult::PointInvalid, 0, {}, {}};
   }
-  const auto order = checkOrder(g, c.p, toConnect(g, c));
+  const auto order = checkOrder(g, c.p, toConnect(g, c), suspect);
   const auto known = [&](VertexId w) { return facts.clearance.empty() ? 0.0 : facts.clearance[w]; };
   Verdict verdict;
   if (c.p_is_u) verdict.clearance_p = known(c.u);
   std::vector<char> blocked(relax_ > 0 ? order.size() : 0, 0);
   std::atomic<std::size_t> blocked_count{0};
+  std::atomic<VertexId> blocker{kNoVertex};
   // True to go on: the motion to order[i] is valid, or a relaxed contraction may leave it unjoined.
   const auto settle = [&](std::size_t i, bool valid) {
     if (valid) return true;
+    blocker.store(order[i], std::memory_order_relaxed);
     if (relax_ == 0) return false;
     blocked[i] = 1;
     return blocked_count.fetch_add(1) < relax_;
@@ -143,6 +149,7 @@ Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts
   if (!ok) {
     ++stats.motion_failures;
     verdict.result = CheckResult::MotionBlocked;
+    verdict.blocker = blocker.load(std::memory_order_relaxed);
     return verdict;
   }
   for (std::size_t i = 0; i < blocked.size(); ++i)

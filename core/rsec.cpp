@@ -114,7 +114,7 @@ class Rsec::Loop {
     if (endpoint && g_.degree(v) > g_.degree(u)) std::swap(u, v);  // keep the busier end
     a.candidate = {u, v, contractionPoint(u, v, a.tries), endpoint};
     a.stats = {};
-    a.verdict = checker_.check(g_, {radius_, clearance_}, a.candidate, a.stats);
+    a.verdict = checker_.check(g_, {radius_, clearance_}, a.candidate, a.stats, a.suspect);
   }
 
   // Drawn from a stream keyed by (seed, edge, tries), so an attempt evaluated
@@ -137,7 +137,7 @@ class Rsec::Loop {
     const auto [u, v, p, p_is_u] = a.candidate;
     queue_.countTry(u, v);
     const auto refuse = [&] {
-      queue_.park(g_, a.entry.u, a.entry.v);
+      queue_.park(g_, a.entry.u, a.entry.v, a.verdict.blocker);
       window_.committed({});
     };
     if (a.verdict.result != CheckResult::Contractible) return refuse();

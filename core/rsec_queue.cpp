@@ -66,13 +66,21 @@ std::uint32_t EdgeQueue::tries(VertexId u, VertexId v) const {
 
 void EdgeQueue::countTry(VertexId u, VertexId v) { ++edges_[edgeKey(u, v)].tries; }
 
+std::optional<VertexId> EdgeQueue::suspect(VertexId u, VertexId v) const {
+  const auto it = edges_.find(edgeKey(u, v));
+  if (it == edges_.end() || it->second.blocker == kNoBlocker) return std::nullopt;
+  return it->second.blocker;
+}
+
 bool EdgeQueue::parked(VertexId u, VertexId v) const {
   const auto it = edges_.find(edgeKey(u, v));
   return it != edges_.end() && it->second.ticket == kParked;
 }
 
-void EdgeQueue::park(const Roadmap& g, VertexId u, VertexId v) {
-  edges_[edgeKey(u, v)].ticket = kParked;
+void EdgeQueue::park(const Roadmap& g, VertexId u, VertexId v, std::optional<VertexId> blocker) {
+  auto& edge = edges_[edgeKey(u, v)];
+  edge.ticket = kParked;
+  if (blocker) edge.blocker = *blocker;
   if (!remember_parked_) return;
   remember(g, u, v);
   remember(g, v, u);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "rsec/core/contractibility.h"
 #include "rsec/core/prm_star.h"
 #include "rsec/core/roadmap_check.h"
 #include "rsec/core/rsec.h"
@@ -65,6 +66,29 @@ Roadmap fig3Run(bool reinsert, RsecStats& stats) {
   Roadmap out = rsec.run(std::move(g));
   stats = rsec.stats();
   return out;
+}
+
+// u, v and p = their midpoint; far neighbour a has a free motion, near
+// neighbour b a blocked one. Farthest first, b is the second motion checked;
+// as the suspect it is the first, and the answer is the same.
+TEST(ContractibilityChecker, ASuspectIsCheckedFirst) {
+  const Scenario s = test::flatWorld({{{0.5, -1.3, -1}, {1.5, -1.0, 1}}});
+  Roadmap g;
+  for (const State& x : {at(0, 0), at(2, 0), at(1, 8), at(1, -2)}) g.addVertex(x);  // u v a b
+  g.addEdge(0, 1), g.addEdge(0, 2), g.addEdge(1, 3);
+  const LocalPlanner planner(s.space, *s.world);
+  const ContractibilityChecker checker(planner, kSerial, 100.0);
+  const std::vector<double> radius(g.idBound(), 0.0);
+  const Candidate c{0, 1, at(1, 0)};
+  CheckStats farthest_first, suspect_first;
+  const Verdict plain = checker.check(g, {radius, {}}, c, farthest_first);
+  const Verdict hinted = checker.check(g, {radius, {}}, c, suspect_first, VertexId{3});
+  EXPECT_EQ(plain.result, CheckResult::MotionBlocked);
+  EXPECT_EQ(hinted.result, CheckResult::MotionBlocked);
+  EXPECT_EQ(plain.blocker, VertexId{3});
+  EXPECT_EQ(hinted.blocker, VertexId{3});
+  EXPECT_EQ(farthest_first.motion_checks, 2u);
+  EXPECT_EQ(suspect_first.motion_checks, 1u);
 }
 
 TEST(Rsec, ReinsertionRetriesAnEdgeAfterItsNeighbourMoved) {

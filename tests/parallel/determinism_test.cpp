@@ -110,10 +110,15 @@ TEST_F(Parallel, SpeculativeAndSerialCheckersAgreeOnEveryQuery) {
     if (g.degree(u) == 0) continue;
     const VertexId v = g.neighbors(u)[rng() % g.degree(u)].id;
     const Candidate c{u, v, SE3Space::interpolate(g.state(u), g.state(v), uniform01(rng))};
-    CheckStats s1, s2;
-    const CheckResult a = serial.check(g, {radius, {}}, c, s1).result;
+    CheckStats s1, s2, s3;
+    const Verdict first = serial.check(g, {radius, {}}, c, s1);
+    const CheckResult a = first.result;
     const CheckResult b = withThreads(2, [&] { return speculative.check(g, {radius, {}}, c, s2).result; });
     ASSERT_EQ(a, b) << "query " << q;
+    ASSERT_EQ(first.blocker.has_value(), a == CheckResult::MotionBlocked);
+    // A suspect checked first (a random neighbour of u) changes no answer.
+    const VertexId suspect = g.neighbors(u)[rng() % g.degree(u)].id;
+    ASSERT_EQ(a, withThreads(2, [&] { return speculative.check(g, {radius, {}}, c, s3, suspect).result; }));
     contractible += a == CheckResult::Contractible;
     blocked += a == CheckResult::MotionBlocked;
   }

@@ -7,11 +7,16 @@
 // serially they stop at the first failure; on TBB the workers take them from
 // a shared cursor and the first failure cancels the rest. Either way the
 // answer is the same, because it is the conjunction of the same predicates.
+// A suspect (a neighbour whose motion failed when the edge was last tried)
+// goes first instead: retries of parked edges are most attempts on a dense
+// roadmap, and their old blocker often blocks again. The order changes which
+// checks run, never the answer.
 // A relaxed checker (issue 12) tolerates up to `relax` blocked motions: the
 // answer is then Contractible with those neighbours left unjoined, and it is
 // still the same either way, because it is decided only once every motion
 // has run (or once more than `relax` have failed).
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -52,6 +57,7 @@ struct Verdict {
   CheckResult result = CheckResult::Contractible;
   double clearance_p = 0;           // computed on the way (0: not computed)
   std::vector<VertexId> unjoined;  // relaxed: the neighbours p cannot join (sorted)
+  std::optional<VertexId> blocker;  // MotionBlocked: a neighbour whose motion failed (any, when several did)
 };
 
 class ContractibilityChecker {
@@ -59,7 +65,8 @@ class ContractibilityChecker {
   ContractibilityChecker(const LocalPlanner& planner, const Executor& executor, double drift_bound,
                          std::size_t relax = 0);
 
-  Verdict check(const Roadmap& g, const VertexFacts& facts, const Candidate& c, CheckStats& stats) const;
+  Verdict check(const Roadmap& g, const VertexFacts& facts, const Candidate& c, CheckStats& stats,
+                std::optional<VertexId> suspect = {}) const;
 
   // Every ancestor of x within the drift bound of p; `radius` is x's ancestor radius.
   bool driftHolds(const Roadmap& g, VertexId x, double radius, const State& p, CheckStats& stats) const;
@@ -72,8 +79,10 @@ class ContractibilityChecker {
   bool driftUnreachable(const Roadmap& g, const VertexFacts& facts, VertexId u, VertexId v, double t_lo,
                         double t_hi) const;
 
-  // Farthest from p first: long motions fail most often, so failures come early.
-  static std::vector<VertexId> checkOrder(const Roadmap& g, const State& p, std::span<const VertexId> to_connect);
+  // The suspect first (when it is one of them), then farthest from p first:
+  // long motions fail most often, so failures come early.
+  static std::vector<VertexId> checkOrder(const Roadmap& g, const State& p, std::span<const VertexId> to_connect,
+                                          std::optional<VertexId> suspect = {});
 
   // The largest distance from s to the original states of `ancestors`.
   static double ancestorRadius(const Roadmap& g, std::span<const VertexId> ancestors, const State& s);

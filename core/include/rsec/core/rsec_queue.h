@@ -8,6 +8,8 @@
 //    other ends of its parked edges, in the order they were parked.
 //  - An edge counts its tries (committed attempts), which key its random
 //    contraction point: a point drawn ahead of the commit is the same point.
+//  - An edge parked for a blocked motion remembers the neighbour it was
+//    blocked by, the suspect its next try checks first.
 #include <algorithm>
 #include <cstdint>
 #include <optional>
@@ -52,7 +54,9 @@ class EdgeQueue {
   std::uint32_t tries(VertexId u, VertexId v) const;
   void countTry(VertexId u, VertexId v);
 
-  void park(const Roadmap& g, VertexId u, VertexId v);
+  // `blocker`: the neighbour whose motion failed, if one did (else the last one is kept).
+  void park(const Roadmap& g, VertexId u, VertexId v, std::optional<VertexId> blocker = {});
+  std::optional<VertexId> suspect(VertexId u, VertexId v) const;
   // x's parked edges that still exist, each unparked (the caller pushes it), in parking order.
   std::vector<VertexId> takeParked(const Roadmap& g, VertexId x);
   // Drops all that is known of x's edges (x is about to be contracted away).
@@ -65,7 +69,9 @@ class EdgeQueue {
     std::uint64_t ticket;  // of the live entry, or kParked
     double key;
     std::uint32_t tries;
+    VertexId blocker = kNoBlocker;
   };
+  static constexpr VertexId kNoBlocker = ~VertexId{0};
   static constexpr std::uint64_t kParked = ~0ULL;
   static constexpr std::uint64_t kUnparked = ~0ULL - 1;  // taken from the parked lists, about to be pushed
   bool parked(VertexId u, VertexId v) const;

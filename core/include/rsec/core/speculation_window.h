@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "rsec/core/contractibility.h"
@@ -20,6 +21,7 @@ namespace rsec {
 struct Attempt {
   QueueEntry entry{};
   std::uint32_t tries = 0;  // of the edge before this attempt: keys its contraction point
+  std::optional<VertexId> suspect;  // its motion is checked first (EdgeQueue::suspect)
   Candidate candidate{};
   Verdict verdict;
   CheckStats stats;
