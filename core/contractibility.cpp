@@ -115,7 +115,10 @@ Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts
   // True to go on: the motion to order[i] is valid, or a relaxed contraction may leave it unjoined.
   const auto settle = [&](std::size_t i, bool valid) {
     if (valid) return true;
-    blocker.store(order[i], std::memory_order_relaxed);
+    // The first failure found: at several threads a later one may be a
+    // motion that fails only deep in its bisection, a worse suspect.
+    VertexId none = kNoVertex;
+    blocker.compare_exchange_strong(none, order[i], std::memory_order_relaxed);
     if (relax_ == 0) return false;
     blocked[i] = 1;
     return blocked_count.fetch_add(1) < relax_;
