@@ -57,7 +57,7 @@ struct Verdict {
   CheckResult result = CheckResult::Contractible;
   double clearance_p = 0;           // computed on the way (0: not computed)
   std::vector<VertexId> unjoined;  // relaxed: the neighbours p cannot join (sorted)
-  std::optional<VertexId> blocker;  // MotionBlocked: a neighbour whose motion failed (any, when several did)
+  std::optional<VertexId> blocker;  // MotionBlocked: a neighbour whose motion failed (the first one found)
 };
 
 class ContractibilityChecker {
