@@ -2,8 +2,8 @@
 // is_contractible (paper, Algorithms 1 and 4): may edge (u, v) be contracted
 // to p? Cheapest test first: the bounded drift invariant over the ancestors
 // of u and v (decided by exact pre-tests where it can be), p's validity, then
-// the local planner from p to every neighbour that needs a new edge, farthest
-// first. The motions are independent predicates run through an Executor:
+// the local planner from p to every neighbour that needs a new edge, the
+// motions least certified by known clearances first. The motions are independent predicates run through an Executor:
 // serially they stop at the first failure; on TBB the workers take them from
 // a shared cursor and the first failure cancels the rest. Either way the
 // answer is the same, because it is the conjunction of the same predicates.
@@ -79,10 +79,11 @@ class ContractibilityChecker {
   bool driftUnreachable(const Roadmap& g, const VertexFacts& facts, VertexId u, VertexId v, double t_lo,
                         double t_hi) const;
 
-  // The suspect first (when it is one of them), then farthest from p first:
-  // long motions fail most often, so failures come early.
-  static std::vector<VertexId> checkOrder(const Roadmap& g, const State& p, std::span<const VertexId> to_connect,
-                                          std::optional<VertexId> suspect = {});
+  // The suspect first (when it is one of them), then the motions from p that
+  // the known clearances certify least of, longest first: they fail most
+  // often, so failures come early.
+  std::vector<VertexId> checkOrder(const Roadmap& g, const VertexFacts& facts, const State& p,
+                                   std::span<const VertexId> to_connect, std::optional<VertexId> suspect = {}) const;
 
   // The largest distance from s to the original states of `ancestors`.
   static double ancestorRadius(const Roadmap& g, std::span<const VertexId> ancestors, const State& s);

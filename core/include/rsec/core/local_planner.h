@@ -54,6 +54,7 @@ class LocalPlanner {
                   const Executor& executor) const;
 
   const CertificatePolicy& certificates() const { return certificates_; }
+  double robotRadius() const { return world_.robotRadius(); }
   std::uint64_t callCount() const { return calls_.load(std::memory_order_relaxed); }
   CheckCounts counts() const {
     return {collisions_.load(std::memory_order_relaxed), distances_.load(std::memory_order_relaxed)};
