@@ -59,18 +59,14 @@ std::optional<double> EdgeQueue::queuedKey(VertexId u, VertexId v) const {
   return it->second.key;
 }
 
-std::uint32_t EdgeQueue::tries(VertexId u, VertexId v) const {
+EdgeQueue::History EdgeQueue::history(VertexId u, VertexId v) const {
   const auto it = edges_.find(edgeKey(u, v));
-  return it == edges_.end() ? 0 : it->second.tries;
+  if (it == edges_.end()) return {};
+  const EdgeState& e = it->second;
+  return {e.tries, e.blocker == kNoBlocker ? std::nullopt : std::optional<VertexId>(e.blocker)};
 }
 
 void EdgeQueue::countTry(VertexId u, VertexId v) { ++edges_[edgeKey(u, v)].tries; }
-
-std::optional<VertexId> EdgeQueue::suspect(VertexId u, VertexId v) const {
-  const auto it = edges_.find(edgeKey(u, v));
-  if (it == edges_.end() || it->second.blocker == kNoBlocker) return std::nullopt;
-  return it->second.blocker;
-}
 
 bool EdgeQueue::parked(VertexId u, VertexId v) const {
   const auto it = edges_.find(edgeKey(u, v));

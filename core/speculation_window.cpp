@@ -46,8 +46,9 @@ void SpeculationWindow::refill(EdgeQueue& queue, const Roadmap& g) {
     }
     Attempt a;
     a.entry = *queue.pop(g);
-    a.tries = queue.tries(a.entry.u, a.entry.v);
-    a.suspect = queue.suspect(a.entry.u, a.entry.v);
+    const auto history = queue.history(a.entry.u, a.entry.v);
+    a.tries = history.tries;
+    a.suspect = history.suspect;
     const auto at = std::upper_bound(attempts_.begin(), attempts_.end(), a,
                                      [](const Attempt& x, const Attempt& y) { return x.entry.before(y.entry); });
     attempts_.insert(at, a);

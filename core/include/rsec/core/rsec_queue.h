@@ -51,12 +51,16 @@ class EdgeQueue {
   bool live(const Roadmap& g, const QueueEntry& e) const;
   // The key of the edge's live entry; nothing when parked or unknown.
   std::optional<double> queuedKey(VertexId u, VertexId v) const;
-  std::uint32_t tries(VertexId u, VertexId v) const;
+  // What the edge's next attempt needs of its past, in one lookup.
+  struct History {
+    std::uint32_t tries = 0;
+    std::optional<VertexId> suspect;
+  };
+  History history(VertexId u, VertexId v) const;
   void countTry(VertexId u, VertexId v);
 
   // `blocker`: the neighbour whose motion failed, if one did (else the last one is kept).
   void park(const Roadmap& g, VertexId u, VertexId v, std::optional<VertexId> blocker = {});
-  std::optional<VertexId> suspect(VertexId u, VertexId v) const;
   // x's parked edges that still exist, each unparked (the caller pushes it), in parking order.
   std::vector<VertexId> takeParked(const Roadmap& g, VertexId x);
   // Drops all that is known of x's edges (x is about to be contracted away).

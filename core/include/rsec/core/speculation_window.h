@@ -21,7 +21,7 @@ namespace rsec {
 struct Attempt {
   QueueEntry entry{};
   std::uint32_t tries = 0;  // of the edge before this attempt: keys its contraction point
-  std::optional<VertexId> suspect;  // its motion is checked first (EdgeQueue::suspect)
+  std::optional<VertexId> suspect;  // its motion is checked first (EdgeQueue::History)
   Candidate candidate{};
   Verdict verdict;
   CheckStats stats;
