@@ -33,21 +33,33 @@ const Scenario& cubicles() {
   return s;
 }
 
-Roadmap roadmapFrom(const char* env, std::size_t n, std::optional<unsigned> k) {
+const Scenario& bugtrap() {
+  static const Scenario s = loadScenario("bugtrap");
+  return s;
+}
+
+Roadmap roadmapFrom(const Scenario& scenario, const char* env, std::size_t n, std::optional<unsigned> k) {
   if (const char* path = std::getenv(env)) return loadRoadmap(path).roadmap;
   PrmSettings st;
   st.vertices = n;
   st.k = k;
-  return PrmStar(cubicles(), st, kTbb).build();
+  return PrmStar(scenario, st, kTbb).build();
 }
 
 const Roadmap& dense() {
-  static const Roadmap g = roadmapFrom("RSEC_DENSE_ROADMAP", 3000, 100);
+  static const Roadmap g = roadmapFrom(cubicles(), "RSEC_DENSE_ROADMAP", 3000, 100);
   return g;
 }
 
 const Roadmap& normal() {
-  static const Roadmap g = roadmapFrom("RSEC_NORMAL_ROADMAP", 5000, std::nullopt);
+  static const Roadmap g = roadmapFrom(cubicles(), "RSEC_NORMAL_ROADMAP", 5000, std::nullopt);
+  return g;
+}
+
+// Bugtrap's attempts fail on a motion (at d = 0.16, 458 k of 484 k), where
+// cubicles' mostly fail the drift bound: the benchmark of the motion checks.
+const Roadmap& denseTrap() {
+  static const Roadmap g = roadmapFrom(bugtrap(), "RSEC_BUGTRAP_ROADMAP", 3000, 100);
   return g;
 }
 
@@ -104,18 +116,21 @@ void BM_IsContractible(benchmark::State& state) {
 }
 BENCHMARK(BM_IsContractible)->ArgName("speculative")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// A whole sparsification: args (drift in thousandths, threads or 0 for all, certificates).
-void sparsify(benchmark::State& state, const Roadmap& original) {
+// A whole sparsification, or its start up to `target_compression`: args
+// (drift in thousandths, threads or 0 for all, certificates).
+void sparsify(benchmark::State& state, const Scenario& scenario, const Roadmap& original,
+              std::optional<double> target_compression = {}) {
   const int threads = state.range(1) ? static_cast<int>(state.range(1)) : tbb::info::default_concurrency();
   tbb::task_arena arena(threads);
   RsecSettings st;
   st.drift = static_cast<double>(state.range(0)) / 1000.0;
   st.certificates = state.range(2) ? CertificateMode::On : CertificateMode::Off;
+  st.target_compression = target_compression;
   RsecStats stats;
   std::size_t vertices = 0;
   resetPeakMemory();
   for (auto _ : state) {
-    Rsec rsec(cubicles(), st, kTbb);
+    Rsec rsec(scenario, st, kTbb);
     vertices = arena.execute([&] { return rsec.run(original); }).vertexCount();
     stats = rsec.stats();
   }
@@ -135,8 +150,10 @@ void sparsify(benchmark::State& state, const Roadmap& original) {
   state.counters["wasted_motions"] = static_cast<double>(stats.wasted_motion_checks);
 }
 
-void BM_SparsifyDense(benchmark::State& state) { sparsify(state, dense()); }
-void BM_SparsifyNormal(benchmark::State& state) { sparsify(state, normal()); }
+void BM_SparsifyDense(benchmark::State& state) { sparsify(state, cubicles(), dense()); }
+void BM_SparsifyNormal(benchmark::State& state) { sparsify(state, cubicles(), normal()); }
+// The whole run takes hours; its start, up to compression 1.05, is the same kind of work.
+void BM_SparsifyBugtrap(benchmark::State& state) { sparsify(state, bugtrap(), denseTrap(), 1.05); }
 BENCHMARK(BM_SparsifyDense)
     ->ArgNames({"drift_x1000", "threads", "certificates"})
     ->ArgsProduct({{10, 40, 160}, {1, 0}, {0, 1}})
@@ -146,6 +163,12 @@ BENCHMARK(BM_SparsifyDense)
 BENCHMARK(BM_SparsifyNormal)
     ->ArgNames({"drift_x1000", "threads", "certificates"})
     ->ArgsProduct({{40}, {1, 0}, {0, 1}})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK(BM_SparsifyBugtrap)
+    ->ArgNames({"drift_x1000", "threads", "certificates"})
+    ->ArgsProduct({{160}, {1, 0}, {1}})
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();
