@@ -87,8 +87,8 @@ std::vector<VertexId> ContractibilityChecker::checkOrder(const Roadmap& g, const
   std::vector<std::pair<double, VertexId>> keyed;
   keyed.reserve(to_connect.size());
   for (VertexId w : to_connect) {
-    const double certified = facts.clearance.empty() ? 0.0 : kClearanceWeight * facts.clearance[w];
-    const double uncertified = SE3Space::displacementBound(g.state(w), p, radius) - certified;
+    const double uncertified =
+        SE3Space::displacementBound(g.state(w), p, radius) - kClearanceWeight * facts.knownClearance(w);
     keyed.emplace_back(w == suspect ? -std::numeric_limits<double>::infinity() : -uncertified, w);
   }
   std::sort(keyed.begin(), keyed.end());
@@ -116,9 +116,8 @@ Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts
     return {CheckResult::PointInvalid, 0, {}, {}};
   }
   const auto order = checkOrder(g, facts, c.p, toConnect(g, c), suspect);
-  const auto known = [&](VertexId w) { return facts.clearance.empty() ? 0.0 : facts.clearance[w]; };
   Verdict verdict;
-  if (c.p_is_u) verdict.clearance_p = known(c.u);
+  if (c.p_is_u) verdict.clearance_p = facts.knownClearance(c.u);
   std::vector<char> blocked(relax_ > 0 ? order.size() : 0, 0);
   std::atomic<std::size_t> blocked_count{0};
   std::atomic<VertexId> blocker{kNoVertex};
@@ -139,7 +138,7 @@ Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts
     // The first motion fails most often: every worker helps refute it by
     // plain checks, and p's clearance pays only once it has passed.
     const VertexId w = order[0];
-    ok = settle(0, planner_.probeValid(g.state(w), known(w), c.p, verdict.clearance_p, executor_));
+    ok = settle(0, planner_.probeValid(g.state(w), facts.knownClearance(w), c.p, verdict.clearance_p, executor_));
     started = 1;
   }
   if (ok && order.size() > 1) {
@@ -152,7 +151,8 @@ Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts
         order.size() - 1,
         [&](std::size_t i, const std::atomic<bool>& cancelled) {
           const VertexId w = order[1 + i];
-          return settle(1 + i, planner_.motionValid(g.state(w), known(w), c.p, verdict.clearance_p, &cancelled));
+          const double cw = facts.knownClearance(w);
+          return settle(1 + i, planner_.motionValid(g.state(w), cw, c.p, verdict.clearance_p, &cancelled));
         },
         &rest);
     started += rest;

@@ -3,10 +3,11 @@
 // to p? Cheapest test first: the bounded drift invariant over the ancestors
 // of u and v (decided by exact pre-tests where it can be), p's validity, then
 // the local planner from p to every neighbour that needs a new edge, the
-// motions least certified by known clearances first. The motions are independent predicates run through an Executor:
-// serially they stop at the first failure; on TBB the workers take them from
-// a shared cursor and the first failure cancels the rest. Either way the
-// answer is the same, because it is the conjunction of the same predicates.
+// motions least certified by known clearances first. The motions are
+// independent predicates run through an Executor: serially they stop at the
+// first failure; on TBB the workers take them from a shared cursor and the
+// first failure cancels the rest. Either way the answer is the same, because
+// it is the conjunction of the same predicates.
 // A suspect (a neighbour whose motion failed when the edge was last tried)
 // goes first instead: retries of parked edges are most attempts on a dense
 // roadmap, and their old blocker often blocks again. The order changes which
@@ -51,6 +52,8 @@ struct Candidate {
 struct VertexFacts {
   std::span<const double> ancestor_radius;  // largest distance from a vertex's state to its ancestors
   std::span<const double> clearance;        // known clearances (0: unknown); may be empty
+
+  double knownClearance(VertexId w) const { return clearance.empty() ? 0.0 : clearance[w]; }
 };
 
 struct Verdict {
