@@ -202,15 +202,8 @@ class Rsec::Loop {
   void rekeyAround(VertexId p, std::span<const VertexId> common) {
     if (!dynamicKey()) return;
     const auto rekey = [&](VertexId w) {
-      for (const auto& n : g_.neighbors(w)) {
-        if (n.id == p) continue;
-        const auto queued = queue_.queuedKey(w, n.id);
-        if (!queued) continue;
-        const double key = keyOf(w, n.id, 0);
-        if (key == *queued) continue;
-        queue_.push(w, n.id, key);
-        ++stats_.rekeys;
-      }
+      for (const auto& n : g_.neighbors(w))
+        if (n.id != p && queue_.rekey(w, n.id, [&] { return keyOf(w, n.id, 0); })) ++stats_.rekeys;
     };
     if (settings_.heuristic == EdgeOrder::DegSum)
       for (VertexId w : common) rekey(w);

@@ -26,10 +26,14 @@ void EdgeQueue::compact() {
 }
 
 void EdgeQueue::push(VertexId u, VertexId v, double key) {
-  const std::uint64_t t = next_ticket_++;
-  auto [it, fresh] = edges_.try_emplace(edgeKey(u, v), EdgeState{t, key, 0});
-  if (!fresh) it->second.ticket = t, it->second.key = key;
-  heapPush(QueueEntry{key, t, u, v});
+  renew(edges_.try_emplace(edgeKey(u, v), EdgeState{0, key, 0}).first->second, u, v, key);
+}
+
+// compact() reads edges_ but never changes it, so `edge` stays valid.
+void EdgeQueue::renew(EdgeState& edge, VertexId u, VertexId v, double key) {
+  edge.ticket = next_ticket_++;
+  edge.key = key;
+  heapPush(QueueEntry{key, edge.ticket, u, v});
   compact();
 }
 
@@ -51,12 +55,6 @@ std::optional<QueueEntry> EdgeQueue::pop(const Roadmap& g) {
   const QueueEntry e = heap_.front();
   heapPop();
   return e;
-}
-
-std::optional<double> EdgeQueue::queuedKey(VertexId u, VertexId v) const {
-  const auto it = edges_.find(edgeKey(u, v));
-  if (it == edges_.end() || it->second.ticket == kParked) return std::nullopt;
-  return it->second.key;
 }
 
 EdgeQueue::History EdgeQueue::history(VertexId u, VertexId v) const {

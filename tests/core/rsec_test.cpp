@@ -7,6 +7,7 @@
 #include "rsec/core/prm_star.h"
 #include "rsec/core/roadmap_check.h"
 #include "rsec/core/rsec.h"
+#include "rsec/core/rsec_queue.h"
 #include "rsec/core/settings_error.h"
 #include "worlds.h"
 
@@ -133,6 +134,36 @@ TEST(Rsec, PrioritiesFollowTheCurrentDegrees) {
   Rsec rsec(s, absoluteDrift(s, 1.0), kSerial);
   rsec.run(std::move(g), {}, [&](const Roadmap&, VertexId u, VertexId v, VertexId) { order.emplace_back(std::min(u, v), std::max(u, v)); });
   const std::vector<std::pair<VertexId, VertexId>> want{{0, 1}, {2, 3}, {6, 7}};
+  EXPECT_EQ(order, want);
+}
+
+// A re-key pushes a queued edge again under its new key, and nothing else:
+// not a parked edge, not an unchanged key, and key_of runs only when queued.
+TEST(EdgeQueue, RekeyMovesOnlyAQueuedEdgeWhoseKeyChanged) {
+  Roadmap g;
+  for (int i = 0; i < 4; ++i) g.addVertex(at(i, 0));
+  for (auto [u, v] : {std::pair{0, 1}, {1, 2}, {2, 3}}) g.addEdge(static_cast<VertexId>(u), static_cast<VertexId>(v));
+  EdgeQueue q(false);
+  q.push(0, 1, 1.0);
+  q.push(1, 2, 2.0);
+  q.push(2, 3, 3.0);
+  q.park(g, 0, 1);
+  int evaluated = 0;
+  const auto key = [&](double k) {
+    return [&evaluated, k] {
+      ++evaluated;
+      return k;
+    };
+  };
+  EXPECT_FALSE(q.rekey(0, 1, key(0.0)));  // parked
+  EXPECT_FALSE(q.rekey(0, 3, key(0.0)));  // not an edge of the queue
+  EXPECT_EQ(evaluated, 0);
+  EXPECT_FALSE(q.rekey(1, 2, key(2.0)));  // same key: stays, with its ticket
+  EXPECT_TRUE(q.rekey(2, 3, key(0.5)));
+  EXPECT_EQ(evaluated, 2);
+  std::vector<std::pair<VertexId, VertexId>> order;
+  while (const auto e = q.pop(g)) order.emplace_back(e->u, e->v);
+  const std::vector<std::pair<VertexId, VertexId>> want{{2, 3}, {1, 2}};
   EXPECT_EQ(order, want);
 }
 

@@ -49,8 +49,18 @@ class EdgeQueue {
   void putBack(const QueueEntry& e);
 
   bool live(const Roadmap& g, const QueueEntry& e) const;
-  // The key of the edge's live entry; nothing when parked or unknown.
-  std::optional<double> queuedKey(VertexId u, VertexId v) const;
+  // When the edge has a live entry and key_of() differs from its key, pushes
+  // it again under that key (as push). True when it did. One lookup, and
+  // key_of runs only for a queued edge.
+  template <typename KeyOf>
+  bool rekey(VertexId u, VertexId v, KeyOf&& key_of) {
+    const auto it = edges_.find(edgeKey(u, v));
+    if (it == edges_.end() || it->second.ticket == kParked) return false;
+    const double key = key_of();
+    if (key == it->second.key) return false;
+    renew(it->second, u, v, key);
+    return true;
+  }
   // What the edge's next attempt needs of its past, in one lookup.
   struct History {
     std::uint32_t tries = 0;
@@ -81,6 +91,8 @@ class EdgeQueue {
   bool parked(VertexId u, VertexId v) const;
   void remember(const Roadmap& g, VertexId x, VertexId other);
 
+  // The edge's entry under `key` with the next ticket; any older one dies.
+  void renew(EdgeState& edge, VertexId u, VertexId v, double key);
   void heapPush(const QueueEntry& e);
   void heapPop();
   // Drops dead entries once they are most of the heap: a dense run pushes
