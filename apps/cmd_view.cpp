@@ -8,6 +8,7 @@
 #include "rsec/core/evaluation.h"
 #include "rsec/io/atomic_file.h"
 #include "rsec/io/errors.h"
+#include "rsec/io/read_file.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"
 #include "view_page.h"
@@ -22,13 +23,9 @@ struct Options {
 };
 
 std::string readThreeJs(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw InputError(path, "", "three.js not found (Debian: apt install libjs-three; or give --three-js FILE)");
-  std::string text;
-  char buf[65536];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
-  std::fclose(f);
-  return text;
+  if (!std::filesystem::exists(path))
+    throw InputError(path, "", "three.js not found (Debian: apt install libjs-three; or give --three-js FILE)");
+  return readFile(path);
 }
 
 int view(const Options& o) {
@@ -36,7 +33,7 @@ int view(const Options& o) {
   const std::string three_js = readThreeJs(o.three_js);
   const ScenarioFile file = parseScenarioFile(resolveScenarioPath(o.scenario));
   const auto meshes = loadScenarioMeshes(file);
-  const Scenario scenario = loadScenario(o.scenario);
+  const Scenario scenario = scenarioOf(file, meshes);
   const TbbExecutor executor;
   std::vector<StoredRoadmap> stored;
   for (const auto& path : o.roadmaps) {

@@ -9,6 +9,7 @@
 
 #include "rsec/io/errors.h"
 #include "rsec/io/mesh_loader.h"
+#include "rsec/io/read_file.h"
 
 namespace rsec {
 
@@ -20,15 +21,6 @@ std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
   if (b == std::string::npos) return {};
   return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-
-std::string readFile(const std::string& path) {
-  if (!fs::is_regular_file(path)) throw InputError(path, "", fs::exists(path) ? "not a regular file" : "file not found");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // The keys of [problem]; other sections are skipped. A repeated key or a
@@ -167,12 +159,15 @@ ScenarioMeshes loadScenarioMeshes(const ScenarioFile& f) {
 
 Scenario loadScenario(const std::string& name_or_path, EndpointCheck check) {
   const ScenarioFile f = parseScenarioFile(resolveScenarioPath(name_or_path));
-  const auto [robot, world] = loadScenarioMeshes(f);
+  return scenarioOf(f, loadScenarioMeshes(f), check);
+}
+
+Scenario scenarioOf(const ScenarioFile& f, const ScenarioMeshes& meshes, EndpointCheck check) {
   Scenario s{f.name,
              f.path,
              fnv1a(readFile(f.world_mesh), fnv1a(readFile(f.robot_mesh), fnv1a(readFile(f.path), 0xcbf29ce484222325ULL))),
              SE3Space(f.volume),
-             std::make_unique<CollisionWorld>(robot, world, f.volume),
+             std::make_unique<CollisionWorld>(meshes.robot, meshes.world, f.volume),
              f.start,
              f.goal};
   if (check == EndpointCheck::Require) {

@@ -141,6 +141,20 @@ TEST_F(Cli, CorruptRoadmapIsAClearError) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("out.h5")));
 }
 
+// rsec view names the three.js file it cannot read, and writes no page.
+TEST_F(Cli, ViewWithoutThreeJsIsAClearError) {
+  const std::string prm = dir.file("easy.h5"), page = dir.file("view.html");
+  ASSERT_EQ(rsec("generate -s easy -n 50 -q -o " + prm).code, 0);
+  const Result missing = rsec("view -s easy " + prm + " --three-js " + dir.file("none.js") + " -o " + page);
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_TRUE(contains(missing.output, "none.js: three.js not found")) << missing.output;
+  std::filesystem::create_directory(dir.file("js"));
+  const Result directory = rsec("view -s easy " + prm + " --three-js " + dir.file("js") + " -o " + page);
+  EXPECT_EQ(directory.code, 2);
+  EXPECT_TRUE(contains(directory.output, "not a regular file")) << directory.output;
+  EXPECT_FALSE(std::filesystem::exists(page));
+}
+
 TEST_F(Cli, OutputsNeverReplaceInputsDirectoriesOrDevices) {
   const std::string prm = dir.file("easy.h5");
   ASSERT_EQ(rsec("generate -s easy -n 100 -q -o " + prm).code, 0);

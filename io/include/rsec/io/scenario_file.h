@@ -37,5 +37,7 @@ enum class EndpointCheck { Require, Skip };
 // Loads meshes and builds the collision world; with Require, a start or goal
 // that is invalid is an InputError.
 Scenario loadScenario(const std::string& name_or_path, EndpointCheck check = EndpointCheck::Require);
+// The same from a parsed file and its loaded meshes (for a caller that needs the meshes too).
+Scenario scenarioOf(const ScenarioFile& f, const ScenarioMeshes& meshes, EndpointCheck check = EndpointCheck::Require);
 
 }  // namespace rsec
