@@ -11,7 +11,9 @@
 #include "rsec/core/settings_error.h"
 #include "rsec/io/roadmap_h5.h"
 #include "rsec/io/ompl_files.h"
+#include "rsec/io/errors.h"
 #include "rsec/io/scenario_file.h"
+#include "rsec/parallel/tbb_executor.h"
 
 namespace rsec::app {
 
@@ -20,7 +22,23 @@ namespace {
 struct ImportOptions {
   std::optional<std::string> ompl, graphml;
   std::string scenario, output;
+  bool drop_invalid = false;
 };
+
+// Refuses the file for its first defect (naming it and how many there are),
+// or, with --drop-invalid, leaves them out.
+Roadmap screened(const std::string& source, const Roadmap& g, const RoadmapDefects& d, bool drop) {
+  if (d.empty() || drop) return d.empty() ? g : withoutDefects(g, d);
+  const auto first = [&](const auto& list, const std::string& what) {
+    throw InputError(source, "", what + " (" + std::to_string(list.size()) + " such; --drop-invalid leaves them out)");
+  };
+  if (!d.out_of_bounds.empty())
+    first(d.out_of_bounds, "vertex " + std::to_string(d.out_of_bounds[0]) + " lies outside the scenario's bounds");
+  if (!d.in_collision.empty()) first(d.in_collision, "vertex " + std::to_string(d.in_collision[0]) + " is in collision");
+  const auto [u, v] = d.blocked_edges[0];
+  first(d.blocked_edges, "the motion of edge (" + std::to_string(u) + ", " + std::to_string(v) + ") is in collision");
+  return g;
+}
 
 int importRoadmap(const ImportOptions& o) {
   if (o.ompl.has_value() == o.graphml.has_value()) throw SettingsError("import: give either --ompl FILE or --graphml FILE");
@@ -28,19 +46,28 @@ int importRoadmap(const ImportOptions& o) {
   checkOutputs({o.output}, {source});
   const Scenario scenario = loadScenario(o.scenario);
   const ImportedRoadmap in = o.ompl ? importPlannerData(source, scenario) : importGraphML(source, scenario);
+  const RoadmapDefects defects = findDefects(scenario, in.roadmap, TbbExecutor());
+  const Roadmap g = screened(source, in.roadmap, defects, o.drop_invalid);
   const nlohmann::json params = {{"source", std::filesystem::absolute(source).string()},
                                  {"source_format", o.ompl ? "ompl-planner-data-storage" : "ompl-graphml"},
                                  {"archive_vertices", in.archive_vertices},
                                  {"archive_edges", in.archive_edges},
                                  {"weights", "recomputed with rsec's SE(3) metric"},
-                                 {"weights_changed", in.weights_changed}};
-  saveRoadmap(o.output, in.roadmap, roadmapInfo(o.scenario, scenario, "ompl_import", params.dump(), 0));
-  const auto sum = summarize(in.roadmap);
+                                 {"weights_changed", in.weights_changed},
+                                 {"dropped_vertices", in.roadmap.vertexCount() - g.vertexCount()},
+                                 {"dropped_edges", in.roadmap.edgeCount() - g.edgeCount()}};
+  saveRoadmap(o.output, g, roadmapInfo(o.scenario, scenario, "ompl_import", params.dump(), 0));
+  const auto sum = summarize(g);
   std::printf("imported %s: %zu vertices, %zu edges (%zu directed edges in the file), average degree %.1f; "
-              "weights recomputed with rsec's metric (%zu differed from the stored ones) -> %s\n"
-              "  its states and motions are as OMPL %s them: `rsec roadmap check %s` re-validates them\n",
+              "weights recomputed with rsec's metric (%zu differed from the stored ones); every vertex and motion "
+              "valid%s -> %s\n",
               source.c_str(), sum.vertices, sum.edges, in.archive_edges, sum.average_degree, in.weights_changed,
-              o.output.c_str(), o.ompl ? "stored" : "printed (6 significant digits)", o.output.c_str());
+              defects.empty() ? ""
+                              : (" after dropping " + std::to_string(defects.out_of_bounds.size()) + " vertices out of bounds, " +
+                                 std::to_string(defects.in_collision.size()) + " in collision and " +
+                                 std::to_string(defects.blocked_edges.size()) + " blocked edges")
+                                    .c_str(),
+              o.output.c_str());
   return 0;
 }
 
@@ -78,13 +105,19 @@ void addInteropCommands(CLI::App& app, Run& run) {
   auto in = std::make_shared<ImportOptions>();
   auto* imp = app.add_subcommand(
       "import", "Read a roadmap that OMPL saved (PlannerDataStorage: OMPL's PRM family, MoveIt; or printGraphML) for "
-                "an SE(3) problem into rsec's HDF5 format; weights are recomputed with rsec's metric");
+                "an SE(3) problem into rsec's HDF5 format. The file is read by a strict parser (every count and length "
+                "checked against the file before use); weights are recomputed with rsec's metric; every vertex and "
+                "motion is re-validated in the scenario");
   auto* ompl = imp->add_option("--ompl", in->ompl, "PlannerDataStorage archive written by OMPL 1.5");
   imp->add_option("--graphml", in->graphml, "GraphML written by OMPL's PlannerData::printGraphML (states to 6 digits)")
       ->excludes(ompl);
   imp->add_option("--scenario,-s", in->scenario, "Scenario the roadmap was built for (built-in name or .cfg)")
       ->required();
   imp->add_option("--output,-o", in->output, "Output roadmap file (.h5)")->required();
+  imp->add_flag("--drop-invalid", in->drop_invalid,
+                "Leave out vertices outside the scenario's bounds or in collision (with their edges) and edges whose "
+                "motion is in collision. Without it such a file is refused (exit 2), so that what is written always "
+                "passes `rsec roadmap check`");
   imp->callback([&run, in] { run = [in] { return importRoadmap(*in); }; });
 
   auto ex = std::make_shared<ExportOptions>();

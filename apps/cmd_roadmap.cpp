@@ -22,10 +22,10 @@ struct Options {
 };
 
 // The drift bound a sparsified roadmap promises, from its recorded parameters.
-std::optional<double> recordedDrift(const StoredRoadmap& stored, const Scenario& s) {
-  const auto params = nlohmann::json::parse(stored.info.parameters, nullptr, false);
-  if (!contractsVertices(stored.info.generator) || !params.is_object() || !params.contains("drift")) return std::nullopt;
-  return params["drift"].get<double>() * s.workspaceDiagonal();
+std::optional<double> recordedDrift(const StoredRoadmap& stored, const std::string& path, const Scenario& s) {
+  if (!contractsVertices(stored.info.generator)) return std::nullopt;
+  const auto drift = recordedNumber(stored, path, "drift");
+  return drift ? std::optional(*drift * s.workspaceDiagonal()) : std::nullopt;
 }
 
 int check(const Options& o) {
@@ -33,7 +33,7 @@ int check(const Options& o) {
   const Scenario scenario = scenarioOf(stored, o.file, o.scenario);
   const TbbExecutor executor;
   const auto problems = checkRoadmap(scenario, stored.roadmap, executor,
-                                     {!o.structure_only, recordedDrift(stored, scenario)});
+                                     {!o.structure_only, recordedDrift(stored, o.file, scenario)});
   for (const auto& p : problems) std::printf("%s: %s\n", o.file.c_str(), p.c_str());
   const auto sum = summarize(stored.roadmap);
   std::printf("%s %s: %zu vertices, %zu edges, %zu components, generator %s, %zu problems\n",
@@ -43,15 +43,16 @@ int check(const Options& o) {
 }
 
 // Compression against the roadmap it was made from, when the file records that one's size.
-std::string compressionText(const StoredRoadmap& stored) {
-  const auto c = recordedCompression(stored);
+std::string compressionText(const StoredRoadmap& stored, const std::string& path) {
+  const auto c = recordedCompression(stored, path);
   if (!c) return "unknown (the file does not record its input's size)";
+  const auto vertices = recordedNumber(stored, path, "input_vertices"), edges = recordedNumber(stored, path, "input_edges");
+  if (!vertices || !edges) return "1 (an original roadmap)";
   const auto params = nlohmann::json::parse(stored.info.parameters, nullptr, false);
-  if (!params.is_object() || !params.contains("input_vertices")) return "1 (an original roadmap)";
+  const auto input = params.value("input", nlohmann::json("?"));
   char text[256];
-  std::snprintf(text, sizeof text, "%.2f against its input (%s: %zu vertices, %zu edges)", *c,
-                params.value("input", std::string("?")).c_str(), params["input_vertices"].get<std::size_t>(),
-                params["input_edges"].get<std::size_t>());
+  std::snprintf(text, sizeof text, "%.2f against its input (%s: %.0f vertices, %.0f edges)", *c,
+                input.is_string() ? input.get<std::string>().c_str() : "?", *vertices, *edges);
   return text;
 }
 
@@ -64,7 +65,7 @@ int info(const Options& o) {
               stored.roadmap.originalCount());
   std::printf("  edges        %zu, average degree %.1f, %zu connected components\n", sum.edges, sum.average_degree,
               componentCount(stored.roadmap));
-  std::printf("  compression  %s\n", compressionText(stored).c_str());
+  std::printf("  compression  %s\n", compressionText(stored, o.file).c_str());
   std::printf("  generator    %s (rsec %s), seed %llu\n", stored.info.generator.c_str(), stored.info.rsec_version.c_str(),
               static_cast<unsigned long long>(stored.info.seed));
   std::printf("  parameters   %s\n", stored.info.parameters.c_str());

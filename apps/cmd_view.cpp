@@ -45,7 +45,7 @@ int view(const Options& o) {
   for (std::size_t i = 0; i < stored.size(); ++i) {
     const RoadmapQuerier querier(scenario, stored[i].roadmap, executor);
     shown.push_back({std::filesystem::path(o.roadmaps[i]).filename().string(), &stored[i].roadmap,
-                     recordedCompression(stored[i]), querier.pathStates({scenario.start, scenario.goal})});
+                     recordedCompression(stored[i], o.roadmaps[i]), querier.pathStates({scenario.start, scenario.goal})});
   }
   writeFileAtomically(o.output, viewPage(scenario, meshes.robot, meshes.world, shown, three_js));
   std::size_t answered = 0;

@@ -50,12 +50,18 @@ RoadmapSummary summarize(const Roadmap& g) {
   return {g.vertexCount(), g.edgeCount(), n > 0 ? 2.0 * static_cast<double>(g.edgeCount()) / n : 0.0};
 }
 
-std::optional<double> recordedCompression(const StoredRoadmap& stored) {
+std::optional<double> recordedNumber(const StoredRoadmap& stored, const std::string& path, const std::string& key) {
   const auto params = nlohmann::json::parse(stored.info.parameters, nullptr, false);
-  if (!params.is_object() || !params.contains("input_vertices") || !params.contains("input_edges"))
-    return isOriginalGenerator(stored.info.generator) ? std::optional(1.0) : std::nullopt;
-  const double input = SE3Space::kDof * params["input_vertices"].get<double>() + 3 * params["input_edges"].get<double>();
-  return input / roadmapSize(stored.roadmap);
+  if (!params.is_object() || !params.contains(key)) return std::nullopt;
+  const auto& value = params[key];
+  if (!value.is_number()) throw InputError(path, "attribute parameters: " + key, "is " + value.dump() + ", not a number");
+  return value.get<double>();
+}
+
+std::optional<double> recordedCompression(const StoredRoadmap& stored, const std::string& path) {
+  const auto vertices = recordedNumber(stored, path, "input_vertices"), edges = recordedNumber(stored, path, "input_edges");
+  if (!vertices || !edges) return isOriginalGenerator(stored.info.generator) ? std::optional(1.0) : std::nullopt;
+  return (SE3Space::kDof * *vertices + 3 * *edges) / roadmapSize(stored.roadmap);
 }
 
 }  // namespace rsec::app

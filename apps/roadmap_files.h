@@ -26,10 +26,15 @@ RoadmapInfo roadmapInfo(const std::string& scenario_as_given, const Scenario& sc
 Scenario scenarioOf(const StoredRoadmap& stored, const std::string& roadmap_path,
                     const std::optional<std::string>& override = std::nullopt);
 
+// The number the file's `parameters` attribute records under `key`; nothing
+// when it records none. An InputError naming the file (`path`), the attribute
+// and the key when the value is there but not a number.
+std::optional<double> recordedNumber(const StoredRoadmap& stored, const std::string& path, const std::string& key);
+
 // size(input) / size(this) from the sizes a sparsifier records of its input
 // (SPARS2 too, though it makes its own vertices); else 1 for an original
 // roadmap, nothing for any other.
-std::optional<double> recordedCompression(const StoredRoadmap& stored);
+std::optional<double> recordedCompression(const StoredRoadmap& stored, const std::string& path);
 
 struct RoadmapSummary {
   std::size_t vertices, edges;

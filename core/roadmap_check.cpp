@@ -3,6 +3,7 @@
 #include <cmath>
 #include <algorithm>
 #include <numeric>
+#include <limits>
 #include <optional>
 
 #include "rsec/core/local_planner.h"
@@ -49,20 +50,59 @@ void perVertex(const std::vector<VertexId>& ids, const Executor& ex, std::vector
 
 }  // namespace
 
+RoadmapDefects findDefects(const Scenario& scenario, const Roadmap& g, const Executor& executor) {
+  enum Verdict : char { kValid, kOutOfBounds, kInCollision };
+  std::vector<char> verdict(g.idBound(), kValid);
+  const auto ids = g.vertexIds();
+  executor.forEach(ids.size(), [&](std::size_t i) {
+    const State& s = g.state(ids[i]);
+    verdict[ids[i]] = !scenario.space.inBounds(s) ? kOutOfBounds : !scenario.world->isValid(s) ? kInCollision : kValid;
+  });
+  const LocalPlanner planner(scenario.space, *scenario.world);
+  std::vector<std::vector<VertexId>> blocked(ids.size());
+  executor.forEach(ids.size(), [&](std::size_t i) {
+    const VertexId u = ids[i];
+    if (verdict[u] != kValid) return;
+    for (const auto& n : g.neighbors(u))
+      if (u < n.id && verdict[n.id] == kValid && !planner.motionValid(g.state(u), g.state(n.id))) blocked[i].push_back(n.id);
+  });
+  RoadmapDefects d;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (verdict[ids[i]] == kOutOfBounds) d.out_of_bounds.push_back(ids[i]);
+    if (verdict[ids[i]] == kInCollision) d.in_collision.push_back(ids[i]);
+    for (VertexId v : blocked[i]) d.blocked_edges.emplace_back(ids[i], v);
+  }
+  return d;
+}
+
+Roadmap withoutDefects(const Roadmap& g, const RoadmapDefects& defects) {
+  constexpr VertexId kDropped = std::numeric_limits<VertexId>::max();
+  std::vector<VertexId> renumbered(g.idBound(), kDropped);
+  std::vector<bool> drop(g.idBound(), false);
+  for (const auto* list : {&defects.out_of_bounds, &defects.in_collision})
+    for (VertexId v : *list) drop[v] = true;
+  Roadmap out;
+  for (VertexId v : g.vertexIds())
+    if (!drop[v]) renumbered[v] = out.addVertex(g.state(v));
+  g.forEachEdge([&](VertexId u, VertexId v, double) {
+    if (renumbered[u] != kDropped && renumbered[v] != kDropped &&
+        !std::ranges::binary_search(defects.blocked_edges, std::pair(u, v)))
+      out.addEdge(renumbered[u], renumbered[v]);
+  });
+  return out;
+}
+
 std::vector<std::string> checkRoadmap(const Scenario& scenario, const Roadmap& g, const Executor& executor,
                                       const RoadmapCheckOptions& options) {
   std::vector<std::string> problems;
   structure(g, problems);
   const auto ids = g.vertexIds();
   if (options.geometry) {
-    const LocalPlanner planner(scenario.space, *scenario.world);
-    perVertex(ids, executor, problems, [&](VertexId v) -> std::string {
-      if (!scenario.world->isValid(g.state(v))) return "vertex " + std::to_string(v) + ": invalid state";
-      for (const auto& n : g.neighbors(v))
-        if (v < n.id && !planner.motionValid(g.state(v), g.state(n.id)))
-          return "edge (" + std::to_string(v) + ", " + std::to_string(n.id) + "): motion in collision";
-      return {};
-    });
+    const RoadmapDefects d = findDefects(scenario, g, executor);
+    for (VertexId v : d.out_of_bounds) problems.push_back("vertex " + std::to_string(v) + ": outside the scenario's bounds");
+    for (VertexId v : d.in_collision) problems.push_back("vertex " + std::to_string(v) + ": invalid state");
+    for (const auto& [u, v] : d.blocked_edges)
+      problems.push_back("edge (" + std::to_string(u) + ", " + std::to_string(v) + "): motion in collision");
   }
   if (options.drift_bound) {
     perVertex(ids, executor, problems, [&](VertexId v) -> std::string {

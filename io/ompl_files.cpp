@@ -2,113 +2,26 @@
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerDataStorage.h>
-#include <ompl/util/Console.h>
 
 #include <algorithm>
-#include <boost/archive/binary_iarchive.hpp>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/graphml.hpp>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "rsec/core/ompl_bridge.h"
 #include "rsec/io/atomic_file.h"
 #include "rsec/io/errors.h"
+#include "rsec/io/planner_data_archive.h"
+#include "rsec/io/read_file.h"
 
 namespace rsec {
 
 namespace ob = ompl::base;
 
 namespace {
-
-// OMPL reports a failed load through its log, not to the caller: collect the
-// errors while loading, and keep its other messages quiet.
-class CapturedOmplErrors : public ompl::msg::OutputHandler {
- public:
-  CapturedOmplErrors() : previous_(ompl::msg::getOutputHandler()) { ompl::msg::useOutputHandler(this); }
-  ~CapturedOmplErrors() override { ompl::msg::useOutputHandler(previous_); }
-  CapturedOmplErrors(const CapturedOmplErrors&) = delete;
-  CapturedOmplErrors& operator=(const CapturedOmplErrors&) = delete;
-  void log(const std::string& text, ompl::msg::LogLevel level, const char*, int) override {
-    if (level >= ompl::msg::LOG_ERROR && first_.empty()) first_ = text;
-  }
-  const std::string& first() const { return first_; }
-
- private:
-  ompl::msg::OutputHandler* previous_;
-  std::string first_;
-};
-
-// Reads the whole archive once before OMPL does, so that OMPL's own load
-// never meets a bad one: Boost would try to read as many vertices as a
-// corrupt count says, and PlannerDataStorage::loadVertices leaks the states
-// it has allocated when the archive ends early.
-class CheckedStorage : public ob::PlannerDataStorage {
- public:
-  void check(const std::string& path, const ob::StateSpace& space) const {
-    std::ifstream in(path, std::ios::binary);
-    // Boost's binary archives open with their signature: the length 22 (a
-    // 64-bit little-endian size), then "serialization::archive".
-    static constexpr char kBoostSignature[] = "\x16\0\0\0\0\0\0\0serialization::archive";
-    char start[sizeof kBoostSignature - 1] = {};
-    if (!in.read(start, sizeof start) || !std::equal(start, start + sizeof start, kBoostSignature))
-      throw InputError(path, "", "not an OMPL PlannerData archive (not a Boost binary archive)");
-    in.seekg(0);
-    const char* part = "header";
-    try {
-      boost::archive::binary_iarchive ia(in);
-      Header h;
-      ia >> h;
-      checkHeader(path, h, space);
-      part = "vertices";
-      for (std::size_t i = 0; i < h.vertex_count; ++i) {
-        OwnedVertex v;
-        ia >> v;
-        if (v.state_.size() != space.getSerializationLength())
-          throw InputError(path, "vertex " + std::to_string(i), "its state is not an SE(3) state's size");
-      }
-      part = "edges";
-      for (std::size_t i = 0; i < h.edge_count; ++i) {
-        OwnedEdge e;
-        ia >> e;
-        if (e.endpoints_.first >= h.vertex_count || e.endpoints_.second >= h.vertex_count)
-          throw InputError(path, "edge " + std::to_string(i), "an end is not a vertex");
-      }
-    } catch (const InputError&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw InputError(path, part, std::string("unreadable (") + e.what() + ")");
-    }
-  }
-
- private:
-  static constexpr std::uint_fast32_t kMarker = 0x5044414D;  // OMPL_PLANNER_DATA_ARCHIVE_MARKER ("PDAM")
-
-  // The archive's records, owning what Boost allocates for them even when a
-  // read fails half-way.
-  struct OwnedVertex : PlannerDataVertexData {
-    OwnedVertex() { v_ = nullptr; }
-    ~OwnedVertex() { delete v_; }
-  };
-  struct OwnedEdge : PlannerDataEdgeData {
-    OwnedEdge() { e_ = nullptr; }
-    ~OwnedEdge() { delete e_; }
-  };
-
-  static void checkHeader(const std::string& path, const Header& h, const ob::StateSpace& space) {
-    if (h.marker != kMarker) throw InputError(path, "header", "not an OMPL PlannerData archive (no marker)");
-    std::vector<int> signature;
-    space.computeSignature(signature);
-    if (h.signature != signature)
-      throw InputError(path, "header", "state space is not SE(3) (its signature differs from the scenario's space)");
-    // A vertex holds at least its serialized state, an edge its two ends and weight.
-    const auto size = std::filesystem::file_size(path);
-    if (h.vertex_count > size / space.getSerializationLength() || h.edge_count > size / 16)
-      throw InputError(path, "header", "claims " + std::to_string(h.vertex_count) + " vertices and " +
-                                           std::to_string(h.edge_count) + " edges, more than the file can hold");
-  }
-};
 
 // `tolerance`: how far from 1 the quaternion's norm may be before it is normalised.
 State checkedState(State out, const std::string& path, std::size_t index, double tolerance) {
@@ -129,34 +42,28 @@ void addImportedEdge(ImportedRoadmap& out, const Scenario& s, VertexId u, Vertex
 
 }  // namespace
 
-ImportedRoadmap importPlannerData(const std::string& path, const Scenario& s) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path, "", "no such file");
-  const auto si = ompl_bridge::omplSpaceFor(s);
-  CheckedStorage storage;
-  storage.check(path, *si->getStateSpace());
-  ob::PlannerData pd(si);
-  {
-    const CapturedOmplErrors errors;
-    storage.load(path.c_str(), pd);
-    if (!errors.first().empty()) throw InputError(path, "", "OMPL cannot load it: " + errors.first());
-  }
+ImportedRoadmap importPlannerDataImage(const std::string& name, std::span<const std::byte> bytes, const Scenario& s) {
+  const auto space = ompl_bridge::omplSpace(s.space.bounds());
+  ArchiveSpace expected{{}, space->getSerializationLength()};
+  space->computeSignature(expected.signature);
+  const PlannerDataArchive archive = parsePlannerDataArchive(name, bytes, expected);
   ImportedRoadmap out;
-  out.archive_vertices = pd.numVertices();
-  out.archive_edges = pd.numEdges();
+  out.archive_vertices = archive.vertexCount();
+  out.archive_edges = archive.edges.size();
+  const std::unique_ptr<ob::State, std::function<void(ob::State*)>> state(space->allocState(),
+                                                                          [&](ob::State* x) { space->freeState(x); });
   // OMPL keeps SO(3) states normalised to its own rounding.
-  for (unsigned i = 0; i < pd.numVertices(); ++i)
-    out.roadmap.addVertex(checkedState(ompl_bridge::fromOmpl(pd.getVertex(i).getState()), path, i, 1e-6));
-  std::vector<unsigned> targets;
-  for (unsigned u = 0; u < pd.numVertices(); ++u) {
-    targets.clear();
-    pd.getEdges(u, targets);
-    for (unsigned v : targets) {
-      ob::Cost stored;
-      pd.getEdgeWeight(u, v, &stored);
-      addImportedEdge(out, s, u, v, stored.value(), 1e-9);
-    }
+  for (std::size_t i = 0; i < archive.vertexCount(); ++i) {
+    space->deserialize(state.get(), archive.state(i).data());
+    out.roadmap.addVertex(checkedState(ompl_bridge::fromOmpl(state.get()), name, i, 1e-6));
   }
+  for (const auto& e : archive.edges) addImportedEdge(out, s, e.from, e.to, e.weight, 1e-9);
   return out;
+}
+
+ImportedRoadmap importPlannerData(const std::string& path, const Scenario& s) {
+  const std::string bytes = readFile(path);
+  return importPlannerDataImage(path, std::as_bytes(std::span(bytes)), s);
 }
 
 namespace {
@@ -168,6 +75,40 @@ struct GraphMLEdge {
   double weight = 0;
 };
 using GraphMLGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, GraphMLNode, GraphMLEdge>;
+
+// Boost's XML parser recurses per element and expands what a DTD declares,
+// so the text is scanned first: no DTD, a depth that GraphML needs (OMPL's
+// is 3 deep), every tag closed. Returns the number of <node> elements, which
+// must be the number of vertices Boost makes (a repeated id, or an edge to an
+// undeclared node, would make another).
+std::size_t xmlNodeElements(const std::string& name, std::string_view text) {
+  constexpr std::size_t kMaxDepth = 16;
+  const auto skipPast = [&](std::size_t at, std::string_view end, const char* what) {
+    const std::size_t found = text.find(end, at);
+    if (found == std::string_view::npos) throw InputError(name, "offset " + std::to_string(at), std::string("not GraphML: unterminated ") + what);
+    return found + end.size();
+  };
+  std::size_t depth = 0, nodes = 0;
+  for (std::size_t at = text.find('<'); at != std::string_view::npos; at = text.find('<', at)) {
+    const std::string_view rest = text.substr(at);
+    if (rest.starts_with("<!--")) at = skipPast(at, "-->", "comment");
+    else if (rest.starts_with("<![CDATA[")) at = skipPast(at, "]]>", "CDATA section");
+    else if (rest.starts_with("<?")) at = skipPast(at, "?>", "processing instruction");
+    else if (rest.starts_with("<!"))
+      throw InputError(name, "offset " + std::to_string(at),
+                       "a document type declaration or entity: OMPL's GraphML has none, and rsec does not read them");
+    else {
+      const std::size_t close = skipPast(at, ">", "tag");
+      if (rest.starts_with("</")) depth -= depth > 0;
+      else if (text[close - 2] != '/' && ++depth > kMaxDepth)
+        throw InputError(name, "offset " + std::to_string(at), "elements nested deeper than " + std::to_string(kMaxDepth));
+      if (rest.starts_with("<node") && rest.size() > 5 && (std::isspace(static_cast<unsigned char>(rest[5])) || rest[5] == '>' || rest[5] == '/'))
+        ++nodes;
+      at = close;
+    }
+  }
+  return nodes;
+}
 
 State parseCoords(const std::string& text, const std::string& path, std::size_t index) {
   std::array<double, 7> x{};
@@ -189,9 +130,9 @@ State parseCoords(const std::string& text, const std::string& path, std::size_t 
 
 }  // namespace
 
-ImportedRoadmap importGraphML(const std::string& path, const Scenario& s) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path, "", "no such file");
-  std::ifstream in(path);
+ImportedRoadmap importGraphMLImage(const std::string& name, std::string_view text, const Scenario& s) {
+  const std::size_t declared = xmlNodeElements(name, text);
+  std::istringstream in{std::string(text)};
   GraphMLGraph g;
   boost::dynamic_properties dp(boost::ignore_other_properties);
   dp.property("coords", boost::get(&GraphMLNode::coords, g));
@@ -199,16 +140,23 @@ ImportedRoadmap importGraphML(const std::string& path, const Scenario& s) {
   try {
     boost::read_graphml(in, g, dp);
   } catch (const std::exception& e) {
-    throw InputError(path, "", std::string("not GraphML as OMPL's printGraphML writes it: ") + e.what());
+    throw InputError(name, "", std::string("not GraphML as OMPL's printGraphML writes it: ") + e.what());
   }
   ImportedRoadmap out;
   out.archive_vertices = boost::num_vertices(g);
   out.archive_edges = boost::num_edges(g);
-  for (std::size_t v = 0; v < out.archive_vertices; ++v) out.roadmap.addVertex(parseCoords(g[v].coords, path, v));
+  if (out.archive_vertices != declared)
+    throw InputError(name, "", std::to_string(declared) + " <node> elements make " + std::to_string(out.archive_vertices) +
+                                   " vertices: repeated node ids, or edges to undeclared nodes");
+  for (std::size_t v = 0; v < out.archive_vertices; ++v) out.roadmap.addVertex(parseCoords(g[v].coords, name, v));
   for (const auto e : boost::make_iterator_range(boost::edges(g)))
     addImportedEdge(out, s, static_cast<VertexId>(boost::source(e, g)), static_cast<VertexId>(boost::target(e, g)),
                     g[e].weight, 1e-4);
   return out;
+}
+
+ImportedRoadmap importGraphML(const std::string& path, const Scenario& s) {
+  return importGraphMLImage(path, readFile(path), s);
 }
 
 namespace {

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Runs one libFuzzer target for SECONDS: scripts/fuzz.sh scenario|roadmap SECONDS
+# Runs one libFuzzer target for SECONDS: scripts/fuzz.sh TARGET SECONDS, with
+# TARGET scenario (.cfg and meshes), roadmap (HDF5 roadmaps), archive (OMPL
+# PlannerDataStorage import) or graphml (GraphML import).
 # Builds it first (clang, ASan + UBSan) in build-fuzz/. Starts from the
 # committed corpus (tests/fuzz/corpus/TARGET) and fails on any crash, leak,
 # input slower than 5 s or using more than 2 GB (assimp's own leak on
@@ -9,9 +11,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-target=${1:?usage: scripts/fuzz.sh scenario|roadmap SECONDS}
-seconds=${2:?usage: scripts/fuzz.sh scenario|roadmap SECONDS}
-case "$target" in scenario|roadmap) ;; *) echo "fuzz.sh: unknown target '$target' (scenario, roadmap)" >&2; exit 2 ;; esac
+usage="usage: scripts/fuzz.sh scenario|roadmap|archive|graphml SECONDS"
+target=${1:?$usage}
+seconds=${2:?$usage}
+case "$target" in scenario|roadmap|archive|graphml) ;; *) echo "fuzz.sh: unknown target '$target' ($usage)" >&2; exit 2 ;; esac
 
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DRSEC_MPI=OFF \
   -DRSEC_FUZZ=ON >/dev/null

@@ -170,7 +170,7 @@ TEST(OmplInterop, ImportRefusesWhatIsNotAnSe3PlannerDataArchive) {
             std::string::npos);
   EXPECT_NE(rsec::test::inputErrorOf([&] { rsec::importPlannerData(dir.file("empty.ompl"), s); }).find("empty.ompl"),
             std::string::npos);
-  EXPECT_NE(rsec::test::inputErrorOf([&] { rsec::importPlannerData(dir.file("missing.ompl"), s); }).find("no such file"),
+  EXPECT_NE(rsec::test::inputErrorOf([&] { rsec::importPlannerData(dir.file("missing.ompl"), s); }).find("file not found"),
             std::string::npos);
   // An SE(2) roadmap, as OMPL writes it.
   auto se2 = std::make_shared<ob::SE2StateSpace>();

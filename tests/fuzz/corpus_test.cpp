@@ -1,6 +1,6 @@
 // Every committed fuzz input (seeds, and each input that once crashed or
-// hung) read once, in the ordinary test build: a regression test of both
-// fuzz targets.
+// hung) read once, in the ordinary test build: a regression test of every
+// fuzz target.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -36,6 +36,11 @@ TEST(FuzzCorpus, ScenarioInputsAllReadOrFailCleanly) {
 }
 TEST(FuzzCorpus, RoadmapRecordsAllReadOrFailCleanly) { EXPECT_EQ(replay("roadmap", roadmapInput), kGood); }
 TEST(FuzzCorpus, RoadmapFilesAllReadOrFailCleanly) { EXPECT_EQ(replay("roadmap-files", roadmapImageInput), kGood); }
+
+// The importers' seeds (make_import_seeds) import, but for the cut ones.
+const std::set<std::string> kImported{"prmstar", "rsec-export", "two-components", "empty"};
+TEST(FuzzCorpus, ArchivesAllImportOrFailCleanly) { EXPECT_EQ(replay("archive", archiveInput), kImported); }
+TEST(FuzzCorpus, GraphmlAllImportsOrFailsCleanly) { EXPECT_EQ(replay("graphml", graphmlInput), kImported); }
 
 }  // namespace
 }  // namespace rsec::fuzz

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <array>
 #include <cstring>
 
@@ -12,7 +14,10 @@
 #include <span>
 #include <string>
 
+#include "rsec/core/executor.h"
+#include "rsec/core/roadmap_check.h"
 #include "rsec/io/errors.h"
+#include "rsec/io/ompl_files.h"
 #include "rsec/io/roadmap_h5.h"
 #include "rsec/io/scenario_file.h"
 
@@ -247,6 +252,48 @@ std::string recordsOfRoadmapFile(const std::string& path) {
   }
   H5Fclose(file);
   return out;
+}
+
+namespace {
+
+// Imports with `import`; whatever it accepts must survive rsec's own reader
+// and roadmap check, as `rsec import` promises.
+template <typename Import>
+bool importInput(Import import) {
+  static const Scenario scenario = loadScenario("easy");
+  ImportedRoadmap in;
+  try {
+    in = import(scenario);
+  } catch (const InputError&) {
+    return false;
+  }
+  const SerialExecutor serial;
+  const Roadmap g = withoutDefects(in.roadmap, findDefects(scenario, in.roadmap, serial));
+  const std::string out = (sandbox() / "imported.h5").string();
+  saveRoadmap(out, g, {"easy", scenario.hash, "ompl_import", "{}", 0, rsecVersion(), ""});
+  std::vector<std::string> problems;
+  try {
+    problems = checkRoadmap(scenario, loadRoadmap(out).roadmap, serial);
+  } catch (const InputError& e) {
+    problems = {e.what()};
+  }
+  if (problems.empty()) return true;
+  std::fprintf(stderr, "an imported roadmap that rsec refuses: %s\n", problems.front().c_str());
+  std::abort();
+}
+
+}  // namespace
+
+bool archiveInput(const std::uint8_t* data, std::size_t size) {
+  return importInput([&](const Scenario& s) {
+    return importPlannerDataImage("fuzz.ompl", std::as_bytes(std::span(data, size)), s);
+  });
+}
+
+bool graphmlInput(const std::uint8_t* data, std::size_t size) {
+  return importInput([&](const Scenario& s) {
+    return importGraphMLImage("fuzz.graphml", std::string_view(reinterpret_cast<const char*>(data), size), s);
+  });
 }
 
 }  // namespace rsec::fuzz

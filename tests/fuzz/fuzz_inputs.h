@@ -31,4 +31,11 @@ std::string recordsOfRoadmapFile(const std::string& file);
 // (the corpus regression test replays committed .h5 files through it).
 bool roadmapImageInput(const std::uint8_t* data, std::size_t size);
 
+// An OMPL PlannerDataStorage archive, and a GraphML text, imported for the
+// built-in easy scenario as `rsec import --drop-invalid` does. What an
+// import accepts is stored, read back by rsec's reader and checked: a
+// refusal there, or a problem `rsec roadmap check` would report, aborts.
+bool archiveInput(const std::uint8_t* data, std::size_t size);
+bool graphmlInput(const std::uint8_t* data, std::size_t size);
+
 }  // namespace rsec::fuzz

@@ -15,9 +15,26 @@ struct RoadmapCheckOptions {
   std::optional<double> drift_bound; // absolute; check every vertex against its ancestors
 };
 
+// The vertices and edges of a roadmap that break the scenario's geometry:
+// vertices outside its bounds or in collision, and edges between valid
+// vertices whose motion the local planner refuses. Found in parallel; each
+// list in increasing order.
+struct RoadmapDefects {
+  std::vector<VertexId> out_of_bounds, in_collision;
+  std::vector<std::pair<VertexId, VertexId>> blocked_edges;  // (u, v), u < v
+  bool empty() const { return out_of_bounds.empty() && in_collision.empty() && blocked_edges.empty(); }
+};
+RoadmapDefects findDefects(const Scenario& scenario, const Roadmap& g, const Executor& executor);
+
+// An original roadmap (each vertex its own ancestor, as an import makes)
+// without its defects: the defective vertices with their edges, and the
+// blocked edges. The vertices that stay are renumbered in order.
+Roadmap withoutDefects(const Roadmap& g, const RoadmapDefects& defects);
+
 // Problems found, one line each (empty: all good): self-loops, duplicate or
 // one-sided edges, weights that differ from distances, ancestors that are not
-// a partition of the originals, invalid vertices, blocked edges, drift.
+// a partition of the originals, vertices out of bounds or invalid, blocked
+// edges, drift.
 std::vector<std::string> checkRoadmap(const Scenario& scenario, const Roadmap& g, const Executor& executor,
                                       const RoadmapCheckOptions& options = {});
 
