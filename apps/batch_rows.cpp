@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <set>
 
 #include "rsec/core/settings_error.h"
 #include "rsec/io/errors.h"
+#include "rsec/io/read_file.h"
 #include "sparsifiers.h"
 
 namespace rsec::app {
@@ -101,9 +101,7 @@ JobResult flatten(const Fields& j) {
 }  // namespace
 
 std::pair<nlohmann::json, JobResult> readJobFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open job file");
-  json j = json::parse(in, nullptr, false);
+  json j = json::parse(readFile(path), nullptr, false);  // readFile refuses a FIFO or device
   if (j.is_discarded() || !j.is_object()) throw InputError(path, "", "not a JSON object (truncated?)");
   JobResult r = flatten(Fields(path, j));
   j.erase("lengths");  // per-query data stays in the job file

@@ -4,8 +4,12 @@
 #include <assimp/scene.h>
 
 #include <Eigen/Geometry>
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <algorithm>
+#include <charconv>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 
 #include "rsec/io/errors.h"
@@ -32,6 +36,39 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
   for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], transform, out);
 }
 
+// assimp may open other files than the mesh (a COLLADA file's external
+// references, an OBJ's material library): only the mesh itself is read, so
+// what a scenario loads is what its hash covers, and nothing else on the
+// machine is touched.
+class OnlyTheMesh : public Assimp::DefaultIOSystem {
+ public:
+  explicit OnlyTheMesh(std::filesystem::path mesh) : mesh_(std::filesystem::absolute(mesh).lexically_normal()) {}
+  bool Exists(const char* file) const override { return allowed(file) && DefaultIOSystem::Exists(file); }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    return allowed(file) && std::string_view(mode).find_first_of("wa+") == std::string_view::npos
+               ? DefaultIOSystem::Open(file, mode)
+               : nullptr;
+  }
+
+ private:
+  bool allowed(const char* file) const { return std::filesystem::absolute(file).lexically_normal() == mesh_; }
+  std::filesystem::path mesh_;
+};
+
+// assimp holds about 15 times a mesh file's size while it loads (a binary
+// STL of 10^6 triangles, 50 MB, peaks at 750 MB), so larger files are
+// refused before it starts, unless RSEC_MAX_MESH_MB allows them.
+std::uintmax_t meshByteLimit() {
+  constexpr std::uintmax_t kDefaultMegabytes = 64;
+  const char* env = std::getenv("RSEC_MAX_MESH_MB");
+  std::uintmax_t mb = kDefaultMegabytes;
+  if (env && *env) {
+    const auto [end, ec] = std::from_chars(env, env + std::strlen(env), mb);
+    if (ec != std::errc{} || *end) throw InputError("RSEC_MAX_MESH_MB", "", "not a whole number of megabytes");
+  }
+  return mb << 20;
+}
+
 bool hasArea(const TriangleMesh& mesh) {
   return std::any_of(mesh.triangles.begin(), mesh.triangles.end(), [&](const auto& t) {
     const auto& v = mesh.vertices;
@@ -42,8 +79,15 @@ bool hasArea(const TriangleMesh& mesh) {
 }  // namespace
 
 TriangleMesh loadMesh(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path, "", "mesh file not found");
+  namespace fs = std::filesystem;
+  if (!fs::is_regular_file(path))
+    throw InputError(path, "", fs::exists(path) ? "not a regular file (a directory, FIFO or device)" : "mesh file not found");
+  if (const auto bytes = fs::file_size(path), limit = meshByteLimit(); bytes > limit)
+    throw InputError(path, "", "a mesh file of " + std::to_string(bytes >> 20) + " MB, beyond the limit of " +
+                                   std::to_string(limit >> 20) + " MB (loading needs about 15 times its size in "
+                                   "memory; RSEC_MAX_MESH_MB raises the limit)");
   Assimp::Importer importer;
+  importer.SetIOHandler(new OnlyTheMesh(path));  // the importer owns it
   // The flags OMPL.app's RigidBodyGeometry uses.
   const aiScene* scene = importer.ReadFile(path, aiProcess_GenNormals | aiProcess_Triangulate |
                                                      aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |

@@ -1,5 +1,12 @@
-// Meshes through assimp: node transforms are applied, as OMPL.app does.
+// Meshes through assimp: node transforms are applied, as OMPL.app does;
+// only the mesh file itself is read, and only when it is a regular file of a
+// size assimp can load in bounded memory.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "files.h"
 #include "rsec/io/errors.h"
@@ -57,6 +64,35 @@ TEST(MeshLoader, ObjFilesOfTheBuiltinScenariosLoad) {
 
 TEST(MeshLoader, MissingFileIsAnInputError) {
   EXPECT_THROW(loadMesh("/nonexistent/robot.dae"), InputError);
+}
+
+TEST(MeshLoader, DevicesFifosAndDirectoriesAreRefusedWithoutReadingThem) {
+  test::TempDir dir;
+  ASSERT_EQ(mkfifo(dir.file("fifo.obj").c_str(), 0600), 0);
+  for (const std::string& path : {std::string("/dev/zero"), dir.file("fifo.obj"), dir.file("")})
+    EXPECT_NE(test::inputErrorOf([&] { loadMesh(path); }).find("not a regular file"), std::string::npos) << path;
+}
+
+// An OBJ's material library may name any file: assimp opens none but the
+// mesh (a FIFO would block it forever, /etc/passwd would be read).
+TEST(MeshLoader, OnlyTheMeshFileItselfIsOpened) {
+  test::TempDir dir;
+  ASSERT_EQ(mkfifo(dir.file("blocks.mtl").c_str(), 0600), 0);
+  for (const std::string& lib : {std::string("blocks.mtl"), std::string("/etc/passwd")}) {
+    dir.write("tri.obj", "mtllib " + lib + "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n");
+    EXPECT_EQ(loadMesh(dir.file("tri.obj")).triangles.size(), 1u) << lib;
+  }
+}
+
+TEST(MeshLoader, AFileBeyondTheSizeLimitIsRefusedBeforeLoading) {
+  test::TempDir dir;
+  std::filesystem::resize_file((std::ofstream(dir.file("big.stl")), dir.file("big.stl")), 3u << 20);
+  setenv("RSEC_MAX_MESH_MB", "2", 1);
+  EXPECT_NE(test::inputErrorOf([&] { loadMesh(dir.file("big.stl")); }).find("3 MB, beyond the limit of 2 MB"),
+            std::string::npos);
+  setenv("RSEC_MAX_MESH_MB", "two", 1);
+  EXPECT_NE(test::inputErrorOf([&] { loadMesh(dir.file("big.stl")); }).find("RSEC_MAX_MESH_MB"), std::string::npos);
+  unsetenv("RSEC_MAX_MESH_MB");
 }
 
 }  // namespace
