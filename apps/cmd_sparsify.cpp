@@ -7,6 +7,7 @@
 #include "json_records.h"
 #include "roadmap_files.h"
 #include "sparsifiers.h"
+#include "rsec/io/atomic_file.h"
 #include "rsec/parallel/tbb_executor.h"
 
 namespace rsec::app {
@@ -15,12 +16,12 @@ namespace {
 
 struct Options {
   std::string input, output, method = "rsec";
-  std::optional<std::string> scenario;
+  std::optional<std::string> scenario, profile;
   MethodSettings m;
   std::optional<double> max_seconds;  // rsec's or spars2's time limit
   std::optional<std::size_t> relax;   // relaxed's unjoined neighbours (default 2)
   double stretch = 3.0;               // greedy_spanner's or spars2's
-  std::string point = "random", heuristic = "deg_sum", reinsert = "on";
+  std::string point = "random", heuristic = "deg_sum", reinsert = "paper";
   bool quiet = false;
 };
 
@@ -80,11 +81,11 @@ std::string described(const Options& o) {
 }
 
 int sparsify(Options o) {
-  checkOutputs({o.output}, {o.input});
+  checkOutputs(o.profile ? std::vector{o.output, *o.profile} : std::vector{o.output}, {o.input});
   o.m.method = parseMethod(o.method);
   o.m.rsec.point = parseContractionPoint(o.point);
   o.m.rsec.heuristic = parseEdgeOrder(o.heuristic);
-  o.m.rsec.reinsert = o.reinsert == "on";
+  o.m.rsec.reinsert = parseReinsertion(o.reinsert);
   o.m.rsec.max_seconds = o.m.spars2.max_seconds = o.max_seconds;
   o.m.spanner.stretch = o.m.spars2.stretch = o.stretch;
   o.m.spanner.seed = o.m.rsec.seed;
@@ -102,9 +103,13 @@ int sparsify(Options o) {
   ProgressPrinter progress(o.quiet);
   const auto before = summarize(stored.roadmap);
   const double size_before = roadmapSize(stored.roadmap);
-  const Sparsified s = sparsifyWith(o.m, scenario, std::move(stored.roadmap), executor, progress.fn());
+  AttemptProfile profile;
+  const Sparsified s = sparsifyWith(o.m, scenario, std::move(stored.roadmap), executor, progress.fn(),
+                                    o.profile ? [&](const Roadmap& g, const AttemptRecord& a) { profile.record(g, a); }
+                                              : AttemptObserver());
   progress.finish();
   saveSparse(o, stored.info, before, scenario, s);
+  if (o.profile) writeFileAtomically(*o.profile, toJson(profile, s.roadmap).dump(2) + "\n");
   const auto after = summarize(s.roadmap);
   std::printf("sparsified %s with %s: |V| %zu -> %zu, |E| %zu -> %zu, compression %.2f, %.2f s, threads %d -> %s\n",
               o.input.c_str(), described(o).c_str(), before.vertices, after.vertices, before.edges, after.edges,
@@ -161,9 +166,16 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
       ->capture_default_str()
       ->check(CLI::IsMember(contractionPointNames()));
   cmd->add_option("--reinsert", o->reinsert,
-                  "Retry a failed edge after a contraction changes its endpoints' neighbours")
+                  "When a failed edge is tried again. paper: whenever a contraction changes an end's neighbours (the "
+                  "paper's rule); changed: when the neighbour whose motion refused it is contracted away, and besides "
+                  "for --redraws retries with a new random point; off: never")
       ->capture_default_str()
-      ->check(CLI::IsMember({"on", "off"}));
+      ->check(CLI::IsMember(reinsertionNames()));
+  cmd->add_option("--redraws", o->m.rsec.redraws,
+                  "--reinsert changed: retries an edge gets while what refused it stands (each draws a new random "
+                  "point; none with --point midpoint or endpoint, whose retry could only fail again)")
+      ->check(wholeNumber())
+      ->capture_default_str();
   cmd->add_option("--seed", o->m.rsec.seed, "Seed of the random contraction points (rsec, hybrid), cluster sampling (spanner, hybrid) or OMPL's sampling (spars2)")
       ->check(wholeNumber())
       ->capture_default_str();
@@ -185,6 +197,10 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
                   "gives the same roadmap")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--target-compression", o->m.rsec.target_compression, "Stop once this compression factor is reached");
+  cmd->add_option("--profile", o->profile,
+                  "rsec, hybrid, relaxed: write where the attempts went as JSON here: attempts and contractions by try "
+                  "number; attempts, collision checks, distance queries and seconds by outcome (exact at --threads "
+                  "1); what changed before an edge that had failed was contracted");
   cmd->add_option("--max-seconds", o->max_seconds, "rsec, hybrid, spars2: stop after this many seconds");
   addCertificatesOption(*cmd, o->m.rsec.certificates);
   cmd->add_flag("--quiet,-q", o->quiet, "No progress output");

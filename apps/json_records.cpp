@@ -16,8 +16,9 @@ nlohmann::json toJson(const RsecSettings& s) {
                    {"drift", s.drift},
                    {"point", toString(s.point)},
                    {"heuristic", toString(s.heuristic)},
-                   {"reinsert", s.reinsert},
+                   {"reinsert", toString(s.reinsert)},
                    {"seed", s.seed}};
+  if (s.reinsert == Reinsertion::Changed) j["redraws"] = s.redraws;
   if (s.relax > 0) j["relax"] = s.relax, j["relax_stretch"] = s.relax_stretch;
   if (s.max_stretch) j["max_stretch"] = *s.max_stretch;
   if (s.target_compression) j["target_compression"] = *s.target_compression;
@@ -54,6 +55,26 @@ nlohmann::json toJson(const Comparison& c) {
           {"worst_query_share", c.worst_query_share}, {"common_answered", c.common_answered},
           {"compression", c.compression},           {"vertex_share", c.vertex_share},
           {"edge_share", c.edge_share}};
+}
+
+nlohmann::json toJson(const AttemptProfile& p, const Roadmap& g) {
+  nlohmann::json tries = nlohmann::json::array(), kinds = nlohmann::json::object(), changes = nlohmann::json::object();
+  for (const auto& [n, t] : p.byTry()) tries.push_back({{"tries_before", n}, {"attempts", t.attempts}, {"contracted", t.contracted}});
+  const auto never = p.neverContracted(g);
+  for (int o = 0; o < AttemptProfile::kOutcomes; ++o) {
+    const auto outcome = static_cast<AttemptProfile::Outcome>(o);
+    const auto& c = p.cost(outcome);
+    kinds[AttemptProfile::name(outcome)] = {{"attempts", c.attempts}, {"collision_checks", c.collision_checks},
+                                            {"distance_queries", c.distance_queries}, {"seconds", c.seconds},
+                                            {"edges_left_refused_so", never[o]}};
+  }
+  for (int c = 0; c < AttemptProfile::kChanges; ++c)
+    changes[AttemptProfile::name(static_cast<AttemptProfile::Change>(c))] = p.changed(static_cast<AttemptProfile::Change>(c));
+  return {{"by_try", tries},
+          {"by_outcome", kinds},
+          {"contracted_after_failing", changes},
+          {"motion_refusals_by_the_suspect", p.blockedBySuspect()},
+          {"motion_refusals_by_a_contracted_vertex", p.blockedByNewVertex()}};
 }
 
 }  // namespace rsec::app

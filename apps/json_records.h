@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "rsec/core/attempt_profile.h"
 #include "rsec/core/evaluation.h"
 #include "rsec/core/prm_star.h"
 #include "rsec/core/rsec_settings.h"
@@ -20,5 +21,7 @@ nlohmann::json toJson(const Spars2Settings& s);
 nlohmann::json spannerParameters(const std::string& method, const SpannerSettings& s);
 nlohmann::json toJson(const RoadmapEvaluation& e);
 nlohmann::json toJson(const Comparison& c);
+// `g`: the roadmap the attempts ended with (for the edges never contracted).
+nlohmann::json toJson(const AttemptProfile& p, const Roadmap& g);
 
 }  // namespace rsec::app

@@ -18,9 +18,9 @@ constexpr NameTable<Method, 6> kMethods{{{Method::Rsec, "rsec"},
                                          {Method::Spars2, "spars2"}}};
 
 Roadmap runRsec(const MethodSettings& m, const Scenario& scenario, Roadmap g, const Executor& executor,
-                const ProgressFn& progress, Sparsified& out) {
+                const ProgressFn& progress, const AttemptObserver& observe, Sparsified& out) {
   Rsec rsec(scenario, m.rsec, executor);
-  Roadmap sparse = rsec.run(std::move(g), progress);
+  Roadmap sparse = rsec.run(std::move(g), progress, observe);
   out.rsec = rsec.stats();
   return sparse;
 }
@@ -49,14 +49,14 @@ std::uint64_t Sparsified::collisionChecks() const {
 std::uint64_t Sparsified::distanceQueries() const { return rsec ? rsec->distance_queries : 0; }
 
 Sparsified sparsifyWith(const MethodSettings& m, const Scenario& scenario, Roadmap input,
-                        const Executor& executor, const ProgressFn& progress) {
+                        const Executor& executor, const ProgressFn& progress, const AttemptObserver& observe) {
   m.validate();
   const auto t0 = std::chrono::steady_clock::now();
   Sparsified out;
   switch (m.method) {
     case Method::Rsec:
     case Method::Relaxed:
-      out.roadmap = runRsec(m, scenario, std::move(input), executor, progress, out);
+      out.roadmap = runRsec(m, scenario, std::move(input), executor, progress, observe, out);
       out.parameters = toJson(m.rsec);
       out.parameters["method"] = toString(m.method);
       break;
@@ -71,7 +71,7 @@ Sparsified sparsifyWith(const MethodSettings& m, const Scenario& scenario, Roadm
     case Method::Hybrid: {
       Roadmap spanner = baswanaSenSpanner(input, m.spanner.k, m.spanner.seed);
       out.spanner_edges = spanner.edgeCount();
-      out.roadmap = runRsec(m, scenario, std::move(spanner), executor, progress, out);
+      out.roadmap = runRsec(m, scenario, std::move(spanner), executor, progress, observe, out);
       out.parameters = toJson(m.rsec);
       out.parameters["method"] = "hybrid";
       out.parameters["spanner_k"] = m.spanner.k;

@@ -50,8 +50,9 @@ struct Sparsified {
   std::uint64_t distanceQueries() const;
 };
 
-// Runs `m` on `input` (spars2 ignores it). Throws SettingsError for bad settings.
+// Runs `m` on `input` (spars2 ignores it). Throws SettingsError for bad
+// settings. `observe` sees every attempt of the contracting methods.
 Sparsified sparsifyWith(const MethodSettings& m, const Scenario& scenario, Roadmap input,
-                        const Executor& executor, const ProgressFn& progress = {});
+                        const Executor& executor, const ProgressFn& progress = {}, const AttemptObserver& observe = {});
 
 }  // namespace rsec::app

@@ -1,7 +1,7 @@
 # The algorithms and their data. Depends on Eigen and FCL only (OMPL is used
 # by the tests that compare semantics with it).
 add_library(rsec_core
-  certificates.cpp collision_world.cpp contractibility.cpp executor.cpp local_paths.cpp local_planner.cpp mesh.cpp
+  attempt_profile.cpp certificates.cpp collision_world.cpp contractibility.cpp executor.cpp local_paths.cpp local_planner.cpp mesh.cpp
   nearest.cpp path_search.cpp prm_star.cpp roadmap.cpp roadmap_check.cpp rsec.cpp rsec_queue.cpp rsec_settings.cpp speculation_window.cpp
   se3_space.cpp spanner.cpp evaluation.cpp)
 add_library(rsec::core ALIAS rsec_core)

@@ -28,7 +28,7 @@ class Rsec::Loop {
         planner_(sc.space, *sc.world, calibrateCertificates(sc, st.certificates, clearanceSlack(st))),
         executor_(ex),
         checker_(planner_, ex, st.drift * sc.workspaceDiagonal(), st.relax),
-        queue_(st.reinsert),
+        queue_(st.reinsert, st.point == ContractionPoint::Random ? st.redraws : 0),
         window_(windowSize(st, ex), ex, [this](Attempt& a) { evaluate(a); }) {
     const auto ids = g.vertexIds();
     radius_.assign(g.idBound(), 0.0);
@@ -43,7 +43,7 @@ class Rsec::Loop {
   }
 
   // The next attempt in queue order, committed; false when the queue is empty.
-  bool step(const ContractionObserver& observe) {
+  bool step(const AttemptObserver& observe) {
     Attempt* a = window_.next(queue_, g_);
     if (!a) return false;
     commit(*a, observe);
@@ -131,7 +131,7 @@ class Rsec::Loop {
     return g_.state(u);
   }
 
-  void commit(const Attempt& a, const ContractionObserver& observe) {
+  void commit(const Attempt& a, const AttemptObserver& observe) {
     ++stats_.attempts;
     stats_.checks += a.stats;
     const auto [u, v, p, p_is_u] = a.candidate;
@@ -139,6 +139,7 @@ class Rsec::Loop {
     const auto refuse = [&] {
       queue_.park(g_, a.entry.u, a.entry.v, a.verdict.blocker);
       window_.committed({});
+      if (observe) report(observe, a, {});
     };
     if (a.verdict.result != CheckResult::Contractible) return refuse();
     const auto& unjoined = a.verdict.unjoined;
@@ -153,8 +154,7 @@ class Rsec::Loop {
     if (!a.verdict.unjoined.empty()) ++stats_.relaxed_contractions, stats_.unjoined_neighbors += a.verdict.unjoined.size();
     radius_.push_back(ContractibilityChecker::ancestorRadius(g_, g_.ancestors(id), p));
     if (keepsClearances()) clearance_.push_back(a.verdict.clearance_p > 0 ? a.verdict.clearance_p : planner_.clearance(p));
-    if (observe) observe(g_, u, v, id);
-    reinsertAround(id);
+    reinsertAround(id, u, v);
     rekeyAround(id, common);
     std::vector<VertexId> changed{u, v};
     for (const auto& n : g_.neighbors(id)) {
@@ -162,6 +162,18 @@ class Rsec::Loop {
       changed.push_back(n.id);
     }
     window_.committed(changed);
+    if (observe) report(observe, a, id);
+  }
+
+  // The attempt as committed, with what the planner did since the last report.
+  void report(const AttemptObserver& observe, const Attempt& a, std::optional<VertexId> p) {
+    const CheckCounts now = planner_.counts();
+    const auto t = std::chrono::steady_clock::now();
+    AttemptRecord r{a.entry.u, a.entry.v, a.tries, a.suspect, a.verdict.result, p.has_value(), a.verdict.blocker,
+                    p.value_or(0), now.collision - reported_.collision, now.distance - reported_.distance,
+                    std::chrono::duration<double>(t - reported_at_).count()};
+    reported_ = now, reported_at_ = t;
+    observe(g_, r);
   }
 
   // The relaxed contraction's and the stretch guard's tests (issue 12). They
@@ -183,16 +195,19 @@ class Rsec::Loop {
     return true;
   }
 
-  // A contraction to p changed the neighbour sets of p's neighbours: their
-  // parked edges may now pass (paper, Fig. 3).
-  void reinsertAround(VertexId p) {
-    if (!settings_.reinsert) return;
-    for (const auto& n : g_.neighbors(p)) {
-      for (VertexId x : queue_.takeParked(g_, n.id)) {
-        push(n.id, x);
-        ++stats_.reinsertions;
-      }
-    }
+  // A contraction of (u, v) to p changed the neighbour sets of p's
+  // neighbours: their parked edges may now pass (paper, Fig. 3). Under the
+  // changed rule, so may the edges u or v blocked, wherever they are; the
+  // others of p's neighbours only with a re-draw left.
+  void reinsertAround(VertexId p, VertexId u, VertexId v) {
+    const auto again = [&](VertexId a, VertexId b) {
+      push(a, b);
+      ++stats_.reinsertions;
+    };
+    for (VertexId gone : {u, v})
+      for (const auto& [a, b] : queue_.takeBlockedBy(g_, gone)) again(a, b);
+    for (const auto& n : g_.neighbors(p))
+      for (VertexId x : queue_.takeParked(g_, n.id)) again(n.id, x);
   }
 
   // Keys stay those of the current graph: a contraction to p changes the
@@ -219,6 +234,8 @@ class Rsec::Loop {
   ContractibilityChecker checker_;
   EdgeQueue queue_;
   SpeculationWindow window_;
+  CheckCounts reported_{};  // the planner's counts and the time at the last report
+  std::chrono::steady_clock::time_point reported_at_ = std::chrono::steady_clock::now();
   std::vector<double> radius_;     // per vertex: its ancestor radius, for the drift pre-tests
   std::vector<double> clearance_;  // per vertex, for the clearance order and certificates
 };
@@ -230,7 +247,7 @@ Rsec::Rsec(const Scenario& scenario, RsecSettings settings, const Executor& exec
 
 Rsec::~Rsec() = default;
 
-Roadmap Rsec::run(Roadmap g, const ProgressFn& progress, const ContractionObserver& observe) {
+Roadmap Rsec::run(Roadmap g, const ProgressFn& progress, const AttemptObserver& observe) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   stats_ = {};

@@ -75,7 +75,9 @@ void EdgeQueue::park(const Roadmap& g, VertexId u, VertexId v, std::optional<Ver
   auto& edge = edges_[edgeKey(u, v)];
   edge.ticket = kParked;
   if (blocker) edge.blocker = *blocker;
-  if (!remember_parked_) return;
+  if (rule_ == Reinsertion::Off) return;
+  if (rule_ == Reinsertion::Changed && blocker) blocked_by_[*blocker].push_back(edgeKey(u, v));
+  if (!redrawLeft(edge)) return;  // only its blocker's going can bring it back
   remember(g, u, v);
   remember(g, v, u);
 }
@@ -98,10 +100,29 @@ std::vector<VertexId> EdgeQueue::takeParked(const Roadmap& g, VertexId x) {
   std::vector<VertexId> out;
   for (VertexId y : parked_with_[x]) {
     if (!parked(x, y) || !g.hasEdge(x, y)) continue;
-    edges_[edgeKey(x, y)].ticket = kUnparked;  // the caller's push gives the real ticket
+    EdgeState& edge = edges_[edgeKey(x, y)];
+    if (!redrawLeft(edge)) continue;
+    edge.redraws += rule_ == Reinsertion::Changed;
+    edge.ticket = kUnparked;  // the caller's push gives the real ticket
     out.push_back(y);
   }
   parked_with_[x].clear();
+  return out;
+}
+
+std::vector<std::pair<VertexId, VertexId>> EdgeQueue::takeBlockedBy(const Roadmap& g, VertexId gone) {
+  const auto list = blocked_by_.find(gone);
+  if (list == blocked_by_.end()) return {};
+  std::vector<std::pair<VertexId, VertexId>> out;
+  for (const std::uint64_t key : list->second) {
+    const auto u = static_cast<VertexId>(key >> 32), v = static_cast<VertexId>(key);
+    const auto it = edges_.find(key);
+    // Still parked, with `gone` its last blocker: not retried and blocked by another since.
+    if (it == edges_.end() || it->second.ticket != kParked || it->second.blocker != gone || !g.hasEdge(u, v)) continue;
+    it->second.ticket = kUnparked;
+    out.emplace_back(u, v);
+  }
+  blocked_by_.erase(list);
   return out;
 }
 

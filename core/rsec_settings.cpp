@@ -17,6 +17,9 @@ constexpr NameTable<EdgeOrder, 4> kOrders{{{EdgeOrder::DegSum, "deg_sum"},
                                                                      {EdgeOrder::Compressibility, "compressibility"},
                                                                      {EdgeOrder::Clearance, "clearance"}}};
 
+constexpr NameTable<Reinsertion, 3> kReinsertions{
+    {{Reinsertion::Paper, "paper"}, {Reinsertion::Changed, "changed"}, {Reinsertion::Off, "off"}}};
+
 }  // namespace
 
 void RsecSettings::validate() const {
@@ -33,10 +36,13 @@ void RsecSettings::validate() const {
 
 std::string toString(ContractionPoint p) { return nameOf(kPoints, p); }
 std::string toString(EdgeOrder h) { return nameOf(kOrders, h); }
+std::string toString(Reinsertion r) { return nameOf(kReinsertions, r); }
 ContractionPoint parseContractionPoint(const std::string& s) { return parseName(kPoints, s, "point"); }
+Reinsertion parseReinsertion(const std::string& s) { return parseName(kReinsertions, s, "reinsert"); }
 EdgeOrder parseEdgeOrder(const std::string& s) { return parseName(kOrders, s, "heuristic"); }
 
 std::vector<std::string> contractionPointNames() { return namesOf(kPoints); }
 std::vector<std::string> edgeOrderNames() { return namesOf(kOrders); }
+std::vector<std::string> reinsertionNames() { return namesOf(kReinsertions); }
 
 }  // namespace rsec

@@ -81,8 +81,9 @@ TEST_F(LocalPathsOnPrm, TheStretchGuardsBoundHoldsOnEveryNeighbourPair) {
   Roadmap before = original;
   std::size_t pairs = 0, beyond = 0;
   Rsec rsec(scenario, st, kSerial);
-  const Roadmap sparse = rsec.run(original, {}, [&](const Roadmap& g, VertexId, VertexId, VertexId p) {
-    const auto nb = g.neighbors(p);
+  const Roadmap sparse = rsec.run(original, {}, [&](const Roadmap& g, const AttemptRecord& attempt) {
+    if (!attempt.contracted) return;
+    const auto nb = g.neighbors(attempt.p);
     for (std::size_t i = 0; i < nb.size(); ++i)
       for (std::size_t j = i + 1; j < nb.size(); ++j, ++pairs) {
         const VertexId a = nb[i].id, b = nb[j].id;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "rsec/core/attempt_profile.h"
 #include "rsec/core/contractibility.h"
 #include "rsec/core/prm_star.h"
 #include "rsec/core/roadmap_check.h"
@@ -55,7 +56,7 @@ TEST(Rsec, AnObstacleBlocksAContraction) {
 
 // The case of the paper's Fig. 3: (v3, v4) fails because the new edge to v8
 // would hit an obstacle; once (v7, v8) is contracted, a retry of (v3, v4) succeeds.
-Roadmap fig3Run(bool reinsert, RsecStats& stats) {
+Roadmap fig3Run(Reinsertion reinsert, RsecStats& stats) {
   const Scenario s = test::flatWorld({{{4.5, 3.6, -1}, {6.0, 5.4, 1}}});
   Roadmap g;
   for (const State& p : {at(0, 0), at(6, 0), at(7.5, -9), at(7.5, 9)}) g.addVertex(p);  // v3 v4 v7 v8
@@ -63,6 +64,7 @@ Roadmap fig3Run(bool reinsert, RsecStats& stats) {
   // 9.15 admits v7,8 at (7.5, 0) but not a merge of v3,4 with v7,8.
   RsecSettings st = absoluteDrift(s, 9.15);
   st.reinsert = reinsert;
+  st.redraws = 0;
   Rsec rsec(s, st, kSerial);
   Roadmap out = rsec.run(std::move(g));
   stats = rsec.stats();
@@ -109,11 +111,16 @@ TEST(ContractibilityChecker, TheLeastCertifiedMotionIsCheckedFirst) {
   EXPECT_EQ(checker.checkOrder(g, {radius, clearance}, at(1, 0), both, VertexId{2}), (std::vector<VertexId>{2, 3}));
 }
 
+// Under either rule: the paper's retries when an end's neighbours change,
+// the changed rule's when the blocker v8 goes (no re-draw needed).
 TEST(Rsec, ReinsertionRetriesAnEdgeAfterItsNeighbourMoved) {
-  RsecStats on, off;
-  EXPECT_TRUE(hasVertexWithAncestors(fig3Run(true, on), {0, 1}));
-  EXPECT_EQ(on.reinsertions, 1u);
-  EXPECT_FALSE(hasVertexWithAncestors(fig3Run(false, off), {0, 1}));
+  for (Reinsertion rule : {Reinsertion::Paper, Reinsertion::Changed}) {
+    RsecStats on;
+    EXPECT_TRUE(hasVertexWithAncestors(fig3Run(rule, on), {0, 1})) << toString(rule);
+    EXPECT_EQ(on.reinsertions, 1u);
+  }
+  RsecStats off;
+  EXPECT_FALSE(hasVertexWithAncestors(fig3Run(Reinsertion::Off, off), {0, 1}));
   EXPECT_EQ(off.reinsertions, 0u);
 }
 
@@ -132,38 +139,10 @@ TEST(Rsec, PrioritiesFollowTheCurrentDegrees) {
     g.addEdge(static_cast<VertexId>(u), static_cast<VertexId>(v));
   std::vector<std::pair<VertexId, VertexId>> order;
   Rsec rsec(s, absoluteDrift(s, 1.0), kSerial);
-  rsec.run(std::move(g), {}, [&](const Roadmap&, VertexId u, VertexId v, VertexId) { order.emplace_back(std::min(u, v), std::max(u, v)); });
+  rsec.run(std::move(g), {}, [&](const Roadmap&, const AttemptRecord& a) {
+    if (a.contracted) order.emplace_back(std::min(a.u, a.v), std::max(a.u, a.v));
+  });
   const std::vector<std::pair<VertexId, VertexId>> want{{0, 1}, {2, 3}, {6, 7}};
-  EXPECT_EQ(order, want);
-}
-
-// A re-key pushes a queued edge again under its new key, and nothing else:
-// not a parked edge, not an unchanged key, and key_of runs only when queued.
-TEST(EdgeQueue, RekeyMovesOnlyAQueuedEdgeWhoseKeyChanged) {
-  Roadmap g;
-  for (int i = 0; i < 4; ++i) g.addVertex(at(i, 0));
-  for (auto [u, v] : {std::pair{0, 1}, {1, 2}, {2, 3}}) g.addEdge(static_cast<VertexId>(u), static_cast<VertexId>(v));
-  EdgeQueue q(false);
-  q.push(0, 1, 1.0);
-  q.push(1, 2, 2.0);
-  q.push(2, 3, 3.0);
-  q.park(g, 0, 1);
-  int evaluated = 0;
-  const auto key = [&](double k) {
-    return [&evaluated, k] {
-      ++evaluated;
-      return k;
-    };
-  };
-  EXPECT_FALSE(q.rekey(0, 1, key(0.0)));  // parked
-  EXPECT_FALSE(q.rekey(0, 3, key(0.0)));  // not an edge of the queue
-  EXPECT_EQ(evaluated, 0);
-  EXPECT_FALSE(q.rekey(1, 2, key(2.0)));  // same key: stays, with its ticket
-  EXPECT_TRUE(q.rekey(2, 3, key(0.5)));
-  EXPECT_EQ(evaluated, 2);
-  std::vector<std::pair<VertexId, VertexId>> order;
-  while (const auto e = q.pop(g)) order.emplace_back(e->u, e->v);
-  const std::vector<std::pair<VertexId, VertexId>> want{{2, 3}, {1, 2}};
   EXPECT_EQ(order, want);
 }
 
@@ -208,6 +187,28 @@ INSTANTIATE_TEST_SUITE_P(AllOrdersAndPoints, RsecOnPrm,
                                                               EdgeOrder::Compressibility, EdgeOrder::Clearance),
                                             ::testing::Values(ContractionPoint::Random, ContractionPoint::Midpoint,
                                                               ContractionPoint::Endpoint)));
+
+// With a point that does not depend on the try, a retry whose refusal's
+// cause stands can only fail again: under the paper's rule, every edge
+// contracted after failing had lost its blocker. The changed rule skips the
+// hopeless retries: far fewer attempts for about the same compression.
+TEST_F(RsecOnPrm, ARetryOfAFixedPointPassesOnlyOnceItsBlockerWent) {
+  const Roadmap original = prm();
+  RsecSettings st;
+  st.drift = 0.2;
+  st.point = ContractionPoint::Midpoint;
+  AttemptProfile profile;
+  Rsec paper(scenario, st, kSerial);
+  const Roadmap a = paper.run(original, {}, [&](const Roadmap& g, const AttemptRecord& r) { profile.record(g, r); });
+  EXPECT_GT(profile.changed(AttemptProfile::kBlockerGone), 0u);
+  for (auto c : {AttemptProfile::kAfterDrift, AttemptProfile::kAfterPoint, AttemptProfile::kBlockerStayed})
+    EXPECT_EQ(profile.changed(c), 0u) << AttemptProfile::name(c);
+  st.reinsert = Reinsertion::Changed;
+  Rsec changed(scenario, st, kSerial);
+  const Roadmap b = changed.run(original);
+  EXPECT_LT(changed.stats().attempts, paper.stats().attempts / 2) << paper.stats().attempts;
+  EXPECT_NEAR(roadmapSize(b) / roadmapSize(a), 1.0, 0.1);
+}
 
 TEST_F(RsecOnPrm, LargerDriftCompressesMore) {
   const Roadmap original = prm();

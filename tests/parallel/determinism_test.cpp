@@ -64,16 +64,19 @@ TEST_F(Parallel, OmplConnectedPrmStarIsTheSameAtAnyThreadCount) {
 
 TEST_F(Parallel, RsecIsTheSameAtAnyThreadCountAndWindow) {
   const Roadmap original = prm(kSerial, 150);
-  for (auto [seed, order] : {std::pair{1, EdgeOrder::DegSum}, {2, EdgeOrder::DegSum}, {3, EdgeOrder::Compressibility},
-                             {4, EdgeOrder::Fifo}, {5, EdgeOrder::Clearance}}) {
+  for (auto [seed, order, rule] :
+       {std::tuple{1, EdgeOrder::DegSum, Reinsertion::Paper}, {2, EdgeOrder::DegSum, Reinsertion::Changed},
+        {3, EdgeOrder::Compressibility, Reinsertion::Paper}, {4, EdgeOrder::Fifo, Reinsertion::Changed},
+        {5, EdgeOrder::Clearance, Reinsertion::Paper}}) {
     RsecSettings st;
     st.drift = 0.2;
     st.seed = static_cast<std::uint64_t>(seed);
     st.heuristic = order;
+    st.reinsert = rule;
     const Roadmap serial = Rsec(scenario(), st, kSerial).run(original);
     for (int threads : {2, 4})
       for (std::size_t window : {1, 3, 32}) {
-        SCOPED_TRACE(testing::Message() << "seed " << seed << ", " << toString(order) << ", threads " << threads
+        SCOPED_TRACE(testing::Message() << "seed " << seed << ", " << toString(order) << ", " << toString(rule) << ", threads " << threads
                                         << ", window " << window);
         st.window = window;
         expectIdentical(serial, withThreads(threads, [&] { return Rsec(scenario(), st, kTbb).run(original); }));

@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 
 #include "rsec/core/contractibility.h"
 #include "rsec/core/executor.h"
@@ -49,16 +50,31 @@ struct RsecStats {
   bool stopped_early = false;          // by target compression or time limit
 };
 
-// Called after each contraction of (u, v) to the new vertex p, in commit
-// order, with the graph as it stands after it.
-using ContractionObserver = std::function<void(const Roadmap& g, VertexId u, VertexId v, VertexId p)>;
+// One committed attempt, as the loop decided it. Its checks and seconds are
+// what the planner did since the previous commit: the attempt's own work at
+// one thread; at more, speculation mixes in the work of the attempts after it.
+struct AttemptRecord {
+  VertexId u = 0, v = 0;            // the edge
+  std::uint32_t tries = 0;          // its tries before this one
+  std::optional<VertexId> suspect;  // the neighbour checked first (its last blocker)
+  CheckResult result = CheckResult::Contractible;  // the checker's verdict
+  bool contracted = false;          // false also when the relaxed test or the stretch guard refused
+  std::optional<VertexId> blocker;  // a neighbour whose motion failed (MotionBlocked)
+  VertexId p = 0;                   // the new vertex, when contracted
+  std::uint64_t collision_checks = 0, distance_queries = 0;
+  double seconds = 0;
+};
+
+// Called after each committed attempt, in commit order, with the graph as it
+// stands after it.
+using AttemptObserver = std::function<void(const Roadmap& g, const AttemptRecord& a)>;
 
 class Rsec {
  public:
   Rsec(const Scenario& scenario, RsecSettings settings, const Executor& executor);
   Rsec(const Scenario&, RsecSettings, const Executor&&) = delete;  // the executor must outlive it
   ~Rsec();
-  Roadmap run(Roadmap g, const ProgressFn& progress = {}, const ContractionObserver& observe = {});
+  Roadmap run(Roadmap g, const ProgressFn& progress = {}, const AttemptObserver& observe = {});
   const RsecStats& stats() const { return stats_; }
   const RsecSettings& settings() const { return settings_; }
 

@@ -5,7 +5,10 @@
 //    that is gone, is dead and dropped when it comes up.
 //  - An edge whose contraction failed is parked: it has no live entry until it
 //    is pushed again. With re-insertion the queue remembers, per vertex, the
-//    other ends of its parked edges, in the order they were parked.
+//    other ends of its parked edges, in the order they were parked; under
+//    the `changed` rule (rsec_settings.h) also, per blocking neighbour, the
+//    edges whose motion to it failed, and per edge how many of its retries
+//    were new random points only (its re-draws).
 //  - An edge counts its tries (committed attempts), which key its random
 //    contraction point: a point drawn ahead of the commit is the same point.
 //  - An edge parked for a blocked motion remembers the neighbour it was
@@ -17,6 +20,7 @@
 #include <vector>
 
 #include "rsec/core/roadmap.h"
+#include "rsec/core/rsec_settings.h"
 
 namespace rsec {
 
@@ -35,7 +39,9 @@ struct QueueEntry {
 
 class EdgeQueue {
  public:
-  explicit EdgeQueue(bool remember_parked) : remember_parked_(remember_parked) {}
+  // `redraws`: under the changed rule, the retries an edge gets while the
+  // cause of its refusal stands.
+  EdgeQueue(Reinsertion rule, unsigned redraws) : rule_(rule), redraws_(redraws) {}
 
   // The ticket the next push gets (FIFO order keys by it).
   std::uint64_t nextTicket() const { return next_ticket_; }
@@ -71,8 +77,14 @@ class EdgeQueue {
 
   // `blocker`: the neighbour whose motion failed, if one did (else the last one is kept).
   void park(const Roadmap& g, VertexId u, VertexId v, std::optional<VertexId> blocker = {});
-  // x's parked edges that still exist, each unparked (the caller pushes it), in parking order.
+  // x's parked edges that still exist (under the changed rule: with a
+  // re-draw left, which they use), each unparked (the caller pushes it), in
+  // parking order.
   std::vector<VertexId> takeParked(const Roadmap& g, VertexId x);
+  // Changed rule: the parked edges that still exist whose last try was
+  // refused by a motion to `gone`, which a contraction just removed; each
+  // unparked, in parking order.
+  std::vector<std::pair<VertexId, VertexId>> takeBlockedBy(const Roadmap& g, VertexId gone);
   // Drops all that is known of x's edges (x is about to be contracted away).
   void forget(const Roadmap& g, VertexId x);
 
@@ -84,12 +96,14 @@ class EdgeQueue {
     double key;
     std::uint32_t tries;
     VertexId blocker = kNoBlocker;
+    std::uint32_t redraws = 0;  // changed rule: retries taken while the refusal's cause stood
   };
   static constexpr VertexId kNoBlocker = ~VertexId{0};
   static constexpr std::uint64_t kParked = ~0ULL;
   static constexpr std::uint64_t kUnparked = ~0ULL - 1;  // taken from the parked lists, about to be pushed
   bool parked(VertexId u, VertexId v) const;
   void remember(const Roadmap& g, VertexId x, VertexId other);
+  bool redrawLeft(const EdgeState& e) const { return rule_ != Reinsertion::Changed || e.redraws < redraws_; }
 
   // The edge's entry under `key` with the next ticket; any older one dies.
   void renew(EdgeState& edge, VertexId u, VertexId v, double key);
@@ -107,8 +121,10 @@ class EdgeQueue {
   std::vector<QueueEntry> heap_;  // a binary heap under After: the first entry on top
   std::unordered_map<std::uint64_t, EdgeState> edges_;
   std::vector<std::vector<VertexId>> parked_with_;  // vertex -> other ends of its parked edges
+  std::unordered_map<VertexId, std::vector<std::uint64_t>> blocked_by_;  // changed rule: blocker -> edge keys
   std::uint64_t next_ticket_ = 0;
-  bool remember_parked_;
+  Reinsertion rule_;
+  unsigned redraws_;
 };
 
 }  // namespace rsec

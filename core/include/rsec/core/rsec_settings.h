@@ -12,12 +12,20 @@ namespace rsec {
 
 enum class ContractionPoint { Random, Midpoint, Endpoint };
 enum class EdgeOrder { DegSum, Fifo, Compressibility, Clearance };
+// When an edge whose contraction failed is tried again (rsec_queue.h):
+//  - paper: whenever a contraction changes an end's neighbours (paper, Sec. III);
+//  - changed: when what refused it changed (the neighbour whose motion was
+//    blocked is contracted away), and besides that for at most `redraws`
+//    retries with a new random point;
+//  - off: never.
+enum class Reinsertion { Paper, Changed, Off };
 
 struct RsecSettings {
   double drift = 0.04;  // drift bound, as a share of the workspace bounding-box diagonal (the paper's middle column)
   ContractionPoint point = ContractionPoint::Random;
   EdgeOrder heuristic = EdgeOrder::DegSum;
-  bool reinsert = true;  // retry a failed edge once a contraction changed its endpoints' neighbours
+  Reinsertion reinsert = Reinsertion::Paper;
+  unsigned redraws = 2;  // changed: retries with a new point while the refusal's cause stands (random points only)
   std::uint64_t seed = 1;
   CertificateMode certificates = CertificateMode::Auto;  // safety certificates: the same answers, fewer checks
   // Attempts evaluated ahead of the commit (default: 8 per thread; 1 serially).
@@ -44,11 +52,14 @@ struct RsecSettings {
 
 std::string toString(ContractionPoint p);
 std::string toString(EdgeOrder h);
+std::string toString(Reinsertion r);
 // Throw SettingsError listing the accepted names.
 ContractionPoint parseContractionPoint(const std::string& s);
 EdgeOrder parseEdgeOrder(const std::string& s);
+Reinsertion parseReinsertion(const std::string& s);
 // The accepted names, in the tables' order (for the CLI's choices).
 std::vector<std::string> contractionPointNames();
 std::vector<std::string> edgeOrderNames();
+std::vector<std::string> reinsertionNames();
 
 }  // namespace rsec

@@ -1,0 +1,89 @@
+// The rules of RSEC's edge queue (rsec_queue.h): re-keys, and which parked
+// edges each re-insertion rule brings back.
+#include <gtest/gtest.h>
+
+#include "rsec/core/rsec_queue.h"
+#include "worlds.h"
+
+namespace rsec {
+namespace {
+
+using test::at;
+
+// A path 0 - 1 - 2 - 3.
+Roadmap path() {
+  Roadmap g;
+  for (int i = 0; i < 4; ++i) g.addVertex(at(i, 0));
+  for (auto [u, v] : {std::pair{0, 1}, {1, 2}, {2, 3}}) g.addEdge(static_cast<VertexId>(u), static_cast<VertexId>(v));
+  return g;
+}
+
+// A re-key pushes a queued edge again under its new key, and nothing else:
+// not a parked edge, not an unchanged key, and key_of runs only when queued.
+TEST(EdgeQueue, RekeyMovesOnlyAQueuedEdgeWhoseKeyChanged) {
+  const Roadmap g = path();
+  EdgeQueue q(Reinsertion::Off, 0);
+  q.push(0, 1, 1.0);
+  q.push(1, 2, 2.0);
+  q.push(2, 3, 3.0);
+  q.park(g, 0, 1);
+  int evaluated = 0;
+  const auto key = [&](double k) {
+    return [&evaluated, k] {
+      ++evaluated;
+      return k;
+    };
+  };
+  EXPECT_FALSE(q.rekey(0, 1, key(0.0)));  // parked
+  EXPECT_FALSE(q.rekey(0, 3, key(0.0)));  // not an edge of the queue
+  EXPECT_EQ(evaluated, 0);
+  EXPECT_FALSE(q.rekey(1, 2, key(2.0)));  // same key: stays, with its ticket
+  EXPECT_TRUE(q.rekey(2, 3, key(0.5)));
+  EXPECT_EQ(evaluated, 2);
+  std::vector<std::pair<VertexId, VertexId>> order;
+  while (const auto e = q.pop(g)) order.emplace_back(e->u, e->v);
+  const std::vector<std::pair<VertexId, VertexId>> want{{2, 3}, {1, 2}};
+  EXPECT_EQ(order, want);
+}
+
+// The paper's rule brings a parked edge back every time; the changed rule
+// only while it has re-draws left, and whenever its blocker goes.
+TEST(EdgeQueue, TheChangedRuleRetriesOnReDrawsAndWhenTheBlockerGoes) {
+  const Roadmap g = path();
+  EdgeQueue paper(Reinsertion::Paper, 0), changed(Reinsertion::Changed, 1);
+  for (EdgeQueue* q : {&paper, &changed}) {
+    q->push(0, 1, 1.0);
+    q->park(g, 0, 1, VertexId{2});
+  }
+  EXPECT_EQ(paper.takeParked(g, 1), std::vector<VertexId>{0});
+  EXPECT_EQ(changed.takeParked(g, 1), std::vector<VertexId>{0});  // its one re-draw
+  for (EdgeQueue* q : {&paper, &changed}) q->park(g, 0, 1, VertexId{2});
+  EXPECT_EQ(paper.takeParked(g, 0), std::vector<VertexId>{1});
+  EXPECT_TRUE(changed.takeParked(g, 0).empty());  // no re-draw left
+  EXPECT_TRUE(changed.takeBlockedBy(g, 3).empty());
+  const std::vector<std::pair<VertexId, VertexId>> back{{0, 1}};
+  EXPECT_EQ(changed.takeBlockedBy(g, 2), back);  // its blocker went
+  EXPECT_TRUE(changed.takeBlockedBy(g, 2).empty());
+  EXPECT_TRUE(paper.takeBlockedBy(g, 2).empty());  // the paper's rule keeps no blockers
+  EdgeQueue off(Reinsertion::Off, 5);
+  off.park(g, 0, 1, VertexId{2});
+  EXPECT_TRUE(off.takeParked(g, 0).empty());
+  EXPECT_TRUE(off.takeBlockedBy(g, 2).empty());
+}
+
+// An edge retried and refused by another neighbour since is not brought
+// back by its old blocker's going.
+TEST(EdgeQueue, AnEdgeComesBackOnlyForItsLastBlocker) {
+  const Roadmap g = path();
+  EdgeQueue q(Reinsertion::Changed, 2);
+  q.push(1, 2, 1.0);
+  q.park(g, 1, 2, VertexId{0});
+  ASSERT_EQ(q.takeParked(g, 1), std::vector<VertexId>{2});
+  q.push(1, 2, 1.0);
+  q.park(g, 1, 2, VertexId{3});
+  EXPECT_TRUE(q.takeBlockedBy(g, 0).empty());
+  EXPECT_EQ(q.takeBlockedBy(g, 3).size(), 1u);
+}
+
+}  // namespace
+}  // namespace rsec
