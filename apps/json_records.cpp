@@ -73,7 +73,6 @@ nlohmann::json toJson(const AttemptProfile& p, const Roadmap& g) {
   return {{"by_try", tries},
           {"by_outcome", kinds},
           {"contracted_after_failing", changes},
-          {"motion_refusals_by_the_suspect", p.blockedBySuspect()},
           {"motion_refusals_by_a_contracted_vertex", p.blockedByNewVertex()}};
 }
 

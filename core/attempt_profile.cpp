@@ -1,6 +1,6 @@
 #include "rsec/core/attempt_profile.h"
 
-#include "rsec/core/rsec_queue.h"
+#include "rsec/core/detail/edge_queue.h"
 
 namespace rsec {
 
@@ -11,7 +11,8 @@ AttemptProfile::Outcome outcomeOf(const AttemptRecord& a) {
   switch (a.result) {
     case CheckResult::DriftViolated: return AttemptProfile::kDrift;
     case CheckResult::PointInvalid: return AttemptProfile::kPoint;
-    case CheckResult::MotionBlocked: return AttemptProfile::kMotion;
+    case CheckResult::MotionBlocked:
+      return a.blocker == a.suspect ? AttemptProfile::kSuspectBlocked : AttemptProfile::kOtherBlocked;
     case CheckResult::Contractible: break;
   }
   return AttemptProfile::kPaths;
@@ -31,7 +32,7 @@ void AttemptProfile::record(const Roadmap& g, const AttemptRecord& a) {
   const std::uint64_t key = edgeKey(a.u, a.v);
   if (outcome != kContracted) {
     const VertexId blocker = a.blocker.value_or(0);
-    if (outcome == kMotion) by_suspect_ += a.blocker == a.suspect, by_new_vertex_ += blocker >= original_count_;
+    by_new_vertex_ += a.blocker && blocker >= original_count_;
     last_failure_[key] = {outcome, blocker};
     return;
   }
@@ -42,7 +43,8 @@ void AttemptProfile::record(const Roadmap& g, const AttemptRecord& a) {
   switch (f.outcome) {
     case kDrift: ++changes_[kAfterDrift]; break;
     case kPoint: ++changes_[kAfterPoint]; break;
-    case kMotion: ++changes_[g.alive(f.blocker) ? kBlockerStayed : kBlockerGone]; break;
+    case kSuspectBlocked:
+    case kOtherBlocked: ++changes_[g.alive(f.blocker) ? kBlockerStayed : kBlockerGone]; break;
     default: ++changes_[kAfterPaths];
   }
 }
@@ -57,7 +59,8 @@ std::array<std::uint64_t, AttemptProfile::kOutcomes> AttemptProfile::neverContra
 }
 
 const char* AttemptProfile::name(Outcome o) {
-  static constexpr const char* kNames[] = {"contracted", "drift", "point_in_collision", "motion", "paths"};
+  static constexpr const char* kNames[] = {"contracted", "drift", "point_in_collision", "blocked_by_the_suspect",
+                                           "blocked_by_another", "paths"};
   return kNames[o];
 }
 

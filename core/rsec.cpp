@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "rsec/core/local_paths.h"
-#include "rsec/core/speculation_window.h"
+#include "rsec/core/detail/local_paths.h"
+#include "rsec/core/detail/speculation_window.h"
 
 namespace rsec {
 

@@ -2,7 +2,7 @@
 // validation gives the plain discrete check's answers with fewer checks.
 #include <gtest/gtest.h>
 
-#include "rsec/core/contractibility.h"
+#include "rsec/core/detail/contractibility.h"
 #include "rsec/core/local_planner.h"
 #include "worlds.h"
 

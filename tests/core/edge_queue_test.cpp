@@ -1,8 +1,8 @@
-// The rules of RSEC's edge queue (rsec_queue.h): re-keys, and which parked
+// The rules of RSEC's edge queue (detail/edge_queue.h): re-keys, and which parked
 // edges each re-insertion rule brings back.
 #include <gtest/gtest.h>
 
-#include "rsec/core/rsec_queue.h"
+#include "rsec/core/detail/edge_queue.h"
 #include "worlds.h"
 
 namespace rsec {

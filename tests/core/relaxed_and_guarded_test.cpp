@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "rsec/core/local_paths.h"
+#include "rsec/core/detail/local_paths.h"
 #include "rsec/core/path_search.h"
 #include "rsec/core/prm_star.h"
 #include "rsec/core/roadmap_check.h"

@@ -4,11 +4,11 @@
 #include <algorithm>
 
 #include "rsec/core/attempt_profile.h"
-#include "rsec/core/contractibility.h"
+#include "rsec/core/detail/contractibility.h"
 #include "rsec/core/prm_star.h"
 #include "rsec/core/roadmap_check.h"
 #include "rsec/core/rsec.h"
-#include "rsec/core/rsec_queue.h"
+#include "rsec/core/detail/edge_queue.h"
 #include "rsec/core/settings_error.h"
 #include "worlds.h"
 

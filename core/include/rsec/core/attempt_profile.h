@@ -19,7 +19,9 @@ namespace rsec {
 class AttemptProfile {
  public:
   // What decided an attempt.
-  enum Outcome { kContracted, kDrift, kPoint, kMotion, kPaths, kOutcomes };
+  // A motion refusal is the suspect's (the last blocker, checked first)
+  // again, or another neighbour's.
+  enum Outcome { kContracted, kDrift, kPoint, kSuspectBlocked, kOtherBlocked, kPaths, kOutcomes };
   // What had changed, for an edge contracted at a later try, since its last failure.
   enum Change {
     kAfterDrift,         // the drift bound refused: only the new random point can tell
@@ -46,8 +48,7 @@ class AttemptProfile {
   const std::map<std::uint32_t, TryCount>& byTry() const { return by_try_; }  // by tries before the attempt
   const Cost& cost(Outcome o) const { return cost_[o]; }
   std::uint64_t changed(Change c) const { return changes_[c]; }
-  // Motion refusals: by the suspect checked first again; by a vertex made by a contraction.
-  std::uint64_t blockedBySuspect() const { return by_suspect_; }
+  // Motion refusals by a vertex made by a contraction (not an original one).
   std::uint64_t blockedByNewVertex() const { return by_new_vertex_; }
   // Edges that failed at least once and were never contracted, by their last refusal.
   std::array<std::uint64_t, kOutcomes> neverContracted(const Roadmap& g) const;
@@ -60,7 +61,7 @@ class AttemptProfile {
   std::map<std::uint32_t, TryCount> by_try_;
   std::array<Cost, kOutcomes> cost_{};
   std::array<std::uint64_t, kChanges> changes_{};
-  std::uint64_t by_suspect_ = 0, by_new_vertex_ = 0;
+  std::uint64_t by_new_vertex_ = 0;
   std::size_t original_count_ = 0;  // ids at and above it were made by contractions
   std::unordered_map<std::uint64_t, Failure> last_failure_;  // edge key -> its last failure
 };

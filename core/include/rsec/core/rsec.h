@@ -2,8 +2,8 @@
 // RSEC, Roadmap Sparsification by Edge Contraction (paper, Algorithm 3).
 //
 // The loop commits serially and deterministically, in queue order (see
-// rsec_queue.h for the queue's rules); a speculation window evaluates the
-// next attempts in parallel ahead of their commit (speculation_window.h), so
+// detail/edge_queue.h for the queue's rules); a speculation window evaluates the
+// next attempts in parallel ahead of their commit (detail/speculation_window.h), so
 // a seed gives the same roadmap at any thread count and window size.
 //  - Keys follow the current graph: after a contraction every queued edge
 //    whose key changed is pushed again with its new key.
@@ -20,7 +20,7 @@
 #include <functional>
 #include <optional>
 
-#include "rsec/core/contractibility.h"
+#include "rsec/core/detail/contractibility.h"
 #include "rsec/core/executor.h"
 #include "rsec/core/progress.h"
 #include "rsec/core/roadmap.h"

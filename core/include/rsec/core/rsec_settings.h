@@ -12,7 +12,7 @@ namespace rsec {
 
 enum class ContractionPoint { Random, Midpoint, Endpoint };
 enum class EdgeOrder { DegSum, Fifo, Compressibility, Clearance };
-// When an edge whose contraction failed is tried again (rsec_queue.h):
+// When an edge whose contraction failed is tried again (detail/edge_queue.h):
 //  - paper: whenever a contraction changes an end's neighbours (paper, Sec. III);
 //  - changed: when what refused it changed (the neighbour whose motion was
 //    blocked is contracted away), and besides that for at most `redraws`

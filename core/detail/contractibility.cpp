@@ -1,4 +1,4 @@
-#include "rsec/core/contractibility.h"
+#include "rsec/core/detail/contractibility.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "rsec/core/speculation_window.h"
+#include "rsec/core/detail/speculation_window.h"
 
 #include <algorithm>
 

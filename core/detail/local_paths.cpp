@@ -1,4 +1,4 @@
-#include "rsec/core/local_paths.h"
+#include "rsec/core/detail/local_paths.h"
 
 #include <algorithm>
 #include <queue>

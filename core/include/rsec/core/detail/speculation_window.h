@@ -12,9 +12,9 @@
 #include <optional>
 #include <vector>
 
-#include "rsec/core/contractibility.h"
+#include "rsec/core/detail/contractibility.h"
 #include "rsec/core/executor.h"
-#include "rsec/core/rsec_queue.h"
+#include "rsec/core/detail/edge_queue.h"
 
 namespace rsec {
 

@@ -1,4 +1,4 @@
-#include "rsec/core/rsec_queue.h"
+#include "rsec/core/detail/edge_queue.h"
 
 #include <algorithm>
 #include <unordered_set>
