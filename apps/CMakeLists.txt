@@ -1,18 +1,41 @@
-# The rsec command line: no algorithm here, only wiring and printing.
-add_library(rsec_app_lib STATIC batch_dispatch.cpp batch_mpi.cpp batch_plan.cpp batch_plots.cpp batch_report.cpp batch_rows.cpp batch_tables.cpp batch_runner.cpp cmd_batch.cpp cmd_evaluate.cpp cmd_generate.cpp cmd_interop.cpp cmd_roadmap.cpp cmd_scenario.cpp cmd_sparsify.cpp cmd_view.cpp commands.cpp console.cpp json_records.cpp
-            roadmap_cache.cpp roadmap_files.cpp sparsifiers.cpp view_page.cpp ${CMAKE_CURRENT_BINARY_DIR}/view_template.cpp)
+# The rsec command line: no algorithm here, only wiring and printing. One
+# library per folder, each needing only those before it:
+#   common/  options, progress, JSON records, roadmap files around commands
+#   methods/ the registry of sparsification methods (method.h)
+#   view/    `rsec view`'s page
+#   batch/   `rsec batch`: plan, runner, job records, tables, plots, MPI (optional)
+#   cli/     the other subcommands and main
+add_library(rsec_app_common STATIC common/commands.cpp common/console.cpp common/json_records.cpp common/roadmap_files.cpp)
+target_include_directories(rsec_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rsec_app_common PUBLIC rsec_core rsec_parallel rsec_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_library(rsec_methods STATIC methods/method.cpp methods/registry.cpp)
+target_link_libraries(rsec_methods PUBLIC rsec_app_common rsec_core_ompl)
+
 # The viewer's page is compiled in; three.js is read from Debian's libjs-three when a page is written.
-file(READ view_template.html RSEC_VIEW_TEMPLATE)
-configure_file(view_template.cpp.in view_template.cpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS view_template.html)
+file(READ view/view_template.html RSEC_VIEW_TEMPLATE)
+configure_file(view/view_template.cpp.in view_template.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS view/view_template.html)
 set(RSEC_THREE_JS "/usr/share/javascript/three/three.min.js" CACHE FILEPATH "three.js that rsec view embeds")
-target_include_directories(rsec_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(rsec_app_lib PRIVATE RSEC_THREE_JS="${RSEC_THREE_JS}")
-target_link_libraries(rsec_app_lib PUBLIC rsec_core rsec_core_ompl rsec_parallel rsec_io rsec_io_ompl CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_library(rsec_view STATIC view/cmd_view.cpp view/view_page.cpp ${CMAKE_CURRENT_BINARY_DIR}/view_template.cpp)
+target_compile_definitions(rsec_view PRIVATE RSEC_THREE_JS="${RSEC_THREE_JS}")
+target_link_libraries(rsec_view PUBLIC rsec_app_common)
+
+file(GLOB batch_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/batch/*.cpp)
+add_library(rsec_batch STATIC ${batch_sources})
+target_link_libraries(rsec_batch PUBLIC rsec_methods)
 if(RSEC_MPI)
-  target_link_libraries(rsec_app_lib PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(rsec_app_lib PRIVATE RSEC_HAVE_MPI)
+  target_link_libraries(rsec_batch PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(rsec_batch PRIVATE RSEC_HAVE_MPI)
 endif()
 
-add_executable(rsec main.cpp)
+add_library(rsec_cli STATIC cli/cmd_evaluate.cpp cli/cmd_generate.cpp cli/cmd_interop.cpp cli/cmd_roadmap.cpp
+                            cli/cmd_scenario.cpp cli/cmd_sparsify.cpp)
+target_link_libraries(rsec_cli PUBLIC rsec_methods rsec_io_ompl)
+
+# Everything the command line is made of (for the apps' tests).
+add_library(rsec_app_lib INTERFACE)
+target_link_libraries(rsec_app_lib INTERFACE rsec_cli rsec_batch rsec_view)
+
+add_executable(rsec cli/main.cpp)
 target_link_libraries(rsec PRIVATE rsec_app_lib)

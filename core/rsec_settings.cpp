@@ -34,6 +34,11 @@ void RsecSettings::validate() const {
   if (window && *window == 0) throw SettingsError("window: must be at least 1");
 }
 
+void RelaxedSettings::validate() const {
+  RsecSettings::validate();
+  if (relax == 0) throw SettingsError("relax: the relaxed method needs at least 1");
+}
+
 std::string toString(ContractionPoint p) { return nameOf(kPoints, p); }
 std::string toString(EdgeOrder h) { return nameOf(kOrders, h); }
 std::string toString(Reinsertion r) { return nameOf(kReinsertions, r); }

@@ -6,7 +6,6 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "rsec/core/path_search.h"
 #include "rsec/core/random.h"
 #include "rsec/core/settings_error.h"
 
@@ -132,38 +131,18 @@ class BaswanaSen {
 
 void SpannerSettings::validate() const {
   if (k < 1) throw SettingsError("k: must be at least 1");
-  if (!(stretch >= 1.0) || !std::isfinite(stretch)) throw SettingsError("stretch: must be at least 1");
 }
 
 unsigned effectiveSpannerK(unsigned k, std::size_t vertices) {
   return static_cast<unsigned>(std::min<std::size_t>(k, std::max<std::size_t>(1, (vertices + 1) / 2)));
 }
 
-Roadmap baswanaSenSpanner(const Roadmap& input, unsigned k, std::uint64_t seed) {
-  SpannerSettings{k, 1.0, seed}.validate();
+Roadmap baswanaSenSpanner(const Roadmap& input, const SpannerSettings& settings) {
+  settings.validate();
   const Roadmap g = input.compacted();
-  BaswanaSen bs(g, effectiveSpannerK(k, g.vertexCount()), seed);
+  BaswanaSen bs(g, effectiveSpannerK(settings.k, g.vertexCount()), settings.seed);
   const auto keep = bs.run();
   return withEdges(g, bs.edges(), keep);
-}
-
-Roadmap greedySpanner(const Roadmap& input, double stretch) {
-  SpannerSettings{1, stretch, 1}.validate();
-  const Roadmap g = input.compacted();
-  std::vector<Edge> edges = edgesOf(g);
-  std::vector<std::size_t> order(edges.size());
-  for (std::size_t e = 0; e < order.size(); ++e) order[e] = e;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return edges[a].w != edges[b].w ? edges[a].w < edges[b].w : a < b;
-  });
-  Roadmap spanner = withEdges(g, edges, std::vector<char>(edges.size(), 0));  // the vertices, no edges yet
-  PathSearch search(spanner);
-  for (std::size_t e : order) {
-    const auto [u, v, w] = edges[e];
-    const PathEnd from{u, 0.0}, to{v, 0.0};
-    if (!search.length({&from, 1}, {&to, 1}, spanner.state(v), stretch * w)) spanner.addEdge(u, v, w);
-  }
-  return spanner;
 }
 
 }  // namespace rsec

@@ -8,8 +8,9 @@ target_include_directories(rsec_io SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(rsec_io PRIVATE RSEC_VERSION="${PROJECT_VERSION}" RSEC_DATA_DIRS="${RSEC_DATA_DIRS}")
 target_link_libraries(rsec_io PUBLIC rsec_core PRIVATE assimp::assimp ${HDF5_C_LIBRARIES})
 
-# OMPL's roadmap files (apps and tests only: the installed rsec::io does not
-# depend on OMPL).
+# OMPL's roadmap files (ompl/: apps and tests only, neither installed nor
+# part of rsec::io, which does not depend on OMPL).
 find_package(Boost REQUIRED COMPONENTS graph)  # read_graphml
-add_library(rsec_io_ompl ompl_files.cpp)
-target_link_libraries(rsec_io_ompl PUBLIC rsec_io PRIVATE ompl_imported Boost::graph)
+add_library(rsec_io_ompl ompl/ompl_files.cpp)
+target_include_directories(rsec_io_ompl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ompl/include)
+target_link_libraries(rsec_io_ompl PUBLIC rsec_io rsec_core_ompl PRIVATE Boost::graph)

@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cctype>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -270,8 +271,9 @@ StoredRoadmap readRoadmap(const Reader& r) {
   out.info = {r.stringAttribute("scenario"), r.integerAttribute("scenario_hash"), r.stringAttribute("generator"),
               r.stringAttribute("parameters"), r.integerAttribute("seed"), r.stringAttribute("rsec_version"),
               r.has("scenario_path") ? r.stringAttribute("scenario_path") : ""};
-  if (std::ranges::find(kGenerators, out.info.generator) == kGenerators.end())
-    r.fail("attribute generator", "unknown '" + out.info.generator + "'");
+  const std::string& generator = out.info.generator;
+  if (generator.empty() || !std::ranges::all_of(generator, [](unsigned char c) { return std::islower(c) || std::isdigit(c) || c == '_'; }))
+    r.fail("attribute generator", "'" + generator + "' is not a generator's name");
 
   const auto states = statesFrom(r, "dataset states", r.dataset<double>("states", H5T_FLOAT, 7, H5T_NATIVE_DOUBLE));
   const auto edges = r.dataset<std::uint32_t>("edges", H5T_INTEGER, 2, H5T_NATIVE_UINT32);
@@ -282,7 +284,7 @@ StoredRoadmap readRoadmap(const Reader& r) {
   auto originals = statesFrom(r, "dataset provenance/original_states",
                               r.dataset<double>("provenance/original_states", H5T_FLOAT, 7, H5T_NATIVE_DOUBLE));
   auto lists = ancestorsFrom(r, offsets, ancestors, originals.size());
-  if (isOriginalGenerator(out.info.generator))
+  if (std::ranges::find(kOriginalGenerators, generator) != kOriginalGenerators.end())
     for (std::size_t v = 0; v < lists.size(); ++v)
       if (lists[v] != std::vector<VertexId>{static_cast<VertexId>(v)})
         r.fail("attribute generator",
@@ -298,12 +300,11 @@ StoredRoadmap readRoadmap(const Reader& r) {
 
 std::string rsecVersion() { return RSEC_VERSION; }
 
-bool isOriginalGenerator(std::string_view generator) {
-  return generator == "prm_star" || generator == "ompl_import" || generator == "spars2";
-}
-
-bool contractsVertices(std::string_view generator) {
-  return generator == "rsec" || generator == "hybrid" || generator == "relaxed";
+bool isOriginalRoadmap(const Roadmap& g) {
+  if (g.originalCount() != g.vertexCount()) return false;
+  for (VertexId v : g.vertexIds())
+    if (g.ancestors(v).size() != 1 || g.ancestors(v)[0] != v) return false;
+  return true;
 }
 
 void saveRoadmap(const std::string& path, const Roadmap& input, const RoadmapInfo& info) {

@@ -1,6 +1,6 @@
 // Who runs which job in an MPI batch (JobDispatcher) and how --shard splits
 // the job list, on hand-made plans.
-#include "batch_dispatch.h"
+#include "batch/batch_dispatch.h"
 
 #include <gtest/gtest.h>
 
@@ -89,16 +89,12 @@ TEST(Shard, ParsesIOverNAndRefusesTheRest) {
 TEST(Shard, SplitsEveryJobOnceAndBalancesTheCost) {
   rsec::app::BatchSettings s;
   s.setting = "quick";
-  std::vector<rsec::app::BatchRun> plan;
-  for (unsigned r = 0; r < 3; ++r) {
-    rsec::app::BatchRun run{"easy", "easy", r, r + 1, {}};
-    using rsec::app::Method;
-    run.jobs.push_back({.scenario = "easy", .run = r, .seed = r + 1});
-    for (double d : {0.01, 0.02, 0.04})
-      run.jobs.push_back({.method = Method::Rsec, .scenario = "easy", .run = r, .seed = r + 1, .heuristic = "deg_sum", .drift = d});
-    run.jobs.push_back({.method = Method::Spanner, .scenario = "easy", .run = r, .seed = r + 1, .k = 2});
-    plan.push_back(run);
-  }
+  s.scenarios = {"easy"};
+  s.runs = 3;
+  s.sweeps = {{"drifts", {"0.01", "0.02", "0.04"}}, {"spanner-k", {"2"}}};
+  const std::vector<rsec::app::BatchRun> plan = rsec::app::planBatch(s);
+  ASSERT_EQ(plan.size(), 3u);
+  ASSERT_EQ(plan[0].jobs.size(), 5u);
   for (unsigned n : {1u, 2u, 3u, 5u}) {
     s.shard.count = n;
     std::multiset<std::pair<std::size_t, std::size_t>> seen;

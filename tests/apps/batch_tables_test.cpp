@@ -1,16 +1,30 @@
 // The batch's text outputs from hand-made rows.
-#include "batch_tables.h"
+#include "batch/batch_tables.h"
 
 #include <gtest/gtest.h>
+
+#include <map>
 
 namespace rsec::app {
 namespace {
 
-JobResult denseOriginal() {
-  JobResult r;
-  r.setting = "dense", r.scenario = "cubicles", r.kind = "original";
-  r.vertices = r.original_vertices = 20000, r.edges = r.original_edges = 1203164;
-  r.sparsify_seconds = 313.1428908, r.collision_checks = 83481589, r.connectivity = 1, r.original_length = 377.87;
+JobRecord denseOriginal() {
+  JobRecord r;
+  r.original.setting = "dense", r.original.scenario = "cubicles";
+  r.original.vertices = 20000, r.original.edges = 1203164;
+  r.generate_seconds = 313.1428908, r.generate_collision_checks = 83481589;
+  r.original.connectivity = 1, r.original.mean_length = 377.87;
+  return r;
+}
+
+// A sparsifying job of `method` with `params` on the dense original.
+JobRecord sparse(const std::string& method, const std::map<std::string, std::string>& params) {
+  JobRecord r = denseOriginal();
+  r.method = &methodNamed(method);
+  Settings s = r.method->defaults();
+  for (const auto& [name, text] : params) r.method->set(s, name, text);
+  r.settings = s;
+  r.evaluation.connectivity = 1;
   return r;
 }
 
@@ -21,12 +35,15 @@ TEST(BatchTables, CsvKeepsLargeCountsExact) {
 }
 
 TEST(BatchTables, TableOneMarksMissingDriftsAndCountsRuns) {
-  JobResult rsec = denseOriginal();
-  rsec.kind = "rsec", rsec.heuristic = "deg_sum", rsec.drift = 0.1, rsec.vertices = 299, rsec.edges = 3300;
-  rsec.compression = 318.92, rsec.degradation = 1.078;
-  JobResult other = rsec;
-  other.scenario = "easy", other.drift = 0.2;
-  const std::string text = tableOne({{{}, denseOriginal()}, {{}, rsec}, {{}, other}}, "dense", "deg_sum");
+  JobRecord rsec = sparse("rsec", {{"drift", "0.1"}});
+  rsec.evaluation.vertices = 299, rsec.evaluation.edges = 3300;
+  rsec.comparison.compression = 318.92, rsec.comparison.path_degradation = 1.078;
+  JobRecord other = sparse("rsec", {{"drift", "0.2"}});
+  other.original.scenario = "easy";
+  JobRecord guarded = sparse("rsec", {{"drift", "0.1"}, {"max_stretch", "1.5"}});  // not the paper's RSEC
+  guarded.comparison.compression = 5;
+  const std::string text =
+      tableOne({{{}, denseOriginal()}, {{}, rsec}, {{}, other}, {{}, guarded}}, "dense", EdgeOrder::DegSum);
   EXPECT_NE(text.find("| cubicles | average path length | 377.9 | 107.8% | - |"), std::string::npos) << text;
   EXPECT_NE(text.find("| cubicles | compression factor | 1 | 318.92 | - |"), std::string::npos) << text;
   EXPECT_NE(text.find("| cubicles | vertices | 20000 | 1.5% | - |"), std::string::npos) << text;
@@ -36,17 +53,18 @@ TEST(BatchTables, TableOneMarksMissingDriftsAndCountsRuns) {
 // The best compression within each path-length bound, per method; the goal
 // column also needs the worst query and the connectivity.
 TEST(BatchTables, MethodsTablePicksTheBestPointWithinEachBound) {
-  const auto point = [](std::string kind, double sweep, double compression, double degradation, double worst) {
-    JobResult r = denseOriginal();
-    r.kind = std::move(kind), r.heuristic = "deg_sum", r.drift = r.k = r.delta = sweep;
-    r.compression = compression, r.degradation = degradation, r.worst_ratio = worst;
+  const auto point = [](std::string method, std::string param, std::string value, double compression,
+                        double degradation, double worst) {
+    JobRecord r = sparse(method, {{param, value}});
+    r.comparison.compression = compression, r.comparison.path_degradation = degradation;
+    r.comparison.worst_query_ratio = worst;
     return std::pair{nlohmann::json::object(), r};
   };
   const std::string text = methodsTable({{{}, denseOriginal()},
-                                         point("rsec", 0.01, 3, 1.005, 1.2),
-                                         point("rsec", 0.04, 9, 1.018, 1.6),
-                                         point("rsec", 0.16, 800, 1.13, 2.1),
-                                         point("spars2", 0.25, 120, 1.019, 1.4)},
+                                         point("rsec", "drift", "0.01", 3, 1.005, 1.2),
+                                         point("rsec", "drift", "0.04", 9, 1.018, 1.6),
+                                         point("rsec", "drift", "0.16", 800, 1.13, 2.1),
+                                         point("spars2", "sparse_delta", "0.25", 120, 1.019, 1.4)},
                                         "dense");
   EXPECT_NE(text.find("| cubicles | RSEC deg_sum | 3.0 (100.5%, worst 1.20) | 9.0 (101.8%, worst 1.60) | 9.0 "
                       "(101.8%, worst 1.60) | 3.0 (100.5%, worst 1.20) |"), std::string::npos) << text;
@@ -55,8 +73,8 @@ TEST(BatchTables, MethodsTablePicksTheBestPointWithinEachBound) {
 }
 
 TEST(BatchTables, TableTwoPutsNormalFirstAndMarksMissingSettings) {
-  JobResult normal = denseOriginal();
-  normal.setting = "normal", normal.scenario = "easy";
+  JobRecord normal = denseOriginal();
+  normal.original.setting = "normal", normal.original.scenario = "easy";
   const std::string text = tableTwo({{{}, denseOriginal()}, {{}, normal}}, 0.16);
   EXPECT_NE(text.find("| scenario | normal PRM* | normal RSEC | dense PRM* | dense RSEC |"), std::string::npos) << text;
   EXPECT_NE(text.find("| cubicles | - | - | 100.0% | - |"), std::string::npos) << text;

@@ -61,9 +61,13 @@ TEST_F(Cli, HybridAndOmplConnectedRoadmaps) {
   const std::string prm = dir.file("easy.h5"), sparse = dir.file("easy-hybrid.h5");
   const Result g = rsec("generate -s easy -n 300 --connect ompl -q -o " + prm);
   ASSERT_EQ(g.code, 0) << g.output;
-  const Result s = rsec("sparsify " + prm + " -o " + sparse + " --method hybrid --k 3 --drift 0.1 -q");
+  const Result s = rsec("sparsify " + prm + " -o " + sparse + " --method hybrid --spanner-k 3 --drift 0.1 -q");
   ASSERT_EQ(s.code, 0) << s.output;
-  EXPECT_TRUE(contains(s.output, "with hybrid (spanner k 3, then rsec drift 0.1")) << s.output;
+  EXPECT_TRUE(contains(s.output, "with hybrid (drift 0.1, ")) << s.output;
+  EXPECT_TRUE(contains(s.output, ", spanner_k 3)")) << s.output;
+  const Result k = rsec("sparsify " + prm + " -o " + sparse + " --method hybrid --k 3 -q");  // the spanner's option
+  EXPECT_EQ(k.code, 2) << k.output;
+  EXPECT_TRUE(contains(k.output, "k: the hybrid method has no such parameter")) << k.output;
   EXPECT_TRUE(contains(s.output, "spanner stage: |E| ")) << s.output;
   const Result c = rsec("roadmap check " + sparse);
   EXPECT_EQ(c.code, 0) << c.output;
@@ -181,7 +185,7 @@ TEST_F(Cli, ASpannerKBeyondHalfTheVerticesIsClamped) {
   ASSERT_EQ(rsec("generate -s easy -n 100 -q -o " + prm).code, 0);
   const Result r = rsec("sparsify " + prm + " -o " + out + " --method spanner --k 100000");
   EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "--k 100000 is clamped to 50")) << r.output;
+  EXPECT_TRUE(contains(r.output, "k 100000 is clamped to 50")) << r.output;
 }
 
 }  // namespace

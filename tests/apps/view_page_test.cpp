@@ -1,6 +1,6 @@
 // rsec view's page without a browser: what goes in, thinning of large
 // roadmaps, and names that could end the page's script.
-#include "view_page.h"
+#include "view/view_page.h"
 
 #include <gtest/gtest.h>
 

@@ -58,7 +58,7 @@ TEST(BaswanaSen, StretchBoundHoldsAndSizeShrinksWithK) {
     std::size_t previous = g.edgeCount() + 1;
     for (unsigned k : {1u, 2u, 3u, 5u}) {
       SCOPED_TRACE(testing::Message() << "seed " << seed << " k " << k);
-      const Roadmap h = baswanaSenSpanner(g, k, seed);
+      const Roadmap h = baswanaSenSpanner(g, {k, seed});
       expectStretch(g, h, 2.0 * k - 1);
       EXPECT_EQ(componentCount(h), componentCount(g));
       EXPECT_LE(h.edgeCount(), previous);
@@ -70,29 +70,16 @@ TEST(BaswanaSen, StretchBoundHoldsAndSizeShrinksWithK) {
 
 TEST(BaswanaSen, KOneReturnsTheGraphUnchanged) {
   const Roadmap g = randomGraph(4);
-  EXPECT_EQ(baswanaSenSpanner(g, 1, 9).edgeCount(), g.edgeCount());
+  EXPECT_EQ(baswanaSenSpanner(g, {1, 9}).edgeCount(), g.edgeCount());
 }
 
 TEST(BaswanaSen, SameSeedSameSpanner) {
   const Roadmap g = randomGraph(5);
-  EXPECT_EQ(baswanaSenSpanner(g, 3, 7).edgeCount(), baswanaSenSpanner(g, 3, 7).edgeCount());
-}
-
-TEST(GreedySpanner, StretchBoundHoldsAndSizeShrinksWithT) {
-  const Roadmap g = randomGraph(6);
-  std::size_t previous = g.edgeCount() + 1;
-  for (double t : {1.0, 1.5, 2.0, 4.0}) {
-    SCOPED_TRACE(t);
-    const Roadmap h = greedySpanner(g, t);
-    expectStretch(g, h, t);
-    EXPECT_LE(h.edgeCount(), previous);
-    previous = h.edgeCount();
-  }
+  EXPECT_EQ(baswanaSenSpanner(g, {3, 7}).edgeCount(), baswanaSenSpanner(g, {3, 7}).edgeCount());
 }
 
 TEST(SpannerSettings, RejectsNonsense) {
-  EXPECT_THROW(baswanaSenSpanner(Roadmap{}, 0, 1), SettingsError);
-  EXPECT_THROW(greedySpanner(Roadmap{}, 0.5), SettingsError);
+  EXPECT_THROW(baswanaSenSpanner(Roadmap{}, {0, 1}), SettingsError);
 }
 
 }  // namespace

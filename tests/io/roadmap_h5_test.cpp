@@ -207,12 +207,18 @@ TEST(RoadmapH5, AncestorsMustPartitionTheOriginalsInOrder) {
   EXPECT_NE(repeated.find("vertex 4"), std::string::npos) << repeated;
 }
 
-TEST(RoadmapH5, TheGeneratorMustBeKnownAndFitTheProvenance) {
+// A generator is a name (a method of a later rsec reads as well); prm_star
+// and ompl_import promise original vertices.
+TEST(RoadmapH5, TheGeneratorMustBeANameAndFitTheProvenance) {
   test::TempDir dir;
   RoadmapInfo info = kInfo;
-  info.generator = "magic";
+  info.generator = "Magic!";
   saveRoadmap(dir.file("magic.h5"), sample(), info);
-  EXPECT_NE(loadError(dir.file("magic.h5")).find("attribute generator: unknown 'magic'"), std::string::npos);
+  EXPECT_NE(loadError(dir.file("magic.h5")).find("attribute generator: 'Magic!' is not a generator's name"),
+            std::string::npos);
+  info.generator = "a_later_method";
+  saveRoadmap(dir.file("later.h5"), sample(), info);
+  EXPECT_EQ(loadRoadmap(dir.file("later.h5")).info.generator, "a_later_method");
   info.generator = "prm_star";  // an RSEC result relabelled
   saveRoadmap(dir.file("relabelled.h5"), sample(), info);
   EXPECT_NE(loadError(dir.file("relabelled.h5")).find("attribute generator: prm_star"), std::string::npos);

@@ -141,7 +141,7 @@ TEST_F(Parallel, ManyThreadsCheckingOneWorldAgreeWithOne) {
 
 TEST_F(Parallel, EvaluationIsTheSameAtAnyThreadCount) {
   const Roadmap g = prm(kSerial, 200);
-  const Roadmap sparse = baswanaSenSpanner(g, 3, 1);
+  const Roadmap sparse = baswanaSenSpanner(g, {3, 1});
   const auto queries = drawQueries(scenario(), 20, 4);
   const auto samples = drawConnectivitySamples(scenario(), 50, 4);
   const auto serial = compare(evaluateRoadmap(scenario(), g, queries, samples, kSerial),

@@ -50,6 +50,13 @@ struct RsecSettings {
   void validate() const;
 };
 
+// The relaxed contraction as a method of its own: RSEC that leaves up to
+// `relax` (at least 1; 2 by default) blocked neighbours unjoined.
+struct RelaxedSettings : RsecSettings {
+  RelaxedSettings() { relax = 2; }
+  void validate() const;
+};
+
 std::string toString(ContractionPoint p);
 std::string toString(EdgeOrder h);
 std::string toString(Reinsertion r);

@@ -1,9 +1,7 @@
 #pragma once
-// The SPANNER baseline (Marble and Bekris): keep the vertices, drop edges.
-//  - Baswana–Sen randomized (2k−1)-spanner for weighted graphs, seeded.
-//  - Greedy t-spanner: edges by ascending weight, each kept only when the
-//    spanner so far has no path of length ≤ t·w between its ends.
-// Both return a roadmap with the input's vertices (compacted ids) and a
+// The SPANNER baseline (Marble and Bekris): keep the vertices, drop edges,
+// by the Baswana–Sen randomized (2k−1)-spanner for weighted graphs, seeded.
+// It returns a roadmap with the input's vertices (compacted ids) and a
 // subset of its edges.
 #include <cstdint>
 
@@ -12,9 +10,8 @@
 namespace rsec {
 
 struct SpannerSettings {
-  unsigned k = 2;          // Baswana–Sen: stretch 2k − 1; k = 1 keeps every edge
-  double stretch = 3.0;    // greedy: t ≥ 1
-  std::uint64_t seed = 1;  // Baswana–Sen's cluster sampling
+  unsigned k = 2;          // stretch 2k − 1; k = 1 keeps every edge
+  std::uint64_t seed = 1;  // the cluster sampling's
   void validate() const;   // throws SettingsError naming the field
 };
 
@@ -26,7 +23,6 @@ struct SpannerSettings {
 // at k = 24), even past the size bound's optimum at ⌈log₂|V|⌉.
 unsigned effectiveSpannerK(unsigned k, std::size_t vertices);
 // Runs with effectiveSpannerK(k, |V|).
-Roadmap baswanaSenSpanner(const Roadmap& g, unsigned k, std::uint64_t seed);
-Roadmap greedySpanner(const Roadmap& g, double stretch);
+Roadmap baswanaSenSpanner(const Roadmap& g, const SpannerSettings& settings);
 
 }  // namespace rsec

@@ -19,7 +19,7 @@ std::string rsecVersion();
 struct RoadmapInfo {
   std::string scenario;             // as the user gave it: a built-in name or a .cfg path
   std::uint64_t scenario_hash = 0;  // of the .cfg and its meshes
-  std::string generator;            // one of kGenerators
+  std::string generator;            // what made it: prm_star, ompl_import, or a sparsification method's name
   std::string parameters = "{}";    // JSON text of the settings that made it
   std::uint64_t seed = 0;
   std::string rsec_version = rsecVersion();
@@ -32,16 +32,13 @@ struct StoredRoadmap {
 };
 
 inline constexpr const char* kRoadmapFormat = "rsec-roadmap";
-// The `generator` attribute's values; the vertices of a prm_star roadmap, or
-// of one imported from OMPL, are its originals (each its own single ancestor).
-inline constexpr std::array<const char*, 8> kGenerators{"prm_star", "rsec",    "spanner",     "greedy_spanner",
-                                                        "hybrid",   "relaxed", "ompl_import", "spars2"};
-// Generators that make their own vertices (each is its own single ancestor,
-// which the reader checks): the original roadmaps a sparsifier starts from.
-bool isOriginalGenerator(std::string_view generator);
-// Generators that contract vertices: their parameters record a drift bound
-// that every vertex keeps to its ancestors.
-bool contractsVertices(std::string_view generator);
+// The generators besides the sparsification methods (whose names are the
+// registry's, apps/methods): `rsec generate`'s PRM* and `rsec import`. Their
+// vertices are originals, each its own single ancestor, which the reader checks.
+inline constexpr std::array<const char*, 2> kOriginalGenerators{"prm_star", "ompl_import"};
+// Every vertex its own single ancestor, and no other original: a roadmap as
+// generated or imported, not sparsified from another.
+bool isOriginalRoadmap(const Roadmap& g);
 inline constexpr int kRoadmapFormatVersion = 1;
 
 // Compacts the ids; writes to a temporary file and renames it into place.

@@ -1,0 +1,103 @@
+// rsec evaluate: path degradation, compression and connectivity of sparse
+// roadmaps against their original, on the same seeded queries.
+#include <cstdio>
+#include <memory>
+
+#include "common/commands.h"
+#include "common/json_records.h"
+#include "common/roadmap_files.h"
+#include "rsec/core/evaluation.h"
+#include "rsec/io/atomic_file.h"
+#include "rsec/io/errors.h"
+#include "rsec/parallel/tbb_executor.h"
+
+namespace rsec::app {
+
+namespace {
+
+struct Options {
+  std::string original;
+  std::vector<std::string> sparse;
+  std::size_t queries = 150, connectivity = 1000;
+  std::uint64_t seed = 1;
+  std::optional<std::string> json;
+  CertificateMode certificates = CertificateMode::Auto;
+};
+
+nlohmann::json describe(const std::string& file, const StoredRoadmap& r) {
+  return {{"file", file},
+          {"generator", r.info.generator},
+          {"parameters", nlohmann::json::parse(r.info.parameters, nullptr, false)},
+          {"seed", r.info.seed}};
+}
+
+int evaluate(const Options& o) {
+  if (o.json) {
+    std::vector<std::string> inputs = o.sparse;
+    inputs.push_back(o.original);
+    checkOutputs({*o.json}, inputs);
+  }
+  const StoredRoadmap original = loadRoadmap(o.original);
+  const Scenario scenario = scenarioOfRoadmap(original, o.original);
+  const TbbExecutor executor;
+  const auto queries = drawQueries(scenario, o.queries, o.seed);
+  const auto samples = drawConnectivitySamples(scenario, o.connectivity, o.seed);
+  const RoadmapEvaluation base = evaluateRoadmap(scenario, original.roadmap, queries, samples, executor, o.certificates);
+  nlohmann::json report{{"scenario", scenario.name}, {"queries", o.queries}, {"connectivity_samples", o.connectivity},
+                        {"seed", o.seed}, {"original", describe(o.original, original)}};
+  report["original"]["evaluation"] = toJson(base);
+  std::printf("%-32s %7s %8s %11s %11s %10s %9s %8s %9s %9s\n", "roadmap", "|V|", "|E|", "compression",
+              "degradation", "mean ratio", "worst", "answered", "connects", "query ms");
+  const auto row = [](const std::string& name, const RoadmapEvaluation& e, const Comparison& c) {
+    std::printf("%-32s %7zu %8zu %11.2f %11.4f %10.4f %9.4f %7.1f%% %8.1f%% %9.3f\n", name.c_str(), e.vertices, e.edges,
+                c.compression, c.path_degradation, c.mean_query_ratio, c.worst_query_ratio, 100 * e.answered_share,
+                100 * e.connectivity, 1e3 * e.mean_query_seconds);
+  };
+  row(o.original, base, compare(base, base));
+  for (const std::string& file : o.sparse) {
+    const StoredRoadmap sparse = loadRoadmap(file);
+    if (sparse.info.scenario_hash != original.info.scenario_hash)
+      throw InputError(file, "attribute scenario_hash",
+                       "built for another scenario than " + o.original + " ('" + sparse.info.scenario + "' vs '" +
+                           original.info.scenario + "'): refusing to compare");
+    const RoadmapEvaluation e = evaluateRoadmap(scenario, sparse.roadmap, queries, samples, executor, o.certificates);
+    const Comparison c = compare(base, e);
+    row(file, e, c);
+    auto entry = describe(file, sparse);
+    entry["evaluation"] = toJson(e);
+    entry["comparison"] = toJson(c);
+    report["sparse"].push_back(entry);
+  }
+  if (o.json) writeFileAtomically(*o.json, report.dump(2) + "\n");
+  std::printf("evaluated %zu roadmap(s) against %s on %zu queries and %zu connectivity samples%s\n", o.sparse.size(),
+              o.original.c_str(), o.queries, o.connectivity, o.json ? (" -> " + *o.json).c_str() : "");
+  return 0;
+}
+
+}  // namespace
+
+void addEvaluateCommand(CLI::App& app, Run& run) {
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand(
+      "evaluate",
+      "Compare sparse roadmaps with their original: path degradation (ratio of mean shortest-path lengths over the "
+      "queries both answer), mean and worst per-query ratio, compression factor (6|V|+3|E|), answered share, "
+      "connectivity and query time. Queries connect as OMPL's PRM does: to the k nearest vertices (k as PRM* for "
+      "the roadmap's size) whose straight motion is valid");
+  cmd->add_option("--original", o->original, "The original roadmap (.h5)")->required();
+  cmd->add_option("--sparse", o->sparse, "A sparse roadmap to compare (repeatable)");
+  cmd->add_option("--queries", o->queries, "Random query pairs of valid states")
+      ->check(wholeNumber())
+      ->capture_default_str();
+  cmd->add_option("--connectivity", o->connectivity, "Random valid states for the connectivity share")
+      ->check(wholeNumber())
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Seed of queries and samples (the same for every roadmap)")
+      ->check(wholeNumber())
+      ->capture_default_str();
+  addCertificatesOption(*cmd, o->certificates);
+  cmd->add_option("--json", o->json, "Write every figure and the inputs' parameters as JSON here");
+  cmd->callback([&run, o] { run = [o] { return evaluate(*o); }; });
+}
+
+}  // namespace rsec::app

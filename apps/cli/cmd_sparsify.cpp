@@ -1,0 +1,155 @@
+// rsec sparsify IN -o OUT: any registered method (methods/method.h) on a
+// stored roadmap. Its options are the methods' declared parameters.
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "common/commands.h"
+#include "common/console.h"
+#include "common/json_records.h"
+#include "common/roadmap_files.h"
+#include "methods/method.h"
+#include "rsec/core/attempt_profile.h"
+#include "rsec/io/atomic_file.h"
+#include "rsec/parallel/tbb_executor.h"
+
+namespace rsec::app {
+
+namespace {
+
+struct Options {
+  std::string input, output, method = "rsec";
+  std::optional<std::string> scenario, profile;
+  std::map<std::string, std::string> given;  // parameter -> its text, as given
+  bool quiet = false;
+};
+
+// Writes the result with its provenance: the method's settings and where the input came from.
+void saveSparse(const Options& o, const RoadmapInfo& input, const RoadmapSummary& size, const Scenario& scenario,
+                const Settings& s, const Sparsified& out) {
+  nlohmann::json params = s.method().toJson(s);
+  params.update(out.facts);
+  params["input"] = o.input;
+  params["input_generator"] = input.generator;
+  params["input_vertices"] = size.vertices;  // for `rsec roadmap info`'s compression
+  params["input_edges"] = size.edges;
+  const std::uint64_t seed = params.value("seed", std::uint64_t{0});
+  saveRoadmap(o.output, out.roadmap, roadmapInfo(input.scenario, scenario, s.method().name(), params.dump(), seed));
+}
+
+void printRsecStats(const RsecStats& st) {
+  const auto n = [](std::uint64_t x) { return static_cast<unsigned long long>(x); };
+  std::printf("  %llu attempts, %llu contractions, %llu reinsertions, %llu local-planner calls (%llu skipped), "
+              "%llu collision checks, %llu distance queries%s\n",
+              n(st.attempts), n(st.contractions), n(st.reinsertions), n(st.local_planner_calls),
+              n(st.checks.motions_skipped), n(st.collision_checks), n(st.distance_queries),
+              st.stopped_early ? ", stopped early" : "");
+  std::printf("  attempts failed: %llu drift (%llu ancestor scans), %llu point in collision, %llu motion; "
+              "%llu point clearances; %llu speculative evaluations thrown away (%llu motions)\n",
+              n(st.checks.drift_failures), n(st.checks.drift_scans), n(st.checks.point_failures),
+              n(st.checks.motion_failures), n(st.checks.point_clearances), n(st.wasted_evaluations),
+              n(st.wasted_motion_checks));
+  if (st.relaxed_contractions || st.relax_refusals)
+    std::printf("  relaxed: %llu contractions left %llu neighbours unjoined; %llu refused (a detour too long)\n",
+                n(st.relaxed_contractions), n(st.unjoined_neighbors), n(st.relax_refusals));
+  if (st.stretch_refusals) std::printf("  stretch guard: %llu contractions refused\n", n(st.stretch_refusals));
+}
+
+// The method and its recorded settings, for the summary line.
+std::string described(const Settings& s) {
+  std::string out;
+  const nlohmann::json recorded = s.method().toJson(s);
+  for (const auto& [key, value] : recorded.items())
+    if (key != "method") out += (out.empty() ? "" : ", ") + key + " " + (value.is_string() ? value.get<std::string>() : value.dump());
+  return s.method().name() + " (" + out + ")";
+}
+
+int sparsify(const Options& o) {
+  checkOutputs(o.profile ? std::vector{o.output, *o.profile} : std::vector{o.output}, {o.input});
+  const Method& method = methodNamed(o.method);
+  Settings settings = method.defaults();
+  for (const auto& [name, text] : o.given) method.set(settings, name, text);
+  method.validate(settings);  // before the input is read
+  StoredRoadmap stored = loadRoadmap(o.input);
+  const Scenario scenario = scenarioOfRoadmap(stored, o.input, o.scenario);
+  if (const std::string note = method.note(settings, stored.roadmap); !note.empty())
+    std::fprintf(stderr, "rsec sparsify: note: %s\n", note.c_str());
+  const TbbExecutor executor;
+  ProgressPrinter progress(o.quiet);
+  const auto before = summarize(stored.roadmap);
+  const double size_before = roadmapSize(stored.roadmap);
+  AttemptProfile profile;
+  const AttemptObserver observe = [&](const Roadmap& g, const AttemptRecord& a) { profile.record(g, a); };
+  const Sparsified out = method.run(settings, std::move(stored.roadmap),
+                                    {scenario, executor, progress.fn(), o.profile ? observe : AttemptObserver()});
+  progress.finish();
+  saveSparse(o, stored.info, before, scenario, settings, out);
+  if (o.profile) writeFileAtomically(*o.profile, toJson(profile, out.roadmap).dump(2) + "\n");
+  const auto after = summarize(out.roadmap);
+  std::printf("sparsified %s with %s: |V| %zu -> %zu, |E| %zu -> %zu, compression %.2f, %.2f s, threads %d -> %s\n",
+              o.input.c_str(), described(settings).c_str(), before.vertices, after.vertices, before.edges, after.edges,
+              size_before / roadmapSize(out.roadmap), out.seconds, executor.concurrency(), o.output.c_str());
+  if (out.facts.contains("spanner_edges"))
+    std::printf("  spanner stage: |E| %zu -> %zu\n", before.edges, out.facts["spanner_edges"].get<std::size_t>());
+  if (out.rsec) printRsecStats(*out.rsec);
+  for (const auto& [key, value] : out.counters.items())
+    if (!out.rsec) std::printf("  %s: %s\n", key.c_str(), value.dump().c_str());
+  return 0;
+}
+
+// One option per parameter name any method declares. Its help says which
+// methods take it; where their help texts differ, each is given.
+void addParameterOptions(CLI::App& cmd, const std::shared_ptr<Options>& o) {
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<std::pair<const Method*, const Method::ParamInfo*>>> by_name;
+  for (const Method& m : methods())
+    for (const auto& p : m.params()) {
+      if (!by_name.contains(p.name)) order.push_back(p.name);
+      by_name[p.name].emplace_back(&m, &p);
+    }
+  for (const auto& name : order) {
+    std::map<std::string, std::vector<std::string>> help_of;  // help -> methods (with their defaults)
+    std::set<std::vector<std::string>> choices;
+    for (const auto& [m, p] : by_name[name]) {
+      const auto value = m->text(m->defaults(), name);
+      help_of[p->help].push_back(m->name() + (value ? " " + *value : ""));
+      if (!p->choices.empty()) choices.insert(p->choices);
+    }
+    std::string help;
+    for (const auto& [text, users] : help_of) {
+      std::string who;
+      for (const auto& u : users) who += (who.empty() ? "" : ", ") + u;
+      help += (help.empty() ? "" : "; ") + text + " [default: " + who + "]";
+    }
+    std::string option = "--" + name;
+    std::replace(option.begin(), option.end(), '_', '-');
+    auto* opt = cmd.add_option_function<std::string>(option, [o, name](const std::string& v) { o->given[name] = v; },
+                                                     help);
+    if (choices.size() == 1) opt->check(CLI::IsMember(*choices.begin()));
+  }
+}
+
+}  // namespace
+
+void addSparsifyCommand(CLI::App& app, Run& run) {
+  auto o = std::make_shared<Options>();
+  std::string methods_help = "The method, and the output's generator attribute:";
+  for (const Method& m : methods()) methods_help += " " + m.name() + " (" + m.summary() + ");";
+  methods_help.back() = '.';
+  methods_help += " Each option below names the methods that take it; another method refuses it";
+  auto* cmd = app.add_subcommand("sparsify", "Sparsify a stored roadmap with RSEC, a spanner baseline or a variant");
+  cmd->add_option("input", o->input, "Input roadmap (.h5)")->required();
+  cmd->add_option("--output,-o", o->output, "Output roadmap (.h5), keeping provenance")->required();
+  cmd->add_option("--scenario,-s", o->scenario, "Scenario (default: the one the input names)");
+  cmd->add_option("--method,-m", o->method, methods_help)->capture_default_str()->check(CLI::IsMember(methodNames()));
+  addParameterOptions(*cmd, o);
+  cmd->add_option("--profile", o->profile,
+                  "Contracting methods: write where the attempts went as JSON here: attempts and contractions by try "
+                  "number; attempts, collision checks, distance queries and seconds by outcome (exact at --threads "
+                  "1); what changed before an edge that had failed was contracted");
+  cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
+  cmd->callback([&run, o] { run = [o] { return sparsify(*o); }; });
+}
+
+}  // namespace rsec::app

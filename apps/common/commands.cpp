@@ -1,0 +1,30 @@
+#include "common/commands.h"
+
+#include <charconv>
+#include <cstdint>
+
+namespace rsec::app {
+
+const CLI::Validator& wholeNumber() {
+  static const CLI::Validator v(
+      [](std::string& s) -> std::string {
+        std::uint64_t value = 0;
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+        if (s.empty() || ec != std::errc() || end != s.data() + s.size())
+          return "'" + s + "' is not a whole number from 0 to 18446744073709551615";
+        return {};
+      },
+      "");
+  return v;
+}
+
+void addCertificatesOption(CLI::App& cmd, CertificateMode& mode) {
+  cmd.add_option_function<std::string>(
+         "--certificates", [&mode](const std::string& s) { mode = parseCertificateMode(s); },
+                 "Safety certificates: skip motion states that a known clearance proves valid (the same answers, "
+                 "fewer collision checks). auto: on where a distance query is cheap enough on this scenario")
+      ->check(CLI::IsMember(certificateModeNames()))
+      ->default_str(toString(mode));
+}
+
+}  // namespace rsec::app

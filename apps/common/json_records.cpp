@@ -1,0 +1,96 @@
+#include "common/json_records.h"
+
+#include "rsec/io/errors.h"
+
+namespace rsec::app {
+
+JsonFields JsonFields::at(const char* key) const {
+  if (!j_.contains(key) || !j_[key].is_object()) fail(key, "missing or not an object");
+  return {file_, j_[key], prefix_ + key + "."};
+}
+double JsonFields::number(const char* key) const {
+  if (!j_.contains(key) || !j_[key].is_number()) fail(key, "missing or not a number");
+  return j_[key].get<double>();
+}
+std::uint64_t JsonFields::whole(const char* key) const {
+  if (!j_.contains(key) || !j_[key].is_number_unsigned()) fail(key, "missing or not a whole number");
+  return j_[key].get<std::uint64_t>();
+}
+std::string JsonFields::text(const char* key) const {
+  if (!j_.contains(key) || !j_[key].is_string()) fail(key, "missing or not a string");
+  return j_[key].get<std::string>();
+}
+const nlohmann::json& JsonFields::raw(const char* key) const {
+  if (!j_.contains(key)) fail(key, "missing");
+  return j_[key];
+}
+void JsonFields::fail(const std::string& key, const std::string& what) const {
+  throw InputError(file_, prefix_ + key, what);
+}
+
+nlohmann::json toJson(const PrmSettings& s) {
+  nlohmann::json j{{"vertices", s.vertices}, {"seed", s.seed}};
+  // `connect` only when it is not the k-nearest default, so that older files' parameters still match.
+  if (s.connect != PrmConnect::KNearest) j["connect"] = toString(s.connect);
+  else if (s.radius) j["radius"] = *s.radius;
+  else j["k"] = s.effectiveK();
+  return j;
+}
+
+nlohmann::json toJson(const RoadmapEvaluation& e) {
+  return {{"vertices", e.vertices},         {"edges", e.edges},
+          {"size", e.size},                 {"answered_share", e.answered_share},
+          {"connectivity", e.connectivity}, {"mean_query_seconds", e.mean_query_seconds},
+          {"collision_checks", e.checks.collision}, {"distance_queries", e.checks.distance}};
+}
+
+nlohmann::json toJson(const Comparison& c) {
+  return {{"path_degradation", c.path_degradation}, {"mean_query_ratio", c.mean_query_ratio},
+          {"worst_query_ratio", c.worst_query_ratio},
+          {"worst_query_share", c.worst_query_share}, {"common_answered", c.common_answered},
+          {"compression", c.compression},           {"vertex_share", c.vertex_share},
+          {"edge_share", c.edge_share}};
+}
+
+RoadmapEvaluation evaluationFromJson(const JsonFields& j) {
+  RoadmapEvaluation e;
+  e.vertices = j.whole("vertices"), e.edges = j.whole("edges");
+  e.answered_share = j.number("answered_share"), e.connectivity = j.number("connectivity");
+  e.mean_query_seconds = j.number("mean_query_seconds");
+  if (j.has("size")) e.size = j.number("size");
+  if (j.has("collision_checks")) e.checks.collision = j.whole("collision_checks");
+  if (j.has("distance_queries")) e.checks.distance = j.whole("distance_queries");
+  return e;
+}
+
+Comparison comparisonFromJson(const JsonFields& j) {
+  Comparison c;
+  c.compression = j.number("compression"), c.path_degradation = j.number("path_degradation");
+  c.mean_query_ratio = j.number("mean_query_ratio"), c.worst_query_ratio = j.number("worst_query_ratio");
+  if (j.has("worst_query_share")) c.worst_query_share = j.number("worst_query_share");
+  if (j.has("common_answered")) c.common_answered = j.whole("common_answered");
+  if (j.has("vertex_share")) c.vertex_share = j.number("vertex_share");
+  if (j.has("edge_share")) c.edge_share = j.number("edge_share");
+  return c;
+}
+
+nlohmann::json toJson(const AttemptProfile& p, const Roadmap& g) {
+  nlohmann::json tries = nlohmann::json::array(), kinds = nlohmann::json::object(), changes = nlohmann::json::object();
+  for (const auto& [n, t] : p.byTry()) tries.push_back({{"tries_before", n}, {"attempts", t.attempts}, {"contracted", t.contracted}});
+  const auto never = p.neverContracted(g);
+  for (int o = 0; o < AttemptProfile::kOutcomes; ++o) {
+    const auto outcome = static_cast<AttemptProfile::Outcome>(o);
+    const auto& c = p.cost(outcome);
+    kinds[AttemptProfile::name(outcome)] = {{"attempts", c.attempts}, {"collision_checks", c.collision_checks},
+                                            {"distance_queries", c.distance_queries}, {"seconds", c.seconds},
+                                            {"edges_left_refused_so", never[o]}};
+  }
+  for (int c = 0; c < AttemptProfile::kChanges; ++c)
+    changes[AttemptProfile::name(static_cast<AttemptProfile::Change>(c))] = p.changed(static_cast<AttemptProfile::Change>(c));
+  return {{"by_try", tries},
+          {"by_outcome", kinds},
+          {"contracted_after_failing", changes},
+          {"motion_refusals_by_a_contracted_vertex", p.blockedByNewVertex()}};
+}
+
+}  // namespace rsec::app

@@ -1,0 +1,45 @@
+#pragma once
+// What commands do around roadmap files: check outputs before the work,
+// record where a roadmap came from, find the scenario it was made for, and
+// summarise it.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rsec/core/scenario.h"
+#include "rsec/io/roadmap_h5.h"
+
+namespace rsec::app {
+
+// Before any work: every output can be written as a file (checkOutputTarget)
+// and none of them is one of the inputs. InputError otherwise.
+void checkOutputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs);
+
+// What a roadmap file records of the scenario and the stage that made it.
+RoadmapInfo roadmapInfo(const std::string& scenario_as_given, const Scenario& scenario, const std::string& generator,
+                        const std::string& parameters, std::uint64_t seed);
+
+// Loads the scenario a stored roadmap was made for (or `override`): as the
+// user gave it, else its recorded absolute path, else the given path taken
+// relative to the roadmap's directory; the first whose files hash as the
+// roadmap records. InputError naming what was tried otherwise.
+Scenario scenarioOfRoadmap(const StoredRoadmap& stored, const std::string& roadmap_path,
+                    const std::optional<std::string>& override = std::nullopt);
+
+// The number the file's `parameters` attribute records under `key`; nothing
+// when it records none. An InputError naming the file (`path`), the attribute
+// and the key when the value is there but not a number.
+std::optional<double> recordedNumber(const StoredRoadmap& stored, const std::string& path, const std::string& key);
+
+// size(input) / size(this) from the sizes a sparsifier records of its input
+// (SPARS2 too, though it makes its own vertices); else 1 for an original
+// roadmap (isOriginalRoadmap), nothing for any other.
+std::optional<double> recordedCompression(const StoredRoadmap& stored, const std::string& path);
+
+struct RoadmapSummary {
+  std::size_t vertices, edges;
+  double average_degree;
+};
+RoadmapSummary summarize(const Roadmap& g);
+
+}  // namespace rsec::app

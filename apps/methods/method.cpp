@@ -1,0 +1,111 @@
+#include "method.h"
+
+#include <cstdio>
+
+#include "rsec/core/settings_error.h"
+#include "rsec/core/stopwatch.h"
+
+namespace rsec::app {
+
+namespace {
+
+// A value as the ids and series names print it: numbers as %g, names as they are.
+std::string plain(const nlohmann::json& j) {
+  if (j.is_string()) return j.get<std::string>();
+  if (j.is_number_float()) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", j.get<double>());
+    return text;
+  }
+  return j.dump();
+}
+
+}  // namespace
+
+bool Method::has(const std::string& param) const {
+  for (const auto& p : params_)
+    if (p.name == param) return true;
+  return false;
+}
+
+void Method::set(Settings& s, const std::string& param, const std::string& text) const {
+  if (!has(param)) {
+    std::string list;
+    for (const auto& p : params_) list += (list.empty() ? "" : ", ") + p.name;
+    throw SettingsError(param + ": the " + name_ + " method has no such parameter (it has " + list + ")");
+  }
+  erased_->set(s.value_, param, text);
+}
+
+std::optional<std::string> Method::text(const Settings& s, const std::string& param) const {
+  if (!has(param)) return std::nullopt;
+  const auto j = erased_->get(s.value_, param, false);
+  return j ? std::optional(plain(*j)) : std::nullopt;
+}
+
+nlohmann::json Method::toJson(const Settings& s) const {
+  nlohmann::json j{{"method", name_}};
+  for (const auto& p : params_)
+    if (const auto value = erased_->get(s.value_, p.name, true)) j[p.name] = *value;
+  return j;
+}
+
+Settings Method::fromJson(const nlohmann::json& j) const {
+  Settings s = defaults();
+  for (const auto& p : params_)
+    if (p.recorded && j.contains(p.name)) erased_->read(s.value_, p.name, j[p.name]);
+  return s;
+}
+
+void Method::validate(const Settings& s) const { erased_->validate(s.value_); }
+
+Sparsified Method::run(const Settings& s, Roadmap input, const RunContext& context) const {
+  validate(s);
+  const Stopwatch clock;
+  Sparsified out = erased_->run(s.value_, std::move(input), context);
+  out.seconds = clock.seconds();
+  return out;
+}
+
+std::string Method::note(const Settings& s, const Roadmap& input) const { return erased_->note(s.value_, input); }
+
+double Method::cost(const Settings& s, const CostInputs& in) const { return erased_->cost(s.value_, in); }
+
+std::string Method::series(const Settings& s) const {
+  std::string out = series_;
+  for (const Axis& a : sweep_) {
+    if (a.along || !a.series) continue;
+    const auto value = text(s, a.param);
+    if (!value || (a.omit_default && value == text(defaults(), a.param))) continue;
+    out += " " + *a.series + *value;
+  }
+  return out;
+}
+
+double Method::along(const Settings& s) const {
+  for (const Axis& a : sweep_)
+    if (a.along) {
+      const auto j = erased_->get(s.value_, a.param, false);
+      return j && j->is_number() ? j->get<double>() : 0.0;
+    }
+  return 0.0;
+}
+
+const Method& methodNamed(const std::string& name) {
+  for (const Method& m : methods())
+    if (m.name() == name) return m;
+  std::string list;
+  for (const auto& n : methodNames()) list += (list.empty() ? "" : ", ") + n;
+  throw SettingsError("method: unknown '" + name + "' (one of " + list + ")");
+}
+
+std::vector<std::string> methodNames() {
+  std::vector<std::string> out;
+  for (const Method& m : methods()) out.push_back(m.name());
+  return out;
+}
+
+const Method& rsecMethod() { return methodNamed("rsec"); }
+const Method& spannerMethod() { return methodNamed("spanner"); }
+
+}  // namespace rsec::app
