@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "method.h"
+#include "rsec/core/greedy_spanner.h"
 #include "rsec/core/hybrid.h"
 #include "rsec/core/spanner.h"
 #include "rsec/core/spars2.h"
@@ -185,6 +186,19 @@ std::vector<Method> makeRegistry() {
       }(),
       .series = "relaxed",
       .cost = contractionCost<RelaxedSettings>});
+  all.emplace_back(MethodSpec<GreedySpannerSettings>{
+      .name = "greedy_spanner",
+      .summary = "the greedy t-spanner: edges by weight, each kept unless a path within t times it exists",
+      .vertices = VertexKind::Keeps,
+      .params = {param<GreedySpannerSettings, &GreedySpannerSettings::stretch>("stretch", "Stretch t >= 1")},
+      .run = [](const GreedySpannerSettings& s, Roadmap g, const RunContext&) {
+        Sparsified out;
+        out.roadmap = greedySpanner(g, s);
+        return out;
+      },
+      .sweep = {{"stretch", "greedy-stretches", {"1.5", "2", "3"}, "greedy_spanner: stretch factors t", "t",
+                 std::nullopt, true, false}},
+      .series = "greedy spanner"});
   all.emplace_back(MethodSpec<Spars2Settings>{
       .name = "spars2",
       .summary = "OMPL's SPARStwo on the scenario (reads only the input's scenario and size)",
