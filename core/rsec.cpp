@@ -28,7 +28,7 @@ class Rsec::Loop {
         planner_(sc.space, *sc.world, calibrateCertificates(sc, st.certificates, clearanceSlack(st))),
         executor_(ex),
         checker_(planner_, ex, st.drift * sc.workspaceDiagonal(), st.relax),
-        queue_(st.reinsert, st.point == ContractionPoint::Random ? st.redraws : 0),
+        queue_(st.reinsert, policyOf(st.point).random ? st.redraws : 0),
         window_(windowSize(st, ex), ex, [this](Attempt& a) { evaluate(a); }) {
     const auto ids = g.vertexIds();
     radius_.assign(g.idBound(), 0.0);
@@ -62,28 +62,11 @@ class Rsec::Loop {
 
   // The clearance order needs exact clearances; certificates share them.
   static double clearanceSlack(const RsecSettings& st) {
-    return st.heuristic == EdgeOrder::Clearance ? 0.0 : kCertificateSlack;
+    return policyOf(st.order).needs_clearances ? 0.0 : kCertificateSlack;
   }
-  bool keepsClearances() const {
-    return settings_.heuristic == EdgeOrder::Clearance || planner_.certificates().enabled;
-  }
-  bool dynamicKey() const {
-    return settings_.heuristic == EdgeOrder::DegSum || settings_.heuristic == EdgeOrder::Compressibility;
-  }
+  bool keepsClearances() const { return order_.needs_clearances || planner_.certificates().enabled; }
 
-  // Lower is contracted first.
-  double keyOf(VertexId u, VertexId v, std::uint64_t ticket) const {
-    switch (settings_.heuristic) {
-      case EdgeOrder::DegSum: return static_cast<double>(g_.degree(u) + g_.degree(v));
-      case EdgeOrder::Fifo: return static_cast<double>(ticket);
-      case EdgeOrder::Compressibility: {
-        const double common = static_cast<double>(g_.commonNeighborCount(u, v));
-        return -common / (static_cast<double>(g_.degree(u) + g_.degree(v)) - common);  // |N∩N| / |N∪N|, high first
-      }
-      case EdgeOrder::Clearance: return -std::min(clearance_[u], clearance_[v]);  // high first
-    }
-    return 0.0;
-  }
+  double keyOf(VertexId u, VertexId v, std::uint64_t ticket) const { return order_.key(g_, u, v, ticket, clearance_); }
 
   void push(VertexId u, VertexId v) {
     if (unreachable(u, v)) {
@@ -98,21 +81,16 @@ class Rsec::Loop {
   // park the edge again, and leaving it out changes no other entry's order.
   bool unreachable(VertexId u, VertexId v) const {
     const VertexFacts facts{radius_, clearance_};
-    switch (settings_.point) {
-      case ContractionPoint::Random: return checker_.driftUnreachable(g_, facts, u, v, 0.0, 1.0);
-      case ContractionPoint::Midpoint: return checker_.driftUnreachable(g_, facts, u, v, 0.5, 0.5);
-      case ContractionPoint::Endpoint:
-        return checker_.driftUnreachable(g_, facts, u, v, 0.0, 0.0) && checker_.driftUnreachable(g_, facts, u, v, 1.0, 1.0);
-    }
-    return false;
+    return std::ranges::all_of(point_.fractions(), [&](const auto& range) {
+      return checker_.driftUnreachable(g_, facts, u, v, range[0], range[1]);
+    });
   }
 
   // Runs in parallel with other evaluations: reads the graph and the vertex facts only.
   void evaluate(Attempt& a) const {
     VertexId u = a.entry.u, v = a.entry.v;
-    const bool endpoint = settings_.point == ContractionPoint::Endpoint;
-    if (endpoint && g_.degree(v) > g_.degree(u)) std::swap(u, v);  // keep the busier end
-    a.candidate = {u, v, contractionPoint(u, v, a.tries), endpoint};
+    if (point_.endpoint && g_.degree(v) > g_.degree(u)) std::swap(u, v);  // keep the busier end
+    a.candidate = {u, v, contractionPoint(u, v, a.tries), point_.endpoint};
     a.stats = {};
     a.verdict = checker_.check(g_, {radius_, clearance_}, a.candidate, a.stats, a.suspect);
   }
@@ -120,15 +98,10 @@ class Rsec::Loop {
   // Drawn from a stream keyed by (seed, edge, tries), so an attempt evaluated
   // ahead of its commit, or again, draws the same point.
   State contractionPoint(VertexId u, VertexId v, std::uint32_t tries) const {
-    switch (settings_.point) {
-      case ContractionPoint::Random: {
-        const double t = uniformAt(settings_.seed, kPointSalt, mixBits(edgeKey(u, v)) + tries);
-        return SE3Space::interpolate(g_.state(u), g_.state(v), t);
-      }
-      case ContractionPoint::Midpoint: return SE3Space::interpolate(g_.state(u), g_.state(v), 0.5);
-      case ContractionPoint::Endpoint: return g_.state(u);
-    }
-    return g_.state(u);
+    if (point_.endpoint) return g_.state(u);
+    const double t = point_.random ? uniformAt(settings_.seed, kPointSalt, mixBits(edgeKey(u, v)) + tries)
+                                   : point_.fractions()[0][0];
+    return SE3Space::interpolate(g_.state(u), g_.state(v), t);
   }
 
   void commit(const Attempt& a, const AttemptObserver& observe) {
@@ -146,7 +119,7 @@ class Rsec::Loop {
     auto joined = g_.neighborUnion(u, v);
     if (!unjoined.empty()) std::erase_if(joined, [&](VertexId w) { return std::ranges::binary_search(unjoined, w); });
     if (!pathsAllow(a, joined)) return refuse();
-    const auto common = settings_.heuristic == EdgeOrder::DegSum ? g_.commonNeighbors(u, v) : std::vector<VertexId>{};
+    const auto common = order_.rekey == Rekey::CommonNeighbours ? g_.commonNeighbors(u, v) : std::vector<VertexId>{};
     queue_.forget(g_, u);
     queue_.forget(g_, v);
     const VertexId id = g_.contract(u, v, p, joined);
@@ -210,23 +183,24 @@ class Rsec::Loop {
       for (VertexId x : queue_.takeParked(g_, n.id)) again(n.id, x);
   }
 
-  // Keys stay those of the current graph: a contraction to p changes the
-  // degree of the common neighbours of u and v (deg_sum) and the neighbour
-  // sets of all of p's neighbours (compressibility); their queued edges whose
-  // key changed are pushed again (the old entry dies with its ticket).
+  // Keys stay those of the current graph: a contraction to p changes what
+  // the order's policy names (the degree of the common neighbours of u and
+  // v, or the neighbour sets of all of p's neighbours); their queued edges
+  // whose key changed are pushed again (the old entry dies with its ticket).
   void rekeyAround(VertexId p, std::span<const VertexId> common) {
-    if (!dynamicKey()) return;
     const auto rekey = [&](VertexId w) {
       for (const auto& n : g_.neighbors(w))
         if (n.id != p && queue_.rekey(w, n.id, [&] { return keyOf(w, n.id, 0); })) ++stats_.rekeys;
     };
-    if (settings_.heuristic == EdgeOrder::DegSum)
+    if (order_.rekey == Rekey::CommonNeighbours)
       for (VertexId w : common) rekey(w);
-    else
+    if (order_.rekey == Rekey::PointNeighbours)
       for (const auto& n : g_.neighbors(p)) rekey(n.id);
   }
 
   const RsecSettings& settings_;
+  const EdgeOrderPolicy& order_ = policyOf(settings_.order);
+  const ContractionPointPolicy& point_ = policyOf(settings_.point);
   RsecStats& stats_;
   Roadmap& g_;
   LocalPlanner planner_;

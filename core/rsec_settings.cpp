@@ -10,12 +10,6 @@ namespace rsec {
 
 namespace {
 
-constexpr NameTable<ContractionPoint, 3> kPoints{
-    {{ContractionPoint::Random, "random"}, {ContractionPoint::Midpoint, "midpoint"}, {ContractionPoint::Endpoint, "endpoint"}}};
-constexpr NameTable<EdgeOrder, 4> kOrders{{{EdgeOrder::DegSum, "deg_sum"},
-                                                                     {EdgeOrder::Fifo, "fifo"},
-                                                                     {EdgeOrder::Compressibility, "compressibility"},
-                                                                     {EdgeOrder::Clearance, "clearance"}}};
 
 constexpr NameTable<Reinsertion, 3> kReinsertions{
     {{Reinsertion::Paper, "paper"}, {Reinsertion::Changed, "changed"}, {Reinsertion::Off, "off"}}};
@@ -39,15 +33,9 @@ void RelaxedSettings::validate() const {
   if (relax == 0) throw SettingsError("relax: the relaxed method needs at least 1");
 }
 
-std::string toString(ContractionPoint p) { return nameOf(kPoints, p); }
-std::string toString(EdgeOrder h) { return nameOf(kOrders, h); }
 std::string toString(Reinsertion r) { return nameOf(kReinsertions, r); }
-ContractionPoint parseContractionPoint(const std::string& s) { return parseName(kPoints, s, "point"); }
 Reinsertion parseReinsertion(const std::string& s) { return parseName(kReinsertions, s, "reinsert"); }
-EdgeOrder parseEdgeOrder(const std::string& s) { return parseName(kOrders, s, "heuristic"); }
 
-std::vector<std::string> contractionPointNames() { return namesOf(kPoints); }
-std::vector<std::string> edgeOrderNames() { return namesOf(kOrders); }
 std::vector<std::string> reinsertionNames() { return namesOf(kReinsertions); }
 
 }  // namespace rsec

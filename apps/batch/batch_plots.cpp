@@ -105,7 +105,7 @@ void plots(const BatchRows& rows, const std::string& dir, const std::string& set
     if (r.original.setting != setting || r.original_job()) continue;
     const std::string& sc = r.original.scenario;
     const double compression = r.comparison.compression;
-    if (const RsecSettings* p = r.paperRsec(); p && p->heuristic == EdgeOrder::DegSum) {
+    if (const RsecSettings* p = r.paperRsec(); p && p->order == EdgeOrder::DegSum) {
       auto& point = by_drift[sc][p->drift];
       point.first.add(p->drift), point.second.add(compression);
     }

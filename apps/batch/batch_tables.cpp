@@ -71,7 +71,7 @@ std::string tableOne(const BatchRows& rows, const std::string& setting, EdgeOrde
   // The paper's RSEC of this setting and order.
   const auto shown = [&](const JobRecord& r) -> const RsecSettings* {
     const RsecSettings* p = r.paperRsec();
-    return p && r.original.setting == setting && p->heuristic == heuristic ? p : nullptr;
+    return p && r.original.setting == setting && p->order == heuristic ? p : nullptr;
   };
   for (const auto& [_, r] : rows)
     if (const auto* p = shown(r)) drifts.insert(p->drift), scenarios.insert(r.original.scenario);
@@ -196,7 +196,7 @@ std::string tableTwo(const BatchRows& rows, double drift) {
     const auto key = std::pair{r.original.setting, r.original.scenario};
     if (r.original_job()) m[key].first.add(r.original.connectivity), scenarios.insert(r.original.scenario);
     const RsecSettings* p = r.paperRsec();
-    if (p && p->heuristic == EdgeOrder::DegSum && std::abs(p->drift - drift) < 1e-12) m[key].second.add(r.evaluation.connectivity);
+    if (p && p->order == EdgeOrder::DegSum && std::abs(p->drift - drift) < 1e-12) m[key].second.add(r.evaluation.connectivity);
   }
   if (settings.empty()) return {};
   std::ostringstream s;

@@ -20,11 +20,9 @@ std::vector<ParamOf<S>> contractionParams() {
   p.push_back(param<S, &RsecSettings::drift>(
       "drift", "Drift bound as a share of the workspace bounding-box diagonal (the paper's tables: 0.01 ... 0.16, "
                "see results/README.md)"));
-  p.push_back(param<S, &RsecSettings::heuristic>(
-      "heuristic", "Edge order (the paper's heuristic): deg_sum (low degree sum first), fifo, compressibility "
-                   "(|N∩N|/|N∪N|, high first), clearance (high first)"));
-  p.push_back(param<S, &RsecSettings::point>(
-      "point", "Contraction point: random (along the edge), midpoint, endpoint (the busier end: fewer checks)"));
+  p.push_back(param<S, &RsecSettings::order>(
+      "heuristic", "Edge order (the paper's heuristic): " + edgeOrderChoices()));
+  p.push_back(param<S, &RsecSettings::point>("point", "Contraction point: " + contractionPointChoices()));
   p.push_back(param<S, &RsecSettings::reinsert>(
       "reinsert", "When a failed edge is tried again. paper: whenever a contraction changes an end's neighbours "
                   "(the paper's rule); changed: when the neighbour whose motion refused it is contracted away, and "

@@ -136,7 +136,7 @@ TEST(Batch, NonsenseOptionsExitTwo) {
   EXPECT_EQ(run("batch --heuristics best --out " + dir.file("x")), 2);
   EXPECT_EQ(run("batch --methods rsec,best --out " + dir.file("x")), 2);
   EXPECT_EQ(run("batch --methods spars2 --spars2-deltas 0 --out " + dir.file("x")), 2);
-  EXPECT_EQ(run("batch --methods greedy_spanner --out " + dir.file("x")), 2);
+  EXPECT_EQ(run("batch --methods greedy_spanner --greedy-stretches 0.5 --out " + dir.file("x")), 2);
   EXPECT_EQ(run("batch --methods relaxed --relax 0 --out " + dir.file("x")), 2);
   EXPECT_EQ(run("batch --max-stretch 0.5 --out " + dir.file("x")), 2);
   EXPECT_FALSE(std::filesystem::exists(dir.file("x")));

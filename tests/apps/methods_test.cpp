@@ -39,7 +39,9 @@ TEST(Methods, EverySettingRoundTripsThroughItsRecord) {
     EXPECT_EQ(m.toJson(m.fromJson(j)), j);
     for (const auto& p : m.params()) {
       EXPECT_EQ(j.contains(p.name), p.recorded && m.text(d, p.name).has_value() && p.name != "redraws") << p.name;
-      if (!p.choices.empty()) EXPECT_THROW(settingsOf(m.name(), {{p.name, "nonsense"}}), SettingsError);
+      if (!p.choices.empty()) {
+        EXPECT_THROW(settingsOf(m.name(), {{p.name, "nonsense"}}), SettingsError);
+      }
     }
   }
   const Settings s = settingsOf("rsec", {{"drift", "0.080"}, {"reinsert", "changed"}, {"redraws", "3"}});

@@ -166,7 +166,7 @@ TEST_P(RsecOnPrm, KeepsEveryGuarantee) {
   const Roadmap original = prm();
   RsecSettings st;
   st.drift = 0.2;
-  st.heuristic = order;
+  st.order = order;
   st.point = point;
   Rsec rsec(scenario, st, kSerial);
   const Roadmap sparse = rsec.run(original);

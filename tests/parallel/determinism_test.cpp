@@ -71,7 +71,7 @@ TEST_F(Parallel, RsecIsTheSameAtAnyThreadCountAndWindow) {
     RsecSettings st;
     st.drift = 0.2;
     st.seed = static_cast<std::uint64_t>(seed);
-    st.heuristic = order;
+    st.order = order;
     st.reinsert = rule;
     const Roadmap serial = Rsec(scenario(), st, kSerial).run(original);
     for (int threads : {2, 4})

@@ -7,11 +7,10 @@
 #include <vector>
 
 #include "rsec/core/certificates.h"
+#include "rsec/core/edge_order.h"
 
 namespace rsec {
 
-enum class ContractionPoint { Random, Midpoint, Endpoint };
-enum class EdgeOrder { DegSum, Fifo, Compressibility, Clearance };
 // When an edge whose contraction failed is tried again (detail/edge_queue.h):
 //  - paper: whenever a contraction changes an end's neighbours (paper, Sec. III);
 //  - changed: when what refused it changed (the neighbour whose motion was
@@ -23,7 +22,7 @@ enum class Reinsertion { Paper, Changed, Off };
 struct RsecSettings {
   double drift = 0.04;  // drift bound, as a share of the workspace bounding-box diagonal (the paper's middle column)
   ContractionPoint point = ContractionPoint::Random;
-  EdgeOrder heuristic = EdgeOrder::DegSum;
+  EdgeOrder order = EdgeOrder::DegSum;  // the paper's "heuristic", as files and the command line call it
   Reinsertion reinsert = Reinsertion::Paper;
   unsigned redraws = 2;  // changed: retries with a new point while the refusal's cause stands (random points only)
   std::uint64_t seed = 1;
@@ -57,16 +56,8 @@ struct RelaxedSettings : RsecSettings {
   void validate() const;
 };
 
-std::string toString(ContractionPoint p);
-std::string toString(EdgeOrder h);
 std::string toString(Reinsertion r);
-// Throw SettingsError listing the accepted names.
-ContractionPoint parseContractionPoint(const std::string& s);
-EdgeOrder parseEdgeOrder(const std::string& s);
-Reinsertion parseReinsertion(const std::string& s);
-// The accepted names, in the tables' order (for the CLI's choices).
-std::vector<std::string> contractionPointNames();
-std::vector<std::string> edgeOrderNames();
+Reinsertion parseReinsertion(const std::string& s);  // SettingsError listing the accepted names
 std::vector<std::string> reinsertionNames();
 
 }  // namespace rsec
