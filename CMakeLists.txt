@@ -65,15 +65,18 @@ if(RSEC_BUILD_PERF AND NOT RSEC_FUZZ)
   add_subdirectory(perf)
 endif()
 
-# The library for other projects: find_package(rsec) gives rsec::core,
-# rsec::parallel and rsec::io (tests/consumer shows one).
+# The library for other projects: find_package(rsec [COMPONENTS ...]) gives
+# rsec::core (Eigen, FCL), rsec::parallel (TBB) and rsec::io (assimp; HDF5 is
+# linked by path), each with only its own dependencies (tests/consumer has a
+# project using core alone and one using all three). What uses OMPL
+# (core/ompl, io/ompl) is not installed.
 include(CMakePackageConfigHelpers)
-install(TARGETS rsec_core rsec_parallel rsec_io EXPORT rsecTargets)
 foreach(layer core parallel io)
+  install(TARGETS rsec_${layer} EXPORT rsec-${layer}-targets)
   install(DIRECTORY ${layer}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT rsec-${layer}-targets NAMESPACE rsec:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rsec)
 endforeach()
 install(DIRECTORY data/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/rsec)
-install(EXPORT rsecTargets NAMESPACE rsec:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rsec)
 configure_package_config_file(cmake/rsecConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rsecConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rsec)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rsecConfigVersion.cmake COMPATIBILITY SameMinorVersion)

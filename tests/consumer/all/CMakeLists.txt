@@ -1,7 +1,8 @@
-# A project outside rsec's tree that uses the installed library, as another
-# planner would: .ci/run installs rsec, then configures, builds and runs this.
+# A project outside rsec's tree that uses the whole installed library, as
+# another planner would: C++ only. .ci/run installs rsec, then configures,
+# builds and runs this.
 cmake_minimum_required(VERSION 3.25)
-project(rsec_consumer LANGUAGES C CXX)
+project(rsec_consumer_all LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(rsec 0.1 REQUIRED)
