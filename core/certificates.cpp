@@ -1,11 +1,11 @@
 #include "rsec/core/certificates.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "rsec/core/enum_names.h"
 #include "rsec/core/scenario.h"
+#include "rsec/core/stopwatch.h"
 
 namespace rsec {
 
@@ -19,9 +19,9 @@ constexpr std::size_t kMaxSamples = 20000;
 
 template <typename F>
 double secondsOf(F&& f) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return clock.seconds();
 }
 
 }  // namespace

@@ -1,10 +1,10 @@
 #include "rsec/core/evaluation.h"
 
-#include <chrono>
 
 #include "rsec/core/nearest.h"
 #include "rsec/core/path_search.h"
 #include "rsec/core/prm_star.h"
+#include "rsec/core/stopwatch.h"
 
 namespace rsec {
 
@@ -80,9 +80,9 @@ RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std
   out.lengths.resize(queries.size());
   std::vector<double> seconds(queries.size(), 0.0);
   executor.forEach(queries.size(), [&](std::size_t i) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch clock;
     out.lengths[i] = querier.shortestPath(queries[i]);
-    seconds[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    seconds[i] = clock.seconds();
   });
   std::vector<char> connects(samples.size(), 0);
   executor.forEach(samples.size(), [&](std::size_t i) { connects[i] = !querier.connect(samples[i]).empty(); });

@@ -12,7 +12,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // SE3Space::rotationDistance reads angles below acos(1 - 1e-9) = 4.47e-5 as 0,
 // so a weight may fall short of the true metric by that much per edge.
 constexpr double kClampPerEdge = 4.5e-5;
-constexpr VertexId kNoVertex = std::numeric_limits<VertexId>::max();
 }  // namespace
 
 PathSearch::PathSearch(const Roadmap& g)

@@ -1,7 +1,6 @@
 #include "rsec/core/prm_star.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -9,6 +8,7 @@
 #include "rsec/core/enum_names.h"
 #include "rsec/core/nearest.h"
 #include "rsec/core/settings_error.h"
+#include "rsec/core/stopwatch.h"
 
 namespace rsec {
 
@@ -17,9 +17,7 @@ namespace {
 constexpr std::uint64_t kSampleSalt = 0x5a4d;  // streams of PRM* samples
 constexpr std::size_t kChunk = 2048;           // pieces between progress reports
 
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+
 
 // Runs body over [0, n) in chunks so that progress can be reported between them.
 void chunked(const Executor& ex, std::size_t n, const std::string& stage, const ProgressFn& progress,
@@ -159,11 +157,11 @@ std::vector<char> PrmStar::validate(const std::vector<State>& states,
 }
 
 Roadmap PrmStar::build(const ProgressFn& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   const auto states = sample(progress);
-  const auto t_nn = std::chrono::steady_clock::now();
+  const Stopwatch nearest_clock;
   const auto nn = nearest(states);
-  stats_.nearest_seconds = secondsSince(t_nn);
+  stats_.nearest_seconds = nearest_clock.seconds();
   const auto edges = candidateEdges(nn);
   const auto valid = validate(states, edges, progress);
 
@@ -174,7 +172,7 @@ Roadmap PrmStar::build(const ProgressFn& progress) {
   stats_.candidate_edges = edges.size();
   stats_.collision_checks = planner_.counts().collision;
   stats_.distance_queries = planner_.counts().distance;
-  stats_.seconds = secondsSince(t0);
+  stats_.seconds = clock.seconds();
   return g;
 }
 

@@ -76,8 +76,7 @@ RoadmapDefects findDefects(const Scenario& scenario, const Roadmap& g, const Exe
 }
 
 Roadmap withoutDefects(const Roadmap& g, const RoadmapDefects& defects) {
-  constexpr VertexId kDropped = std::numeric_limits<VertexId>::max();
-  std::vector<VertexId> renumbered(g.idBound(), kDropped);
+  std::vector<VertexId> renumbered(g.idBound(), kNoVertex);
   std::vector<bool> drop(g.idBound(), false);
   for (const auto* list : {&defects.out_of_bounds, &defects.in_collision})
     for (VertexId v : *list) drop[v] = true;
@@ -85,7 +84,7 @@ Roadmap withoutDefects(const Roadmap& g, const RoadmapDefects& defects) {
   for (VertexId v : g.vertexIds())
     if (!drop[v]) renumbered[v] = out.addVertex(g.state(v));
   g.forEachEdge([&](VertexId u, VertexId v, double) {
-    if (renumbered[u] != kDropped && renumbered[v] != kDropped &&
+    if (renumbered[u] != kNoVertex && renumbered[v] != kNoVertex &&
         !std::ranges::binary_search(defects.blocked_edges, std::pair(u, v)))
       out.addEdge(renumbered[u], renumbered[v]);
   });

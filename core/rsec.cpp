@@ -5,6 +5,7 @@
 
 #include "rsec/core/detail/local_paths.h"
 #include "rsec/core/detail/speculation_window.h"
+#include "rsec/core/stopwatch.h"
 
 namespace rsec {
 
@@ -141,15 +142,15 @@ class Rsec::Loop {
   // The attempt as committed, with what the planner did since the last report.
   void report(const AttemptObserver& observe, const Attempt& a, std::optional<VertexId> p) {
     const CheckCounts now = planner_.counts();
-    const auto t = std::chrono::steady_clock::now();
     AttemptRecord r{a.entry.u, a.entry.v, a.tries, a.suspect, a.verdict.result, p.has_value(), a.verdict.blocker,
                     p.value_or(0), now.collision - reported_.collision, now.distance - reported_.distance,
-                    std::chrono::duration<double>(t - reported_at_).count()};
-    reported_ = now, reported_at_ = t;
+                    since_report_.seconds()};
+    reported_ = now;
+    since_report_.restart();
     observe(g_, r);
   }
 
-  // The relaxed contraction's and the stretch guard's tests (issue 12). They
+  // The relaxed contraction's and the stretch guard's tests. They
   // read paths beyond N(u) ∪ N(v), which the window's staleness test does
   // not watch, so they run here, at commit, on the graph as it stands.
   bool pathsAllow(const Attempt& a, std::span<const VertexId> joined) {
@@ -208,8 +209,8 @@ class Rsec::Loop {
   ContractibilityChecker checker_;
   EdgeQueue queue_;
   SpeculationWindow window_;
-  CheckCounts reported_{};  // the planner's counts and the time at the last report
-  std::chrono::steady_clock::time_point reported_at_ = std::chrono::steady_clock::now();
+  CheckCounts reported_{};  // the planner's counts at the last report, and the time since
+  Stopwatch since_report_;
   std::vector<double> radius_;     // per vertex: its ancestor radius, for the drift pre-tests
   std::vector<double> clearance_;  // per vertex, for the clearance order and certificates
 };
@@ -222,15 +223,14 @@ Rsec::Rsec(const Scenario& scenario, RsecSettings settings, const Executor& exec
 Rsec::~Rsec() = default;
 
 Roadmap Rsec::run(Roadmap g, const ProgressFn& progress, const AttemptObserver& observe) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const Stopwatch clock;
   stats_ = {};
   const double original_size = roadmapSize(g);
   Loop loop(scenario_, settings_, stats_, g, executor_);
   while (loop.step(observe)) {
     const double compression = original_size / roadmapSize(g);
     if ((settings_.target_compression && compression >= *settings_.target_compression) ||
-        (settings_.max_seconds && elapsed() >= *settings_.max_seconds)) {
+        (settings_.max_seconds && clock.seconds() >= *settings_.max_seconds)) {
       stats_.stopped_early = true;
       break;
     }
@@ -246,7 +246,7 @@ Roadmap Rsec::run(Roadmap g, const ProgressFn& progress, const AttemptObserver& 
   stats_.distance_queries = loop.planner().counts().distance;
   stats_.wasted_evaluations = loop.window().wastedEvaluations();
   stats_.wasted_motion_checks = loop.window().wastedMotionChecks();
-  stats_.seconds = elapsed();
+  stats_.seconds = clock.seconds();
   return g;
 }
 

@@ -16,6 +16,7 @@
 
 #include "rsec/core/ompl_bridge.h"
 #include "rsec/core/prm_star.h"
+#include "rsec/core/stopwatch.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"
 
@@ -89,10 +90,10 @@ void BM_OmplPrmStar(benchmark::State& state) {
     prm.setProblemDefinition(std::make_shared<ompl::base::ProblemDefinition>(si));
     prm.setup();
     const auto checks0 = counted.load();
-    const auto t0 = std::chrono::steady_clock::now();
+    const rsec::Stopwatch clock;
     const std::size_t target = vertices();
     prm.growRoadmap(ompl::base::PlannerTerminationCondition([&] { return prm.milestoneCount() >= target; }));
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    seconds += clock.seconds();
     checks += counted.load() - checks0;
     edges = prm.edgeCount();
   }

@@ -1,8 +1,8 @@
 // rsec scenario info <name|path.cfg>
-#include <chrono>
 #include <cstdio>
 
 #include "common/commands.h"
+#include "rsec/core/stopwatch.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/scenario_file.h"
 
@@ -13,12 +13,12 @@ namespace {
 // Single-thread validity checks per second on uniform random states.
 double checksPerSecond(const Scenario& s) {
   Rng rng(mixBits(1));
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   std::size_t n = 0;
   double elapsed = 0;
   while (elapsed < 1.0) {
     for (int i = 0; i < 256; ++i, ++n) s.world->isValid(s.space.sampleUniform(rng));
-    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    elapsed = clock.seconds();
   }
   return static_cast<double>(n) / elapsed;
 }

@@ -72,8 +72,8 @@ std::vector<Axis> contractionSweep() {
           {"redraws", "redraws", {}, "Re-draws under the changed rule (default 2)", "redraws", "redraws=", false, true}};
 }
 
-// An RSEC job costs (2 + k/40) PRM* builds: measured on cubicles as 2.7-3.6
-// at k = 28 and 4.7 at k = 110.
+// An RSEC job costs about (2 + k/40) PRM* builds (fitted on cubicles,
+// results/README.md).
 template <typename S>
 double contractionCost(const S&, const CostInputs& in) {
   return (2 + in.k / 40) * in.generate_checks;
@@ -230,8 +230,8 @@ std::vector<Method> makeRegistry() {
                  "roadmap stopped by time depends on the machine, and its job file says so)",
                  std::nullopt, std::nullopt, false, false}},
       .series = "SPARS2",
-      // ~1,300 checks per sample (easy: 5.3 M for 4,000 samples at delta
-      // 0.25), and a sample count growing as delta^-3 (78 k at 0.1).
+      // Checks per sample times samples, which grow as delta^-3 (fitted on
+      // easy, results/README.md).
       .cost = [](const Spars2Settings& s, const CostInputs&) {
         return 1300.0 * s.max_failures * 4 * std::pow(0.25 / s.sparse_delta, 3);
       }});

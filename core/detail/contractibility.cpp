@@ -13,7 +13,6 @@ constexpr std::size_t kDriftBlock = 4096;
 // SE3Space::rotationDistance reads angles below ~4.5e-5 as 0, so computed
 // distances may break the triangle inequality by about 1e-4.
 constexpr double kPretestMargin = 4e-4;
-constexpr VertexId kNoVertex = std::numeric_limits<VertexId>::max();
 }  // namespace
 
 CheckStats& CheckStats::operator+=(const CheckStats& o) {
@@ -78,7 +77,7 @@ bool ContractibilityChecker::driftUnreachable(const Roadmap& g, const VertexFact
 // fails; w's known clearance certifies a stretch at w's end, so the key is
 // w's displacement bound from p less its clearance. The clearance counts
 // twice: of the weights 1, 2 and 4, 2 checked fewest states on bugtrap
-// (dense, d = 0.16: 41 % fewer than farthest-first; weight 1: 38 %).
+// (results/README.md, "Round 2, eighth session").
 std::vector<VertexId> ContractibilityChecker::checkOrder(const Roadmap& g, const VertexFacts& facts, const State& p,
                                                          std::span<const VertexId> to_connect,
                                                          std::optional<VertexId> suspect) const {

@@ -61,7 +61,7 @@ EdgeQueue::History EdgeQueue::history(VertexId u, VertexId v) const {
   const auto it = edges_.find(edgeKey(u, v));
   if (it == edges_.end()) return {};
   const EdgeState& e = it->second;
-  return {e.tries, e.blocker == kNoBlocker ? std::nullopt : std::optional<VertexId>(e.blocker)};
+  return {e.tries, e.blocker == kNoVertex ? std::nullopt : std::optional<VertexId>(e.blocker)};
 }
 
 void EdgeQueue::countTry(VertexId u, VertexId v) { ++edges_[edgeKey(u, v)].tries; }

@@ -1,7 +1,6 @@
 #include "rsec/core/spars2.h"
 
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -12,6 +11,7 @@
 
 #include "rsec/core/ompl_bridge.h"
 #include "rsec/core/settings_error.h"
+#include "rsec/core/stopwatch.h"
 
 namespace rsec {
 
@@ -75,7 +75,7 @@ Roadmap toRoadmap(const ob::PlannerData& data) {
 
 Roadmap spars2Roadmap(const Scenario& scenario, const Spars2Settings& settings, Spars2Stats* stats) {
   settings.validate();
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   std::atomic<std::uint64_t> checks{0};
   std::unique_lock lock(omplSeedMutex());
   reseedOmpl(settings.seed);
@@ -98,7 +98,7 @@ Roadmap spars2Roadmap(const Scenario& scenario, const Spars2Settings& settings, 
     stats->collision_checks = checks.load();
     stats->iterations = std::stoull(planner.getIterationCount());
     stats->stopped_by_time = settings.max_seconds && ptc();
-    stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stats->seconds = clock.seconds();
   }
   return toRoadmap(data);
 }

@@ -1,4 +1,4 @@
-// Beyond the paper (issue 12): the local paths a contraction is judged by,
+// Beyond the paper: the local paths a contraction is judged by,
 // the relaxed contraction and the stretch guard, each against its invariant.
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 #pragma once
 // When safety certificates are used (see local_planner.h). A clearance query
-// costs many collision checks (8-100x on the built-in meshes, measured in
-// shared notes), so `auto` measures both costs on the scenario at start-up
-// and uses certificates only where a distance query is cheap enough to pay.
+// costs many collision checks, how many depends on the meshes, so `auto`
+// measures both costs on the scenario at start-up and uses certificates only
+// where a distance query is cheap enough to pay.
 #include <string>
 #include <vector>
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -16,6 +17,8 @@
 namespace rsec {
 
 using VertexId = std::uint32_t;
+// No vertex: what an unset link or slot holds.
+inline constexpr VertexId kNoVertex = std::numeric_limits<VertexId>::max();
 
 struct Neighbor {
   VertexId id;

@@ -15,7 +15,6 @@
 // Termination: a contraction removes a vertex, so there are fewer than |V| of
 // them; between two contractions an edge is attempted at most once (a failed
 // edge stays parked until the next contraction).
-#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <optional>

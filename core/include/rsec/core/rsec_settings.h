@@ -30,7 +30,7 @@ struct RsecSettings {
   // Attempts evaluated ahead of the commit (default: 8 per thread; 1 serially).
   // Any size gives the same roadmap.
   std::optional<std::size_t> window;
-  // Beyond the paper (issue 12), both off by default.
+  // Beyond the paper, both off by default.
   // Relaxed contraction: up to `relax` neighbours of u and v may be left
   // unjoined to p, when each still reaches p within relax_stretch times its
   // old distance to u or v.

@@ -12,7 +12,7 @@
 // goes first instead: retries of parked edges are most attempts on a dense
 // roadmap, and their old blocker often blocks again. The order changes which
 // checks run, never the answer.
-// A relaxed checker (issue 12) tolerates up to `relax` blocked motions: the
+// A relaxed checker tolerates up to `relax` blocked motions: the
 // answer is then Contractible with those neighbours left unjoined, and it is
 // still the same either way, because it is decided only once every motion
 // has run (or once more than `relax` have failed).

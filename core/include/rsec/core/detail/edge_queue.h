@@ -95,10 +95,9 @@ class EdgeQueue {
     std::uint64_t ticket;  // of the live entry, or kParked
     double key;
     std::uint32_t tries;
-    VertexId blocker = kNoBlocker;
+    VertexId blocker = kNoVertex;
     std::uint32_t redraws = 0;  // changed rule: retries taken while the refusal's cause stood
   };
-  static constexpr VertexId kNoBlocker = ~VertexId{0};
   static constexpr std::uint64_t kParked = ~0ULL;
   static constexpr std::uint64_t kUnparked = ~0ULL - 1;  // taken from the parked lists, about to be pushed
   bool parked(VertexId u, VertexId v) const;

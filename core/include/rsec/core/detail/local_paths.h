@@ -1,7 +1,7 @@
 #pragma once
 // Shortest paths around one proposed contraction, in the graph as it is and
 // as it would be after contracting u and v to p, without changing the graph:
-// what the relaxed contraction and the stretch guard compare (issue 12).
+// what the relaxed contraction and the stretch guard compare (beyond the paper).
 // Both are Dijkstra's searches over the edge weights that stop once every
 // target is settled or the limit is passed, so they stay near the contraction.
 #include <limits>
