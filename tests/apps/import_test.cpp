@@ -17,14 +17,8 @@ namespace {
 
 using test::runRsec;
 
-class Import : public testing::Test {
+class Import : public test::EasyOmplFiles {
  protected:
-  static void SetUpTestSuite() {
-    scenario_ = new Scenario(loadScenario("easy"));
-    files_ = new test::OmplFiles(test::prmStarFiles(*scenario_, 60));
-  }
-  static void TearDownTestSuite() { delete files_, delete scenario_; }
-
   // Imports `bytes` written as `name`; the output is checked when written
   // and must not exist when refused (nor any temporary beside it).
   test::CommandResult importOf(const std::string& name, const std::string& bytes, const std::string& flags = "") {
@@ -45,12 +39,8 @@ class Import : public testing::Test {
     return r;
   }
 
-  static Scenario* scenario_;
-  static test::OmplFiles* files_;
   test::TempDir dir_;
 };
-Scenario* Import::scenario_ = nullptr;
-test::OmplFiles* Import::files_ = nullptr;
 
 TEST_F(Import, RefusalsExitTwoAndWriteNothingAndAcceptedFilesPassTheCheck) {
   std::mt19937_64 rng(5);

@@ -42,18 +42,7 @@ bool importStoreAndCheck(Format f, const std::string& bytes, const Scenario& s, 
   return true;
 }
 
-class OmplImport : public testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    scenario_ = new Scenario(loadScenario("easy"));
-    files_ = new test::OmplFiles(test::prmStarFiles(*scenario_, 60));
-  }
-  static void TearDownTestSuite() { delete files_, delete scenario_; }
-  static Scenario* scenario_;
-  static test::OmplFiles* files_;
-};
-Scenario* OmplImport::scenario_ = nullptr;
-test::OmplFiles* OmplImport::files_ = nullptr;
+using OmplImport = test::EasyOmplFiles;
 
 TEST_F(OmplImport, PrmStarsOwnFilesImportWhole) {
   for (Format f : {Format::Archive, Format::GraphML}) {

@@ -28,6 +28,15 @@ struct Fixture {
   ArchiveSpace space = se3Space(*si->getStateSpace());
 };
 
+// The archive OMPL's PRMstar writes of `milestones` vertices.
+std::string archiveOf(const Fixture& f, unsigned milestones) {
+  ob::PlannerData data(f.si);
+  test::prmStarData(f.scenario, milestones, data);
+  std::ostringstream out;
+  ob::PlannerDataStorage().store(data, out);
+  return out.str();
+}
+
 PlannerDataArchive parse(const std::string& bytes, const ArchiveSpace& space) {
   return parsePlannerDataArchive("a.ompl", std::as_bytes(std::span(bytes)), space);
 }
@@ -79,11 +88,7 @@ TEST(PlannerDataArchive, AnEmptyRoadmapAndEveryCutOfOneAreTold) {
   ob::PlannerDataStorage().store(empty, out);
   EXPECT_EQ(parse(out.str(), f.space).vertexCount(), 0u);
 
-  ob::PlannerData data(f.si);
-  test::prmStarData(f.scenario, 12, data);
-  std::ostringstream full;
-  ob::PlannerDataStorage().store(data, full);
-  const std::string bytes = full.str();
+  const std::string bytes = archiveOf(f, 12);
   for (std::size_t cut = 0; cut < bytes.size(); ++cut) {
     const std::string why = refusal(bytes.substr(0, cut), f.space);
     ASSERT_NE(why.find("a.ompl: offset "), std::string::npos) << cut << ": " << why;
@@ -106,11 +111,7 @@ std::string with(std::string bytes, std::size_t at, T value) {
 
 TEST(PlannerDataArchive, CountsAndLengthsBeyondTheFileAreRefusedBeforeAnyAllocation) {
   const Fixture f;
-  ob::PlannerData data(f.si);
-  test::prmStarData(f.scenario, 12, data);
-  std::ostringstream out;
-  ob::PlannerDataStorage().store(data, out);
-  const std::string bytes = out.str();
+  const std::string bytes = archiveOf(f, 12);
   ASSERT_EQ(parse(bytes, f.space).vertexCount(), 12u);
   for (std::uint64_t huge : {1ULL << 40, ~0ULL, 1000000ULL}) {
     EXPECT_NE(refusal(with(bytes, Layout::kVertexCount, huge), f.space).find("more than the"), std::string::npos);
@@ -126,11 +127,7 @@ TEST(PlannerDataArchive, CountsAndLengthsBeyondTheFileAreRefusedBeforeAnyAllocat
 
 TEST(PlannerDataArchive, OtherSpacesMachinesAndClassesAreNamed) {
   const Fixture f;
-  ob::PlannerData data(f.si);
-  test::prmStarData(f.scenario, 5, data);
-  std::ostringstream out;
-  ob::PlannerDataStorage().store(data, out);
-  const std::string bytes = out.str();
+  const std::string bytes = archiveOf(f, 5);
   ArchiveSpace se2 = f.space;
   se2.signature[1] = 4;
   EXPECT_NE(refusal(bytes, se2).find("signature differs"), std::string::npos);
@@ -147,14 +144,11 @@ TEST(PlannerDataArchive, OtherSpacesMachinesAndClassesAreNamed) {
 
 TEST(PlannerDataArchive, SeededMutationsAreReadOrRefusedNeverMisread) {
   const Fixture f;
-  ob::PlannerData data(f.si);
-  test::prmStarData(f.scenario, 40, data);
-  std::ostringstream out;
-  ob::PlannerDataStorage().store(data, out);
+  const std::string archive = archiveOf(f, 40);
   std::mt19937_64 rng(11);
   std::size_t accepted = 0;
   for (int i = 0; i < 2000; ++i) {
-    const std::string m = test::mutated(out.str(), rng);
+    const std::string m = test::mutated(archive, rng);
     try {
       const PlannerDataArchive a = parse(m, f.space);
       ++accepted;

@@ -3,17 +3,20 @@
 // printGraphML), made by OMPL's own PRMstar on a scenario, and seeded byte
 // mutations of them: the damage that files copied between machines, or cut
 // short by a crash during a save, suffer.
+#include <gtest/gtest.h>
 #include <ompl/base/PlannerDataStorage.h>
 #include <ompl/geometric/planners/prm/PRMstar.h>
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
 
 #include "rsec/core/ompl_bridge.h"
 #include "rsec/core/scenario.h"
+#include "rsec/io/scenario_file.h"
 
 namespace rsec::test {
 
@@ -46,6 +49,18 @@ inline OmplFiles prmStarFiles(const Scenario& s, unsigned milestones) {
   data.printGraphML(graphml);
   return {archive.str(), graphml.str()};
 }
+
+// A test suite on the built-in easy scenario with OMPL PRMstar's files of 60 vertices.
+class EasyOmplFiles : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scenario_ = std::make_unique<Scenario>(loadScenario("easy"));
+    files_ = std::make_unique<OmplFiles>(prmStarFiles(*scenario_, 60));
+  }
+  static void TearDownTestSuite() { files_.reset(), scenario_.reset(); }
+  static inline std::unique_ptr<Scenario> scenario_;
+  static inline std::unique_ptr<OmplFiles> files_;
+};
 
 // One seeded mutation of `bytes`: bit flips, a run inserted or deleted, a cut,
 // a large count or an extreme double written over 8 bytes, or one byte set.
