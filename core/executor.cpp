@@ -19,4 +19,12 @@ bool SerialExecutor::allOf(std::size_t n, const std::function<bool(std::size_t, 
   return true;
 }
 
+std::optional<std::size_t> SerialExecutor::firstFailure(
+    std::size_t n, const std::function<bool(std::size_t, const std::atomic<bool>&)>& pred, std::size_t* started) const {
+  std::size_t ran = 0;
+  const bool all = allOf(n, pred, &ran);
+  if (started) *started = ran;
+  return all ? std::nullopt : std::optional(ran - 1);
+}
+
 }  // namespace rsec

@@ -45,11 +45,11 @@ void printRsecStats(const RsecStats& st) {
               n(st.attempts), n(st.contractions), n(st.reinsertions), n(st.local_planner_calls),
               n(st.checks.motions_skipped), n(st.collision_checks), n(st.distance_queries),
               st.stopped_early ? ", stopped early" : "");
-  std::printf("  attempts failed: %llu drift (%llu ancestor scans), %llu point in collision, %llu motion; "
-              "%llu point clearances; %llu speculative evaluations thrown away (%llu motions)\n",
+  std::printf("  attempts failed: %llu drift (%llu ancestor scans), %llu point in collision, %llu motion (%llu by the "
+              "screen); %llu point clearances; %llu speculative evaluations thrown away (%llu motions)\n",
               n(st.checks.drift_failures), n(st.checks.drift_scans), n(st.checks.point_failures),
-              n(st.checks.motion_failures), n(st.checks.point_clearances), n(st.wasted_evaluations),
-              n(st.wasted_motion_checks));
+              n(st.checks.motion_failures), n(st.checks.screen_refutations), n(st.checks.point_clearances),
+              n(st.wasted_evaluations), n(st.wasted_motion_checks));
   if (st.relaxed_contractions || st.relax_refusals)
     std::printf("  relaxed: %llu contractions left %llu neighbours unjoined; %llu refused (a detour too long)\n",
                 n(st.relaxed_contractions), n(st.unjoined_neighbors), n(st.relax_refusals));
@@ -111,7 +111,9 @@ void addParameterOptions(CLI::App& cmd, const std::shared_ptr<Options>& o) {
   for (const auto& name : order) {
     std::map<std::string, std::vector<std::string>> help_of;  // help -> methods (with their defaults)
     std::set<std::vector<std::string>> choices;
+    std::string short_option;
     for (const auto& [m, p] : by_name[name]) {
+      if (!p->short_option.empty()) short_option = "," + p->short_option;
       const auto value = m->text(m->defaults(), name);
       help_of[p->help].push_back(m->name() + (value ? " " + *value : ""));
       if (!p->choices.empty()) choices.insert(p->choices);
@@ -124,8 +126,8 @@ void addParameterOptions(CLI::App& cmd, const std::shared_ptr<Options>& o) {
     }
     std::string option = "--" + name;
     std::replace(option.begin(), option.end(), '_', '-');
-    auto* opt = cmd.add_option_function<std::string>(option, [o, name](const std::string& v) { o->given[name] = v; },
-                                                     help);
+    auto* opt = cmd.add_option_function<std::string>(option + short_option,
+                                                     [o, name](const std::string& v) { o->given[name] = v; }, help);
     if (choices.size() == 1) opt->check(CLI::IsMember(*choices.begin()));
   }
 }

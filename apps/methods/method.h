@@ -111,6 +111,7 @@ class Method {
     std::string name, help;
     std::vector<std::string> choices;
     bool recorded;
+    std::string short_option;
   };
 
   template <typename S>
@@ -179,7 +180,7 @@ Method::Method(MethodSpec<S> spec)
       sweep_(spec.sweep),
       series_(spec.series),
       defaults_(spec.defaults) {
-  for (const auto& p : spec.params) params_.push_back({p.name, p.help, p.choices, p.recorded});
+  for (const auto& p : spec.params) params_.push_back({p.name, p.help, p.choices, p.recorded, p.short_option});
   auto shared = std::make_shared<const MethodSpec<S>>(std::move(spec));
   const auto find = [shared](const std::string& name) -> const ParamOf<S>* {
     for (const auto& p : shared->params)

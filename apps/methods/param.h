@@ -33,9 +33,14 @@ struct ParamOf {
   std::function<std::optional<nlohmann::json>(const S&)> get;  // nothing: an optional not set
   std::function<void(S&, const nlohmann::json&)> read;         // SettingsError when of the wrong type
   std::function<bool(const S&)> recorded_when = [](const S&) { return true; };
+  std::string short_option;  // e.g. "-d" besides --drift (empty: none)
 
   ParamOf&& recordedWhen(std::function<bool(const S&)> when) && {
     recorded_when = std::move(when);
+    return std::move(*this);
+  }
+  ParamOf&& shortOption(std::string option) && {
+    short_option = std::move(option);
     return std::move(*this);
   }
 };
@@ -136,7 +141,8 @@ ParamOf<S> param(std::string name, std::string help, bool recorded = true) {
   using Stored = typename detail::MemberOf<decltype(Member)>::Type;
   using T = typename detail::Unwrapped<Stored>::Type;
   using V = detail::Value<T>;
-  ParamOf<S> p{name, std::move(help), {}, recorded, {}, {}, {}};
+  ParamOf<S> p;
+  p.name = name, p.help = std::move(help), p.recorded = recorded;
   if constexpr (detail::Named<T>) p.choices = V::names();
   p.set = [name](S& s, const std::string& text) { s.*Member = V::parse(text, name); };
   p.get = [](const S& s) -> std::optional<nlohmann::json> {

@@ -18,8 +18,9 @@ template <typename S>
 std::vector<ParamOf<S>> contractionParams() {
   std::vector<ParamOf<S>> p;
   p.push_back(param<S, &RsecSettings::drift>(
-      "drift", "Drift bound as a share of the workspace bounding-box diagonal (the paper's tables: 0.01 ... 0.16, "
-               "see results/README.md)"));
+                  "drift", "Drift bound as a share of the workspace bounding-box diagonal (the paper's tables: 0.01 "
+                           "... 0.16, see results/README.md)")
+                  .shortOption("-d"));
   p.push_back(param<S, &RsecSettings::order>(
       "heuristic", "Edge order (the paper's heuristic): " + edgeOrderChoices()));
   p.push_back(param<S, &RsecSettings::point>("point", "Contraction point: " + contractionPointChoices()));

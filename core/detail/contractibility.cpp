@@ -13,12 +13,15 @@ constexpr std::size_t kDriftBlock = 4096;
 // SE3Space::rotationDistance reads angles below ~4.5e-5 as 0, so computed
 // distances may break the triangle inequality by about 1e-4.
 constexpr double kPretestMargin = 4e-4;
+// The screen's states per motion: the first two levels of its bisection
+// (3 and 7 were measured on bugtrap, results/README.md).
+constexpr int kScreenStates = 3;
 }  // namespace
 
 CheckStats& CheckStats::operator+=(const CheckStats& o) {
   motion_checks += o.motion_checks, motions_skipped += o.motions_skipped, drift_failures += o.drift_failures;
   drift_scans += o.drift_scans, point_failures += o.point_failures, motion_failures += o.motion_failures;
-  point_clearances += o.point_clearances;
+  point_clearances += o.point_clearances, screen_refutations += o.screen_refutations;
   return *this;
 }
 
@@ -117,27 +120,79 @@ Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts
   const auto order = checkOrder(g, facts, c.p, toConnect(g, c), suspect);
   Verdict verdict;
   if (c.p_is_u) verdict.clearance_p = facts.knownClearance(c.u);
-  std::vector<char> blocked(relax_ > 0 ? order.size() : 0, 0);
+  if (relax_ > 0) return relaxedMotions(g, facts, c, order, verdict, stats);
+  if (const auto i = firstBlocked(g, facts, c, order, verdict, stats)) {
+    ++stats.motion_failures;
+    verdict.result = CheckResult::MotionBlocked;
+    verdict.blocker = order[*i];
+  }
+  return verdict;
+}
+
+// Each stage's answer is the lowest blocked motion in `order` it finds,
+// the serial one at any thread count: a deterministic blocker, which the
+// suspect and the changed re-insertion rule take.
+std::optional<std::size_t> ContractibilityChecker::firstBlocked(const Roadmap& g, const VertexFacts& facts,
+                                                                const Candidate& c, std::span<const VertexId> order,
+                                                                Verdict& verdict, CheckStats& stats) const {
+  if (order.empty()) return std::nullopt;
+  // Nearly every attempt on a dense roadmap is refused, most by a motion
+  // blocked near its middle: plain checks of the first states of every
+  // motion's bisection order refute it before the probe, p's clearance or
+  // any certificate is paid for. The screened states are the motions' own,
+  // so the answer is the same.
+  if (const auto i = executor_.firstFailure(order.size(), [&](std::size_t i, const std::atomic<bool>& cancelled) {
+        const VertexId w = order[i];
+        return planner_.screenValid(g.state(w), facts.knownClearance(w), c.p, 0.0, kScreenStates, &cancelled);
+      })) {
+    ++stats.screen_refutations;
+    return i;
+  }
+  // The first motion fails most often: every worker helps refute it by
+  // plain checks, and p's clearance pays only once it has passed.
+  ++stats.motion_checks;
+  const VertexId first = order[0];
+  if (!planner_.probeValid(g.state(first), facts.knownClearance(first), c.p, verdict.clearance_p, executor_)) {
+    stats.motions_skipped += order.size() - 1;
+    return 0;
+  }
+  if (order.size() == 1) return std::nullopt;
+  if (!c.p_is_u && planner_.certificates().enabled) {
+    verdict.clearance_p = planner_.clearance(c.p);
+    ++stats.point_clearances;
+  }
+  std::size_t started = 0;
+  const auto i = executor_.firstFailure(
+      order.size() - 1,
+      [&](std::size_t i, const std::atomic<bool>& cancelled) {
+        const VertexId w = order[1 + i];
+        return planner_.motionValid(g.state(w), facts.knownClearance(w), c.p, verdict.clearance_p, &cancelled);
+      },
+      &started);
+  stats.motion_checks += started;
+  stats.motions_skipped += order.size() - 1 - started;
+  return i ? std::optional(1 + *i) : std::nullopt;
+}
+
+// A relaxed check tolerates up to relax_ blocked motions, so it runs them
+// all unless more fail; its verdict names no blocker (which failures it
+// finds first depends on timing).
+Verdict ContractibilityChecker::relaxedMotions(const Roadmap& g, const VertexFacts& facts, const Candidate& c,
+                                               std::span<const VertexId> order, Verdict& verdict,
+                                               CheckStats& stats) const {
+  std::vector<char> blocked(order.size(), 0);
   std::atomic<std::size_t> blocked_count{0};
-  std::atomic<VertexId> blocker{kNoVertex};
-  // True to go on: the motion to order[i] is valid, or a relaxed contraction may leave it unjoined.
+  // True to go on: the motion to order[i] is valid, or may be left unjoined.
   const auto settle = [&](std::size_t i, bool valid) {
     if (valid) return true;
-    // The first failure found: at several threads a later one may be a
-    // motion that fails only deep in its bisection, a worse suspect.
-    VertexId none = kNoVertex;
-    blocker.compare_exchange_strong(none, order[i], std::memory_order_relaxed);
-    if (relax_ == 0) return false;
     blocked[i] = 1;
     return blocked_count.fetch_add(1) < relax_;
   };
   std::size_t started = 0;
   bool ok = true;
   if (!order.empty()) {
-    // The first motion fails most often: every worker helps refute it by
-    // plain checks, and p's clearance pays only once it has passed.
-    const VertexId w = order[0];
-    ok = settle(0, planner_.probeValid(g.state(w), facts.knownClearance(w), c.p, verdict.clearance_p, executor_));
+    const VertexId first = order[0];
+    ok = settle(0, planner_.probeValid(g.state(first), facts.knownClearance(first), c.p, verdict.clearance_p, executor_));
     started = 1;
   }
   if (ok && order.size() > 1) {
@@ -150,8 +205,8 @@ Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts
         order.size() - 1,
         [&](std::size_t i, const std::atomic<bool>& cancelled) {
           const VertexId w = order[1 + i];
-          const double cw = facts.knownClearance(w);
-          return settle(1 + i, planner_.motionValid(g.state(w), cw, c.p, verdict.clearance_p, &cancelled));
+          return settle(1 + i, planner_.motionValid(g.state(w), facts.knownClearance(w), c.p, verdict.clearance_p,
+                                                    &cancelled));
         },
         &rest);
     started += rest;
@@ -161,7 +216,6 @@ Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts
   if (!ok) {
     ++stats.motion_failures;
     verdict.result = CheckResult::MotionBlocked;
-    verdict.blocker = blocker.load(std::memory_order_relaxed);
     return verdict;
   }
   for (std::size_t i = 0; i < blocked.size(); ++i)

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "worlds.h"
 
 namespace rsec {
@@ -14,26 +16,49 @@ const SerialExecutor kSerial;
 using test::at;
 
 // u, v and p = their midpoint; far neighbour a has a free motion, near
-// neighbour b a blocked one. Longest first, b is the second motion checked;
-// as the suspect it is the first, and the answer is the same.
+// neighbour b a blocked one. Longest first, b's motion is screened second;
+// as the suspect it is first, and the answer (and the blocker) is the same.
 TEST(ContractibilityChecker, ASuspectIsCheckedFirst) {
   const Scenario s = test::flatWorld({{{0.5, -1.3, -1}, {1.5, -1.0, 1}}});
   Roadmap g;
   for (const State& x : {at(0, 0), at(2, 0), at(1, 8), at(1, -2)}) g.addVertex(x);  // u v a b
   g.addEdge(0, 1), g.addEdge(0, 2), g.addEdge(1, 3);
-  const LocalPlanner planner(s.space, *s.world);
-  const ContractibilityChecker checker(planner, kSerial, 100.0);
   const std::vector<double> radius(g.idBound(), 0.0);
   const Candidate c{0, 1, at(1, 0)};
-  CheckStats farthest_first, suspect_first;
-  const Verdict plain = checker.check(g, {radius, {}}, c, farthest_first);
-  const Verdict hinted = checker.check(g, {radius, {}}, c, suspect_first, VertexId{3});
+  const auto check = [&](std::optional<VertexId> suspect, std::uint64_t& collision_checks) {
+    const LocalPlanner planner(s.space, *s.world);
+    CheckStats stats;
+    const Verdict v = ContractibilityChecker(planner, kSerial, 100.0).check(g, {radius, {}}, c, stats, suspect);
+    EXPECT_EQ(stats.screen_refutations, 1u);  // the blocked motion is blocked at its middle
+    collision_checks = planner.counts().collision;
+    return v;
+  };
+  std::uint64_t farthest_first = 0, suspect_first = 0;
+  const Verdict plain = check(std::nullopt, farthest_first);
+  const Verdict hinted = check(VertexId{3}, suspect_first);
   EXPECT_EQ(plain.result, CheckResult::MotionBlocked);
   EXPECT_EQ(hinted.result, CheckResult::MotionBlocked);
   EXPECT_EQ(plain.blocker, VertexId{3});
   EXPECT_EQ(hinted.blocker, VertexId{3});
-  EXPECT_EQ(farthest_first.motion_checks, 2u);
-  EXPECT_EQ(suspect_first.motion_checks, 1u);
+  EXPECT_LT(suspect_first, farthest_first);  // p's check, then b's middle
+  EXPECT_EQ(suspect_first, 2u);
+}
+
+// Blocked motions everywhere: the blocker reported is the first blocked one
+// in check order, at any thread count (what the changed rule keys on).
+TEST(ContractibilityChecker, TheBlockerIsTheFirstBlockedMotionInOrder) {
+  const Scenario s = test::flatWorld({{{-9, -9.5, -1}, {9, -9, 1}}});  // a wall below
+  Roadmap g;
+  g.addVertex(at(0, 0)), g.addVertex(at(0.2, 0));
+  for (int i = 0; i < 12; ++i) g.addVertex(at(-6 + i, -9.8)), g.addEdge(0, static_cast<VertexId>(2 + i));
+  g.addEdge(0, 1);
+  const std::vector<double> radius(g.idBound(), 0.0);
+  const LocalPlanner planner(s.space, *s.world);
+  const ContractibilityChecker checker(planner, kSerial, 100.0);
+  CheckStats stats;
+  const Candidate c{0, 1, at(0.1, 0)};
+  const auto order = checker.checkOrder(g, {radius, {}}, c.p, g.neighborUnion(0, 1));
+  EXPECT_EQ(checker.check(g, {radius, {}}, c, stats).blocker, order.front());
 }
 
 // From p, a is 8 away and b 2. Without clearances a's motion goes first;

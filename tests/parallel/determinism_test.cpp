@@ -116,9 +116,10 @@ TEST_F(Parallel, SpeculativeAndSerialCheckersAgreeOnEveryQuery) {
     CheckStats s1, s2, s3;
     const Verdict first = serial.check(g, {radius, {}}, c, s1);
     const CheckResult a = first.result;
-    const CheckResult b = withThreads(2, [&] { return speculative.check(g, {radius, {}}, c, s2).result; });
-    ASSERT_EQ(a, b) << "query " << q;
+    const Verdict second = withThreads(2, [&] { return speculative.check(g, {radius, {}}, c, s2); });
+    ASSERT_EQ(a, second.result) << "query " << q;
     ASSERT_EQ(first.blocker.has_value(), a == CheckResult::MotionBlocked);
+    ASSERT_EQ(first.blocker, second.blocker) << "query " << q;  // the first blocked in order, at any thread count
     // A suspect checked first (a random neighbour of u) changes no answer.
     const VertexId suspect = g.neighbors(u)[rng() % g.degree(u)].id;
     ASSERT_EQ(a, withThreads(2, [&] { return speculative.check(g, {radius, {}}, c, s3, suspect).result; }));
@@ -127,6 +128,28 @@ TEST_F(Parallel, SpeculativeAndSerialCheckersAgreeOnEveryQuery) {
   }
   EXPECT_GT(contractible, 10);  // both answers occur
   EXPECT_GT(blocked, 10);
+}
+
+// The lowest failing piece, whatever the timing: pieces that fail, some
+// slowly, some cancelled half-way.
+TEST(ParallelExecutor, FirstFailureIsTheSerialOne) {
+  Rng rng(5);
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::size_t n = 1 + rng() % 40;
+    std::vector<int> work(n);  // < 0: fails after |work| spins, else passes after it
+    for (auto& w : work) w = static_cast<int>(rng() % 2000) * (rng() % 5 == 0 ? -1 : 1);
+    const auto pred = [&](std::size_t i, const std::atomic<bool>& cancelled) {
+      volatile int sink = 0;
+      for (int k = 0; k < std::abs(work[i]); ++k) {
+        if (cancelled.load(std::memory_order_relaxed)) return false;
+        sink = sink + k;
+      }
+      return work[i] >= 0;
+    };
+    const auto serial = kSerial.firstFailure(n, pred);
+    for (int threads : {2, 4})
+      ASSERT_EQ(serial, withThreads(threads, [&] { return kTbb.firstFailure(n, pred); })) << trial << " " << threads;
+  }
 }
 
 TEST_F(Parallel, ManyThreadsCheckingOneWorldAgreeWithOne) {

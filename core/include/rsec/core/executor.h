@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <optional>
 
 namespace rsec {
 
@@ -19,6 +20,12 @@ class Executor {
   // Returns how many pieces were started through `started` (for statistics).
   virtual bool allOf(std::size_t n, const std::function<bool(std::size_t, const std::atomic<bool>& cancelled)>& pred,
                      std::size_t* started = nullptr) const = 0;
+  // The lowest i in [0, n) for which pred(i) is false, or nothing: the
+  // serial answer at any thread count. A failure at i cancels only the
+  // pieces after i; those before it run to their end.
+  virtual std::optional<std::size_t> firstFailure(
+      std::size_t n, const std::function<bool(std::size_t, const std::atomic<bool>& cancelled)>& pred,
+      std::size_t* started = nullptr) const = 0;
   virtual int concurrency() const = 0;
 };
 
@@ -27,6 +34,9 @@ class SerialExecutor final : public Executor {
   void forEach(std::size_t n, const std::function<void(std::size_t)>& body) const override;
   bool allOf(std::size_t n, const std::function<bool(std::size_t, const std::atomic<bool>&)>& pred,
              std::size_t* started = nullptr) const override;
+  std::optional<std::size_t> firstFailure(std::size_t n,
+                                          const std::function<bool(std::size_t, const std::atomic<bool>&)>& pred,
+                                          std::size_t* started = nullptr) const override;
   int concurrency() const override { return 1; }
 };
 

@@ -3,11 +3,13 @@
 // to p? Cheapest test first: the bounded drift invariant over the ancestors
 // of u and v (decided by exact pre-tests where it can be), p's validity, then
 // the local planner from p to every neighbour that needs a new edge, the
-// motions least certified by known clearances first. The motions are
-// independent predicates run through an Executor: serially they stop at the
-// first failure; on TBB the workers take them from a shared cursor and the
-// first failure cancels the rest. Either way the answer is the same, because
-// it is the conjunction of the same predicates.
+// motions least certified by known clearances first: a screen of every
+// motion's first few states, the first motion in full (the probe), then the
+// others. The motions are independent predicates run through an Executor:
+// serially they stop at the first failure; on TBB the workers take them from
+// a shared cursor and a failure cancels those after it. Either way the
+// answer is the same, because it is the conjunction of the same predicates,
+// and so is the blocker it reports: the first blocked motion in order.
 // A suspect (a neighbour whose motion failed when the edge was last tried)
 // goes first instead: retries of parked edges are most attempts on a dense
 // roadmap, and their old blocker often blocks again. The order changes which
@@ -15,7 +17,7 @@
 // A relaxed checker tolerates up to `relax` blocked motions: the
 // answer is then Contractible with those neighbours left unjoined, and it is
 // still the same either way, because it is decided only once every motion
-// has run (or once more than `relax` have failed).
+// has run (or once more than `relax` have failed); it reports no blocker.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -35,6 +37,7 @@ struct CheckStats {
   std::uint64_t point_failures = 0;   // contraction point in collision
   std::uint64_t motion_failures = 0;
   std::uint64_t point_clearances = 0; // clearance of p computed for its certificate
+  std::uint64_t screen_refutations = 0;  // blocked motions the screen found
 
   CheckStats& operator+=(const CheckStats& o);
 };
@@ -60,7 +63,7 @@ struct Verdict {
   CheckResult result = CheckResult::Contractible;
   double clearance_p = 0;           // computed on the way (0: not computed)
   std::vector<VertexId> unjoined;  // relaxed: the neighbours p cannot join (sorted)
-  std::optional<VertexId> blocker;  // MotionBlocked: a neighbour whose motion failed (the first one found)
+  std::optional<VertexId> blocker;  // MotionBlocked: the first blocked neighbour in check order (not relaxed)
 };
 
 class ContractibilityChecker {
@@ -93,6 +96,11 @@ class ContractibilityChecker {
 
  private:
   bool scanHolds(const Roadmap& g, std::span<const VertexId> ancestors, const State& p) const;
+  // The index in `order` of the lowest blocked motion, or nothing.
+  std::optional<std::size_t> firstBlocked(const Roadmap& g, const VertexFacts& facts, const Candidate& c,
+                                          std::span<const VertexId> order, Verdict& verdict, CheckStats& stats) const;
+  Verdict relaxedMotions(const Roadmap& g, const VertexFacts& facts, const Candidate& c,
+                         std::span<const VertexId> order, Verdict& verdict, CheckStats& stats) const;
   // The vertices that would need a new edge to p (sorted ids).
   static std::vector<VertexId> toConnect(const Roadmap& g, const Candidate& c);
 
