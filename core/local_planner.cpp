@@ -78,15 +78,15 @@ bool LocalPlanner::motionValid(const State& a, double clearance_a, const State& 
   });
 }
 
-bool LocalPlanner::screenValid(const State& a, double clearance_a, const State& b, double clearance_b, int states,
-                               const std::atomic<bool>* cancelled) const {
+bool LocalPlanner::screenValid(const State& a, double clearance_a, const State& b, double clearance_b, int from,
+                               int to, const std::atomic<bool>* cancelled) const {
   const Interior in = interior(a, clearance_a, b, clearance_b);
   if (in.n < 2) return true;
-  int left = states;
+  int visited = 0;
   bool valid = true;
   bisect(in.lo, in.hi, [&](int mid, int) {
-    if (left-- <= 0 || (cancelled && cancelled->load(std::memory_order_relaxed))) return -1;
-    valid = isValid(SE3Space::interpolate(a, b, static_cast<double>(mid) / in.n));
+    if (visited >= to || (cancelled && cancelled->load(std::memory_order_relaxed))) return -1;
+    if (visited++ >= from) valid = isValid(SE3Space::interpolate(a, b, static_cast<double>(mid) / in.n));
     return valid ? 0 : -1;
   });
   return valid;

@@ -202,7 +202,7 @@ JobDispatcher coordinate(const BatchRunner& runner, const std::vector<JobRef>& j
 }  // namespace
 
 int runBatchMpi(BatchRunner& runner, const std::function<int(std::size_t)>& report) {
-  if (runner.settings().jobs != 1)
+  if (runner.settings().jobs > 1)
     throw SettingsError("--jobs: under MPI each rank runs one job at a time; start more ranks instead");
   if (runner.settings().shard.count != 1) throw SettingsError("--shard: not under MPI (rank 0 hands out the jobs)");
   const MpiSession mpi;

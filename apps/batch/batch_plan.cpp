@@ -40,7 +40,6 @@ void BatchSettings::validate() const {
   PrmSettings::preset(setting);  // throws for an unknown one
   if (runs == 0) throw SettingsError("--runs: must be at least 1");
   if (queries == 0) throw SettingsError("--queries: must be at least 1");
-  if (jobs == 0) throw SettingsError("--jobs: must be at least 1");
   for (const Method* m : methods)
     if (m->sweep().empty()) throw SettingsError("--methods: " + m->name() + " has no batch sweep");
   if (!(rank_timeout > 0)) throw SettingsError("--rank-timeout: must be positive");

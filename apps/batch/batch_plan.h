@@ -37,7 +37,7 @@ struct BatchSettings {
   std::map<std::string, std::vector<std::string>> sweeps;
   std::size_t queries = 150, connectivity = 1000;
   std::string out = "batch";
-  unsigned jobs = 1;  // jobs run at once; each also uses TBB inside
+  unsigned jobs = 0;  // jobs run at once (0: auto, one per core); each also uses TBB inside
   CertificateMode certificates = CertificateMode::Auto;
   Shard shard;
   double rank_timeout = 60;  // seconds of silence after which MPI rank 0 counts a rank as dead

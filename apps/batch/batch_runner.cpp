@@ -1,6 +1,12 @@
 #include "batch/batch_runner.h"
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <functional>
+#include <map>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -30,6 +36,14 @@ namespace {
 
 const TbbExecutor kExecutor;
 
+// This process's user and system time so far.
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return seconds(u.ru_utime) + seconds(u.ru_stime);
+}
+
 PrmSettings prmSettingsOf(const BatchSettings& b, std::uint64_t seed) {
   PrmSettings p = PrmSettings::preset(b.setting, b.vertices, b.k);
   p.seed = seed;
@@ -46,9 +60,9 @@ void removeTemporaries(const std::string& dir) {
 }
 
 // Forwards a job's inner progress (PRM* stages, RSEC contractions) under the
-// job's name. Only with one job at a time: concurrent jobs would interleave.
-ProgressFn innerProgress(const BatchSettings& b, ProgressPrinter* printer, const std::string& what) {
-  if (b.jobs != 1 || !printer) return {};
+// job's name (the runner passes a printer only with one job at a time).
+ProgressFn innerProgress(ProgressPrinter* printer, const std::string& what) {
+  if (!printer) return {};
   return [printer, what](const Progress& p) { (*printer)(Progress{what + " " + p.stage, p.done, p.total, p.detail}); };
 }
 
@@ -125,17 +139,107 @@ void BatchRunner::prepareOutput(bool remove_temporaries) const {
   if (remove_temporaries) removeTemporaries(settings_.out);
 }
 
-std::size_t BatchRunner::run() {
+unsigned BatchRunner::workers() const {
+  return settings_.jobs ? settings_.jobs : static_cast<unsigned>(kExecutor.concurrency());
+}
+
+BatchRunStats BatchRunner::run() {
   // Another shard may be writing to the same directory at this moment.
   prepareOutput(settings_.shard.count == 1);
-  std::vector<std::vector<const Job*>> todo(plan_.size());
-  std::size_t total = 0, done = 0;
+  std::vector<std::vector<const Job*>> todo(plan_.size());  // per run, the costliest first
+  std::size_t total = 0;
   for (const JobRef ref : shardJobs(plan_, settings_))
     if (!finished(job(ref))) todo[ref.run].push_back(&job(ref)), ++total;
+  for (auto& jobs : todo)
+    std::ranges::stable_sort(jobs, std::greater<>(), [&](const Job* j) { return estimatedChecks(*j, settings_); });
+  const Stopwatch clock;
+  const double cpu_before = cpuSeconds();
   ProgressPrinter progress;
-  for (std::size_t r = 0; r < plan_.size(); ++r)
-    if (!todo[r].empty()) runJobsOf(*loadRun(plan_[r], &progress), todo[r], done, total, progress);
+  const std::size_t ran = runScheduled(todo, total, progress);
   progress.finish();
+  return {ran, clock.seconds(), cpuSeconds() - cpu_before, kExecutor.concurrency()};
+}
+
+// Each free worker takes the costliest job waiting in a loaded run (loaded:
+// its PRM* roadmap built or read, and evaluated); when none waits, it loads
+// the next run, while fewer runs than workers are loaded. A run is dropped
+// when its last job ends. So the longest job of a run starts first, the
+// next run starts while a run's last jobs end, and a few runs' roadmaps are
+// in memory at a time.
+std::size_t BatchRunner::runScheduled(const std::vector<std::vector<const Job*>>& todo, std::size_t total,
+                                      ProgressPrinter& progress) const {
+  struct Loaded {
+    std::unique_ptr<LoadedRun> run;
+    std::size_t next = 0;  // into todo[r]
+    int running = 0;
+  };
+  const unsigned count = workers();
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::map<std::size_t, Loaded> loaded;
+  std::size_t next_run = 0, loading = 0, done = 0;
+  std::vector<std::string> running;  // ids, for the progress line
+  std::exception_ptr failure;
+  ProgressPrinter* inner = count == 1 ? &progress : nullptr;  // concurrent jobs' inner progress would interleave
+  const auto report = [&] {
+    std::string now;
+    for (const auto& id : running) now += (now.empty() ? "now " : ", ") + id;
+    progress(Progress{"batch jobs", done, total, now});
+  };
+  const auto work = [&] {
+    std::unique_lock lock(mutex);
+    while (!failure) {
+      Loaded* best = nullptr;
+      const Job* job = nullptr;
+      for (auto& [r, l] : loaded)
+        if (l.next < todo[r].size() &&
+            (!job || estimatedChecks(*todo[r][l.next], settings_) > estimatedChecks(*job, settings_)))
+          best = &l, job = todo[r][l.next];
+      if (job) {
+        ++best->next, ++best->running;
+        running.push_back(job->id());
+        report();
+        lock.unlock();
+        runJob(*best->run, *job, inner);
+        lock.lock();
+        --best->running, ++done;
+        std::erase(running, job->id());
+        for (auto it = loaded.begin(); it != loaded.end();)
+          it = it->second.running == 0 && it->second.next == todo[it->first].size() ? loaded.erase(it) : std::next(it);
+        changed.notify_all();
+        continue;
+      }
+      while (next_run < todo.size() && todo[next_run].empty()) ++next_run;
+      if (next_run < todo.size() && loaded.size() + loading < count) {
+        const std::size_t r = next_run++;
+        ++loading;
+        lock.unlock();
+        auto run = loadRun(plan_[r], inner);
+        lock.lock();
+        --loading;
+        loaded[r].run = std::move(run);
+        changed.notify_all();
+        continue;
+      }
+      if (loaded.empty() && loading == 0 && next_run >= todo.size()) return;
+      changed.wait(lock);
+    }
+  };
+  // A failing job stops the batch once the jobs under way end; the first error is rethrown.
+  const auto guarded = [&] {
+    try {
+      work();
+    } catch (...) {
+      std::lock_guard lock(mutex);
+      if (!failure) failure = std::current_exception();
+      changed.notify_all();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (unsigned w = 1; w < count; ++w) threads.emplace_back(guarded);
+  guarded();
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
   return done;
 }
 
@@ -159,7 +263,7 @@ std::unique_ptr<LoadedRun> BatchRunner::loadRun(const BatchRun& run, ProgressPri
       [&] {
         PrmStar builder(c->scenario, prm, kExecutor);
         c->original = builder.build(
-            innerProgress(settings_, progress, run.label + " run " + std::to_string(run.run) + " PRM*"));
+            innerProgress(progress, run.label + " run " + std::to_string(run.run) + " PRM*"));
         c->generated = builder.stats();
         saveRoadmap(roadmap_path, c->original, roadmapInfo(run.scenario, c->scenario, "prm_star", params, run.seed));
       },
@@ -204,7 +308,7 @@ void BatchRunner::runJob(const LoadedRun& c, const Job& job, ProgressPrinter* pr
   } else {
     const Method& m = *job.method;
     const Sparsified sparse = m.run(*job.settings, c.original,
-                                    {c.scenario, kExecutor, innerProgress(settings_, progress, r.id)});
+                                    {c.scenario, kExecutor, innerProgress(progress, r.id)});
     r.method = &m;
     r.settings = job.settings;
     r.parameters = m.toJson(*job.settings);
@@ -217,39 +321,6 @@ void BatchRunner::runJob(const LoadedRun& c, const Job& job, ProgressPrinter* pr
   }
   r.seconds = clock.seconds();
   writeFileAtomically(jobsDir() + "/" + r.id + ".json", toJson(r).dump() + "\n");
-}
-
-void BatchRunner::runJobsOf(const LoadedRun& context, const std::vector<const Job*>& todo, std::size_t& done,
-                         std::size_t total, ProgressPrinter& progress) const {
-  std::mutex mutex;
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    for (std::size_t i; (i = next++) < todo.size();) {
-      {
-        std::lock_guard lock(mutex);
-        progress(Progress{"batch jobs", done, total, "now " + todo[i]->id()});
-      }
-      runJob(context, *todo[i], &progress);
-      std::lock_guard lock(mutex);
-      ++done;
-    }
-  };
-  // A failing job stops its worker; the first error is rethrown once all have stopped.
-  std::exception_ptr failure;
-  const auto guarded = [&] {
-    try {
-      work();
-    } catch (...) {
-      std::lock_guard lock(mutex);
-      if (!failure) failure = std::current_exception();
-      next = todo.size();
-    }
-  };
-  std::vector<std::thread> workers;
-  for (unsigned w = 1; w < settings_.jobs; ++w) workers.emplace_back(guarded);
-  guarded();
-  for (auto& w : workers) w.join();
-  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace rsec::app

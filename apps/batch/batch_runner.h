@@ -29,14 +29,25 @@ class HeldRun {
   std::unique_ptr<LoadedRun> context_;
 };
 
+// What a run of the batch did: jobs, wall time, and the process's CPU time,
+// whose share of wall x cores is the core utilisation.
+struct BatchRunStats {
+  std::size_t jobs = 0;
+  double seconds = 0, cpu_seconds = 0;
+  int cores = 1;
+  double utilisation() const { return seconds > 0 ? cpu_seconds / (seconds * cores) : 0.0; }
+};
+
 class BatchRunner {
  public:
   explicit BatchRunner(BatchSettings settings);
   ~BatchRunner();
   // Lists this process's jobs (done or to do) and an estimate of the time left.
   void dryRun() const;
-  // Runs every unfinished job of this process (all, or the shard's); returns how many ran.
-  std::size_t run();
+  // Runs every unfinished job of this process (all, or the shard's), --jobs
+  // at once (auto: one per core).
+  BatchRunStats run();
+  unsigned workers() const;
 
   const BatchSettings& settings() const { return settings_; }
   const std::vector<BatchRun>& plan() const { return plan_; }
@@ -51,9 +62,8 @@ class BatchRunner {
   void runJob(JobRef ref, HeldRun& held) const;
 
  private:
-  // The run's jobs in `todo`, `jobs` at once.
-  void runJobsOf(const LoadedRun& run, const std::vector<const Job*>& todo, std::size_t& done, std::size_t total,
-                 ProgressPrinter& progress) const;
+  std::size_t runScheduled(const std::vector<std::vector<const Job*>>& todo, std::size_t total,
+                           ProgressPrinter& progress) const;
   std::unique_ptr<LoadedRun> loadRun(const BatchRun& run, ProgressPrinter* progress) const;
   void runJob(const LoadedRun& run, const Job& job, ProgressPrinter* progress) const;
 

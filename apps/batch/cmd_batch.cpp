@@ -68,13 +68,22 @@ void addSweepOptions(CLI::App& cmd, BatchSettings& b) {
   }
 }
 
-int report(const Options& o, std::size_t ran, const Stopwatch& clock) {
+// How the jobs used the cores: busy core-seconds / (wall x cores).
+std::string utilisationText(const BatchRunStats& st) {
+  if (st.jobs == 0) return "";
+  char text[96];
+  std::snprintf(text, sizeof text, ", core utilisation %.0f %% (%.0f core-seconds in %.0f s on %d cores)",
+                100 * st.utilisation(), st.cpu_seconds, st.seconds, st.cores);
+  return text;
+}
+
+int report(const Options& o, const BatchRunStats& ran, const Stopwatch& clock) {
   const double drift = o.table2_drift.value_or(largestDrift(o.batch));
   const ReportFiles report = writeBatchReport(o.batch.out, drift);
-  std::printf("batch %s: %zu jobs run, %zu results in %s (tables.md, */results.csv%s), %zu job files skipped, %s\n",
-              o.report_only ? "report" : settingName(o.batch).c_str(), ran, report.rows, o.batch.out.c_str(),
-              report.plotted ? ", plots/" : "", report.skipped,
-              formatSeconds(clock.seconds()).c_str());
+  std::printf("batch %s: %zu jobs run, %zu results in %s (tables.md, */results.csv%s), %zu job files skipped, %s%s\n",
+              o.report_only ? "report" : settingName(o.batch).c_str(), ran.jobs, report.rows, o.batch.out.c_str(),
+              report.plotted ? ", plots/" : "", report.skipped, formatSeconds(clock.seconds()).c_str(),
+              utilisationText(ran).c_str());
   return report.skipped ? 1 : 0;  // the tables lack what was skipped
 }
 
@@ -94,13 +103,13 @@ int batch(Options o) {
     return 0;
   }
   if (!o.report_only && launchedByMpi())
-    return runBatchMpi(runner, [&](std::size_t ran) { return report(o, ran, clock); });
-  const std::size_t ran = o.report_only ? 0 : runner.run();
+    return runBatchMpi(runner, [&](std::size_t ran) { return report(o, BatchRunStats{ran}, clock); });
+  const BatchRunStats ran = o.report_only ? BatchRunStats{} : runner.run();
   // A shard reports its own jobs; the tables wait for --report-only after the last.
   if (o.batch.shard.count != 1) {
-    std::printf("batch %s shard %u/%u: %zu jobs run in %s; when every shard is done: rsec batch --report-only\n",
-                settingName(o.batch).c_str(), o.batch.shard.index, o.batch.shard.count, ran,
-                formatSeconds(clock.seconds()).c_str());
+    std::printf("batch %s shard %u/%u: %zu jobs run in %s%s; when every shard is done: rsec batch --report-only\n",
+                settingName(o.batch).c_str(), o.batch.shard.index, o.batch.shard.count, ran.jobs,
+                formatSeconds(clock.seconds()).c_str(), utilisationText(ran).c_str());
     return 0;
   }
   return report(o, ran, clock);
@@ -152,9 +161,17 @@ void addBatchCommand(CLI::App& app, Run& run) {
       ->capture_default_str();
   cmd->add_option("--table2-drift", o->table2_drift, "Drift bound of RSEC in Table II (default: the largest)");
   cmd->add_option("--out,-o", b.out, "Output directory")->capture_default_str();
-  cmd->add_option("--jobs,-j", b.jobs, "Jobs run at once (each also uses TBB inside); helps on small roadmaps")
-      ->check(wholeNumber())
-      ->capture_default_str();
+  cmd->add_option_function<std::string>(
+         "--jobs,-j",
+         [&b](const std::string& v) {
+           b.jobs = v == "auto" ? 0u : static_cast<unsigned>(std::stoul(v));
+           if (v != "auto" && b.jobs == 0) throw CLI::ValidationError("--jobs", "must be auto or at least 1");
+         },
+         "Jobs run at once: auto (the default) runs one per core, the costliest of a run first, and starts the "
+         "next run's while the last jobs of a run end; every job also uses TBB inside, so a lone last job gets "
+         "the idle cores")
+      ->check(CLI::IsMember({"auto"}) | wholeNumber())
+      ->default_str("auto");
   addCertificatesOption(*cmd, b.certificates);
   cmd->add_option("--shard", o->shard,
                   "Run only part I of N of the job list (I/N, 0 <= I < N; e.g. Slurm's $SLURM_ARRAY_TASK_ID/N): "

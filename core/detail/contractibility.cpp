@@ -1,6 +1,7 @@
 #include "rsec/core/detail/contractibility.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -13,9 +14,9 @@ constexpr std::size_t kDriftBlock = 4096;
 // SE3Space::rotationDistance reads angles below ~4.5e-5 as 0, so computed
 // distances may break the triangle inequality by about 1e-4.
 constexpr double kPretestMargin = 4e-4;
-// The screen's states per motion: the first two levels of its bisection
-// (3 and 7 were measured on bugtrap, results/README.md).
-constexpr int kScreenStates = 3;
+// The screen's passes over the motions, each the next states of their
+// bisection orders: the middle first, then the two quarters (results/README.md).
+constexpr std::array<std::array<int, 2>, 2> kScreenPasses{{{0, 1}, {1, 3}}};
 }  // namespace
 
 CheckStats& CheckStats::operator+=(const CheckStats& o) {
@@ -117,8 +118,14 @@ Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts
     ++stats.point_failures;
     return {CheckResult::PointInvalid, 0, {}, {}};
   }
-  const auto order = checkOrder(g, facts, c.p, toConnect(g, c), suspect);
   Verdict verdict;
+  if (relax_ == 0 && suspect && suspectBlocked(g, facts, c, *suspect)) {
+    ++stats.motion_failures, ++stats.screen_refutations;
+    verdict.result = CheckResult::MotionBlocked;
+    verdict.blocker = suspect;
+    return verdict;
+  }
+  const auto order = checkOrder(g, facts, c.p, toConnect(g, c), suspect);
   if (c.p_is_u) verdict.clearance_p = facts.knownClearance(c.u);
   if (relax_ > 0) return relaxedMotions(g, facts, c, order, verdict, stats);
   if (const auto i = firstBlocked(g, facts, c, order, verdict, stats)) {
@@ -127,6 +134,16 @@ Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts
     verdict.blocker = order[*i];
   }
   return verdict;
+}
+
+// A retry's old blocker often blocks again: its screen alone, before the
+// other motions are even ordered, refutes most retries.
+bool ContractibilityChecker::suspectBlocked(const Roadmap& g, const VertexFacts& facts, const Candidate& c,
+                                            VertexId suspect) const {
+  const bool needs_motion = c.p_is_u ? !g.hasEdge(c.u, suspect) && g.hasEdge(c.v, suspect)
+                                     : g.hasEdge(c.u, suspect) || g.hasEdge(c.v, suspect);
+  return needs_motion && !planner_.screenValid(g.state(suspect), facts.knownClearance(suspect), c.p, 0.0, 0,
+                                               kScreenPasses.back()[1]);
 }
 
 // Each stage's answer is the lowest blocked motion in `order` it finds,
@@ -141,13 +158,14 @@ std::optional<std::size_t> ContractibilityChecker::firstBlocked(const Roadmap& g
   // motion's bisection order refute it before the probe, p's clearance or
   // any certificate is paid for. The screened states are the motions' own,
   // so the answer is the same.
-  if (const auto i = executor_.firstFailure(order.size(), [&](std::size_t i, const std::atomic<bool>& cancelled) {
-        const VertexId w = order[i];
-        return planner_.screenValid(g.state(w), facts.knownClearance(w), c.p, 0.0, kScreenStates, &cancelled);
-      })) {
-    ++stats.screen_refutations;
-    return i;
-  }
+  for (const auto& [from, to] : kScreenPasses)
+    if (const auto i = executor_.firstFailure(order.size(), [&](std::size_t i, const std::atomic<bool>& cancelled) {
+          const VertexId w = order[i];
+          return planner_.screenValid(g.state(w), facts.knownClearance(w), c.p, 0.0, from, to, &cancelled);
+        })) {
+      ++stats.screen_refutations;
+      return i;
+    }
   // The first motion fails most often: every worker helps refute it by
   // plain checks, and p's clearance pays only once it has passed.
   ++stats.motion_checks;

@@ -2,7 +2,7 @@
 # rsec batch split across processes (docs/CLUSTER.md), end to end:
 #   shards RSEC  --shard 0/2 and 1/2 cover every job once; run at the same
 #                time into one directory (sharing its PRM* roadmaps) they give
-#                the job files of one process
+#                the job files of one process, as --jobs 3 at two threads does
 #   mpi RSEC     mpirun -np 3 gives the job files of one process; a rank killed
 #                mid-way loses at most its job, the others finish, and a rerun
 #                with another rank count completes the tables
@@ -33,6 +33,9 @@ if [ "$mode" = shards ]; then
   grep -q "20 results" "$work/report.log" || fail "report: $(cat "$work/report.log")"
   python3 "$here/same_jobs.py" "$work/sharded/quick-n300/jobs" "$work/one/quick-n300/jobs"
   ls "$work"/sharded/roadmaps/*.lock 2>/dev/null && fail "a roadmap claim was left behind"
+  "$rsec" --threads 2 "${args[@]}" --out "$work/many" --jobs 3 > "$work/many.log" 2>&1 || fail "$(cat "$work/many.log")"
+  grep -q "20 jobs run.*core utilisation [0-9]* %" "$work/many.log" || fail "no utilisation: $(cat "$work/many.log")"
+  python3 "$here/same_jobs.py" "$work/many/quick-n300/jobs" "$work/one/quick-n300/jobs"
   echo "PASS shards"
   exit 0
 fi

@@ -36,11 +36,11 @@ TEST(Batch, QuickGridProducesSaneTablesAndResumes) {
   rsec::test::TempDir dir;
   const std::string out = dir.file("b");
   const std::string args = "batch --quick --vertices 300 --scenarios easy --runs 1 --queries 15 --connectivity 40 "
-                           "--drifts 0.02,0.1 --spanner-k 1,3 --out " + out;
+                           "--drifts 0.02,0.1 --spanner-k 1,3 --jobs 1 --out " + out;
   std::string log;
   ASSERT_EQ(run(args, &log), 0) << log;
   EXPECT_NE(log.find("5 jobs run"), std::string::npos) << log;
-  // Long jobs are not silent: PRM* and RSEC report under the job's name.
+  // Long jobs are not silent: PRM* and RSEC report under the job's name (one job at a time).
   EXPECT_NE(log.find("easy run 0 PRM* validating edges"), std::string::npos) << log;
   EXPECT_NE(log.find("easy-run0-rsec-deg_sum-d0.02 contracting"), std::string::npos) << log;
   for (const char* f : {"/tables.md", "/quick-n300/results.csv", "/quick-n300/results.jsonl"})

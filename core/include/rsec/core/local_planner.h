@@ -52,10 +52,10 @@ class LocalPlanner {
   // is cheapest to refute this way, and every worker helps refute it.
   bool probeValid(const State& a, double clearance_a, const State& b, double clearance_b,
                   const Executor& executor) const;
-  // False when one of the first `states` of the bisection order (of the
+  // False when one of the states [from, to) of the bisection order (of the
   // interior the ends' clearances leave) is in collision: plain checks, a
   // cheap refutation; true says nothing of the rest of the motion.
-  bool screenValid(const State& a, double clearance_a, const State& b, double clearance_b, int states,
+  bool screenValid(const State& a, double clearance_a, const State& b, double clearance_b, int from, int to,
                    const std::atomic<bool>* cancelled = nullptr) const;
 
   const CertificatePolicy& certificates() const { return certificates_; }

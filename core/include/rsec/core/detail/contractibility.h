@@ -96,6 +96,8 @@ class ContractibilityChecker {
 
  private:
   bool scanHolds(const Roadmap& g, std::span<const VertexId> ancestors, const State& p) const;
+  // The suspect's motion (when p needs one) blocked within its screen.
+  bool suspectBlocked(const Roadmap& g, const VertexFacts& facts, const Candidate& c, VertexId suspect) const;
   // The index in `order` of the lowest blocked motion, or nothing.
   std::optional<std::size_t> firstBlocked(const Roadmap& g, const VertexFacts& facts, const Candidate& c,
                                           std::span<const VertexId> order, Verdict& verdict, CheckStats& stats) const;
