@@ -1,16 +1,17 @@
 # The rsec command line: no algorithm here, only wiring and printing. One
 # library per folder, each needing only those before it:
-#   common/  options, progress, JSON records, roadmap files around commands
+#   common/  options, progress, JSON records, roadmap generation and files around commands
 #   methods/ the registry of sparsification methods (method.h)
 #   view/    `rsec view`'s page
 #   batch/   `rsec batch`: plan, runner, job records, tables, plots, MPI (optional)
 #   cli/     the other subcommands and main
-add_library(rsec_app_common STATIC common/commands.cpp common/console.cpp common/json_records.cpp common/roadmap_files.cpp)
+add_library(rsec_app_common STATIC common/commands.cpp common/console.cpp common/generation.cpp common/json_records.cpp
+                                   common/roadmap_files.cpp)
 target_include_directories(rsec_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rsec_app_common PUBLIC rsec_core rsec_parallel rsec_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(rsec_app_common PUBLIC rsec_core rsec_core_ompl rsec_parallel rsec_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_library(rsec_methods STATIC methods/method.cpp methods/registry.cpp)
-target_link_libraries(rsec_methods PUBLIC rsec_app_common rsec_core_ompl)
+target_link_libraries(rsec_methods PUBLIC rsec_app_common)
 
 # The viewer's page is compiled in; three.js is read from Debian's libjs-three when a page is written.
 file(READ view/view_template.html RSEC_VIEW_TEMPLATE)

@@ -112,8 +112,8 @@ class Rsec::Loop {
     queue_.countTry(u, v);
     const auto refuse = [&] {
       queue_.park(g_, a.entry.u, a.entry.v, a.verdict.blocker);
-      window_.committed({});
       if (observe) report(observe, a, {});
+      window_.committed({});  // frees a
     };
     if (a.verdict.result != CheckResult::Contractible) return refuse();
     const auto& unjoined = a.verdict.unjoined;
@@ -135,8 +135,8 @@ class Rsec::Loop {
       push(id, n.id);
       changed.push_back(n.id);
     }
-    window_.committed(changed);
     if (observe) report(observe, a, id);
+    window_.committed(changed);  // frees a
   }
 
   // The attempt as committed, with what the planner did since the last report.

@@ -5,3 +5,7 @@ foreach(bench prm_bench rsec_bench)
   target_include_directories(${bench} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${bench} PRIVATE benchmark::benchmark rsec_core_ompl rsec_parallel rsec_io)
 endforeach()
+
+# Side by side with OMPL's own PRMstar: its timed phases against rsec's by checks.
+add_executable(ompl_roadmaps ompl_roadmaps.cpp)
+target_link_libraries(ompl_roadmaps PRIVATE rsec_core_ompl rsec_io)

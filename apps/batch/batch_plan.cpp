@@ -90,10 +90,10 @@ std::vector<JobRef> shardJobs(const std::vector<BatchRun>& plan, const BatchSett
 }
 
 std::string settingName(const BatchSettings& s) {
-  if (!s.vertices && !s.k) return s.setting;
   std::string name = s.setting;
   if (s.vertices) name += "-n" + std::to_string(*s.vertices);
   if (s.k) name += "-k" + std::to_string(*s.k);
+  if (s.generator == Generator::OmplPrmStar) name += "-ompl";
   return name;
 }
 

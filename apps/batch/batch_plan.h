@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/generation.h"
 #include "methods/method.h"
 #include "rsec/core/certificates.h"
 
@@ -27,6 +28,7 @@ struct BatchSettings {
   std::string setting = "normal";  // normal, dense, quick: vertices, k and defaults below
   std::optional<std::size_t> vertices;
   std::optional<unsigned> k;
+  Generator generator = Generator::Rsec;  // who builds the original roadmaps (--generator knn|ompl)
   unsigned runs = 5;
   std::uint64_t seed = 1;  // run r uses seed + r
   // The methods that run (the paper's: rsec and spanner), each over every
@@ -91,6 +93,7 @@ std::vector<JobRef> shardJobs(const std::vector<BatchRun>& plan, const BatchSett
 
 // Reads each scenario's name from its .cfg (InputError when it cannot).
 std::vector<BatchRun> planBatch(const BatchSettings& s);
-std::string settingName(const BatchSettings& s);  // e.g. "normal" or "n2000-k40"
+// e.g. "normal", "normal-n2000-k40"; "-ompl" ends the name of roadmaps OMPL built.
+std::string settingName(const BatchSettings& s);
 
 }  // namespace rsec::app

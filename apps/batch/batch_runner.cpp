@@ -16,6 +16,7 @@
 
 #include "batch/job_record.h"
 #include "common/console.h"
+#include "common/generation.h"
 #include "common/json_records.h"
 #include "batch/shared_roadmap.h"
 #include "common/roadmap_files.h"
@@ -73,7 +74,10 @@ struct LoadedRun {
   const BatchRun* run;
   Scenario scenario;
   Roadmap original;
-  PrmStats generated;  // zero when the roadmap came from the cache
+  struct {
+    double seconds = 0;
+    std::uint64_t collision_checks = 0, distance_queries = 0;
+  } generated;  // zero when the roadmap came from the cache
   std::vector<Query> queries;
   std::vector<State> samples;
   RoadmapEvaluation base;
@@ -257,15 +261,15 @@ std::unique_ptr<LoadedRun> BatchRunner::loadRun(const BatchRun& run, ProgressPri
   const PrmSettings prm = prmSettingsOf(settings_, run.seed);
   const std::string roadmap_path = roadmapPath(run);
   checkOutputTarget(roadmap_path);  // before PRM* spends its time
-  const std::string params = toJson(prm).dump();
+  const std::string params = generatorParameters(settings_.generator, prm).dump();
   const bool built = buildOnce(
       roadmap_path,
       [&] {
-        PrmStar builder(c->scenario, prm, kExecutor);
-        c->original = builder.build(
-            innerProgress(progress, run.label + " run " + std::to_string(run.run) + " PRM*"));
-        c->generated = builder.stats();
-        saveRoadmap(roadmap_path, c->original, roadmapInfo(run.scenario, c->scenario, "prm_star", params, run.seed));
+        Generated g = generateRoadmap(settings_.generator, c->scenario, prm, kExecutor,
+                                      innerProgress(progress, run.label + " run " + std::to_string(run.run) + " PRM*"));
+        c->original = std::move(g.roadmap);
+        c->generated = {g.seconds, g.collision_checks, g.distance_queries};
+        saveRoadmap(roadmap_path, c->original, roadmapInfo(run.scenario, c->scenario, g.generator, params, run.seed));
       },
       settings_.rank_timeout);
   if (!built) {
@@ -285,7 +289,7 @@ std::unique_ptr<LoadedRun> BatchRunner::loadRun(const BatchRun& run, ProgressPri
                         settingName(settings_),
                         run.run,
                         run.seed,
-                        toJson(prm),
+                        nlohmann::json::parse(params),
                         c->original.vertexCount(),
                         c->original.edgeCount(),
                         answered ? mean_length / static_cast<double>(answered) : 0.0,

@@ -132,6 +132,13 @@ void addBatchCommand(CLI::App& app, Run& run) {
       ->capture_default_str()
       ->check(CLI::IsMember(PrmSettings::presetNames()));
   cmd->add_flag("--quick", o->quick, "Small and fast: 1,000 vertices, 2 runs, 30 queries, 200 connectivity samples");
+  cmd->add_option_function<std::string>(
+         "--generator", [&b](const std::string& v) { b.generator = v == "ompl" ? Generator::OmplPrmStar : Generator::Rsec; },
+         "Who builds the original roadmaps: knn (rsec's parallel k-nearest PRM*, the setting's k) or ompl (OMPL's "
+         "own og::PRMstar, growing and expanding, as the paper's roadmaps were made; with the dense setting's k, "
+         "og::PRM with that k). The setting's name then ends in -ompl, in the output and the tables")
+      ->check(CLI::IsMember({"knn", "ompl"}))
+      ->default_str("knn");
   cmd->add_option("--vertices", b.vertices, "PRM* vertices (overrides the setting)")
       ->check(wholeNumber());
   cmd->add_option("--k", b.k, "PRM* nearest neighbours (overrides the setting)")

@@ -5,7 +5,9 @@
 #include "common/commands.h"
 #include "common/console.h"
 #include "common/json_records.h"
+#include "common/generation.h"
 #include "common/roadmap_files.h"
+#include "rsec/core/settings_error.h"
 #include "rsec/core/prm_star.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"
@@ -19,7 +21,7 @@ struct Options {
   std::optional<std::size_t> vertices;
   std::optional<unsigned> k;
   std::optional<double> radius;
-  std::string connect = "knearest";
+  std::string connect = "knearest", planner = "rsec";
   std::uint64_t seed = 1;
   CertificateMode certificates = CertificateMode::Auto;
   bool quiet = false;
@@ -27,6 +29,7 @@ struct Options {
 
 int generate(const Options& o) {
   checkOutputs({o.output}, {});
+  const Generator generator = parseGenerator(o.planner);
   PrmSettings settings = PrmSettings::preset(o.preset, o.vertices, o.k);
   if (o.radius) {
     settings.radius = o.radius;
@@ -34,25 +37,23 @@ int generate(const Options& o) {
   }
   settings.connect = parsePrmConnect(o.connect);
   if (settings.connect == PrmConnect::Ompl) settings.k = o.k;  // not the preset's; one given is refused
+  if (generator == Generator::OmplPrmStar && (o.k || o.radius || settings.connect != PrmConnect::KNearest))
+    throw SettingsError("planner: ompl-prmstar connects as OMPL's PRMstar does: no --k, --radius or --connect");
   settings.seed = o.seed;
   settings.certificates = o.certificates;
   settings.validate();
   const Scenario scenario = loadScenario(o.scenario);
   const TbbExecutor executor;
-  PrmStar prm(scenario, settings, executor);
   ProgressPrinter progress(o.quiet);
-  const Roadmap g = prm.build(progress.fn());
+  const Generated out = generateRoadmap(generator, scenario, settings, executor, progress.fn());
   progress.finish();
-  saveRoadmap(o.output, g, roadmapInfo(o.scenario, scenario, "prm_star", toJson(settings).dump(), settings.seed));
-  const auto& st = prm.stats();
-  const auto sum = summarize(g);
-  std::printf(
-      "generated %s: %zu vertices, %zu edges (of %zu candidates), average degree %.1f, %llu collision checks, "
-      "%llu distance queries (certificates %s), %.2f s (nearest neighbours %.2f s), threads %d -> %s\n",
-      scenario.name.c_str(), sum.vertices, sum.edges, st.candidate_edges, sum.average_degree,
-      static_cast<unsigned long long>(st.collision_checks), static_cast<unsigned long long>(st.distance_queries),
-      prm.planner().certificates().enabled ? "on" : "off", st.seconds, st.nearest_seconds, executor.concurrency(),
-      o.output.c_str());
+  saveRoadmap(o.output, out.roadmap, roadmapInfo(o.scenario, scenario, out.generator, out.parameters.dump(), settings.seed));
+  const auto sum = summarize(out.roadmap);
+  std::printf("generated %s: %zu vertices, %zu edges (%s), average degree %.1f, %llu collision checks, %.2f s, "
+              "threads %d -> %s\n",
+              scenario.name.c_str(), sum.vertices, sum.edges, out.summary.c_str(), sum.average_degree,
+              static_cast<unsigned long long>(out.collision_checks), out.seconds,
+              generator == Generator::Rsec ? executor.concurrency() : 1, o.output.c_str());
   return 0;
 }
 
@@ -60,7 +61,7 @@ int generate(const Options& o) {
 
 void addGenerateCommand(CLI::App& app, Run& run) {
   auto o = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("generate", "Build a k-nearest PRM* roadmap in parallel and store it as HDF5");
+  auto* cmd = app.add_subcommand("generate", "Build a PRM* roadmap (rsec's, in parallel, or OMPL's own PRMstar) and store it as HDF5");
   cmd->add_option("--scenario,-s", o->scenario, "Built-in name (easy, cubicles, bugtrap, alpha) or path to a .cfg")
       ->required();
   cmd->add_option("--output,-o", o->output, "Output roadmap file (.h5)")->required();
@@ -77,10 +78,17 @@ void addGenerateCommand(CLI::App& app, Run& run) {
       ->excludes("--k");
   cmd->add_option("--connect", o->connect,
                   "knearest: each vertex with its k nearest (edges from both ends: average degree above k); ompl: "
-                  "OMPL PRMstar's edge set, vertex i with its ceil(e(1+1/6) ln(i+1)) nearest earlier vertices "
-                  "(sparser; no --k or --radius)")
+                  "the edges of OMPL PRMstar's growth phase, vertex i with its ceil(e(1+1/6) ln(i+1)) nearest "
+                  "earlier vertices (no --k or --radius; OMPL's own roadmaps also expand: --planner ompl-prmstar)")
       ->capture_default_str()
       ->check(CLI::IsMember(prmConnectNames()));
+  cmd->add_option("--planner", o->planner,
+                  "rsec: rsec's parallel PRM* (--connect decides how vertices are joined); ompl-prmstar: OMPL's own "
+                  "og::PRMstar on the scenario, growing and expanding the roadmap in turn as its solve() does (by "
+                  "collision checks instead of time, so that a seed fixes the roadmap), one thread, with about half "
+                  "the edges of its growth alone (docs/OMPL.md)")
+      ->capture_default_str()
+      ->check(CLI::IsMember(generatorNames()));
   cmd->add_option("--seed", o->seed, "Random seed: the same seed gives the same roadmap with any thread count")
       ->check(wholeNumber())
       ->capture_default_str();

@@ -3,11 +3,9 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <mutex>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/planners/prm/SPARStwo.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include "rsec/core/ompl_bridge.h"
 #include "rsec/core/settings_error.h"
@@ -30,21 +28,6 @@ void Spars2Settings::validate() const {
 
 namespace {
 
-// OMPL's generator of seeds is process-wide: reseeding it and drawing the
-// planner's generators must not interleave with another SPARS2.
-std::mutex& omplSeedMutex() {
-  static std::mutex m;
-  return m;
-}
-
-// OMPL logs an error when the seed changes after generators were drawn,
-// although the reseed itself takes effect (RandomNumbers.cpp, setSeed).
-void reseedOmpl(std::uint64_t seed) {
-  ompl::msg::noOutputHandler();
-  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
-  ompl::msg::restorePreviousOutputHandler();
-}
-
 // SPARStwo whose random generators are all drawn before it runs: each takes
 // its seed from OMPL's process-wide generator when constructed (the planner's
 // own, the nearest-neighbour structure's at set-up, and the sampler's, which
@@ -56,29 +39,13 @@ class SeededSpars2 : public ompl::geometric::SPARStwo {
   void drawSampler() { sampler_ = si_->allocValidStateSampler(); }
 };
 
-Roadmap toRoadmap(const ob::PlannerData& data) {
-  Roadmap g;
-  for (unsigned i = 0; i < data.numVertices(); ++i) {
-    State s = ompl_bridge::fromOmpl(data.getVertex(i).getState());
-    s.q.normalize();
-    g.addVertex(s);
-  }
-  for (unsigned i = 0; i < data.numVertices(); ++i) {
-    std::vector<unsigned> out;
-    data.getEdges(i, out);
-    for (unsigned j : out) g.addEdge(i, j);  // each undirected edge appears twice; addEdge keeps one
-  }
-  return g;
-}
-
 }  // namespace
 
 Roadmap spars2Roadmap(const Scenario& scenario, const Spars2Settings& settings, Spars2Stats* stats) {
   settings.validate();
   const Stopwatch clock;
   std::atomic<std::uint64_t> checks{0};
-  std::unique_lock lock(omplSeedMutex());
-  reseedOmpl(settings.seed);
+  auto lock = ompl_bridge::reseedOmpl(settings.seed);
   const auto si = ompl_bridge::omplSpaceFor(scenario, &checks);
   SeededSpars2 planner(si);
   planner.setProblemDefinition(std::make_shared<ob::ProblemDefinition>(si));
@@ -100,7 +67,7 @@ Roadmap spars2Roadmap(const Scenario& scenario, const Spars2Settings& settings, 
     stats->stopped_by_time = settings.max_seconds && ptc();
     stats->seconds = clock.seconds();
   }
-  return toRoadmap(data);
+  return ompl_bridge::roadmapOf(data);
 }
 
 }  // namespace rsec

@@ -119,6 +119,26 @@ TEST(Batch, MethodsRunSideBySide) {
   EXPECT_TRUE(std::filesystem::exists(out + "/plots/pareto-quick-n300-easy.png"));
 }
 
+// --generator ompl: OMPL's PRMstar builds the originals, and the file, the
+// job records and the tables say so.
+TEST(Batch, OmplBuiltOriginalsAreNamedEverywhere) {
+  rsec::test::TempDir dir;
+  const std::string out = dir.file("o");
+  std::string log;
+  ASSERT_EQ(run("batch --quick --vertices 300 --scenarios easy --runs 1 --queries 15 --connectivity 40 --drifts 0.08 "
+                "--spanner-k 2 --generator ompl --out " + out, &log), 0) << log;
+  EXPECT_NE(log.find("3 jobs run"), std::string::npos) << log;
+  const auto records = rows(out + "/quick-n300-ompl/results.jsonl");
+  ASSERT_FALSE(records.empty());
+  EXPECT_EQ(records[0]["kind"], "original");
+  EXPECT_EQ(records[0]["original"]["setting"], "quick-n300-ompl");
+  EXPECT_EQ(records[0]["original"]["prm"]["planner"], "ompl-prmstar") << records[0];
+  std::string info;
+  ASSERT_EQ(run("roadmap info " + out + "/roadmaps/easy-quick-n300-ompl-run0.h5", &info), 0) << info;
+  EXPECT_NE(info.find("ompl_prmstar"), std::string::npos) << info;
+  EXPECT_NE(rsec::test::readText(out + "/tables.md").find("Table I (quick-n300-ompl setting"), std::string::npos);
+}
+
 TEST(Batch, QuickKeepsWhatTheUserGave) {
   rsec::test::TempDir dir;
   const std::string args = "batch --quick --scenarios easy --drifts 0.1 --spanner-k 1 --dry-run --out " + dir.file("q");

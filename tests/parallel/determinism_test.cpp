@@ -5,6 +5,7 @@
 #include <tbb/task_arena.h>
 
 #include "roadmaps.h"
+#include "threads.h"
 #include "rsec/core/evaluation.h"
 #include "rsec/core/prm_star.h"
 #include "rsec/core/roadmap_check.h"

@@ -1,7 +1,6 @@
 #pragma once
-// Comparing whole roadmaps, and running code on a given number of threads.
+// Comparing whole roadmaps.
 #include <gtest/gtest.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -9,12 +8,6 @@
 #include "rsec/core/roadmap.h"
 
 namespace rsec::test {
-
-template <typename F>
-auto withThreads(int threads, F&& f) {
-  tbb::task_arena arena(threads);
-  return arena.execute(std::forward<F>(f));
-}
 
 // Every vertex (state, ancestors) and edge (weight) the same, bit for bit.
 inline void expectIdentical(const Roadmap& a, const Roadmap& b) {

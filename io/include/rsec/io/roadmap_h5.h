@@ -19,7 +19,7 @@ std::string rsecVersion();
 struct RoadmapInfo {
   std::string scenario;             // as the user gave it: a built-in name or a .cfg path
   std::uint64_t scenario_hash = 0;  // of the .cfg and its meshes
-  std::string generator;            // what made it: prm_star, ompl_import, or a sparsification method's name
+  std::string generator;            // what made it: prm_star, ompl_prmstar, ompl_import, or a sparsification method's name
   std::string parameters = "{}";    // JSON text of the settings that made it
   std::uint64_t seed = 0;
   std::string rsec_version = rsecVersion();
@@ -33,9 +33,10 @@ struct StoredRoadmap {
 
 inline constexpr const char* kRoadmapFormat = "rsec-roadmap";
 // The generators besides the sparsification methods (whose names are the
-// registry's, apps/methods): `rsec generate`'s PRM* and `rsec import`. Their
-// vertices are originals, each its own single ancestor, which the reader checks.
-inline constexpr std::array<const char*, 2> kOriginalGenerators{"prm_star", "ompl_import"};
+// registry's, apps/methods): `rsec generate`'s PRM* and OMPL's PRMstar, and
+// `rsec import`. Their vertices are originals, each its own single ancestor,
+// which the reader checks.
+inline constexpr std::array<const char*, 3> kOriginalGenerators{"prm_star", "ompl_prmstar", "ompl_import"};
 // Every vertex its own single ancestor, and no other original: a roadmap as
 // generated or imported, not sparsified from another.
 bool isOriginalRoadmap(const Roadmap& g);

@@ -5,9 +5,16 @@
 // world as validity checker, OMPL's default motion resolution).
 #include <atomic>
 
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
+#include <mutex>
+#include <vector>
+
+#include "rsec/core/roadmap.h"
 #include "rsec/core/scenario.h"
 
 namespace rsec::ompl_bridge {
@@ -47,6 +54,38 @@ inline ompl::base::SpaceInformationPtr omplSpaceFor(const Scenario& s, std::atom
   si->setStateValidityCheckingResolution(SE3Space::kDefaultSegmentFraction);
   si->setup();
   return si;
+}
+
+// OMPL's seed is process-wide: a planner that must give the same roadmap for
+// a seed reseeds it and draws every generator it will use while holding this
+// lock (the returned one), then runs without it. OMPL logs an error when the
+// seed changes after generators were drawn, although the reseed itself takes
+// effect (RandomNumbers.cpp, setSeed): it is kept quiet.
+inline std::unique_lock<std::mutex> reseedOmpl(std::uint64_t seed) {
+  static std::mutex m;
+  std::unique_lock lock(m);
+  ompl::msg::noOutputHandler();
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+  ompl::msg::restorePreviousOutputHandler();
+  return lock;
+}
+
+// A planner's roadmap: its vertices as original vertices, each undirected
+// edge once (OMPL's PRM family stores both directions).
+inline Roadmap roadmapOf(const ompl::base::PlannerData& data) {
+  Roadmap g;
+  for (unsigned i = 0; i < data.numVertices(); ++i) {
+    State s = fromOmpl(data.getVertex(i).getState());
+    s.q.normalize();
+    g.addVertex(s);
+  }
+  std::vector<unsigned> out;
+  for (unsigned i = 0; i < data.numVertices(); ++i) {
+    out.clear();
+    data.getEdges(i, out);
+    for (unsigned j : out) g.addEdge(i, j);  // addEdge keeps one of the two
+  }
+  return g;
 }
 
 }  // namespace rsec::ompl_bridge

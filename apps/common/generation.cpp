@@ -1,0 +1,74 @@
+#include "common/generation.h"
+
+#include <cstdio>
+
+#include "common/json_records.h"
+#include "rsec/core/enum_names.h"
+#include "rsec/core/ompl_prm_star.h"
+
+namespace rsec::app {
+
+namespace {
+
+constexpr NameTable<Generator, 2> kGeneratorNames{{{Generator::Rsec, "rsec"}, {Generator::OmplPrmStar, "ompl-prmstar"}}};
+
+OmplPrmStarSettings omplSettingsOf(const PrmSettings& prm) {
+  OmplPrmStarSettings s;
+  s.vertices = prm.vertices;
+  s.seed = prm.seed;
+  s.k = prm.k;
+  return s;
+}
+
+Generated rsecPrmStar(const Scenario& scenario, const PrmSettings& settings, const Executor& executor,
+                      const ProgressFn& progress) {
+  PrmStar prm(scenario, settings, executor);
+  Generated out{prm.build(progress), generatorAttribute(Generator::Rsec), generatorParameters(Generator::Rsec, settings), 0, 0, 0, {}};
+  const auto& st = prm.stats();
+  out.seconds = st.seconds, out.collision_checks = st.collision_checks, out.distance_queries = st.distance_queries;
+  char text[200];
+  std::snprintf(text, sizeof text, "of %zu candidates, distance queries %llu (certificates %s), nearest neighbours %.2f s",
+                st.candidate_edges, static_cast<unsigned long long>(st.distance_queries),
+                prm.planner().certificates().enabled ? "on" : "off", st.nearest_seconds);
+  out.summary = text;
+  return out;
+}
+
+Generated omplPrmStar(const Scenario& scenario, const PrmSettings& prm) {
+  OmplPrmStarStats st;
+  const auto settings = omplSettingsOf(prm);
+  Generated out{omplPrmStarRoadmap(scenario, settings, &st), generatorAttribute(Generator::OmplPrmStar),
+                generatorParameters(Generator::OmplPrmStar, prm), 0, 0, 0, {}};
+  out.seconds = st.seconds, out.collision_checks = st.collision_checks;
+  out.summary = std::string(settings.k ? "OMPL's og::PRM, k " + std::to_string(*settings.k) : "OMPL's og::PRMstar") +
+                ", " + std::to_string(st.expanded_vertices) + " vertices from its expansion phases";
+  return out;
+}
+
+}  // namespace
+
+std::string toString(Generator g) { return nameOf(kGeneratorNames, g); }
+Generator parseGenerator(const std::string& s) { return parseName(kGeneratorNames, s, "planner"); }
+std::vector<std::string> generatorNames() { return namesOf(kGeneratorNames); }
+
+nlohmann::json generatorParameters(Generator generator, const PrmSettings& prm) {
+  if (generator == Generator::Rsec) return toJson(prm);
+  const auto s = omplSettingsOf(prm);
+  nlohmann::json j{{"planner", s.k ? "ompl-prm" : "ompl-prmstar"},
+                   {"vertices", s.vertices},
+                   {"seed", s.seed},
+                   {"growth_checks", s.growth_checks},
+                   {"expansion_checks", s.expansion_checks}};
+  if (s.k) j["k"] = *s.k;
+  return j;
+}
+
+std::string generatorAttribute(Generator generator) { return generator == Generator::Rsec ? "prm_star" : "ompl_prmstar"; }
+
+Generated generateRoadmap(Generator generator, const Scenario& scenario, const PrmSettings& prm,
+                          const Executor& executor, const ProgressFn& progress) {
+  prm.validate();
+  return generator == Generator::Rsec ? rsecPrmStar(scenario, prm, executor, progress) : omplPrmStar(scenario, prm);
+}
+
+}  // namespace rsec::app

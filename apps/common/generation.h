@@ -1,0 +1,39 @@
+#pragma once
+// How an original roadmap is built: rsec's parallel PRM* (k-nearest, or
+// OMPL PRMstar's growth rule), or OMPL's own PRMstar (og::PRMstar, growing
+// and expanding, core/ompl/ompl_prm_star.h). `rsec generate` and the batch
+// build them here, and record in the file which one made it.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "rsec/core/executor.h"
+#include "rsec/core/prm_star.h"
+#include "rsec/core/progress.h"
+
+namespace rsec::app {
+
+enum class Generator { Rsec, OmplPrmStar };
+std::string toString(Generator g);              // "rsec", "ompl-prmstar"
+Generator parseGenerator(const std::string& s);  // SettingsError listing the names
+std::vector<std::string> generatorNames();
+
+struct Generated {
+  Roadmap roadmap;
+  std::string generator;     // the file's generator attribute: prm_star or ompl_prmstar
+  nlohmann::json parameters;  // what the file records of how it was made
+  double seconds = 0;
+  std::uint64_t collision_checks = 0, distance_queries = 0;
+  std::string summary;  // for the command's summary line
+};
+
+// `prm`: vertices and seed for both; k, radius, connection and certificates
+// for rsec's own; for OMPL's a k given (not PRM*'s) makes it og::PRM with that k.
+Generated generateRoadmap(Generator generator, const Scenario& scenario, const PrmSettings& prm,
+                          const Executor& executor, const ProgressFn& progress = {});
+// What the file of such a roadmap records as its parameters (known before it is built: the batch's cache checks it).
+nlohmann::json generatorParameters(Generator generator, const PrmSettings& prm);
+// The generator attribute of its file.
+std::string generatorAttribute(Generator generator);
+
+}  // namespace rsec::app

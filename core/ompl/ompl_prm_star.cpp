@@ -1,0 +1,90 @@
+#include "rsec/core/ompl_prm_star.h"
+
+#include <atomic>
+#include <limits>
+
+#include <ompl/geometric/planners/prm/PRM.h>
+
+#include "rsec/core/ompl_bridge.h"
+#include "rsec/core/settings_error.h"
+#include "rsec/core/stopwatch.h"
+
+namespace rsec {
+
+namespace ob = ompl::base;
+
+void OmplPrmStarSettings::validate() const {
+  if (vertices < 2) throw SettingsError("vertices: at least 2");
+  if (seed == 0 || seed > std::numeric_limits<std::uint32_t>::max())
+    throw SettingsError("seed: OMPL's seed must be in 1 ... 4294967295");
+  if (growth_checks == 0) throw SettingsError("growth_checks: at least 1");
+  if (expansion_checks == 0) throw SettingsError("expansion_checks: at least 1");
+  if (k && *k == 0) throw SettingsError("k: at least 1");
+}
+
+namespace {
+
+// OMPL's PRM (PRMstar's k(n) when `star`) whose random generators are all
+// drawn before it runs (the samplers OMPL would allocate lazily), under the
+// process-wide seed's lock; its roadmap read from the planner's own graph,
+// since PlannerData leaves out milestones without an edge.
+class SeededPrm : public ompl::geometric::PRM {
+ public:
+  SeededPrm(const ob::SpaceInformationPtr& si, bool star) : PRM(si, star) {}
+  void drawSamplers() {
+    sampler_ = si_->allocValidStateSampler();
+    simpleSampler_ = si_->allocStateSampler();
+  }
+  Roadmap roadmap() const {
+    Roadmap g;
+    for (auto v : boost::make_iterator_range(boost::vertices(g_))) {
+      State s = ompl_bridge::fromOmpl(stateProperty_[v]);
+      s.q.normalize();
+      g.addVertex(s);
+    }
+    for (auto e : boost::make_iterator_range(boost::edges(g_)))
+      g.addEdge(static_cast<VertexId>(boost::source(e, g_)), static_cast<VertexId>(boost::target(e, g_)));
+    return g;
+  }
+};
+
+}  // namespace
+
+Roadmap omplPrmStarRoadmap(const Scenario& scenario, const OmplPrmStarSettings& settings, OmplPrmStarStats* stats) {
+  settings.validate();
+  const Stopwatch clock;
+  std::atomic<std::uint64_t> checks{0};
+  auto lock = ompl_bridge::reseedOmpl(settings.seed);
+  const auto si = ompl_bridge::omplSpaceFor(scenario, &checks);
+  SeededPrm planner(si, !settings.k);
+  if (settings.k) planner.setMaxNearestNeighbors(*settings.k);
+  planner.setProblemDefinition(std::make_shared<ob::ProblemDefinition>(si));
+  planner.setup();
+  planner.drawSamplers();
+  lock.unlock();
+  const ob::PlannerTerminationCondition full([&] { return planner.milestoneCount() >= settings.vertices; });
+  // solve()'s rhythm (PRM.cpp, magic::ROADMAP_BUILD_TIME), or its budget in checks.
+  const auto phase = [&](std::uint64_t budget, double seconds) {
+    if (settings.timed) return ob::plannerOrTerminationCondition(full, ob::timedPlannerTerminationCondition(seconds));
+    const std::uint64_t until = checks.load() + budget;
+    return ob::plannerOrTerminationCondition(full, ob::PlannerTerminationCondition([&, until] { return checks.load() >= until; }));
+  };
+  OmplPrmStarStats st;
+  const auto counted = [&](std::uint64_t& part, auto&& run) {
+    const std::uint64_t before = checks.load();
+    run();
+    part += checks.load() - before;
+  };
+  while (!full()) {
+    counted(st.growth_checks, [&] { planner.growRoadmap(settings.expand ? phase(settings.growth_checks, 0.4) : full); });
+    if (full()) break;
+    const std::size_t before = planner.milestoneCount();
+    counted(st.expansion_checks, [&] { planner.expandRoadmap(phase(settings.expansion_checks, 0.2)); });
+    st.expanded_vertices += planner.milestoneCount() - before;
+  }
+  st.collision_checks = checks.load(), st.seconds = clock.seconds();
+  if (stats) *stats = st;
+  return planner.roadmap();
+}
+
+}  // namespace rsec

@@ -1,0 +1,31 @@
+// `--planner ompl-prmstar` against OMPL's own timed solve() on the built-in
+// cubicles, whose mesh makes collision checks most of the time, so that
+// phases by checks (three to one) and by time (two to one) build alike:
+// the edge count within 15 % and the degree histogram close. Where the
+// checks are cheap the two part (docs/OMPL.md measures each built-in).
+#include <gtest/gtest.h>
+
+#include "common/generation.h"
+#include "ompl_planners.h"
+#include "rsec/core/executor.h"
+#include "rsec/io/scenario_file.h"
+
+namespace rsec {
+namespace {
+
+TEST(OmplGenerator, BuildsWhatOmplsSolveBuildsOnABuiltInMesh) {
+  const Scenario s = loadScenario("cubicles");
+  PrmSettings prm;
+  prm.vertices = 1000;
+  const SerialExecutor serial;
+  const auto ours = app::generateRoadmap(app::Generator::OmplPrmStar, s, prm, serial);
+  const Roadmap theirs = test::omplsPrmStar(s, s.start, s.goal, 1000, 1, true);
+  EXPECT_EQ(ours.generator, "ompl_prmstar");
+  EXPECT_EQ(ours.parameters.at("planner"), "ompl-prmstar");
+  EXPECT_NEAR(static_cast<double>(ours.roadmap.edgeCount()) / static_cast<double>(theirs.edgeCount()), 1.0, 0.15)
+      << ours.roadmap.edgeCount() << " against " << theirs.edgeCount();
+  EXPECT_LT(test::degreeHistogramDistance(ours.roadmap, theirs), 0.15);
+}
+
+}  // namespace
+}  // namespace rsec
