@@ -1,5 +1,9 @@
 #include "rsec/core/evaluation.h"
 
+#include <algorithm>
+#include <cmath>
+
+
 
 #include "rsec/core/nearest.h"
 #include "rsec/core/path_search.h"
@@ -104,23 +108,41 @@ RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std
   return out;
 }
 
+namespace {
+
+// The per-query figures of queries both answer: mean, 95th percentile,
+// worst, and the worst among the longer half (short queries stretch most).
+void summarizeStretch(Comparison& c) {
+  const auto& q = c.queries;
+  c.common_answered = q.size();
+  if (q.empty()) return;
+  double sum_original = 0, sum_sparse = 0, sum_ratio = 0;
+  const QueryStretch* worst = &q.front();
+  for (const auto& s : q) {
+    sum_original += s.original, sum_sparse += s.sparse, sum_ratio += s.ratio();
+    if (s.ratio() > worst->ratio()) worst = &s;
+  }
+  const double n = static_cast<double>(q.size());
+  c.path_degradation = sum_sparse / sum_original;
+  c.mean_query_ratio = sum_ratio / n;
+  c.worst_query_ratio = worst->ratio();
+  c.worst_query_share = worst->original / (sum_original / n);
+  std::vector<double> ratios, lengths;
+  for (const auto& s : q) ratios.push_back(s.ratio()), lengths.push_back(s.original);
+  std::ranges::sort(ratios), std::ranges::sort(lengths);
+  c.p95_query_ratio = ratios[static_cast<std::size_t>(std::ceil(0.95 * n)) - 1];
+  const double median = lengths[(lengths.size() - 1) / 2];
+  for (const auto& s : q)
+    if (s.original >= median) c.worst_long_query_ratio = std::max(c.worst_long_query_ratio, s.ratio());
+}
+
+}  // namespace
+
 Comparison compare(const RoadmapEvaluation& original, const RoadmapEvaluation& sparse) {
   Comparison c;
-  double sum_original = 0, sum_sparse = 0, sum_ratio = 0, worst_length = 0;
-  for (std::size_t i = 0; i < std::min(original.lengths.size(), sparse.lengths.size()); ++i) {
-    if (!original.lengths[i] || !sparse.lengths[i]) continue;
-    ++c.common_answered;
-    sum_original += *original.lengths[i];
-    sum_sparse += *sparse.lengths[i];
-    const double ratio = *sparse.lengths[i] / *original.lengths[i];
-    sum_ratio += ratio;
-    if (ratio > c.worst_query_ratio) c.worst_query_ratio = ratio, worst_length = *original.lengths[i];
-  }
-  if (c.common_answered) {
-    c.worst_query_share = worst_length / (sum_original / static_cast<double>(c.common_answered));
-    c.path_degradation = sum_sparse / sum_original;
-    c.mean_query_ratio = sum_ratio / static_cast<double>(c.common_answered);
-  }
+  for (std::size_t i = 0; i < std::min(original.lengths.size(), sparse.lengths.size()); ++i)
+    if (original.lengths[i] && sparse.lengths[i]) c.queries.push_back({i, *original.lengths[i], *sparse.lengths[i]});
+  summarizeStretch(c);
   c.compression = sparse.size > 0 ? original.size / sparse.size : 0.0;
   c.vertex_share = original.vertices ? static_cast<double>(sparse.vertices) / original.vertices : 0.0;
   c.edge_share = original.edges ? static_cast<double>(sparse.edges) / original.edges : 0.0;

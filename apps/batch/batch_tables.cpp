@@ -45,7 +45,8 @@ std::string csv(const BatchRows& rows) {
   s << std::setprecision(10);  // the default 6 digits would round counts such as 1,203,164 edges
   s << "setting,scenario,run,seed,kind";
   for (const auto& p : params) s << ',' << p;
-  s << ",vertices,edges,compression,path_degradation,mean_query_ratio,worst_query_ratio,answered_share,connectivity,"
+  s << ",vertices,edges,compression,path_degradation,mean_query_ratio,p95_query_ratio,worst_query_ratio,"
+       "worst_long_query_ratio,answered_share,connectivity,"
        "mean_query_seconds,seconds,collision_checks,original_vertices,original_edges,original_mean_length\n";
   for (const auto& [_, r] : rows) {
     const auto& o = r.original;
@@ -54,7 +55,8 @@ std::string csv(const BatchRows& rows) {
     for (const auto& p : params) s << ',' << (orig ? std::nullopt : r.method->text(*r.settings, p)).value_or("");
     s << ',' << vertexCount(r) << ',' << edgeCount(r) << ',' << (orig ? 1 : r.comparison.compression) << ','
       << (orig ? 1 : r.comparison.path_degradation) << ',' << (orig ? 1 : r.comparison.mean_query_ratio) << ','
-      << (orig ? 1 : r.comparison.worst_query_ratio) << ',' << (orig ? o.answered_share : r.evaluation.answered_share)
+      << (orig ? 1 : r.comparison.p95_query_ratio) << ',' << (orig ? 1 : r.comparison.worst_query_ratio) << ','
+      << (orig ? 1 : r.comparison.worst_long_query_ratio) << ',' << (orig ? o.answered_share : r.evaluation.answered_share)
       << ',' << (orig ? o.connectivity : r.evaluation.connectivity) << ','
       << (orig ? o.mean_query_seconds : r.evaluation.mean_query_seconds) << ','
       << (orig ? r.generate_seconds : r.sparsify_seconds) << ','
@@ -137,7 +139,7 @@ namespace {
 
 // One point of a method's sweep, averaged over runs.
 struct SweepPoint {
-  Mean compression, degradation, worst, connectivity;
+  Mean compression, degradation, p95, worst, worst_long, connectivity;
 };
 using Sweeps = std::map<std::string, std::map<std::string, std::map<double, SweepPoint>>>;  // scenario, series, sweep
 
@@ -147,20 +149,22 @@ Sweeps sweepsOf(const BatchRows& rows, const std::string& setting) {
     if (r.original.setting != setting || r.original_job()) continue;
     SweepPoint& p = by[r.original.scenario][r.series()][r.along()];
     p.compression.add(r.comparison.compression), p.degradation.add(r.comparison.path_degradation);
-    p.worst.add(r.comparison.worst_query_ratio), p.connectivity.add(r.evaluation.connectivity);
+    p.p95.add(r.comparison.p95_query_ratio), p.worst.add(r.comparison.worst_query_ratio);
+    p.worst_long.add(r.comparison.worst_long_query_ratio), p.connectivity.add(r.evaluation.connectivity);
   }
   return by;
 }
 
-// The most compressed point whose figures pass `keep`, as "C (path %, worst W)".
+// The most compressed point whose figures pass `keep`, as "C (path %, p95 P, worst W, long L)".
 template <typename Keep>
 std::string best(const std::map<double, SweepPoint>& sweep, Keep keep) {
   const SweepPoint* found = nullptr;
   for (const auto& [_, p] : sweep)
     if (keep(p) && (!found || p.compression.get() > found->compression.get())) found = &p;
   if (!found) return "-";
-  return fmt("%.1f", found->compression.get()) + " (" + fmt("%.1f%%", 100 * found->degradation.get()) + ", worst " +
-         fmt("%.2f", found->worst.get()) + ")";
+  return fmt("%.1f", found->compression.get()) + " (" + fmt("%.1f%%", 100 * found->degradation.get()) + ", p95 " +
+         fmt("%.2f", found->p95.get()) + ", worst " + fmt("%.2f", found->worst.get()) + ", long " +
+         fmt("%.2f", found->worst_long.get()) + ")";
 }
 
 }  // namespace
@@ -171,7 +175,8 @@ std::string methodsTable(const BatchRows& rows, const std::string& setting) {
   std::ostringstream s;
   s << "\n### Methods (" << setting << " setting): the best compression at a bounded average path length\n\n"
        "Each cell: the largest compression factor (averaged over runs) of a point of the method's sweep whose "
-       "average path length is within the bound, with that path length and the worst query ratio. The goal "
+       "average path length is within the bound, with that path length and the per-query ratios: 95th "
+       "percentile, worst, and worst among queries at least the median original length (long). The goal "
        "column also asks for a worst query ratio <= 1.5 and connectivity >= 99 %.\n\n"
        "| scenario | method | <= 101 % | <= 102 % | <= 105 % | goal: <= 102 %, worst <= 1.5, connectivity >= 99 % |\n"
        "|---|---|---|---|---|---|\n";

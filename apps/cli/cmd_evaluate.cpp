@@ -46,12 +46,13 @@ int evaluate(const Options& o) {
   nlohmann::json report{{"scenario", scenario.name}, {"queries", o.queries}, {"connectivity_samples", o.connectivity},
                         {"seed", o.seed}, {"original", describe(o.original, original)}};
   report["original"]["evaluation"] = toJson(base);
-  std::printf("%-32s %7s %8s %11s %11s %10s %9s %8s %9s %9s\n", "roadmap", "|V|", "|E|", "compression",
-              "degradation", "mean ratio", "worst", "answered", "connects", "query ms");
+  std::printf("%-32s %7s %8s %11s %11s %10s %8s %8s %8s %8s %9s %9s\n", "roadmap", "|V|", "|E|", "compression",
+              "degradation", "mean ratio", "p95", "worst", "long", "answered", "connects", "query ms");
   const auto row = [](const std::string& name, const RoadmapEvaluation& e, const Comparison& c) {
-    std::printf("%-32s %7zu %8zu %11.2f %11.4f %10.4f %9.4f %7.1f%% %8.1f%% %9.3f\n", name.c_str(), e.vertices, e.edges,
-                c.compression, c.path_degradation, c.mean_query_ratio, c.worst_query_ratio, 100 * e.answered_share,
-                100 * e.connectivity, 1e3 * e.mean_query_seconds);
+    std::printf("%-32s %7zu %8zu %11.2f %11.4f %10.4f %8.4f %8.4f %8.4f %7.1f%% %8.1f%% %9.3f\n", name.c_str(),
+                e.vertices, e.edges, c.compression, c.path_degradation, c.mean_query_ratio, c.p95_query_ratio,
+                c.worst_query_ratio, c.worst_long_query_ratio, 100 * e.answered_share, 100 * e.connectivity,
+                1e3 * e.mean_query_seconds);
   };
   row(o.original, base, compare(base, base));
   for (const std::string& file : o.sparse) {
@@ -81,7 +82,7 @@ void addEvaluateCommand(CLI::App& app, Run& run) {
   auto* cmd = app.add_subcommand(
       "evaluate",
       "Compare sparse roadmaps with their original: path degradation (ratio of mean shortest-path lengths over the "
-      "queries both answer), mean and worst per-query ratio, compression factor (6|V|+3|E|), answered share, "
+      "queries both answer), mean, 95th percentile and worst per-query ratio (and the worst among queries at least the median length: long; every query's lengths in the JSON), compression factor (6|V|+3|E|), answered share, "
       "connectivity and query time. Queries connect as OMPL's PRM does: to the k nearest vertices (k as PRM* for "
       "the roadmap's size) whose straight motion is valid");
   cmd->add_option("--original", o->original, "The original roadmap (.h5)")->required();

@@ -8,6 +8,17 @@ JsonFields JsonFields::at(const char* key) const {
   if (!j_.contains(key) || !j_[key].is_object()) fail(key, "missing or not an object");
   return {file_, j_[key], prefix_ + key + "."};
 }
+std::vector<JsonFields> JsonFields::objects(const char* key) const {
+  if (!j_.contains(key) || !j_[key].is_array()) fail(key, "missing or not an array");
+  std::vector<JsonFields> out;
+  const auto& a = j_[key];
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::string item = std::string(key) + "[" + std::to_string(i) + "]";
+    if (!a[i].is_object()) fail(item, "not an object");
+    out.emplace_back(file_, a[i], prefix_ + item + ".");
+  }
+  return out;
+}
 double JsonFields::number(const char* key) const {
   if (!j_.contains(key) || !j_[key].is_number()) fail(key, "missing or not a number");
   return j_[key].get<double>();
@@ -45,11 +56,19 @@ nlohmann::json toJson(const RoadmapEvaluation& e) {
 }
 
 nlohmann::json toJson(const Comparison& c) {
-  return {{"path_degradation", c.path_degradation}, {"mean_query_ratio", c.mean_query_ratio},
+  nlohmann::json queries = nlohmann::json::array();
+  for (const auto& q : c.queries) queries.push_back({{"query", q.query}, {"original", q.original}, {"sparse", q.sparse}});
+  return {{"path_degradation", c.path_degradation},
+          {"mean_query_ratio", c.mean_query_ratio},
+          {"p95_query_ratio", c.p95_query_ratio},
           {"worst_query_ratio", c.worst_query_ratio},
-          {"worst_query_share", c.worst_query_share}, {"common_answered", c.common_answered},
-          {"compression", c.compression},           {"vertex_share", c.vertex_share},
-          {"edge_share", c.edge_share}};
+          {"worst_long_query_ratio", c.worst_long_query_ratio},
+          {"worst_query_share", c.worst_query_share},
+          {"common_answered", c.common_answered},
+          {"compression", c.compression},
+          {"vertex_share", c.vertex_share},
+          {"edge_share", c.edge_share},
+          {"queries", queries}};
 }
 
 RoadmapEvaluation evaluationFromJson(const JsonFields& j) {
@@ -71,6 +90,12 @@ Comparison comparisonFromJson(const JsonFields& j) {
   if (j.has("common_answered")) c.common_answered = j.whole("common_answered");
   if (j.has("vertex_share")) c.vertex_share = j.number("vertex_share");
   if (j.has("edge_share")) c.edge_share = j.number("edge_share");
+  // Files before rsec 0.3 have no per-query figures.
+  if (j.has("p95_query_ratio")) c.p95_query_ratio = j.number("p95_query_ratio");
+  if (j.has("worst_long_query_ratio")) c.worst_long_query_ratio = j.number("worst_long_query_ratio");
+  if (j.has("queries"))
+    for (const JsonFields& q : j.objects("queries"))
+      c.queries.push_back({q.whole("query"), q.number("original"), q.number("sparse")});
   return c;
 }
 

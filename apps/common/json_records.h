@@ -6,6 +6,7 @@
 // (methods/method.h).
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "rsec/core/attempt_profile.h"
 #include "rsec/core/evaluation.h"
@@ -20,6 +21,7 @@ class JsonFields {
   JsonFields(const std::string& file, const nlohmann::json& j, std::string prefix = "")
       : file_(file), j_(j), prefix_(std::move(prefix)) {}
   JsonFields at(const char* key) const;
+  std::vector<JsonFields> objects(const char* key) const;  // an array of objects
   double number(const char* key) const;
   std::uint64_t whole(const char* key) const;
   std::string text(const char* key) const;

@@ -57,7 +57,7 @@ TEST(BatchTables, MethodsTablePicksTheBestPointWithinEachBound) {
                         double degradation, double worst) {
     JobRecord r = sparse(method, {{param, value}});
     r.comparison.compression = compression, r.comparison.path_degradation = degradation;
-    r.comparison.worst_query_ratio = worst;
+    r.comparison.worst_query_ratio = worst, r.comparison.p95_query_ratio = 1.1, r.comparison.worst_long_query_ratio = 1.05;
     return std::pair{nlohmann::json::object(), r};
   };
   const std::string text = methodsTable({{{}, denseOriginal()},
@@ -66,9 +66,11 @@ TEST(BatchTables, MethodsTablePicksTheBestPointWithinEachBound) {
                                          point("rsec", "drift", "0.16", 800, 1.13, 2.1),
                                          point("spars2", "sparse_delta", "0.25", 120, 1.019, 1.4)},
                                         "dense");
-  EXPECT_NE(text.find("| cubicles | RSEC deg_sum | 3.0 (100.5%, worst 1.20) | 9.0 (101.8%, worst 1.60) | 9.0 "
-                      "(101.8%, worst 1.60) | 3.0 (100.5%, worst 1.20) |"), std::string::npos) << text;
-  EXPECT_NE(text.find("| cubicles | SPARS2 | - | 120.0 (101.9%, worst 1.40) |"), std::string::npos) << text;
+  EXPECT_NE(text.find("| cubicles | RSEC deg_sum | 3.0 (100.5%, p95 1.10, worst 1.20, long 1.05) | 9.0 (101.8%, p95 "
+                      "1.10, worst 1.60, long 1.05) | 9.0 (101.8%, p95 1.10, worst 1.60, long 1.05) | 3.0 (100.5%, "
+                      "p95 1.10, worst 1.20, long 1.05) |"), std::string::npos) << text;
+  EXPECT_NE(text.find("| cubicles | SPARS2 | - | 120.0 (101.9%, p95 1.10, worst 1.40, long 1.05) |"), std::string::npos)
+      << text;
   EXPECT_EQ(methodsTable({{{}, denseOriginal()}}, "dense"), "");
 }
 

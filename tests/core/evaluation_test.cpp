@@ -40,6 +40,27 @@ TEST_F(Evaluation, ARoadmapAgainstItselfDegradesNothing) {
   EXPECT_DOUBLE_EQ(c.compression, 1.0);
 }
 
+// Per-query figures over 20 queries both answer: query i has original
+// length i + 1 and ratio 1 + i/100, except the shortest, which stretches 3x;
+// query 20 only the original answers.
+TEST(QueryStretch, PercentileWorstAndWorstOfTheLongerHalf) {
+  RoadmapEvaluation original, sparse;
+  for (int i = 0; i < 20; ++i) {
+    const double ratio = i == 0 ? 3.0 : 1.0 + i / 100.0;
+    original.lengths.push_back(i + 1.0), sparse.lengths.push_back((i + 1.0) * ratio);
+  }
+  original.lengths.push_back(5.0), sparse.lengths.push_back(std::nullopt);
+  const Comparison c = compare(original, sparse);
+  ASSERT_EQ(c.queries.size(), 20u);
+  EXPECT_EQ(c.common_answered, 20u);
+  EXPECT_EQ(c.queries[3].query, 3u);
+  EXPECT_DOUBLE_EQ(c.queries[3].original, 4.0);
+  EXPECT_DOUBLE_EQ(c.worst_query_ratio, 3.0);
+  EXPECT_DOUBLE_EQ(c.worst_query_share, 1.0 / 10.5);  // the shortest of a mean of 10.5
+  EXPECT_DOUBLE_EQ(c.p95_query_ratio, 1.0 + 19 / 100.0);  // rank 19 of 20: the 3.0 is above it
+  EXPECT_DOUBLE_EQ(c.worst_long_query_ratio, 1.0 + 19 / 100.0);  // lengths >= the median 10: ratios 1.09 ... 1.19
+}
+
 TEST_F(Evaluation, PathsIncludeTheConnectionSegmentsAndNeverBeatTheStraightLine) {
   const RoadmapQuerier querier(s, g, kSerial);
   for (const Query& q : queries) {

@@ -65,15 +65,25 @@ RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std
                                   const std::vector<State>& samples, const Executor& executor,
                                   CertificateMode certificates = CertificateMode::Auto);
 
+// One query both roadmaps answer: its index in the query list and both lengths.
+struct QueryStretch {
+  std::size_t query = 0;
+  double original = 0, sparse = 0;
+  double ratio() const { return sparse / original; }
+};
+
 struct Comparison {
   double path_degradation = 0;  // mean length sparse / mean length original, over queries both answer
   double mean_query_ratio = 0;  // mean of per-query ratios
+  double p95_query_ratio = 0;   // the 95th percentile of per-query ratios (nearest rank)
   double worst_query_ratio = 0;
+  double worst_long_query_ratio = 0;  // the worst among queries whose original length is at least the median
   double worst_query_share = 0;  // the worst query's original length / the mean original length (short queries stretch most)
   std::size_t common_answered = 0;
   double compression = 0;       // size(original) / size(sparse)
   double vertex_share = 0;      // |V'| / |V|
   double edge_share = 0;        // |E'| / |E|
+  std::vector<QueryStretch> queries;  // the queries both answer, in query order
 };
 
 Comparison compare(const RoadmapEvaluation& original, const RoadmapEvaluation& sparse);
