@@ -41,6 +41,7 @@ struct BatchSettings {
   std::string out = "batch";
   unsigned jobs = 0;  // jobs run at once (0: auto, one per core); each also uses TBB inside
   CertificateMode certificates = CertificateMode::Auto;
+  bool profiles = false;  // each contracting job writes its attempt profile (OUT/SETTING/profiles/JOB.json)
   Shard shard;
   double rank_timeout = 60;  // seconds of silence after which MPI rank 0 counts a rank as dead
 

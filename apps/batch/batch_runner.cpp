@@ -20,6 +20,7 @@
 #include "common/json_records.h"
 #include "batch/shared_roadmap.h"
 #include "common/roadmap_files.h"
+#include "rsec/core/attempt_profile.h"
 #include "rsec/core/evaluation.h"
 #include "rsec/core/prm_star.h"
 #include "rsec/core/stopwatch.h"
@@ -93,6 +94,7 @@ HeldRun::HeldRun() = default;
 HeldRun::~HeldRun() = default;
 
 std::string BatchRunner::jobsDir() const { return settings_.out + "/" + settingName(settings_) + "/jobs"; }
+std::string BatchRunner::profilesDir() const { return settings_.out + "/" + settingName(settings_) + "/profiles"; }
 
 std::string BatchRunner::roadmapPath(const BatchRun& run) const {
   return settings_.out + "/roadmaps/" + run.label + "-" + settingName(settings_) + "-run" + std::to_string(run.run) +
@@ -311,8 +313,15 @@ void BatchRunner::runJob(const LoadedRun& c, const Job& job, ProgressPrinter* pr
     r.lengths = c.base.lengths;
   } else {
     const Method& m = *job.method;
+    AttemptProfile profile;
+    const AttemptObserver observe = [&](const Roadmap& g, const AttemptRecord& a) { profile.record(g, a); };
     const Sparsified sparse = m.run(*job.settings, c.original,
-                                    {c.scenario, kExecutor, innerProgress(progress, r.id)});
+                                    {c.scenario, kExecutor, innerProgress(progress, r.id),
+                                     settings_.profiles ? observe : AttemptObserver()});
+    if (!profile.byTry().empty()) {
+      fs::create_directories(profilesDir());
+      writeFileAtomically(profilesDir() + "/" + r.id + ".json", toJson(profile, sparse.roadmap).dump(1) + "\n");
+    }
     r.method = &m;
     r.settings = job.settings;
     r.parameters = m.toJson(*job.settings);

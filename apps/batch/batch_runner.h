@@ -53,6 +53,7 @@ class BatchRunner {
   const std::vector<BatchRun>& plan() const { return plan_; }
   const Job& job(JobRef r) const { return plan_[r.run].jobs[r.job]; }
   std::string jobsDir() const;
+  std::string profilesDir() const;  // --profiles: where each contracting job's attempts went
   std::string roadmapPath(const BatchRun& run) const;  // its PRM* roadmap's cache file
   bool finished(const Job& job) const;  // its file reads back whole
   // Creates the output directories; with `remove_temporaries`, also deletes

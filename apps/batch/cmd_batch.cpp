@@ -139,6 +139,9 @@ void addBatchCommand(CLI::App& app, Run& run) {
          "og::PRM with that k). The setting's name then ends in -ompl, in the output and the tables")
       ->check(CLI::IsMember({"knn", "ompl"}))
       ->default_str("knn");
+  cmd->add_flag("--profiles", b.profiles,
+                "Each contracting job also writes where its attempts went (as sparsify --profile) to "
+                "OUT/SETTING/profiles/JOB.json");
   cmd->add_option("--vertices", b.vertices, "PRM* vertices (overrides the setting)")
       ->check(wholeNumber());
   cmd->add_option("--k", b.k, "PRM* nearest neighbours (overrides the setting)")

@@ -120,13 +120,13 @@ TEST(Batch, MethodsRunSideBySide) {
 }
 
 // --generator ompl: OMPL's PRMstar builds the originals, and the file, the
-// job records and the tables say so.
+// job records and the tables say so; --profiles keeps each contraction job's attempts.
 TEST(Batch, OmplBuiltOriginalsAreNamedEverywhere) {
   rsec::test::TempDir dir;
   const std::string out = dir.file("o");
   std::string log;
   ASSERT_EQ(run("batch --quick --vertices 300 --scenarios easy --runs 1 --queries 15 --connectivity 40 --drifts 0.08 "
-                "--spanner-k 2 --generator ompl --out " + out, &log), 0) << log;
+                "--spanner-k 2 --generator ompl --profiles --out " + out, &log), 0) << log;
   EXPECT_NE(log.find("3 jobs run"), std::string::npos) << log;
   const auto records = rows(out + "/quick-n300-ompl/results.jsonl");
   ASSERT_FALSE(records.empty());
@@ -137,6 +137,10 @@ TEST(Batch, OmplBuiltOriginalsAreNamedEverywhere) {
   ASSERT_EQ(run("roadmap info " + out + "/roadmaps/easy-quick-n300-ompl-run0.h5", &info), 0) << info;
   EXPECT_NE(info.find("ompl_prmstar"), std::string::npos) << info;
   EXPECT_NE(rsec::test::readText(out + "/tables.md").find("Table I (quick-n300-ompl setting"), std::string::npos);
+  // --profiles: the contracting job's attempts, none for the spanner.
+  const auto profile = nlohmann::json::parse(rsec::test::readText(out + "/quick-n300-ompl/profiles/easy-run0-rsec-deg_sum-d0.08.json"));
+  EXPECT_GT(profile.at("by_try").at(0).at("attempts").get<double>(), 0) << profile.dump().substr(0, 300);
+  EXPECT_FALSE(std::filesystem::exists(out + "/quick-n300-ompl/profiles/easy-run0-spanner-k2.json"));
 }
 
 TEST(Batch, QuickKeepsWhatTheUserGave) {
