@@ -10,10 +10,10 @@ target_include_directories(rsec_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rsec_core PUBLIC Eigen3::Eigen fcl)
 
-# What core does with OMPL (ompl/: OMPL's SPARS2 and PRMstar on an rsec
+# What core does with OMPL (ompl/: its SPARS2, PRMstar and PathSimplifier on an rsec
 # scenario, and the state conversion the OMPL interop and the comparisons
 # with OMPL use):
 # for apps, tests and benchmarks only, neither installed nor part of rsec::core.
-add_library(rsec_core_ompl ompl/ompl_prm_star.cpp ompl/spars2.cpp)
+add_library(rsec_core_ompl ompl/ompl_prm_star.cpp ompl/path_simplifier.cpp ompl/spars2.cpp)
 target_include_directories(rsec_core_ompl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ompl/include)
 target_link_libraries(rsec_core_ompl PUBLIC rsec_core ompl_imported)

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   rsec::app::addRoadmapCommand(app, run);
   rsec::app::addSparsifyCommand(app, run);
   rsec::app::addEvaluateCommand(app, run);
+  rsec::app::addPlanCommand(app, run);
   rsec::app::addBatchCommand(app, run);
   rsec::app::addInteropCommands(app, run);
   rsec::app::addViewCommand(app, run);

@@ -17,6 +17,7 @@ void addGenerateCommand(CLI::App& app, Run& run);
 void addRoadmapCommand(CLI::App& app, Run& run);
 void addSparsifyCommand(CLI::App& app, Run& run);
 void addEvaluateCommand(CLI::App& app, Run& run);
+void addPlanCommand(CLI::App& app, Run& run);
 void addBatchCommand(CLI::App& app, Run& run);
 void addInteropCommands(CLI::App& app, Run& run);  // import, export
 void addViewCommand(CLI::App& app, Run& run);

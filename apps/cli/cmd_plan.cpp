@@ -1,0 +1,224 @@
+// rsec plan: answer queries with a stored roadmap, as OMPL's PRM answers
+// them (each end joined to its k nearest vertices whose motion is valid, A*
+// over the roadmap), optionally simplified by OMPL's PathSimplifier.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "common/commands.h"
+#include "common/roadmap_files.h"
+#include "rsec/core/evaluation.h"
+#include "rsec/core/path_simplifier.h"
+#include "rsec/core/stopwatch.h"
+#include "rsec/io/atomic_file.h"
+#include "rsec/io/errors.h"
+#include "rsec/io/read_file.h"
+#include "rsec/parallel/tbb_executor.h"
+
+namespace rsec::app {
+
+namespace {
+
+struct Options {
+  std::string roadmap;
+  std::optional<std::string> scenario, start, goal, queries, output, json;
+  bool simplify = false;
+  std::uint64_t seed = 1;
+  CertificateMode certificates = CertificateMode::Auto;
+  bool quiet = false;
+};
+
+// x y z qx qy qz qw, as OMPL's PathGeometric::printAsMatrix prints an SE(3) state.
+State stateOf(const std::vector<double>& v, const std::string& file, const std::string& field) {
+  for (double x : v)
+    if (!std::isfinite(x)) throw InputError(file, field, "a number is not finite");
+  State s;
+  s.t = {v[0], v[1], v[2]};
+  s.q = Eigen::Quaterniond(v[6], v[3], v[4], v[5]);
+  if (std::abs(s.q.norm() - 1) > 1e-3)
+    throw InputError(file, field, "the quaternion (qx qy qz qw) has norm " + std::to_string(s.q.norm()) + ", not 1");
+  s.q.normalize();
+  return s;
+}
+
+std::vector<double> numbersOf(const std::string& text, std::size_t count, const std::string& file,
+                              const std::string& field) {
+  std::istringstream in(text);
+  std::vector<double> v;
+  for (std::string word; in >> word;) {
+    std::size_t used = 0;
+    try {
+      v.push_back(std::stod(word, &used));
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != word.size()) throw InputError(file, field, "'" + word + "' is not a number");
+  }
+  if (v.size() != count)
+    throw InputError(file, field, std::to_string(v.size()) + " numbers, expected " + std::to_string(count) +
+                                      (count == 7 ? " (x y z qx qy qz qw)" : " (a start and a goal: x y z qx qy qz qw each)"));
+  return v;
+}
+
+State stateOption(const std::string& text, const char* option) {
+  std::string spaced = text;
+  std::ranges::replace(spaced, ',', ' ');
+  return stateOf(numbersOf(spaced, 7, "command line", option), "command line", option);
+}
+
+// One query per line, start then goal; blank lines and '#' comments skipped.
+std::vector<Query> readQueries(const std::string& file) {
+  std::istringstream in(readFile(file));
+  std::vector<Query> out;
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    if (line.find_first_not_of(" \t\r,") == std::string::npos) continue;
+    std::ranges::replace(line, ',', ' ');
+    const std::string field = "line " + std::to_string(n);
+    const auto v = numbersOf(line, 14, file, field);
+    out.push_back({stateOf({v.begin(), v.begin() + 7}, file, field + " (start)"),
+                   stateOf({v.begin() + 7, v.end()}, file, field + " (goal)")});
+  }
+  if (out.empty()) throw InputError(file, "", "no queries (one a line: the start's 7 numbers, then the goal's)");
+  return out;
+}
+
+std::vector<Query> queriesOf(const Options& o, const Scenario& scenario) {
+  if (o.queries) return readQueries(*o.queries);
+  return {{o.start ? stateOption(*o.start, "--start") : scenario.start,
+           o.goal ? stateOption(*o.goal, "--goal") : scenario.goal}};
+}
+
+struct Planned {
+  std::optional<std::vector<State>> path;
+  std::string failure;  // why there is no path
+  std::size_t roadmap_vertices = 0;
+  double seconds = 0;
+};
+
+std::string invalidEnd(const Scenario& s, const State& q, const char* end) {
+  if (!s.space.inBounds(q)) return std::string(end) + " is outside the scenario's bounds";
+  if (!s.world->isValid(q)) return std::string(end) + " is in collision";
+  return {};
+}
+
+Planned plan(const Scenario& s, const RoadmapQuerier& querier, const Query& q, const Options& o, std::size_t index) {
+  const Stopwatch clock;
+  Planned p;
+  p.failure = invalidEnd(s, q.start, "the start");
+  if (p.failure.empty()) p.failure = invalidEnd(s, q.goal, "the goal");
+  if (p.failure.empty()) {
+    p.path = querier.pathStates(q);
+    if (!p.path) p.failure = "no path: an end joins no vertex, or they join different components";
+  }
+  if (p.path) {
+    p.roadmap_vertices = p.path->size() - 2;
+    if (o.simplify) p.path = simplifyPath(s, *p.path, o.seed + index);
+  }
+  p.seconds = clock.seconds();
+  return p;
+}
+
+std::string matrixOf(const std::vector<State>& path) {
+  std::string out;
+  char line[256];
+  for (const State& s : path) {
+    std::snprintf(line, sizeof line, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", s.t.x(), s.t.y(), s.t.z(),
+                  s.q.x(), s.q.y(), s.q.z(), s.q.w());
+    out += line;
+  }
+  return out;
+}
+
+nlohmann::json jsonOf(const Planned& p, std::size_t index) {
+  nlohmann::json j{{"query", index}, {"answered", p.path.has_value()}, {"seconds", p.seconds}};
+  if (!p.path) return j["failure"] = p.failure, j;
+  nlohmann::json states = nlohmann::json::array();
+  for (const State& s : *p.path) states.push_back({s.t.x(), s.t.y(), s.t.z(), s.q.x(), s.q.y(), s.q.z(), s.q.w()});
+  j["length"] = pathLength(*p.path), j["roadmap_vertices"] = p.roadmap_vertices, j["states"] = states;
+  return j;
+}
+
+int planCommand(const Options& o) {
+  std::vector<std::string> outputs;
+  for (const auto& f : {o.output, o.json})
+    if (f) outputs.push_back(*f);
+  checkOutputs(outputs, {o.roadmap});
+  const StoredRoadmap stored = loadRoadmap(o.roadmap);
+  const Scenario scenario = scenarioOfRoadmap(stored, o.roadmap, o.scenario);
+  const auto queries = queriesOf(o, scenario);
+  const TbbExecutor executor;
+  const Stopwatch setup;
+  const RoadmapQuerier querier(scenario, stored.roadmap, executor, o.certificates);
+  const double setup_seconds = setup.seconds();
+  const Stopwatch clock;
+  std::vector<Planned> planned(queries.size());
+  executor.forEach(queries.size(), [&](std::size_t i) { planned[i] = plan(scenario, querier, queries[i], o, i); });
+  const double seconds = clock.seconds();
+
+  std::string matrix;
+  nlohmann::json report{{"roadmap", o.roadmap}, {"scenario", scenario.name}, {"simplified", o.simplify},
+                        {"queries", nlohmann::json::array()}};
+  std::size_t answered = 0;
+  double length = 0;
+  for (std::size_t i = 0; i < planned.size(); ++i) {
+    const Planned& p = planned[i];
+    report["queries"].push_back(jsonOf(p, i));
+    if (!p.path) {
+      std::fprintf(stderr, "rsec plan: query %zu: %s\n", i, p.failure.c_str());
+      continue;
+    }
+    ++answered, length += pathLength(*p.path);
+    matrix += (matrix.empty() ? "" : "\n") + matrixOf(*p.path);
+  }
+  if (o.output) writeFileAtomically(*o.output, matrix);
+  if (o.json) writeFileAtomically(*o.json, report.dump(1) + "\n");
+  if (!o.output && !o.json && queries.size() == 1 && answered) std::fputs(matrix.c_str(), stdout);
+  std::printf("planned %zu of %zu queries on %s (%zu vertices%s): mean length %.4g, %.0f queries/s (%.3f s, after "
+              "%.3f s of set-up), threads %d\n",
+              answered, queries.size(), o.roadmap.c_str(), stored.roadmap.vertexCount(),
+              o.simplify ? ", simplified by OMPL's PathSimplifier" : "", answered ? length / answered : 0.0,
+              static_cast<double>(queries.size()) / seconds, seconds, setup_seconds, executor.concurrency());
+  return answered == queries.size() ? 0 : 1;
+}
+
+}  // namespace
+
+void addPlanCommand(CLI::App& app, Run& run) {
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand(
+      "plan",
+      "Answer queries with a stored roadmap: each end joined to its k nearest vertices whose motion is valid (k as "
+      "PRM* for the roadmap's size, as OMPL's PRM does), A* over the roadmap. Prints the path as OMPL's "
+      "PathGeometric::printAsMatrix does (one state a line: x y z qx qy qz qw), or writes it with -o/--json. Exit 1 "
+      "when a query has no path (its start or goal invalid, or not connected), naming it");
+  cmd->add_option("roadmap", o->roadmap, "The roadmap (.h5)")->required();
+  cmd->add_option("--scenario,-s", o->scenario, "The scenario (default: the one the roadmap records)");
+  cmd->add_option("--start", o->start, "Start state: x,y,z,qx,qy,qz,qw (default: the scenario's start)");
+  cmd->add_option("--goal", o->goal, "Goal state: x,y,z,qx,qy,qz,qw (default: the scenario's goal)");
+  cmd->add_option("--queries", o->queries,
+                  "A file of queries, one a line: the start's 7 numbers, then the goal's ('#' starts a comment); "
+                  "answered in parallel with the roadmap loaded once")
+      ->excludes("--start")
+      ->excludes("--goal");
+  cmd->add_flag("--simplify", o->simplify,
+                "Simplify each path with OMPL's own PathSimplifier::simplifyMax (shortcuts, vertex reduction, "
+                "smoothing), checked by the scenario's collision world");
+  cmd->add_option("--seed", o->seed, "Seed of the simplifier (query i uses seed + i)")
+      ->check(wholeNumber())
+      ->capture_default_str();
+  cmd->add_option("--output,-o", o->output, "Write the paths here as matrices (a blank line between queries)");
+  cmd->add_option("--json", o->json,
+                  "Write every query's outcome here: answered, length (rsec's metric), roadmap vertices used, "
+                  "seconds, states, or why it failed");
+  addCertificatesOption(*cmd, o->certificates);
+  cmd->callback([&run, o] { run = [o] { return planCommand(*o); }; });
+}
+
+}  // namespace rsec::app

@@ -1,0 +1,21 @@
+#pragma once
+// OMPL's own og::PathSimplifier (simplifyMax: vertex reduction, collapsing
+// close vertices, shortcutting, B-spline smoothing) on a path in a
+// scenario, every change checked by the scenario's collision world through
+// OMPL's motion validator at our resolution. Seeded: the same path and seed
+// give the same result, whichever thread runs it. Library rsec_core_ompl.
+#include <cstdint>
+#include <vector>
+
+#include "rsec/core/scenario.h"
+
+namespace rsec {
+
+// `path`: states from start to goal, each motion valid. The result keeps
+// the start and the goal.
+std::vector<State> simplifyPath(const Scenario& scenario, const std::vector<State>& path, std::uint64_t seed);
+
+// The length of a path under SE3Space::distance (rsec's metric).
+double pathLength(const std::vector<State>& path);
+
+}  // namespace rsec
