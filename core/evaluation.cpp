@@ -78,7 +78,7 @@ std::optional<std::vector<State>> RoadmapQuerier::pathStates(const Query& q) con
 
 RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std::vector<Query>& queries,
                                   const std::vector<State>& samples, const Executor& executor,
-                                  CertificateMode certificates) {
+                                  CertificateMode certificates, const PathRefiner& refine) {
   const RoadmapQuerier querier(s, g, executor, certificates);
   RoadmapEvaluation out;
   out.lengths.resize(queries.size());
@@ -88,6 +88,13 @@ RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std
     out.lengths[i] = querier.shortestPath(queries[i]);
     seconds[i] = clock.seconds();
   });
+  if (refine) {
+    out.refined_lengths.resize(queries.size());
+    executor.forEach(queries.size(), [&](std::size_t i) {
+      if (const auto path = out.lengths[i] ? querier.pathStates(queries[i]) : std::nullopt)
+        out.refined_lengths[i] = pathLength(refine(*path, i));
+    });
+  }
   std::vector<char> connects(samples.size(), 0);
   executor.forEach(samples.size(), [&](std::size_t i) { connects[i] = !querier.connect(samples[i]).empty(); });
 
@@ -137,6 +144,18 @@ void summarizeStretch(Comparison& c) {
 }
 
 }  // namespace
+
+double pathLength(const std::vector<State>& path) {
+  double length = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) length += SE3Space::distance(path[i - 1], path[i]);
+  return length;
+}
+
+Comparison compareRefined(const RoadmapEvaluation& original, const RoadmapEvaluation& sparse) {
+  RoadmapEvaluation a = original, b = sparse;
+  a.lengths = original.refined_lengths, b.lengths = sparse.refined_lengths;
+  return compare(a, b);
+}
 
 Comparison compare(const RoadmapEvaluation& original, const RoadmapEvaluation& sparse) {
   Comparison c;

@@ -7,6 +7,7 @@
 #include "common/json_records.h"
 #include "common/roadmap_files.h"
 #include "rsec/core/evaluation.h"
+#include "rsec/core/path_simplifier.h"
 #include "rsec/io/atomic_file.h"
 #include "rsec/io/errors.h"
 #include "rsec/parallel/tbb_executor.h"
@@ -22,6 +23,7 @@ struct Options {
   std::uint64_t seed = 1;
   std::optional<std::string> json;
   CertificateMode certificates = CertificateMode::Auto;
+  bool simplify = false;
 };
 
 nlohmann::json describe(const std::string& file, const StoredRoadmap& r) {
@@ -42,7 +44,14 @@ int evaluate(const Options& o) {
   const TbbExecutor executor;
   const auto queries = drawQueries(scenario, o.queries, o.seed);
   const auto samples = drawConnectivitySamples(scenario, o.connectivity, o.seed);
-  const RoadmapEvaluation base = evaluateRoadmap(scenario, original.roadmap, queries, samples, executor, o.certificates);
+  // Query i's paths in every roadmap are simplified with the same seed.
+  const PathRefiner simplify = [&](const std::vector<State>& path, std::size_t i) {
+    return simplifyPath(scenario, path, o.seed + i);
+  };
+  const auto evaluateOne = [&](const Roadmap& g) {
+    return evaluateRoadmap(scenario, g, queries, samples, executor, o.certificates, o.simplify ? simplify : PathRefiner());
+  };
+  const RoadmapEvaluation base = evaluateOne(original.roadmap);
   nlohmann::json report{{"scenario", scenario.name}, {"queries", o.queries}, {"connectivity_samples", o.connectivity},
                         {"seed", o.seed}, {"original", describe(o.original, original)}};
   report["original"]["evaluation"] = toJson(base);
@@ -61,12 +70,17 @@ int evaluate(const Options& o) {
       throw InputError(file, "attribute scenario_hash",
                        "built for another scenario than " + o.original + " ('" + sparse.info.scenario + "' vs '" +
                            original.info.scenario + "'): refusing to compare");
-    const RoadmapEvaluation e = evaluateRoadmap(scenario, sparse.roadmap, queries, samples, executor, o.certificates);
+    const RoadmapEvaluation e = evaluateOne(sparse.roadmap);
     const Comparison c = compare(base, e);
     row(file, e, c);
     auto entry = describe(file, sparse);
     entry["evaluation"] = toJson(e);
     entry["comparison"] = toJson(c);
+    if (o.simplify) {
+      const Comparison simplified = compareRefined(base, e);
+      row(file + " simplified", e, simplified);
+      entry["simplified_comparison"] = toJson(simplified);
+    }
     report["sparse"].push_back(entry);
   }
   if (o.json) writeFileAtomically(*o.json, report.dump(2) + "\n");
@@ -97,6 +111,10 @@ void addEvaluateCommand(CLI::App& app, Run& run) {
       ->check(wholeNumber())
       ->capture_default_str();
   addCertificatesOption(*cmd, o->certificates);
+  cmd->add_flag("--simplify", o->simplify,
+                "Also compare the paths as a user runs them: every roadmap's path of a query simplified by OMPL's "
+                "PathSimplifier (simplifyMax, the same seed for the query in every roadmap); a second row per "
+                "sparse roadmap and simplified_comparison in the JSON. The raw ratio (the paper's) stays first");
   cmd->add_option("--json", o->json, "Write every figure and the inputs' parameters as JSON here");
   cmd->callback([&run, o] { run = [o] { return evaluate(*o); }; });
 }

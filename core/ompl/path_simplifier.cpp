@@ -8,6 +8,7 @@
 namespace rsec {
 
 std::vector<State> simplifyPath(const Scenario& scenario, const std::vector<State>& path, std::uint64_t seed) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // not its notes on repaired smoothing
   // Its own space information: OMPL's motion validator counts without atomics.
   const auto si = ompl_bridge::omplSpaceFor(scenario);
   ompl::geometric::PathGeometric p(si);
@@ -29,12 +30,6 @@ std::vector<State> simplifyPath(const Scenario& scenario, const std::vector<Stat
     out.push_back(st);
   }
   return out;
-}
-
-double pathLength(const std::vector<State>& path) {
-  double length = 0;
-  for (std::size_t i = 1; i < path.size(); ++i) length += SE3Space::distance(path[i - 1], path[i]);
-  return length;
 }
 
 }  // namespace rsec

@@ -1,6 +1,8 @@
 // The rsec command line end to end: outputs, summaries and exit codes.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -109,6 +111,31 @@ TEST_F(Cli, EvaluateComparesAndRefusesAnotherScenario) {
   EXPECT_EQ(refused.code, 2);
   EXPECT_TRUE(contains(refused.output, "refusing to compare")) << refused.output;
   EXPECT_FALSE(std::filesystem::exists(dir.file("f.json")));
+}
+
+// --simplify: OMPL's simplifier on both roadmaps' paths of each query; it
+// only shortens them, and the raw comparison stays as it was.
+TEST_F(Cli, EvaluateSimplifiedComparesThePathsAUserRuns) {
+  const std::string easy = dir.file("easy.h5"), sparse = dir.file("sparse.h5");
+  ASSERT_EQ(rsec("generate -s easy -n 300 -q -o " + easy).code, 0);
+  ASSERT_EQ(rsec("sparsify " + easy + " -o " + sparse + " -d 0.1 -q").code, 0);
+  const std::string common = "evaluate --original " + easy + " --sparse " + sparse + " --queries 12 --connectivity 20 ";
+  ASSERT_EQ(rsec(common + "--json " + dir.file("raw.json")).code, 0);
+  const Result r = rsec(common + "--simplify --json " + dir.file("simple.json"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, sparse + " simplified")) << r.output;
+  const auto raw = nlohmann::json::parse(rsec::test::readText(dir.file("raw.json")))["sparse"][0];
+  const auto simple = nlohmann::json::parse(rsec::test::readText(dir.file("simple.json")))["sparse"][0];
+  EXPECT_EQ(raw["comparison"], simple["comparison"]);
+  const auto& queries = simple["simplified_comparison"]["queries"];
+  ASSERT_EQ(queries.size(), raw["comparison"]["queries"].size());
+  ASSERT_GT(queries.size(), 0u);
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    const auto& before = raw["comparison"]["queries"][i];
+    EXPECT_EQ(queries[i]["query"], before["query"]);
+    EXPECT_LE(queries[i]["sparse"].get<double>(), before["sparse"].get<double>() + 1e-9);
+    EXPECT_LE(queries[i]["original"].get<double>(), before["original"].get<double>() + 1e-9);
+  }
 }
 
 TEST_F(Cli, NonsenseParametersExitTwoAndWriteNothing) {

@@ -6,6 +6,7 @@
 // roadmap), and A* over edge weights (PathSearch) finds the shortest path;
 // its length includes both connection segments.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -51,8 +52,16 @@ class RoadmapQuerier {
   unsigned k_;
 };
 
+// What a user does to a roadmap's path before using it (rsec evaluate
+// --simplify: OMPL's PathSimplifier), given the path and the query's index.
+using PathRefiner = std::function<std::vector<State>(const std::vector<State>& path, std::size_t query)>;
+
+// The length of a path (start to goal) under SE3Space::distance.
+double pathLength(const std::vector<State>& path);
+
 struct RoadmapEvaluation {
   std::vector<std::optional<double>> lengths;  // per query
+  std::vector<std::optional<double>> refined_lengths;  // per query, when evaluated with a PathRefiner
   double answered_share = 0;
   double connectivity = 0;       // share of samples that connect
   double mean_query_seconds = 0;
@@ -63,7 +72,7 @@ struct RoadmapEvaluation {
 
 RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std::vector<Query>& queries,
                                   const std::vector<State>& samples, const Executor& executor,
-                                  CertificateMode certificates = CertificateMode::Auto);
+                                  CertificateMode certificates = CertificateMode::Auto, const PathRefiner& refine = {});
 
 // One query both roadmaps answer: its index in the query list and both lengths.
 struct QueryStretch {
@@ -87,5 +96,7 @@ struct Comparison {
 };
 
 Comparison compare(const RoadmapEvaluation& original, const RoadmapEvaluation& sparse);
+// The same over the refined lengths (both evaluated with a PathRefiner).
+Comparison compareRefined(const RoadmapEvaluation& original, const RoadmapEvaluation& sparse);
 
 }  // namespace rsec

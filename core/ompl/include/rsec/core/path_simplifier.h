@@ -15,7 +15,4 @@ namespace rsec {
 // the start and the goal.
 std::vector<State> simplifyPath(const Scenario& scenario, const std::vector<State>& path, std::uint64_t seed);
 
-// The length of a path under SE3Space::distance (rsec's metric).
-double pathLength(const std::vector<State>& path);
-
 }  // namespace rsec
