@@ -25,6 +25,13 @@ VertexId Roadmap::addVertex(const State& s, std::vector<VertexId> ancestors) {
   return static_cast<VertexId>(slots_.size() - 1);
 }
 
+VertexId Roadmap::splitOffAncestor(VertexId owner, VertexId a) {
+  auto& anc = slots_[owner].ancestors;
+  if (anc.size() == 1 && anc[0] == a) return owner;
+  std::erase(anc, a);
+  return addVertex(originals_[a], {a});
+}
+
 bool Roadmap::addEdge(VertexId u, VertexId v) {
   return alive(u) && alive(v) && addEdge(u, v, SE3Space::distance(state(u), state(v)));
 }

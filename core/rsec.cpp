@@ -226,6 +226,7 @@ Roadmap Rsec::run(Roadmap g, const ProgressFn& progress, const AttemptObserver& 
   const Stopwatch clock;
   stats_ = {};
   const double original_size = roadmapSize(g);
+  const Roadmap original = settings_.repair_stretch ? g : Roadmap();
   Loop loop(scenario_, settings_, stats_, g, executor_);
   while (loop.step(observe)) {
     const double compression = original_size / roadmapSize(g);
@@ -246,6 +247,11 @@ Roadmap Rsec::run(Roadmap g, const ProgressFn& progress, const AttemptObserver& 
   stats_.distance_queries = loop.planner().counts().distance;
   stats_.wasted_evaluations = loop.window().wastedEvaluations();
   stats_.wasted_motion_checks = loop.window().wastedMotionChecks();
+  if (settings_.repair_stretch) {
+    if (progress) progress(Progress{"repairing stretch", 0, 0, "every pair of remaining vertices"});
+    g = repairStretch(scenario_, original, std::move(g), executor_, {*settings_.repair_stretch}, &stats_.repair);
+    stats_.collision_checks += stats_.repair.collision_checks;
+  }
   stats_.seconds = clock.seconds();
   return g;
 }

@@ -54,6 +54,12 @@ void printRsecStats(const RsecStats& st) {
     std::printf("  relaxed: %llu contractions left %llu neighbours unjoined; %llu refused (a detour too long)\n",
                 n(st.relaxed_contractions), n(st.unjoined_neighbors), n(st.relax_refusals));
   if (st.stretch_refusals) std::printf("  stretch guard: %llu contractions refused\n", n(st.stretch_refusals));
+  const auto& r = st.repair;
+  if (r.passes)
+    std::printf("  stretch repair: %zu of %zu vertex pairs beyond the bound; %zu direct motions, %zu original vertices "
+                "and %zu edges brought back; %zu pairs left beyond it; %u passes, %.2f s\n",
+                r.violations, r.pairs, r.direct_edges, r.restored_vertices, r.restored_edges, r.unrepaired, r.passes,
+                r.seconds);
 }
 
 // The method and its recorded settings, for the summary line.

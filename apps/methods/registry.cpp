@@ -37,6 +37,11 @@ std::vector<ParamOf<S>> contractionParams() {
       "max_stretch", "Stretch guard: a contraction is accepted only if every two of the new vertex's neighbours a "
                      "and b are then joined by a path of at most this times |ab| (their straight-line distance), or "
                      "no longer than before when they already were not (>= 1; default: no guard)"));
+  p.push_back(param<S, &RsecSettings::repair_stretch>(
+      "repair_stretch", "A global stretch bound as a final stage: afterwards every two remaining vertices are "
+                        "joined within this times their distance through the original roadmap, by their direct "
+                        "motion when valid, else by original vertices brought back along that path (>= 1; default: "
+                        "none)"));
   p.push_back(param<S, &RsecSettings::target_compression>("target_compression",
                                                            "Stop once this compression factor is reached"));
   p.push_back(param<S, &RsecSettings::max_seconds>("max_seconds", "Stop after this many seconds"));
@@ -68,6 +73,9 @@ std::vector<Axis> contractionSweep() {
           {"max_stretch", "max-stretch", {}, "Stretch guards of the contracting methods (default: none); job ids "
                                              "then end in -gT",
            "g", "guard ", false, false},
+          {"repair_stretch", "repair-stretch", {}, "Global stretch repairs of the contracting methods (default: "
+                                                   "none); job ids then end in -rT",
+           "r", "repair ", false, false},
           {"reinsert", "reinsert", {"paper"}, "Re-insertion rules of the contracting methods (paper, changed, off)",
            "", "", false, true},
           {"redraws", "redraws", {}, "Re-draws under the changed rule (default 2)", "redraws", "redraws=", false, true}};
@@ -91,6 +99,15 @@ Sparsified contracted(Roadmap g, const RsecStats& st) {
                   {"unjoined_neighbors", st.unjoined_neighbors},
                   {"relax_refusals", st.relax_refusals},
                   {"stretch_refusals", st.stretch_refusals}};
+  if (st.repair.passes)
+    out.counters["repair"] = {{"pairs", st.repair.pairs},
+                              {"violations", st.repair.violations},
+                              {"direct_edges", st.repair.direct_edges},
+                              {"restored_vertices", st.repair.restored_vertices},
+                              {"restored_edges", st.repair.restored_edges},
+                              {"unrepaired", st.repair.unrepaired},
+                              {"passes", st.repair.passes},
+                              {"seconds", st.repair.seconds}};
   out.collision_checks = st.collision_checks, out.distance_queries = st.distance_queries;
   return out;
 }

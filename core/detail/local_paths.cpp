@@ -13,8 +13,8 @@ namespace {
 // working memory is per thread, so contractionStretch's sources can run side
 // by side, and is reset through the vertices touched.
 template <class EachNeighbor>
-std::vector<double> boundedDijkstra(std::size_t id_bound, VertexId source, std::span<const VertexId> targets,
-                                    double limit, const EachNeighbor& each) {
+std::vector<double> boundedDijkstra(std::size_t id_bound, std::span<const PathEnd> sources,
+                                    std::span<const VertexId> targets, double limit, const EachNeighbor& each) {
   thread_local std::vector<double> dist;
   thread_local std::vector<char> is_target;
   thread_local std::vector<VertexId> touched;
@@ -23,8 +23,12 @@ std::vector<double> boundedDijkstra(std::size_t id_bound, VertexId source, std::
   for (VertexId t : targets) remaining += is_target[t] ? 0 : (is_target[t] = 1);
   using Item = std::pair<double, VertexId>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  dist[source] = 0, touched.push_back(source);
-  open.push({0.0, source});
+  for (const auto& [source, cost] : sources) {
+    if (cost > limit || cost >= dist[source]) continue;
+    if (dist[source] == kUnreached) touched.push_back(source);
+    dist[source] = cost;
+    open.push({cost, source});
+  }
   while (!open.empty() && remaining > 0) {
     const double d = open.top().first;  // not a structured binding: clang 14 cannot capture one in a lambda
     const VertexId x = open.top().second;
@@ -50,17 +54,28 @@ std::vector<double> boundedDijkstra(std::size_t id_bound, VertexId source, std::
 
 }  // namespace
 
+std::vector<double> graphDistances(const Roadmap& g, std::span<const PathEnd> sources, std::span<const VertexId> targets,
+                                   double limit) {
+  return boundedDijkstra(g.idBound(), sources, targets, limit, [&](VertexId x, const auto& f) {
+    for (const auto& n : g.neighbors(x)) f(n.id, n.weight);
+  });
+}
+
+std::vector<double> graphDistances(const Roadmap& g, VertexId source, std::span<const VertexId> targets, double limit) {
+  const PathEnd from[] = {{source, 0.0}};
+  return graphDistances(g, from, targets, limit);
+}
+
 std::vector<double> distancesBefore(const ContractedView& view, VertexId source, std::span<const VertexId> targets,
                                     double limit) {
-  return boundedDijkstra(view.g.idBound(), source, targets, limit, [&](VertexId x, const auto& f) {
-    for (const auto& n : view.g.neighbors(x)) f(n.id, n.weight);
-  });
+  return graphDistances(view.g, source, targets, limit);
 }
 
 std::vector<double> distancesAfter(const ContractedView& view, VertexId source, std::span<const VertexId> targets,
                                    double limit) {
   const VertexId p = view.pId();
-  return boundedDijkstra(view.g.idBound() + 1, source, targets, limit, [&](VertexId x, const auto& f) {
+  const PathEnd from[] = {{source, 0.0}};
+  return boundedDijkstra(view.g.idBound() + 1, from, targets, limit, [&](VertexId x, const auto& f) {
     if (x == p) {
       for (VertexId w : view.joined) f(w, SE3Space::distance(view.p, view.g.state(w)));
       return;

@@ -101,6 +101,16 @@ TEST_F(Parallel, RelaxedAndGuardedRsecAreTheSameAtAnyThreadCountAndWindow) {
     }
 }
 
+TEST_F(Parallel, StretchRepairIsTheSameAtAnyThreadCount) {
+  const Roadmap original = prm(kSerial, 400);
+  RsecSettings st;
+  st.drift = 0.16;
+  st.repair_stretch = 1.1;
+  const Roadmap serial = Rsec(scenario(), st, kSerial).run(original);
+  for (int threads : {2, 4})
+    expectIdentical(serial, withThreads(threads, [&] { return Rsec(scenario(), st, kTbb).run(original); }));
+}
+
 TEST_F(Parallel, SpeculativeAndSerialCheckersAgreeOnEveryQuery) {
   const Roadmap g = prm(kSerial, 300, 9);
   const LocalPlanner planner(scenario().space, *scenario().world);

@@ -45,6 +45,10 @@ class Roadmap {
   // (sorted, a subset of neighborUnion(u, v); a relaxed contraction leaves
   // some out), u and v go, p inherits their ancestors.
   VertexId contract(VertexId u, VertexId v, const State& p, std::span<const VertexId> joined);
+  // A vertex at original vertex a's state, with a as its only ancestor: a
+  // leaves the ancestors of `owner`, which holds it. Its owner itself when a
+  // is the owner's only ancestor.
+  VertexId splitOffAncestor(VertexId owner, VertexId a);
   // The paper's contraction: p joins every neighbour of u and v.
   VertexId contract(VertexId u, VertexId v, const State& p) { return contract(u, v, p, neighborUnion(u, v)); }
 

@@ -24,6 +24,7 @@
 #include "rsec/core/progress.h"
 #include "rsec/core/roadmap.h"
 #include "rsec/core/rsec_settings.h"
+#include "rsec/core/stretch_repair.h"
 #include "rsec/core/scenario.h"
 
 namespace rsec {
@@ -45,6 +46,7 @@ struct RsecStats {
   std::uint64_t collision_checks = 0;  // this run's own, whatever else shares the world
   std::uint64_t distance_queries = 0;  // clearances: for certificates and the clearance order
   CheckStats checks;
+  StretchRepairStats repair;           // with repair_stretch
   double seconds = 0;
   bool stopped_early = false;          // by target compression or time limit
 };

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "rsec/core/executor.h"
+#include "rsec/core/path_search.h"
 #include "rsec/core/roadmap.h"
 
 namespace rsec {
@@ -25,6 +26,14 @@ struct ContractedView {
   // p's id in the view: no vertex of g has it.
   VertexId pId() const { return static_cast<VertexId>(g.idBound()); }
 };
+
+// Shortest-path lengths in g from `source` to each target; kUnreached for a
+// target farther than `limit`.
+std::vector<double> graphDistances(const Roadmap& g, VertexId source, std::span<const VertexId> targets,
+                                   double limit = kUnreached);
+// From several sources at once, each starting at its cost.
+std::vector<double> graphDistances(const Roadmap& g, std::span<const PathEnd> sources, std::span<const VertexId> targets,
+                                   double limit = kUnreached);
 
 // Shortest-path lengths from `source` to each target before (in view.g) and
 // after the contraction; kUnreached for a target farther than `limit`.

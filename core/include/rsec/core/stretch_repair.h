@@ -1,0 +1,44 @@
+#pragma once
+// A global stretch bound as a final stage after any contracting method:
+// every two remaining vertices a and b must be joined within `stretch`
+// times their distance through the original roadmap, each joined to it as a
+// query is (evaluation.h: its k nearest vertices by valid motions). A contraction's own
+// stretch guard bounds each neighbour pair at the moment of that contraction;
+// later contractions compound, so the bound is checked once more over every
+// pair of the result, and repaired: by the direct motion a–b when the local
+// planner validates it, else by bringing back the original roadmap's
+// vertices along the shortest original path between them. Pairs are taken
+// shortest first (as the greedy spanner does), over passes until every pair
+// holds or a pass repairs nothing.
+#include <cstddef>
+
+#include "rsec/core/executor.h"
+#include "rsec/core/roadmap.h"
+#include "rsec/core/scenario.h"
+
+namespace rsec {
+
+struct StretchRepairSettings {
+  double stretch = 1.5;    // t >= 1
+  unsigned max_passes = 4;
+  void validate() const;   // throws SettingsError naming the field
+};
+
+struct StretchRepairStats {
+  std::size_t pairs = 0;             // vertex pairs checked in a pass
+  std::size_t violations = 0;        // pairs beyond the bound before the repair
+  std::size_t direct_edges = 0;      // repaired by their own motion
+  std::size_t restored_vertices = 0, restored_edges = 0;  // original path pieces brought back
+  std::size_t unrepaired = 0;        // pairs still beyond the bound at the end
+  std::uint64_t collision_checks = 0;
+  unsigned passes = 0;
+  double seconds = 0;
+};
+
+// Restored vertices are the original's, each its own ancestor (`original`'s
+// vertex ids are `sparse`'s ancestor ids, as PRM* and a contracting method
+// leave them). Memory: a distance per pair of `sparse`'s vertices.
+Roadmap repairStretch(const Scenario& scenario, const Roadmap& original, Roadmap sparse, const Executor& executor,
+                      const StretchRepairSettings& settings, StretchRepairStats* stats = nullptr);
+
+}  // namespace rsec

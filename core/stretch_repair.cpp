@@ -1,0 +1,166 @@
+#include "rsec/core/stretch_repair.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "rsec/core/detail/local_paths.h"
+#include "rsec/core/evaluation.h"
+#include "rsec/core/path_search.h"
+#include "rsec/core/settings_error.h"
+#include "rsec/core/stopwatch.h"
+
+namespace rsec {
+
+void StretchRepairSettings::validate() const {
+  if (!(stretch >= 1) || !std::isfinite(stretch)) throw SettingsError("repair_stretch: must be a number >= 1");
+  if (max_passes == 0) throw SettingsError("repair_passes: at least 1");
+}
+
+namespace {
+
+struct Pair {
+  std::size_t a, b;  // indices into the bounded vertices
+  double reference;  // through the original roadmap
+};
+
+class Repair {
+ public:
+  Repair(const Scenario& scenario, const Roadmap& original, Roadmap& sparse, const Executor& ex,
+         const StretchRepairSettings& st, StretchRepairStats& stats)
+      : o_(original), g_(sparse), querier_(scenario, original, ex), planner_(scenario.space, *scenario.world),
+        ex_(ex), st_(st), stats_(stats) {
+    ids_ = g_.vertexIds();
+    for (VertexId v : ids_)
+      for (VertexId a : g_.ancestors(v)) owner_[a] = v;
+    connections_.resize(ids_.size());
+    ex_.forEach(ids_.size(), [&](std::size_t i) { connections_[i] = querier_.connect(g_.state(ids_[i])); });
+    referenceDistances();
+  }
+
+  // One pass over every pair; the number repaired.
+  std::size_t pass() {
+    const auto beyond = pairsBeyond();
+    if (stats_.passes++ == 0) stats_.violations = beyond.size();
+    stats_.unrepaired = 0;
+    std::size_t repaired = 0;
+    for (const Pair& p : beyond) {
+      if (holds(p)) continue;  // an earlier repair of this pass mended it
+      if (repair(p)) ++repaired;
+      else ++stats_.unrepaired;
+    }
+    return repaired;
+  }
+
+  std::uint64_t collisionChecks() const { return planner_.counts().collision + querier_.counts().collision; }
+
+ private:
+  // Through the original roadmap, each vertex joined to it as a query is
+  // (one multi-source Dijkstra per vertex, in parallel).
+  void referenceDistances() {
+    std::vector<VertexId> ends;
+    for (const auto& c : connections_)
+      for (const PathEnd& e : c) ends.push_back(e.vertex);
+    std::ranges::sort(ends);
+    ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+    const auto at = [&](VertexId v) { return std::ranges::lower_bound(ends, v) - ends.begin(); };
+    const std::size_t n = ids_.size();
+    reference_.assign(n, std::vector<double>(n, kUnreached));
+    ex_.forEach(n, [&](std::size_t i) {
+      if (connections_[i].empty()) return;
+      const auto d = graphDistances(o_, connections_[i], ends);
+      for (std::size_t j = 0; j < n; ++j)
+        for (const PathEnd& e : connections_[j]) reference_[i][j] = std::min(reference_[i][j], d[at(e.vertex)] + e.cost);
+    });
+  }
+
+  // Pairs (i < j) whose sparse distance exceeds the bound, shortest reference first.
+  std::vector<Pair> pairsBeyond() {
+    const std::size_t n = ids_.size();
+    std::vector<std::vector<Pair>> found(n);
+    ex_.forEach(n, [&](std::size_t i) {
+      const std::vector<VertexId> later(ids_.begin() + static_cast<std::ptrdiff_t>(i) + 1, ids_.end());
+      const auto d = graphDistances(g_, ids_[i], later);
+      for (std::size_t j = i + 1; j < n; ++j)
+        if (reference_[i][j] != kUnreached && d[j - i - 1] > st_.stretch * reference_[i][j] * (1 + 1e-12))
+          found[i].push_back({i, j, reference_[i][j]});
+    });
+    stats_.pairs = n * (n - 1) / 2;
+    std::vector<Pair> out;
+    for (auto& f : found) out.insert(out.end(), f.begin(), f.end());
+    std::ranges::stable_sort(out, {}, &Pair::reference);
+    return out;
+  }
+
+  bool holds(const Pair& p) const {
+    const VertexId b[] = {ids_[p.b]};
+    return graphDistances(g_, ids_[p.a], b, st_.stretch * p.reference * (1 + 1e-12))[0] != kUnreached;
+  }
+
+  bool repair(const Pair& p) {
+    const VertexId a = ids_[p.a], b = ids_[p.b];
+    if (planner_.motionValid(g_.state(a), g_.state(b))) {
+      g_.addEdge(a, b);
+      ++stats_.direct_edges;
+      return true;
+    }
+    return restorePath(p);
+  }
+
+  // The original roadmap's shortest path between the two as queries: from
+  // a, through original vertices brought back (or brought back before), to b.
+  bool restorePath(const Pair& p) {
+    PathSearch search(o_);
+    const auto path = search.path(connections_[p.a], connections_[p.b], g_.state(ids_[p.b]));
+    if (!path) return false;
+    VertexId previous = ids_[p.a];
+    for (VertexId x : *path) {
+      const VertexId copy = restoredVertex(x);
+      if (g_.addEdge(previous, copy)) ++stats_.restored_edges;
+      previous = copy;
+    }
+    if (g_.addEdge(previous, ids_[p.b])) ++stats_.restored_edges;
+    return true;
+  }
+
+  // The original vertex back as a vertex of its own, taken out of the
+  // ancestors of the vertex that holds it (the drift bound still holds).
+  VertexId restoredVertex(VertexId original) {
+    VertexId& owner = owner_.at(original);
+    const VertexId copy = g_.splitOffAncestor(owner, original);
+    if (copy != owner) owner = copy, ++stats_.restored_vertices;
+    return copy;
+  }
+
+  const Roadmap& o_;
+  Roadmap& g_;
+  const RoadmapQuerier querier_;  // joins a state to the original roadmap
+  LocalPlanner planner_;
+  const Executor& ex_;
+  const StretchRepairSettings& st_;
+  StretchRepairStats& stats_;
+  std::vector<VertexId> ids_;                     // the vertices whose pairs are bounded (sorted)
+  std::vector<std::vector<PathEnd>> connections_;  // each one's joins to the original roadmap
+  std::vector<std::vector<double>> reference_;
+  std::map<VertexId, VertexId> owner_;  // original vertex -> the sparse vertex that holds it
+};
+
+}  // namespace
+
+Roadmap repairStretch(const Scenario& scenario, const Roadmap& original, Roadmap sparse, const Executor& executor,
+                      const StretchRepairSettings& settings, StretchRepairStats* stats) {
+  settings.validate();
+  const Stopwatch clock;
+  StretchRepairStats st;
+  if (sparse.vertexCount() > 1) {
+    Repair repair(scenario, original, sparse, executor, settings, st);
+    while (repair.pass() > 0 && st.passes < settings.max_passes) {
+    }
+    st.collision_checks = repair.collisionChecks();
+  }
+  st.seconds = clock.seconds();
+  if (stats) *stats = st;
+  return sparse;
+}
+
+}  // namespace rsec

@@ -1,0 +1,73 @@
+// The global stretch repair: after it, every two vertices the contraction
+// left are within the bound of their distance through the original roadmap
+// (each joined to it as a query is), computed here by A* independently; the
+// result is a valid roadmap with the drift bound intact (the same at any
+// thread count: tests/parallel/determinism_test).
+#include <gtest/gtest.h>
+
+#include "roadmaps.h"
+#include "rsec/core/evaluation.h"
+#include "rsec/core/path_search.h"
+#include "rsec/core/prm_star.h"
+#include "rsec/core/roadmap_check.h"
+#include "rsec/core/rsec.h"
+#include "rsec/core/settings_error.h"
+#include "rsec/core/stretch_repair.h"
+#include "worlds.h"
+
+namespace rsec {
+namespace {
+
+const SerialExecutor kSerial;
+
+Scenario world() {
+  return test::boxWorld(Bounds{{-10, -10, -10}, {10, 10, 10}},
+                        {{{-0.5, -10, -10}, {0.5, -2, 10}}, {{-0.5, 2, -10}, {0.5, 10, 10}}, {{4, -1, -10}, {6, 1, 10}}},
+                        0.3);
+}
+
+double through(const Roadmap& g, std::span<const PathEnd> from, std::span<const PathEnd> to, const State& goal) {
+  PathSearch search(g);
+  return search.length(from, to, goal).value_or(std::numeric_limits<double>::infinity());
+}
+
+TEST(StretchRepair, EveryPairOfTheContractedVerticesMeetsTheBound) {
+  const Scenario s = world();
+  PrmSettings prm;
+  prm.vertices = 600;
+  const Roadmap original = PrmStar(s, prm, kSerial).build();
+  RsecSettings st;
+  st.drift = 0.2;
+  const Roadmap contracted = Rsec(s, st, kSerial).run(original);
+  constexpr double t = 1.1;
+  StretchRepairStats stats;
+  const Roadmap repaired = repairStretch(s, original, contracted, kSerial, {t}, &stats);
+  ASSERT_GT(stats.violations, 0u) << "the test needs pairs to repair";
+  EXPECT_EQ(stats.unrepaired, 0u);
+  EXPECT_EQ(repaired.vertexCount(), contracted.vertexCount() + stats.restored_vertices);
+  RoadmapCheckOptions check;
+  check.drift_bound = st.drift * s.workspaceDiagonal();
+  EXPECT_EQ(checkRoadmap(s, repaired, kSerial, check), std::vector<std::string>{});
+
+  const RoadmapQuerier querier(s, original, kSerial);
+  const auto kept = contracted.vertexIds();
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    for (std::size_t j = i + 1; j < kept.size(); ++j) {
+      const VertexId a = kept[i], b = kept[j];
+      const auto ca = querier.connect(repaired.state(a)), cb = querier.connect(repaired.state(b));
+      if (ca.empty() || cb.empty()) continue;
+      const double reference = through(original, ca, cb, repaired.state(b));
+      const PathEnd from[] = {{a, 0}}, to[] = {{b, 0}};
+      EXPECT_LE(through(repaired, from, to, repaired.state(b)), t * reference * (1 + 1e-9)) << a << " " << b;
+    }
+}
+
+TEST(StretchRepair, RefusesABoundBelowOne) {
+  EXPECT_THROW(StretchRepairSettings{0.9}.validate(), SettingsError);
+  RsecSettings st;
+  st.repair_stretch = 0.5;
+  EXPECT_THROW(st.validate(), SettingsError);
+}
+
+}  // namespace
+}  // namespace rsec
