@@ -6,6 +6,10 @@ foreach(bench prm_bench rsec_bench)
   target_link_libraries(${bench} PRIVATE benchmark::benchmark rsec_core_ompl rsec_parallel rsec_io)
 endforeach()
 
+# Queries per second: rsec's querier against OMPL's PRM seeded with the same roadmap.
+add_executable(plan_bench plan_bench.cpp)
+target_link_libraries(plan_bench PRIVATE benchmark::benchmark rsec_core_ompl rsec_io_ompl)
+
 # Side by side with OMPL's own PRMstar: its timed phases against rsec's by checks.
 add_executable(ompl_roadmaps ompl_roadmaps.cpp)
 target_link_libraries(ompl_roadmaps PRIVATE rsec_core_ompl rsec_io)
