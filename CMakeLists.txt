@@ -39,6 +39,27 @@ option(RSEC_MPI "Build rsec batch with MPI (Open MPI: libopenmpi-dev)" ${MPI_CXX
 if(RSEC_MPI AND NOT MPI_CXX_FOUND)
   message(FATAL_ERROR "RSEC_MPI=ON but no MPI found: install libopenmpi-dev or configure with -DRSEC_MPI=OFF")
 endif()
+# The Python module (apps/python, docs/PYTHON.md): on by default, not in
+# sanitizer or fuzz builds (python3 itself is not instrumented).
+# Debian's interpreter, which sees python3-numpy and python3-pytest (a python3
+# earlier on PATH, e.g. pyenv's, may not).
+if(EXISTS /usr/bin/python3 AND NOT DEFINED Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 CONFIG QUIET)
+if(pybind11_FOUND AND Python3_FOUND AND NOT RSEC_SANITIZE AND NOT RSEC_FUZZ)
+  set(rsec_python_default ON)
+else()
+  set(rsec_python_default OFF)
+endif()
+option(RSEC_PYTHON "Build the Python module rsec (pybind11-dev)" ${rsec_python_default})
+if(RSEC_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "RSEC_PYTHON=ON but pybind11 was not found: install pybind11-dev or configure with -DRSEC_PYTHON=OFF")
+  endif()
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static libraries go into the module
+endif()
 
 # OMPL 1.5 exports variables, not a target.
 add_library(ompl_imported INTERFACE)

@@ -5,6 +5,7 @@
 #   view/    `rsec view`'s page
 #   batch/   `rsec batch`: plan, runner, job records, tables, plots, MPI (optional)
 #   cli/     the other subcommands and main
+#   python/  the Python module rsec (RSEC_PYTHON)
 add_library(rsec_app_common STATIC common/commands.cpp common/console.cpp common/generation.cpp common/json_records.cpp
                                    common/roadmap_files.cpp)
 target_include_directories(rsec_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -40,3 +41,12 @@ target_link_libraries(rsec_app_lib INTERFACE rsec_cli rsec_batch rsec_view)
 
 add_executable(rsec cli/main.cpp)
 target_link_libraries(rsec PRIVATE rsec_app_lib)
+
+if(RSEC_PYTHON)
+  pybind11_add_module(rsec_python NO_EXTRAS python/module.cpp)  # no LTO: its serial link warns
+  set_target_properties(rsec_python PROPERTIES OUTPUT_NAME rsec LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/python)
+  target_link_libraries(rsec_python PRIVATE rsec_methods)
+  # Debian's python3 finds it under /usr/local/lib/python3/dist-packages for the default prefix.
+  set(RSEC_PYTHON_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CACHE STRING "Where the Python module is installed")
+  install(TARGETS rsec_python LIBRARY DESTINATION ${RSEC_PYTHON_DIR})
+endif()

@@ -17,6 +17,8 @@ packages=(
   libopenmpi-dev openmpi-bin python3
   # the h5py example of docs/FORMAT.md, run by the tests
   python3-h5py python3-scipy
+  # the Python module (apps/python) and its tests (tests/python)
+  pybind11-dev python3-dev python3-numpy python3-pytest
   # rsec view embeds Debian's three.js; the tests open its page in headless Chromium
   libjs-three chromium
 )

@@ -25,19 +25,6 @@ struct Options {
   bool quiet = false;
 };
 
-// Writes the result with its provenance: the method's settings and where the input came from.
-void saveSparse(const Options& o, const RoadmapInfo& input, const RoadmapSummary& size, const Scenario& scenario,
-                const Settings& s, const Sparsified& out) {
-  nlohmann::json params = s.method().toJson(s);
-  params.update(out.facts);
-  params["input"] = o.input;
-  params["input_generator"] = input.generator;
-  params["input_vertices"] = size.vertices;  // for `rsec roadmap info`'s compression
-  params["input_edges"] = size.edges;
-  const std::uint64_t seed = params.value("seed", std::uint64_t{0});
-  saveRoadmap(o.output, out.roadmap, roadmapInfo(input.scenario, scenario, s.method().name(), params.dump(), seed));
-}
-
 void printRsecStats(const RsecStats& st) {
   const auto n = [](std::uint64_t x) { return static_cast<unsigned long long>(x); };
   std::printf("  %llu attempts, %llu contractions, %llu reinsertions, %llu local-planner calls (%llu skipped), "
@@ -90,7 +77,8 @@ int sparsify(const Options& o) {
   const Sparsified out = method.run(settings, std::move(stored.roadmap),
                                     {scenario, executor, progress.fn(), o.profile ? observe : AttemptObserver()});
   progress.finish();
-  saveSparse(o, stored.info, before, scenario, settings, out);
+  saveRoadmap(o.output, out.roadmap,
+              sparsifiedInfo(o.input, stored.info, before.vertices, before.edges, scenario, settings, out));
   if (o.profile) writeFileAtomically(*o.profile, toJson(profile, out.roadmap).dump(2) + "\n");
   const auto after = summarize(out.roadmap);
   std::printf("sparsified %s with %s: |V| %zu -> %zu, |E| %zu -> %zu, compression %.2f, %.2f s, threads %d -> %s\n",

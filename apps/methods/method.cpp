@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "common/roadmap_files.h"
 #include "rsec/core/settings_error.h"
 #include "rsec/core/stopwatch.h"
 
@@ -107,5 +108,17 @@ std::vector<std::string> methodNames() {
 
 const Method& rsecMethod() { return methodNamed("rsec"); }
 const Method& spannerMethod() { return methodNamed("spanner"); }
+
+RoadmapInfo sparsifiedInfo(const std::string& input_path, const RoadmapInfo& input, std::size_t input_vertices,
+                           std::size_t input_edges, const Scenario& scenario, const Settings& s, const Sparsified& out) {
+  nlohmann::json params = s.method().toJson(s);
+  params.update(out.facts);
+  params["input"] = input_path;
+  params["input_generator"] = input.generator;
+  params["input_vertices"] = input_vertices;  // for `rsec roadmap info`'s compression
+  params["input_edges"] = input_edges;
+  const std::uint64_t seed = params.value("seed", std::uint64_t{0});
+  return roadmapInfo(input.scenario, scenario, s.method().name(), params.dump(), seed);
+}
 
 }  // namespace rsec::app

@@ -23,6 +23,7 @@
 #include "rsec/core/roadmap.h"
 #include "rsec/core/rsec.h"
 #include "rsec/core/scenario.h"
+#include "rsec/io/roadmap_h5.h"
 
 namespace rsec::app {
 
@@ -150,6 +151,11 @@ class Method {
   std::any defaults_;
   std::shared_ptr<const Erased> erased_;
 };
+
+// What the file of a sparsified roadmap records: the method's settings and
+// facts, and where its input came from (`input_path`, its info and size).
+RoadmapInfo sparsifiedInfo(const std::string& input_path, const RoadmapInfo& input, std::size_t input_vertices,
+                           std::size_t input_edges, const Scenario& scenario, const Settings& s, const Sparsified& out);
 
 // The registry, in its order (the batch's and the help's).
 const std::vector<Method>& methods();

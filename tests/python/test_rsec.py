@@ -1,0 +1,72 @@
+"""The Python module against the command line's semantics: arrays that round-trip
+through HDF5, keyword settings as `rsec sparsify` takes them, the same roadmap
+as the CLI for a seed, progress callbacks, and errors as exceptions."""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import rsec
+
+RSEC = os.environ.get("RSEC_BINARY", "rsec")
+
+
+@pytest.fixture(scope="module")
+def prm():
+    return rsec.generate("easy", vertices=300, seed=3)
+
+
+def test_generate_gives_arrays_and_provenance(prm):
+    assert prm.states.shape == (300, 7)
+    assert prm.edges.shape == (prm.edge_count, 2)
+    assert (prm.edges[:, 0] < prm.edges[:, 1]).all()
+    assert np.allclose(np.linalg.norm(prm.states[:, 3:], axis=1), 1.0)
+    assert prm.generator == "prm_star" and prm.parameters["seed"] == 3
+
+
+def test_the_same_roadmap_as_the_command_line(prm, tmp_path):
+    path = tmp_path / "cli.h5"
+    subprocess.run([RSEC, "generate", "-s", "easy", "-n", "300", "--seed", "3", "-q", "-o", str(path)], check=True)
+    cli = rsec.load(str(path))
+    assert np.array_equal(cli.states, prm.states) and np.array_equal(cli.edges, prm.edges)
+
+
+def test_hdf5_and_arrays_round_trip(prm, tmp_path):
+    path = str(tmp_path / "p.h5")
+    prm.save(path)
+    back = rsec.load(path)
+    assert np.array_equal(back.states, prm.states) and np.array_equal(back.edges, prm.edges)
+    again = rsec.from_arrays("easy", back.states, back.edges)
+    assert again.generator == "numpy" and np.array_equal(again.edges, prm.edges)
+
+
+def test_sparsify_evaluate_plan(prm):
+    stages = []
+    sparse = rsec.sparsify(prm, drift=0.08, heuristic="deg_sum", progress=lambda s, d, t: stages.append(s))
+    assert "contracting" in stages
+    assert sparse.vertex_count < prm.vertex_count and sparse.parameters["drift"] == 0.08
+    spanner = rsec.sparsify(prm, method="spanner", k=3)
+    assert spanner.vertex_count == prm.vertex_count
+    report = rsec.evaluate(prm, sparse, queries=20, connectivity=40, simplify=True)
+    assert report["comparison"]["compression"] > 1
+    assert len(report["comparison"]["queries"]) == report["comparison"]["common_answered"]
+    assert "simplified_comparison" in report
+    path = rsec.plan(sparse, simplify=True)
+    assert path is not None and path.shape[1] == 7
+
+
+def test_errors_carry_the_command_lines_message(prm, tmp_path):
+    with pytest.raises(rsec.SettingsError, match="drift"):
+        rsec.sparsify(prm, drift=-1)
+    with pytest.raises(rsec.SettingsError, match="no such parameter"):
+        rsec.sparsify(prm, nonsense=1)
+    with pytest.raises(rsec.InputError, match="missing.h5"):
+        rsec.load(str(tmp_path / "missing.h5"))
+    broken = tmp_path / "broken.h5"
+    broken.write_bytes(b"not hdf5")
+    with pytest.raises(rsec.InputError, match="broken.h5"):
+        rsec.load(str(broken))
+    with pytest.raises(rsec.SettingsError, match="states"):
+        rsec.from_arrays("easy", np.zeros((3, 6)), np.zeros((0, 2)))
