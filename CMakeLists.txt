@@ -14,14 +14,16 @@ option(RSEC_BUILD_TESTS "Build the GoogleTest suites under tests/" ON)
 option(RSEC_FUZZ "Build the libFuzzer targets under tests/fuzz (clang; see scripts/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra)
+# -g1: line tables, enough for the sanitizers' and fuzzers' stack traces, at
+# a fraction of full debug information's compile time.
 if(RSEC_SANITIZE)
-  add_compile_options(-fsanitize=${RSEC_SANITIZE} -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=${RSEC_SANITIZE} -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=${RSEC_SANITIZE})
 endif()
 if(RSEC_FUZZ)
   # Coverage instrumentation everywhere; only the fuzz targets link libFuzzer's main.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

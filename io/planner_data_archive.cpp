@@ -27,7 +27,6 @@ namespace {
 constexpr std::string_view kBoostSignature = "serialization::archive";
 constexpr std::uint16_t kFirstKnownLibraryVersion = 8;  // Boost 1.47: today's sizes of class ids and versions
 constexpr std::uint64_t kMarker = 0x5044414D;           // OMPL_PLANNER_DATA_ARCHIVE_MARKER ("PDAM")
-constexpr std::size_t kClassInfoBytes = 1 + 4;
 constexpr std::size_t kPointerBytes = 2 + 4;            // class id and object id of a known class
 
 static_assert(std::endian::native == std::endian::little, "the reader copies little-endian numbers as they are");

@@ -158,8 +158,9 @@ std::optional<std::size_t> ContractibilityChecker::firstBlocked(const Roadmap& g
   // motion's bisection order refute it before the probe, p's clearance or
   // any certificate is paid for. The screened states are the motions' own,
   // so the answer is the same.
-  for (const auto& [from, to] : kScreenPasses)
-    if (const auto i = executor_.firstFailure(order.size(), [&](std::size_t i, const std::atomic<bool>& cancelled) {
+  for (const auto& pass : kScreenPasses)  // not a structured binding: clang 14 cannot capture one in a lambda
+    if (const auto i = executor_.firstFailure(order.size(), [&, from = pass[0], to = pass[1]](
+                                                                std::size_t i, const std::atomic<bool>& cancelled) {
           const VertexId w = order[i];
           return planner_.screenValid(g.state(w), facts.knownClearance(w), c.p, 0.0, from, to, &cancelled);
         })) {
