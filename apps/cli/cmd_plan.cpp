@@ -11,6 +11,7 @@
 
 #include "common/commands.h"
 #include "common/roadmap_files.h"
+#include "common/state_values.h"
 #include "rsec/core/evaluation.h"
 #include "rsec/core/path_simplifier.h"
 #include "rsec/core/stopwatch.h"
@@ -34,15 +35,8 @@ struct Options {
 
 // x y z qx qy qz qw, as OMPL's PathGeometric::printAsMatrix prints an SE(3) state.
 State stateOf(const std::vector<double>& v, const std::string& file, const std::string& field) {
-  for (double x : v)
-    if (!std::isfinite(x)) throw InputError(file, field, "a number is not finite");
-  State s;
-  s.t = {v[0], v[1], v[2]};
-  s.q = Eigen::Quaterniond(v[6], v[3], v[4], v[5]);
-  if (std::abs(s.q.norm() - 1) > 1e-3)
-    throw InputError(file, field, "the quaternion (qx qy qz qw) has norm " + std::to_string(s.q.norm()) + ", not 1");
-  s.q.normalize();
-  return s;
+  if (const std::string problem = stateValuesProblem(v); !problem.empty()) throw InputError(file, field, problem);
+  return stateFromValues(v);
 }
 
 std::vector<double> numbersOf(const std::string& text, std::size_t count, const std::string& file,
@@ -129,8 +123,9 @@ std::string matrixOf(const std::vector<State>& path) {
   std::string out;
   char line[256];
   for (const State& s : path) {
-    std::snprintf(line, sizeof line, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", s.t.x(), s.t.y(), s.t.z(),
-                  s.q.x(), s.q.y(), s.q.z(), s.q.w());
+    const auto v = valuesOf(s);
+    std::snprintf(line, sizeof line, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", v[0], v[1], v[2], v[3], v[4],
+                  v[5], v[6]);
     out += line;
   }
   return out;
@@ -140,7 +135,7 @@ nlohmann::json jsonOf(const Planned& p, std::size_t index) {
   nlohmann::json j{{"query", index}, {"answered", p.path.has_value()}, {"seconds", p.seconds}};
   if (!p.path) return j["failure"] = p.failure, j;
   nlohmann::json states = nlohmann::json::array();
-  for (const State& s : *p.path) states.push_back({s.t.x(), s.t.y(), s.t.z(), s.q.x(), s.q.y(), s.q.z(), s.q.w()});
+  for (const State& s : *p.path) states.push_back(valuesOf(s));
   j["length"] = pathLength(*p.path), j["roadmap_vertices"] = p.roadmap_vertices, j["states"] = states;
   return j;
 }

@@ -11,6 +11,7 @@
 #include "common/generation.h"
 #include "common/json_records.h"
 #include "common/roadmap_files.h"
+#include "common/state_values.h"
 #include "methods/method.h"
 #include "rsec/core/evaluation.h"
 #include "rsec/core/path_simplifier.h"
@@ -49,22 +50,20 @@ py::array_t<double> statesOf(const std::vector<State>& states) {
   py::array_t<double> out({static_cast<py::ssize_t>(states.size()), py::ssize_t{7}});
   auto a = out.mutable_unchecked<2>();
   for (std::size_t i = 0; i < states.size(); ++i) {
-    const State& s = states[i];
-    const double row[7] = {s.t.x(), s.t.y(), s.t.z(), s.q.x(), s.q.y(), s.q.z(), s.q.w()};
+    const auto row = app::valuesOf(states[i]);
     for (int c = 0; c < 7; ++c) a(static_cast<py::ssize_t>(i), c) = row[c];
   }
   return out;
 }
 
-State stateOf(const Array& a, const char* what) {
-  if (a.ndim() != 1 || a.shape(0) != 7) throw SettingsError(std::string(what) + ": 7 numbers, x y z qx qy qz qw");
-  const auto v = a.unchecked<1>();
-  State s;
-  s.t = {v(0), v(1), v(2)};
-  s.q = Eigen::Quaterniond(v(6), v(3), v(4), v(5));
-  if (std::abs(s.q.norm() - 1) > 1e-3) throw SettingsError(std::string(what) + ": the quaternion's norm is not 1");
-  s.q.normalize();
-  return s;
+State stateOf(std::span<const double> v, const std::string& what) {
+  if (const std::string problem = app::stateValuesProblem(v); !problem.empty()) throw SettingsError(what + ": " + problem);
+  return app::stateFromValues(v);
+}
+
+State stateOf(const Array& a, const std::string& what) {
+  if (a.ndim() != 1) throw SettingsError(what + ": 7 numbers, x y z qx qy qz qw");
+  return stateOf(std::span<const double>(a.data(), static_cast<std::size_t>(a.shape(0))), what);
 }
 
 py::array_t<double> vertexStates(const PyRoadmap& r) {
@@ -90,12 +89,8 @@ PyRoadmap fromArrays(const std::string& scenario_name, const Array& states,
   if (edges.ndim() != 2 || edges.shape(1) != 2) throw SettingsError("edges: an (M, 2) array of vertex indices");
   const Scenario scenario = loadScenario(scenario_name);
   PyRoadmap r;
-  const auto s = states.unchecked<2>();
-  for (py::ssize_t i = 0; i < states.shape(0); ++i) {
-    Array row(7);
-    for (int c = 0; c < 7; ++c) row.mutable_at(c) = s(i, c);
-    r.stored.roadmap.addVertex(stateOf(row, ("states[" + std::to_string(i) + "]").c_str()));
-  }
+  for (py::ssize_t i = 0; i < states.shape(0); ++i)
+    r.stored.roadmap.addVertex(stateOf(std::span<const double>(states.data(i, 0), 7), "states[" + std::to_string(i) + "]"));
   const auto e = edges.unchecked<2>();
   for (py::ssize_t i = 0; i < edges.shape(0); ++i) {
     const auto u = e(i, 0), v = e(i, 1);
