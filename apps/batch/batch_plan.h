@@ -42,6 +42,7 @@ struct BatchSettings {
   unsigned jobs = 0;  // jobs run at once (0: auto, one per core); each also uses TBB inside
   CertificateMode certificates = CertificateMode::Auto;
   bool profiles = false;  // each contracting job writes its attempt profile (OUT/SETTING/profiles/JOB.json)
+  bool simplify = false;  // also compare the paths simplified by OMPL's PathSimplifier (simplified_comparison)
   Shard shard;
   double rank_timeout = 60;  // seconds of silence after which MPI rank 0 counts a rank as dead
 

@@ -33,6 +33,7 @@ ReportFiles writeBatchReport(const std::string& out, double table2_drift) {
     for (const auto& h : heuristics[st]) tables += tableOne(rows, st, h);
     tables += spannerTable(rows, st);
     tables += methodsTable(rows, st);
+    tables += simplifiedTable(rows, st);
   }
   tables += tableTwo(rows, table2_drift);
   if (!results.skipped.empty()) {

@@ -22,6 +22,7 @@
 #include "common/roadmap_files.h"
 #include "rsec/core/attempt_profile.h"
 #include "rsec/core/evaluation.h"
+#include "rsec/core/path_simplifier.h"
 #include "rsec/core/prm_star.h"
 #include "rsec/core/stopwatch.h"
 #include "rsec/io/atomic_file.h"
@@ -81,6 +82,7 @@ struct LoadedRun {
   } generated;  // zero when the roadmap came from the cache
   std::vector<Query> queries;
   std::vector<State> samples;
+  PathRefiner refine;  // --simplify: OMPL's PathSimplifier, else none
   RoadmapEvaluation base;
   OriginalRecord original_record;
 };
@@ -282,7 +284,8 @@ std::unique_ptr<LoadedRun> BatchRunner::loadRun(const BatchRun& run, ProgressPri
   }
   c->queries = drawQueries(c->scenario, settings_.queries, run.seed);
   c->samples = drawConnectivitySamples(c->scenario, settings_.connectivity, run.seed);
-  c->base = evaluateRoadmap(c->scenario, c->original, c->queries, c->samples, kExecutor, settings_.certificates);
+  c->refine = settings_.simplify ? simplifyingRefiner(c->scenario, run.seed) : PathRefiner();
+  c->base = evaluateRoadmap(c->scenario, c->original, c->queries, c->samples, kExecutor, settings_.certificates, c->refine);
   double mean_length = 0;
   std::size_t answered = 0;
   for (const auto& l : c->base.lengths)
@@ -329,8 +332,10 @@ void BatchRunner::runJob(const LoadedRun& c, const Job& job, ProgressPrinter* pr
     r.counters = sparse.counters;
     r.collision_checks = sparse.collision_checks, r.distance_queries = sparse.distance_queries;
     r.sparsify_seconds = sparse.seconds;
-    r.evaluation = evaluateRoadmap(c.scenario, sparse.roadmap, c.queries, c.samples, kExecutor, settings_.certificates);
+    r.evaluation = evaluateRoadmap(c.scenario, sparse.roadmap, c.queries, c.samples, kExecutor, settings_.certificates,
+                                   c.refine);
     r.comparison = compare(c.base, r.evaluation);
+    if (c.refine) r.simplified = compareRefined(c.base, r.evaluation);
   }
   r.seconds = clock.seconds();
   writeFileAtomically(jobsDir() + "/" + r.id + ".json", toJson(r).dump() + "\n");

@@ -47,7 +47,8 @@ std::string csv(const BatchRows& rows) {
   for (const auto& p : params) s << ',' << p;
   s << ",vertices,edges,compression,path_degradation,mean_query_ratio,p95_query_ratio,worst_query_ratio,"
        "worst_long_query_ratio,answered_share,connectivity,"
-       "mean_query_seconds,seconds,collision_checks,original_vertices,original_edges,original_mean_length\n";
+       "mean_query_seconds,seconds,collision_checks,original_vertices,original_edges,original_mean_length,"
+       "simplified_path_degradation,simplified_p95_query_ratio,simplified_worst_query_ratio\n";
   for (const auto& [_, r] : rows) {
     const auto& o = r.original;
     const bool orig = r.original_job();
@@ -61,7 +62,12 @@ std::string csv(const BatchRows& rows) {
       << (orig ? o.mean_query_seconds : r.evaluation.mean_query_seconds) << ','
       << (orig ? r.generate_seconds : r.sparsify_seconds) << ','
       << (orig ? r.generate_collision_checks : r.collision_checks) << ',' << o.vertices << ',' << o.edges << ','
-      << o.mean_length << '\n';
+      << o.mean_length << ',';
+    if (r.simplified)
+      s << r.simplified->path_degradation << ',' << r.simplified->p95_query_ratio << ',' << r.simplified->worst_query_ratio;
+    else
+      s << ",,";
+    s << '\n';
   }
   return s.str();
 }
@@ -140,6 +146,7 @@ namespace {
 // One point of a method's sweep, averaged over runs.
 struct SweepPoint {
   Mean compression, degradation, p95, worst, worst_long, connectivity;
+  Mean simplified_degradation, simplified_p95, simplified_worst;  // of the runs with --simplify
 };
 using Sweeps = std::map<std::string, std::map<std::string, std::map<double, SweepPoint>>>;  // scenario, series, sweep
 
@@ -151,20 +158,26 @@ Sweeps sweepsOf(const BatchRows& rows, const std::string& setting) {
     p.compression.add(r.comparison.compression), p.degradation.add(r.comparison.path_degradation);
     p.p95.add(r.comparison.p95_query_ratio), p.worst.add(r.comparison.worst_query_ratio);
     p.worst_long.add(r.comparison.worst_long_query_ratio), p.connectivity.add(r.evaluation.connectivity);
+    if (const auto& c = r.simplified) {
+      p.simplified_degradation.add(c->path_degradation), p.simplified_p95.add(c->p95_query_ratio);
+      p.simplified_worst.add(c->worst_query_ratio);
+    }
   }
   return by;
 }
 
-// The most compressed point whose figures pass `keep`, as "C (path %, p95 P, worst W, long L)".
+// The most compressed point whose figures pass `keep`, as "C (path %, p95 P,
+// worst W, long L)", with ", simplified worst S" when `simplified`.
 template <typename Keep>
-std::string best(const std::map<double, SweepPoint>& sweep, Keep keep) {
+std::string best(const std::map<double, SweepPoint>& sweep, Keep keep, bool simplified = false) {
   const SweepPoint* found = nullptr;
   for (const auto& [_, p] : sweep)
     if (keep(p) && (!found || p.compression.get() > found->compression.get())) found = &p;
   if (!found) return "-";
   return fmt("%.1f", found->compression.get()) + " (" + fmt("%.1f%%", 100 * found->degradation.get()) + ", p95 " +
          fmt("%.2f", found->p95.get()) + ", worst " + fmt("%.2f", found->worst.get()) + ", long " +
-         fmt("%.2f", found->worst_long.get()) + ")";
+         fmt("%.2f", found->worst_long.get()) +
+         (simplified ? ", simplified worst " + fmt("%.2f", found->simplified_worst.get()) : "") + ")";
 }
 
 }  // namespace
@@ -177,9 +190,11 @@ std::string methodsTable(const BatchRows& rows, const std::string& setting) {
        "Each cell: the largest compression factor (averaged over runs) of a point of the method's sweep whose "
        "average path length is within the bound, with that path length and the per-query ratios: 95th "
        "percentile, worst, and worst among queries at least the median original length (long). The goal "
-       "column also asks for a worst query ratio <= 1.5 and connectivity >= 99 %.\n\n"
-       "| scenario | method | <= 101 % | <= 102 % | <= 105 % | goal: <= 102 %, worst <= 1.5, connectivity >= 99 % |\n"
-       "|---|---|---|---|---|---|\n";
+       "column also asks for a worst query ratio <= 1.5 and connectivity >= 99 %; its simplified variant asks "
+       "the worst ratio of the simplified paths instead (batch --simplify).\n\n"
+       "| scenario | method | <= 101 % | <= 102 % | <= 105 % | goal: <= 102 %, worst <= 1.5, connectivity >= 99 % "
+       "| goal, simplified worst <= 1.5 |\n"
+       "|---|---|---|---|---|---|---|\n";
   for (const auto& [sc, series] : by)
     for (const auto& [name, sweep] : series) {
       s << "| " << sc << " | " << name << " |";
@@ -187,9 +202,35 @@ std::string methodsTable(const BatchRows& rows, const std::string& setting) {
         s << ' ' << best(sweep, [&](const SweepPoint& p) { return p.degradation.get() <= bound + 1e-12; }) << " |";
       s << ' ' << best(sweep, [](const SweepPoint& p) {
         return p.degradation.get() <= 1.02 + 1e-12 && p.worst.get() <= 1.5 && p.connectivity.get() >= 0.99;
-      }) << " |\n";
+      }) << " | " << best(sweep, [](const SweepPoint& p) {
+        return p.simplified_worst.n && p.degradation.get() <= 1.02 + 1e-12 && p.simplified_worst.get() <= 1.5 &&
+               p.connectivity.get() >= 0.99;
+      }, true) << " |\n";
     }
   return s.str();
+}
+
+std::string simplifiedTable(const BatchRows& rows, const std::string& setting) {
+  const Sweeps by = sweepsOf(rows, setting);
+  std::ostringstream s;
+  for (const auto& [sc, series] : by)
+    for (const auto& [name, sweep] : series)
+      for (const auto& [along, p] : sweep) {
+        if (!p.simplified_degradation.n) continue;
+        s << "| " << sc << " | " << name << " | " << along << " | " << fmt("%.2f", p.compression.get()) << " | "
+          << fmt("%.1f%%", 100 * p.degradation.get()) << " | " << fmt("%.2f", p.worst.get()) << " | "
+          << fmt("%.1f%%", 100 * p.simplified_degradation.get()) << " | " << fmt("%.2f", p.simplified_p95.get())
+          << " | " << fmt("%.2f", p.simplified_worst.get()) << " | " << p.simplified_degradation.n << " |\n";
+      }
+  if (s.str().empty()) return {};
+  return "\n### Simplified paths (" + setting +
+         " setting): the paths as a user runs them\n\n"
+         "Each query's path in the original and in the sparse roadmap simplified by OMPL's PathSimplifier "
+         "(simplifyMax, the same seed in both; batch --simplify), averaged over the runs that have it, beside the "
+         "raw figures (the paper's).\n\n"
+         "| scenario | method | point | compression | path | worst | simplified path | simplified p95 | simplified "
+         "worst | runs |\n|---|---|---|---|---|---|---|---|---|---|\n" +
+         s.str();
 }
 
 // Table II: connectivity of the original and of RSEC (deg_sum, one drift bound) per setting.

@@ -16,6 +16,9 @@ std::string spannerTable(const BatchRows& rows, const std::string& setting);
 // reaches at <= 101, 102 and 105 % average path length, and at the goal of
 // <= 102 %, worst query <= 1.5 and connectivity >= 99 %.
 std::string methodsTable(const BatchRows& rows, const std::string& setting);
+// Every sweep point with simplified comparisons (batch --simplify): raw and
+// simplified path length, simplified 95th percentile and worst; empty without.
+std::string simplifiedTable(const BatchRows& rows, const std::string& setting);
 // `drift`: the RSEC (deg_sum) drift bound whose connectivity is shown.
 std::string tableTwo(const BatchRows& rows, double drift);
 

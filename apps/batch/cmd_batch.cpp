@@ -139,6 +139,11 @@ void addBatchCommand(CLI::App& app, Run& run) {
          "og::PRM with that k). The setting's name then ends in -ompl, in the output and the tables")
       ->check(CLI::IsMember({"knn", "ompl"}))
       ->default_str("knn");
+  cmd->add_flag("--simplify", b.simplify,
+                "Also compare the paths as a user runs them (as evaluate --simplify): each query's path in the "
+                "original and in every sparse roadmap simplified by OMPL's PathSimplifier with the same seed; job "
+                "files gain simplified_comparison, results.csv its columns and tables.md a table. The raw ratio "
+                "(the paper's) stays in every table");
   cmd->add_flag("--profiles", b.profiles,
                 "Each contracting job also writes where its attempts went (as sparsify --profile) to "
                 "OUT/SETTING/profiles/JOB.json");

@@ -73,6 +73,7 @@ json toJson(const JobRecord& r) {
   j["sparsify_seconds"] = r.sparsify_seconds;
   j["evaluation"] = toJson(r.evaluation);
   j["comparison"] = toJson(r.comparison);
+  if (r.simplified) j["simplified_comparison"] = toJson(*r.simplified);
   return j;
 }
 
@@ -102,11 +103,13 @@ JobRecord jobRecordFromJson(const json& j, const std::string& file) {
   r.sparsify_seconds = f.number("sparsify_seconds");
   static const std::set<std::string> kNotCounters{"id",         "original", "seconds",          "kind",
                                                   "parameters", "collision_checks", "distance_queries",
-                                                  "sparsify_seconds", "evaluation", "comparison"};
+                                                  "sparsify_seconds", "evaluation", "comparison",
+                                                  "simplified_comparison"};
   for (const auto& [key, value] : j.items())
     if (!kNotCounters.contains(key)) r.counters[key] = value;
   r.evaluation = evaluationFromJson(f.at("evaluation"));
   r.comparison = comparisonFromJson(f.at("comparison"));
+  if (f.has("simplified_comparison")) r.simplified = comparisonFromJson(f.at("simplified_comparison"));
   return r;
 }
 

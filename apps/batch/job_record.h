@@ -43,6 +43,7 @@ struct JobRecord {
   double sparsify_seconds = 0;
   RoadmapEvaluation evaluation;  // without per-query lengths
   Comparison comparison;
+  std::optional<Comparison> simplified;  // batch --simplify: the paths simplified by OMPL's PathSimplifier
 
   bool original_job() const { return method == nullptr; }
   // The paper's RSEC, the one Table I and its figures show: rsec, the

@@ -44,12 +44,9 @@ int evaluate(const Options& o) {
   const TbbExecutor executor;
   const auto queries = drawQueries(scenario, o.queries, o.seed);
   const auto samples = drawConnectivitySamples(scenario, o.connectivity, o.seed);
-  // Query i's paths in every roadmap are simplified with the same seed.
-  const PathRefiner simplify = [&](const std::vector<State>& path, std::size_t i) {
-    return simplifyPath(scenario, path, o.seed + i);
-  };
+  const PathRefiner refine = o.simplify ? simplifyingRefiner(scenario, o.seed) : PathRefiner();
   const auto evaluateOne = [&](const Roadmap& g) {
-    return evaluateRoadmap(scenario, g, queries, samples, executor, o.certificates, o.simplify ? simplify : PathRefiner());
+    return evaluateRoadmap(scenario, g, queries, samples, executor, o.certificates, refine);
   };
   const RoadmapEvaluation base = evaluateOne(original.roadmap);
   nlohmann::json report{{"scenario", scenario.name}, {"queries", o.queries}, {"connectivity_samples", o.connectivity},

@@ -150,11 +150,9 @@ py::object evaluate(const PyRoadmap& original, const PyRoadmap& sparse, std::siz
     const TbbExecutor executor;
     const auto qs = drawQueries(scenario, queries, seed);
     const auto samples = drawConnectivitySamples(scenario, connectivity, seed);
-    const PathRefiner refine = [&](const std::vector<State>& path, std::size_t i) {
-      return simplifyPath(scenario, path, seed + i);
-    };
+    const PathRefiner refine = simplify ? simplifyingRefiner(scenario, seed) : PathRefiner();
     const auto one = [&](const Roadmap& g) {
-      return evaluateRoadmap(scenario, g, qs, samples, executor, CertificateMode::Auto, simplify ? refine : PathRefiner());
+      return evaluateRoadmap(scenario, g, qs, samples, executor, CertificateMode::Auto, refine);
     };
     const RoadmapEvaluation base = one(original.g()), e = one(sparse.g());
     report = {{"evaluation", app::toJson(e)}, {"original", app::toJson(base)}, {"comparison", app::toJson(compare(base, e))}};

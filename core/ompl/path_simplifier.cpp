@@ -32,4 +32,8 @@ std::vector<State> simplifyPath(const Scenario& scenario, const std::vector<Stat
   return out;
 }
 
+PathRefiner simplifyingRefiner(const Scenario& scenario, std::uint64_t seed) {
+  return [&scenario, seed](const std::vector<State>& path, std::size_t i) { return simplifyPath(scenario, path, seed + i); };
+}
+
 }  // namespace rsec

@@ -74,6 +74,32 @@ TEST(BatchTables, MethodsTablePicksTheBestPointWithinEachBound) {
   EXPECT_EQ(methodsTable({{{}, denseOriginal()}}, "dense"), "");
 }
 
+// batch --simplify: the simplified figures beside the raw ones, in the CSV,
+// their own table and the methods table's simplified goal; absent without.
+TEST(BatchTables, SimplifiedComparisonsAppearWhereTheyWereMeasured) {
+  JobRecord r = sparse("rsec", {{"drift", "0.16"}});
+  r.comparison.compression = 60, r.comparison.path_degradation = 1.015, r.comparison.worst_query_ratio = 2.1;
+  Comparison simplified;
+  simplified.path_degradation = 1.008, simplified.p95_query_ratio = 1.12, simplified.worst_query_ratio = 1.31;
+  r.simplified = simplified;
+  JobRecord raw = sparse("rsec", {{"drift", "0.04"}});
+  raw.comparison.compression = 5, raw.comparison.path_degradation = 1.005, raw.comparison.worst_query_ratio = 1.2;
+  const BatchRows rows{{{}, denseOriginal()}, {{}, r}, {{}, raw}};
+  EXPECT_NE(simplifiedTable(rows, "dense").find("| cubicles | RSEC deg_sum | 0.16 | 60.00 | 101.5% | 2.10 | 100.8% | "
+                                                "1.12 | 1.31 | 1 |"),
+            std::string::npos)
+      << simplifiedTable(rows, "dense");
+  EXPECT_EQ(simplifiedTable(rows, "dense").find("| 0.04 |"), std::string::npos);
+  EXPECT_EQ(simplifiedTable({{{}, denseOriginal()}, {{}, raw}}, "dense"), "");
+  const std::string methods = methodsTable(rows, "dense");
+  EXPECT_NE(methods.find("worst 1.20, long 0.00) | 60.0 (101.5%, p95 0.00, worst 2.10, long 0.00, simplified worst 1.31) |\n"),
+            std::string::npos)
+      << methods;
+  const std::string table = csv(rows);
+  EXPECT_NE(table.find(",1.008,1.12,1.31\n"), std::string::npos) << table;
+  EXPECT_NE(table.find(",,\n"), std::string::npos) << table;
+}
+
 TEST(BatchTables, TableTwoPutsNormalFirstAndMarksMissingSettings) {
   JobRecord normal = denseOriginal();
   normal.original.setting = "normal", normal.original.scenario = "easy";

@@ -121,12 +121,13 @@ TEST(Batch, MethodsRunSideBySide) {
 
 // --generator ompl: OMPL's PRMstar builds the originals, and the file, the
 // job records and the tables say so; --profiles keeps each contraction job's attempts.
+// Also --profiles and --simplify, which cost little on this roadmap.
 TEST(Batch, OmplBuiltOriginalsAreNamedEverywhere) {
   rsec::test::TempDir dir;
   const std::string out = dir.file("o");
   std::string log;
   ASSERT_EQ(run("batch --quick --vertices 300 --scenarios easy --runs 1 --queries 15 --connectivity 40 --drifts 0.08 "
-                "--spanner-k 2 --generator ompl --profiles --out " + out, &log), 0) << log;
+                "--spanner-k 2 --generator ompl --profiles --simplify --out " + out, &log), 0) << log;
   EXPECT_NE(log.find("3 jobs run"), std::string::npos) << log;
   const auto records = rows(out + "/quick-n300-ompl/results.jsonl");
   ASSERT_FALSE(records.empty());
@@ -141,6 +142,12 @@ TEST(Batch, OmplBuiltOriginalsAreNamedEverywhere) {
   const auto profile = nlohmann::json::parse(rsec::test::readText(out + "/quick-n300-ompl/profiles/easy-run0-rsec-deg_sum-d0.08.json"));
   EXPECT_GT(profile.at("by_try").at(0).at("attempts").get<double>(), 0) << profile.dump().substr(0, 300);
   EXPECT_FALSE(std::filesystem::exists(out + "/quick-n300-ompl/profiles/easy-run0-spanner-k2.json"));
+  // --simplify: the job compares the simplified paths too, and the tables show them.
+  const auto job = nlohmann::json::parse(rsec::test::readText(out + "/quick-n300-ompl/jobs/easy-run0-spanner-k2.json"));
+  const auto& simplified = job.at("simplified_comparison");
+  EXPECT_GT(simplified.at("common_answered").get<double>(), 0) << simplified;
+  EXPECT_NE(rsec::test::readText(out + "/tables.md").find("### Simplified paths (quick-n300-ompl setting)"),
+            std::string::npos);
 }
 
 TEST(Batch, QuickKeepsWhatTheUserGave) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "rsec/core/evaluation.h"
 #include "rsec/core/scenario.h"
 
 namespace rsec {
@@ -14,5 +15,9 @@ namespace rsec {
 // `path`: states from start to goal, each motion valid. The result keeps
 // the start and the goal.
 std::vector<State> simplifyPath(const Scenario& scenario, const std::vector<State>& path, std::uint64_t seed);
+
+// The refiner of rsec evaluate --simplify: query i's path simplified with
+// seed + i, so its paths in every roadmap are simplified alike.
+PathRefiner simplifyingRefiner(const Scenario& scenario, std::uint64_t seed);
 
 }  // namespace rsec
