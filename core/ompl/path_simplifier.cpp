@@ -8,7 +8,13 @@
 namespace rsec {
 
 std::vector<State> simplifyPath(const Scenario& scenario, const std::vector<State>& path, std::uint64_t seed) {
+  if (path.size() <= 2) return path;
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // not its notes on repaired smoothing
+  // Held throughout: besides the simplifier's own generator, a smoothing that
+  // leaves the path invalid is repaired (PathGeometric::checkAndRepair) by a
+  // state sampler drawn then, and setting up a space information draws
+  // generators too: another thread doing either would take its seed.
+  const auto lock = ompl_bridge::reseedOmpl(seed ? seed : 1);
   // Its own space information: OMPL's motion validator counts without atomics.
   const auto si = ompl_bridge::omplSpaceFor(scenario);
   ompl::geometric::PathGeometric p(si);
@@ -17,12 +23,7 @@ std::vector<State> simplifyPath(const Scenario& scenario, const std::vector<Stat
     ompl_bridge::toOmpl(s, o.get());
     p.append(o.get());
   }
-  std::unique_ptr<ompl::geometric::PathSimplifier> simplifier;
-  {
-    const auto lock = ompl_bridge::reseedOmpl(seed ? seed : 1);  // its generator is drawn here
-    simplifier = std::make_unique<ompl::geometric::PathSimplifier>(si);
-  }
-  if (p.getStateCount() > 2) simplifier->simplifyMax(p);
+  ompl::geometric::PathSimplifier(si).simplifyMax(p);
   std::vector<State> out;
   for (const auto* s : p.getStates()) {
     State st = ompl_bridge::fromOmpl(s);

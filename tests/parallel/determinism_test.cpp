@@ -7,6 +7,7 @@
 #include "roadmaps.h"
 #include "threads.h"
 #include "rsec/core/evaluation.h"
+#include "rsec/core/path_simplifier.h"
 #include "rsec/core/prm_star.h"
 #include "rsec/core/roadmap_check.h"
 #include "rsec/core/rsec.h"
@@ -190,6 +191,23 @@ TEST_F(Parallel, EvaluationIsTheSameAtAnyThreadCount) {
     EXPECT_EQ(parallel.common_answered, serial.common_answered);
   }
   EXPECT_GT(serial.common_answered, 10u);
+}
+
+// OMPL's simplifier repairs a smoothing that left the path invalid with a
+// sampler drawn from OMPL's process-wide seed: in parallel, every simplified
+// length must still be the serial one.
+TEST_F(Parallel, SimplifiedEvaluationIsTheSameAtAnyThreadCount) {
+  const Roadmap g = prm(kSerial, 400);
+  const auto queries = drawQueries(scenario(), 40, 5);
+  const PathRefiner refine = simplifyingRefiner(scenario(), 5);
+  const auto serial = evaluateRoadmap(scenario(), g, queries, {}, kSerial, CertificateMode::Auto, refine);
+  for (int threads : {2, 4})
+    for (int repeat = 0; repeat < 2; ++repeat) {
+      const auto parallel = withThreads(
+          threads, [&] { return evaluateRoadmap(scenario(), g, queries, {}, kTbb, CertificateMode::Auto, refine); });
+      EXPECT_EQ(parallel.refined_lengths, serial.refined_lengths) << threads << " threads";
+    }
+  EXPECT_GT(std::ranges::count_if(serial.refined_lengths, [](const auto& l) { return l.has_value(); }), 20);
 }
 
 TEST_F(Parallel, RoadmapCheckFindsNothingOnAParallelRoadmap) {
