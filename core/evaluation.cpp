@@ -45,33 +45,77 @@ RoadmapQuerier::RoadmapQuerier(const Scenario& scenario, const Roadmap& g, const
   executor.forEach(states_.size(), [&](std::size_t i) { clearance_[i] = planner_.clearance(states_[i]); });
 }
 
+struct RoadmapQuerier::End {
+  State q;
+  double clearance = 0;
+  std::vector<NeighborCandidate> nearest;  // by distance
+  std::vector<char> valid;                 // per candidate: its motion checked and valid
+  std::vector<Connection> joins;           // the candidates not refused, as the search reads them
+  bool all_checked = false;
+};
+
+RoadmapQuerier::End RoadmapQuerier::candidates(const State& q) const {
+  End e{q, 0.0, kNearest(states_, q, k_), {}, {}, false};
+  if (!clearance_.empty() && !e.nearest.empty()) e.clearance = planner_.clearance(q);
+  e.valid.assign(e.nearest.size(), 0);
+  for (const auto& c : e.nearest) e.joins.push_back({ids_[c.index], c.distance});
+  return e;
+}
+
+bool RoadmapQuerier::motionValid(const End& e, std::size_t i) const {
+  const std::size_t v = e.nearest[i].index;
+  return planner_.motionValid(e.q, e.clearance, states_[v], clearance_.empty() ? 0.0 : clearance_[v]);
+}
+
+bool RoadmapQuerier::confirm(End& e, VertexId v) const {
+  if (e.all_checked) return true;
+  const auto i = static_cast<std::size_t>(
+      std::ranges::find_if(e.nearest, [&](const NeighborCandidate& c) { return ids_[c.index] == v; }) -
+      e.nearest.begin());
+  if (e.valid[i] || (e.valid[i] = motionValid(e, i))) return true;
+  e.joins.clear();
+  for (std::size_t j = 0; j < e.nearest.size(); ++j)
+    if (j != i && (e.valid[j] || motionValid(e, j))) e.joins.push_back({ids_[e.nearest[j].index], e.nearest[j].distance});
+  e.all_checked = true;
+  return false;
+}
+
 std::vector<RoadmapQuerier::Connection> RoadmapQuerier::connect(const State& q) const {
+  const End e = candidates(q);
   std::vector<Connection> out;
-  const auto nearest = kNearest(states_, q, k_);
-  const double cq = clearance_.empty() || nearest.empty() ? 0.0 : planner_.clearance(q);
-  for (const auto& c : nearest) {
-    const double cv = clearance_.empty() ? 0.0 : clearance_[c.index];
-    if (planner_.motionValid(q, cq, states_[c.index], cv)) out.push_back({ids_[c.index], c.distance});
-  }
+  for (std::size_t i = 0; i < e.nearest.size(); ++i)
+    if (motionValid(e, i)) out.push_back(e.joins[i]);
   return out;
 }
 
+bool RoadmapQuerier::connects(const State& q) const {
+  const End e = candidates(q);
+  for (std::size_t i = 0; i < e.nearest.size(); ++i)
+    if (motionValid(e, i)) return true;
+  return false;
+}
+
+std::optional<FoundPath> RoadmapQuerier::route(const Query& q) const {
+  End from = candidates(q.start), to = candidates(q.goal);
+  PathSearch search(g_);
+  while (auto found = search.path(from.joins, to.joins, q.goal)) {
+    // Both ends are confirmed (no short-circuit): a refusal at one end need not wait for the other's.
+    const bool start_valid = confirm(from, found->vertices.front());
+    if (confirm(to, found->vertices.back()) && start_valid) return found;
+  }
+  return std::nullopt;
+}
+
 std::optional<double> RoadmapQuerier::shortestPath(const Query& q) const {
-  const auto from = connect(q.start);
-  if (from.empty()) return std::nullopt;
-  const auto to = connect(q.goal);
-  if (to.empty()) return std::nullopt;
-  return PathSearch(g_).length(from, to, q.goal);
+  const auto found = route(q);
+  return found ? std::optional(found->length) : std::nullopt;
 }
 
 std::optional<std::vector<State>> RoadmapQuerier::pathStates(const Query& q) const {
-  const auto from = connect(q.start);
-  const auto to = from.empty() ? from : connect(q.goal);
-  if (to.empty()) return std::nullopt;
-  const auto vertices = PathSearch(g_).path(from, to, q.goal);
-  if (!vertices) return std::nullopt;
+  const auto found = route(q);
+  if (!found) return std::nullopt;
   std::vector<State> out{q.start};
-  for (VertexId v : *vertices) out.push_back(g_.state(v));
+  for (VertexId v : found->vertices) out.push_back(g_.state(v));
   out.push_back(q.goal);
   return out;
 }
@@ -96,7 +140,7 @@ RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std
     });
   }
   std::vector<char> connects(samples.size(), 0);
-  executor.forEach(samples.size(), [&](std::size_t i) { connects[i] = !querier.connect(samples[i]).empty(); });
+  executor.forEach(samples.size(), [&](std::size_t i) { connects[i] = querier.connects(samples[i]); });
 
   std::size_t answered = 0;
   for (const auto& l : out.lengths) answered += l.has_value();

@@ -42,13 +42,13 @@ std::optional<double> PathSearch::length(std::span<const PathEnd> from, std::spa
   return best;
 }
 
-std::optional<std::vector<VertexId>> PathSearch::path(std::span<const PathEnd> from, std::span<const PathEnd> to,
-                                                      const State& goal) {
-  std::optional<std::vector<VertexId>> out;
-  if (search(from, to, goal, kInf)) {
-    out.emplace();
-    for (VertexId x = best_target_; x != kNoVertex; x = parent_[x]) out->push_back(x);
-    std::reverse(out->begin(), out->end());
+std::optional<FoundPath> PathSearch::path(std::span<const PathEnd> from, std::span<const PathEnd> to,
+                                          const State& goal) {
+  std::optional<FoundPath> out;
+  if (const auto length = search(from, to, goal, kInf)) {
+    out.emplace().length = *length;
+    for (VertexId x = best_target_; x != kNoVertex; x = parent_[x]) out->vertices.push_back(x);
+    std::reverse(out->vertices.begin(), out->vertices.end());
   }
   reset();
   return out;

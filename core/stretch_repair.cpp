@@ -114,7 +114,7 @@ class Repair {
     const auto path = search.path(connections_[p.a], connections_[p.b], g_.state(ids_[p.b]));
     if (!path) return false;
     VertexId previous = ids_[p.a];
-    for (VertexId x : *path) {
+    for (VertexId x : path->vertices) {
       const VertexId copy = restoredVertex(x);
       if (g_.addEdge(previous, copy)) ++stats_.restored_edges;
       previous = copy;

@@ -71,6 +71,33 @@ TEST_F(Evaluation, PathsIncludeTheConnectionSegmentsAndNeverBeatTheStraightLine)
   }
 }
 
+// The lazily checked joining motions answer as checking every one first
+// (connect() at both ends, then the search), on the full roadmap and on a
+// sparse one whose far-apart vertices refuse many motions.
+TEST_F(Evaluation, LazyJoiningAnswersAsCheckingEveryMotion) {
+  Roadmap sparse;
+  for (VertexId v : g.vertexIds())
+    if (v % 8 == 0) sparse.addVertex(g.state(v));
+  const std::vector<VertexId> kept = sparse.vertexIds();
+  for (std::size_t i = 1; i < kept.size(); ++i)
+    if (s.world->isValid(sparse.state(kept[i]))) sparse.addEdge(kept[i - 1], kept[i]);  // a chain: long edges
+  const auto more = drawQueries(s, 150, 7);
+  int refused = 0;
+  for (const Roadmap* r : {&g, &sparse}) {
+    const RoadmapQuerier querier(s, *r, kSerial);
+    for (const Query& q : more) {
+      const auto from = querier.connect(q.start), to = querier.connect(q.goal);
+      const auto eager = from.empty() || to.empty() ? std::nullopt : PathSearch(*r).length(from, to, q.goal);
+      EXPECT_EQ(querier.shortestPath(q), eager);
+      const auto path = querier.pathStates(q);
+      ASSERT_EQ(path.has_value(), eager.has_value());
+      if (path) EXPECT_NEAR(pathLength(*path), *eager, 1e-9 * *eager);
+      refused += from.size() < prmStarK(r->vertexCount()) || to.size() < prmStarK(r->vertexCount());
+    }
+  }
+  EXPECT_GT(refused, 50);  // the lazy search met refused motions
+}
+
 TEST_F(Evaluation, RemovingAnEdgeOnTheOnlyShortestPathRaisesDegradation) {
   // A straight chain along y = 0 and a detour chain along y = 3, joined at
   // both ends; the query runs along the straight one, just below it.

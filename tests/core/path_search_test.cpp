@@ -82,9 +82,11 @@ TEST(PathSearch, PathIsAChainOfEdgesAsLongAsTheLength) {
     const VertexId s = rng() % 400, t = rng() % 400;
     const std::vector<PathEnd> from{{s, 0.25}}, to{{t, 0.5}};
     const auto length = search.length(from, to, g.state(t));
-    const auto path = search.path(from, to, g.state(t));
-    ASSERT_EQ(path.has_value(), length.has_value()) << q;
-    if (!path) continue;
+    const auto found = search.path(from, to, g.state(t));
+    ASSERT_EQ(found.has_value(), length.has_value()) << q;
+    if (!found) continue;
+    EXPECT_EQ(found->length, *length) << q;
+    const auto* path = &found->vertices;
     ++answered;
     ASSERT_EQ(path->front(), s);
     ASSERT_EQ(path->back(), t);

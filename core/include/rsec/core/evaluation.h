@@ -4,7 +4,12 @@
 // vertex joined to each of its k nearest roadmap vertices whose straight
 // motion is valid (k = prmStarK(|V|) of that roadmap, the same rule for every
 // roadmap), and A* over edge weights (PathSearch) finds the shortest path;
-// its length includes both connection segments.
+// its length includes both connection segments. The joining motions are
+// checked lazily (as LazyPRM checks edges): the search first assumes them
+// all valid and checks only those its path uses; a refused one sends that end
+// to check all of its own. The answers are those of checking every motion
+// first, since only a checked path is returned and a shorter one, if any,
+// used a refused motion.
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -36,7 +41,10 @@ class RoadmapQuerier {
   RoadmapQuerier(const Scenario&, Roadmap&&, const Executor&, CertificateMode = {}) = delete;  // the roadmap must outlive it
 
   using Connection = PathEnd;
+  // Every valid joining motion of q (checked eagerly).
   std::vector<Connection> connect(const State& q) const;
+  // Whether any joining motion of q is valid: the nearest first, up to the first valid one.
+  bool connects(const State& q) const;
   // Shortest path length, or nothing when the query is not answered.
   std::optional<double> shortestPath(const Query& q) const;
   // The states of a shortest path, start and goal included, or nothing.
@@ -44,6 +52,14 @@ class RoadmapQuerier {
   CheckCounts counts() const { return planner_.counts(); }
 
  private:
+  struct End;  // a query state and its candidate vertices, checked or not
+  End candidates(const State& q) const;
+  bool motionValid(const End& e, std::size_t candidate) const;
+  // Whether the motion to v (a candidate of e) is valid; on the first
+  // refusal, checks all of e's candidates and drops the invalid ones.
+  bool confirm(End& e, VertexId v) const;
+  std::optional<FoundPath> route(const Query& q) const;
+
   const Roadmap& g_;
   LocalPlanner planner_;
   std::vector<State> states_;    // of the vertices, dense

@@ -19,6 +19,13 @@ struct PathEnd {
   double cost;
 };
 
+// A shortest path: its length (the end costs included) and its vertices,
+// from a source to a target.
+struct FoundPath {
+  double length = 0;
+  std::vector<VertexId> vertices;
+};
+
 class PathSearch {
  public:
   // Keeps working memory for the roadmap's ids; g may gain edges between
@@ -31,9 +38,8 @@ class PathSearch {
   // be at least its vertex's distance to `goal` (as a straight motion's is).
   std::optional<double> length(std::span<const PathEnd> from, std::span<const PathEnd> to, const State& goal,
                                double limit = std::numeric_limits<double>::infinity());
-  // The same search; the vertices of a shortest path, from a source to a target.
-  std::optional<std::vector<VertexId>> path(std::span<const PathEnd> from, std::span<const PathEnd> to,
-                                            const State& goal);
+  // The same search, with the path's vertices.
+  std::optional<FoundPath> path(std::span<const PathEnd> from, std::span<const PathEnd> to, const State& goal);
 
  private:
   std::optional<double> search(std::span<const PathEnd> from, std::span<const PathEnd> to, const State& goal,
