@@ -137,7 +137,7 @@ void BatchRunner::dryRun() const {
     }
     estimate += estimatedChecks(j, settings_) / rate;
   }
-  std::printf("dry run: %zu jobs, %zu to do, estimated %s with threads %d (rough: RSEC time grows with the drift)\n",
+  std::printf("dry run: %zu jobs, %zu to do, estimated %s with threads %d (rough: the cost model is fitted on the built-in scenarios)\n",
               total, todo, formatSeconds(estimate).c_str(), kExecutor.concurrency());
 }
 

@@ -1,5 +1,6 @@
 // The sparsification methods, one MethodSpec each (method.h). Their order is
 // the help's and the batch's.
+#include <algorithm>
 #include <cmath>
 
 #include "method.h"
@@ -81,11 +82,13 @@ std::vector<Axis> contractionSweep() {
           {"redraws", "redraws", {}, "Re-draws under the changed rule (default 2)", "redraws", "redraws=", false, true}};
 }
 
-// An RSEC job costs about (2 + k/40) PRM* builds (fitted on cubicles,
-// results/README.md).
+// An RSEC job costs about (2 + k/40) PRM* builds at large drift (fitted on
+// cubicles, results/README.md), and less at small drift, where fewer
+// contractions pass: its time rises about linearly to d = 0.05 and then
+// flattens (the job files of the normal and dense batches, round 3).
 template <typename S>
-double contractionCost(const S&, const CostInputs& in) {
-  return (2 + in.k / 40) * in.generate_checks;
+double contractionCost(const S& s, const CostInputs& in) {
+  return (2 + in.k / 40) * in.generate_checks * std::clamp(s.drift / 0.05, 0.1, 1.0);
 }
 
 // The loop's figures as a job file counts them.

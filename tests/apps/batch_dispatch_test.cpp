@@ -110,11 +110,29 @@ TEST(Shard, SplitsEveryJobOnceAndBalancesTheCost) {
     }
     EXPECT_EQ(seen.size(), 15u) << n;
     EXPECT_EQ(std::set(seen.begin(), seen.end()).size(), 15u) << n;  // once each
-    // Greedy largest-first: no shard exceeds another by more than one RSEC job.
+    // Greedy largest-first: no shard exceeds another by more than the costliest job.
     const auto [lo, hi] = std::minmax_element(load.begin(), load.end());
     s.shard.index = 0;
-    EXPECT_LE(*hi - *lo, rsec::app::estimatedChecks(plan[0].jobs[1], s) + 1e-9) << n;
+    double costliest = 0;
+    for (const auto& job : plan[0].jobs) costliest = std::max(costliest, rsec::app::estimatedChecks(job, s));
+    EXPECT_LE(*hi - *lo, costliest + 1e-9) << n;
   }
+}
+
+// The cost model puts large drifts first (they take longest), so the
+// costliest job of a run does not start last.
+TEST(BatchPlan, LargeDriftJobsAreEstimatedCostlier) {
+  rsec::app::BatchSettings s;
+  s.setting = "dense";
+  s.scenarios = {"easy"};
+  s.runs = 1;
+  s.sweeps = {{"drifts", {"0.01", "0.04", "0.16"}}, {"spanner-k", {"2"}}};
+  const auto plan = rsec::app::planBatch(s);
+  ASSERT_EQ(plan[0].jobs.size(), 5u);  // original, RSEC at three drifts, the spanner
+  const auto cost = [&](std::size_t j) { return rsec::app::estimatedChecks(plan[0].jobs[j], s); };
+  EXPECT_LT(cost(1), cost(2));
+  EXPECT_LT(cost(2), cost(3));
+  EXPECT_GT(cost(1), cost(4));  // even the smallest drift costs more than the spanner
 }
 
 }  // namespace
