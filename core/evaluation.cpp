@@ -13,16 +13,24 @@
 namespace rsec {
 
 namespace {
-constexpr std::uint64_t kQuerySalt = 0x9e1, kSampleSalt = 0xc0;
-}  // namespace
+constexpr std::uint64_t kQuerySalt = 0x9e1, kSampleSalt = 0xc0, kTrainingSalt = 0x7a1;
 
-std::vector<Query> drawQueries(const Scenario& s, std::size_t n, std::uint64_t seed) {
+std::vector<Query> queriesOf(const Scenario& s, std::size_t n, std::uint64_t seed, std::uint64_t salt) {
   const LocalPlanner planner(s.space, *s.world);
   std::vector<Query> out(n);
   for (std::size_t i = 0; i < n; ++i)
-    out[i] = {sampleValidState(s, planner, seed, kQuerySalt, 2 * i),
-              sampleValidState(s, planner, seed, kQuerySalt, 2 * i + 1)};
+    out[i] = {sampleValidState(s, planner, seed, salt, 2 * i), sampleValidState(s, planner, seed, salt, 2 * i + 1)};
   return out;
+}
+
+}  // namespace
+
+std::vector<Query> drawQueries(const Scenario& s, std::size_t n, std::uint64_t seed) {
+  return queriesOf(s, n, seed, kQuerySalt);
+}
+
+std::vector<Query> drawTrainingQueries(const Scenario& s, std::size_t n, std::uint64_t seed) {
+  return queriesOf(s, n, seed, kTrainingSalt);
 }
 
 std::vector<State> drawConnectivitySamples(const Scenario& s, std::size_t n, std::uint64_t seed) {

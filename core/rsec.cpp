@@ -249,7 +249,10 @@ Roadmap Rsec::run(Roadmap g, const ProgressFn& progress, const AttemptObserver& 
   stats_.wasted_motion_checks = loop.window().wastedMotionChecks();
   if (settings_.repair_stretch) {
     if (progress) progress(Progress{"repairing stretch", 0, 0, "every pair of remaining vertices"});
-    g = repairStretch(scenario_, original, std::move(g), executor_, {*settings_.repair_stretch}, &stats_.repair);
+    const StretchRepairSettings repair{.stretch = *settings_.repair_stretch,
+                                       .training_queries = settings_.repair_queries,
+                                       .seed = settings_.seed};
+    g = repairStretch(scenario_, original, std::move(g), executor_, repair, &stats_.repair);
     stats_.collision_checks += stats_.repair.collision_checks;
   }
   stats_.seconds = clock.seconds();

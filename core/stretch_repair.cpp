@@ -28,7 +28,8 @@ class Repair {
  public:
   Repair(const Scenario& scenario, const Roadmap& original, Roadmap& sparse, const Executor& ex,
          const StretchRepairSettings& st, StretchRepairStats& stats)
-      : o_(original), g_(sparse), querier_(scenario, original, ex), planner_(scenario.space, *scenario.world),
+      : scenario_(scenario), o_(original), g_(sparse), querier_(scenario, original, ex),
+        planner_(scenario.space, *scenario.world),
         ex_(ex), st_(st), stats_(stats) {
     ids_ = g_.vertexIds();
     for (VertexId v : ids_)
@@ -52,7 +53,25 @@ class Repair {
     return repaired;
   }
 
-  std::uint64_t collisionChecks() const { return planner_.counts().collision + querier_.counts().collision; }
+  // Every training query within the bound, or what passes could mend.
+  void repairQueries(const std::vector<Query>& queries) {
+    std::vector<std::optional<double>> reference(queries.size());
+    ex_.forEach(queries.size(), [&](std::size_t i) { reference[i] = querier_.shortestPath(queries[i]); });
+    for (unsigned pass = 0; pass < st_.max_passes; ++pass) {
+      const auto beyond = queriesBeyond(queries, reference);
+      if (pass == 0) stats_.query_violations = beyond.size();
+      std::size_t repaired = 0;
+      for (std::size_t i : beyond)
+        if (!queryHolds(queries[i], *reference[i]) && restoreQueryPath(queries[i])) ++repaired;
+      stats_.queries_repaired += repaired;
+      if (repaired == 0) break;
+    }
+    stats_.queries_unrepaired = queriesBeyond(queries, reference).size();
+  }
+
+  std::uint64_t collisionChecks() const {
+    return planner_.counts().collision + querier_.counts().collision + sparse_query_checks_;
+  }
 
  private:
   // Through the original roadmap, each vertex joined to it as a query is
@@ -123,6 +142,52 @@ class Repair {
     return true;
   }
 
+  // Training queries (answered by the original) beyond the bound on the
+  // sparse roadmap as it is now, or unanswered; shortest reference first.
+  std::vector<std::size_t> queriesBeyond(const std::vector<Query>& queries,
+                                         const std::vector<std::optional<double>>& reference) {
+    const RoadmapQuerier sparse(scenario_, g_, ex_, CertificateMode::Off);
+    std::vector<char> beyond(queries.size(), 0);
+    ex_.forEach(queries.size(), [&](std::size_t i) {
+      if (!reference[i]) return;
+      const auto length = sparse.shortestPath(queries[i]);
+      beyond[i] = !length || *length > st_.stretch * *reference[i] * (1 + 1e-12);
+    });
+    sparse_query_checks_ += sparse.counts().collision;
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < queries.size(); ++i)
+      if (beyond[i]) out.push_back(i);
+    std::ranges::stable_sort(out, {}, [&](std::size_t i) { return *reference[i]; });
+    return out;
+  }
+
+  bool queryHolds(const Query& q, double reference) {
+    const RoadmapQuerier sparse(scenario_, g_, SerialExecutor(), CertificateMode::Off);
+    const auto length = sparse.shortestPath(q);
+    sparse_query_checks_ += sparse.counts().collision;
+    return length && *length <= st_.stretch * reference * (1 + 1e-12);
+  }
+
+  // The query's original path back: its vertices and edges, the first and
+  // the last anchored to the vertices that held them when the motion is
+  // valid, so that the path joins the rest of the roadmap.
+  bool restoreQueryPath(const Query& q) {
+    const auto path = PathSearch(o_).path(querier_.connect(q.start), querier_.connect(q.goal), q.goal);
+    if (!path) return false;
+    const auto& xs = path->vertices;
+    VertexId previous = kNoVertex;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      const VertexId holder = owner_.at(xs[i]);
+      const VertexId copy = restoredVertex(xs[i]);
+      if (previous != kNoVertex && g_.addEdge(previous, copy)) ++stats_.restored_edges;
+      const bool end = i == 0 || i + 1 == xs.size();
+      if (end && copy != holder && planner_.motionValid(g_.state(copy), g_.state(holder)) && g_.addEdge(copy, holder))
+        ++stats_.restored_edges;
+      previous = copy;
+    }
+    return true;
+  }
+
   // The original vertex back as a vertex of its own, taken out of the
   // ancestors of the vertex that holds it (the drift bound still holds).
   VertexId restoredVertex(VertexId original) {
@@ -132,6 +197,7 @@ class Repair {
     return copy;
   }
 
+  const Scenario& scenario_;
   const Roadmap& o_;
   Roadmap& g_;
   const RoadmapQuerier querier_;  // joins a state to the original roadmap
@@ -143,6 +209,7 @@ class Repair {
   std::vector<std::vector<PathEnd>> connections_;  // each one's joins to the original roadmap
   std::vector<std::vector<double>> reference_;
   std::map<VertexId, VertexId> owner_;  // original vertex -> the sparse vertex that holds it
+  std::uint64_t sparse_query_checks_ = 0;  // of the training queries on the sparse roadmap
 };
 
 }  // namespace
@@ -156,6 +223,7 @@ Roadmap repairStretch(const Scenario& scenario, const Roadmap& original, Roadmap
     Repair repair(scenario, original, sparse, executor, settings, st);
     while (repair.pass() > 0 && st.passes < settings.max_passes) {
     }
+    if (settings.training_queries) repair.repairQueries(drawTrainingQueries(scenario, settings.training_queries, settings.seed));
     st.collision_checks = repair.collisionChecks();
   }
   st.seconds = clock.seconds();

@@ -43,6 +43,12 @@ std::vector<ParamOf<S>> contractionParams() {
                         "joined within this times their distance through the original roadmap, by their direct "
                         "motion when valid, else by original vertices brought back along that path (>= 1; default: "
                         "none)"));
+  p.push_back(param<S, &RsecSettings::repair_queries>(
+      "repair_queries", "With repair_stretch: this many training queries (random pairs from the seed, a stream "
+                        "independent of the evaluation's queries) are held to the same bound afterwards, each beyond "
+                        "it getting its original path's vertices back (short queries, which vertex pairs do not "
+                        "bound; default: 0)")
+                  .recordedWhen([](const S& s) { return s.repair_queries > 0; }));
   p.push_back(param<S, &RsecSettings::target_compression>("target_compression",
                                                            "Stop once this compression factor is reached"));
   p.push_back(param<S, &RsecSettings::max_seconds>("max_seconds", "Stop after this many seconds"));
@@ -77,6 +83,9 @@ std::vector<Axis> contractionSweep() {
           {"repair_stretch", "repair-stretch", {}, "Global stretch repairs of the contracting methods (default: "
                                                    "none); job ids then end in -rT",
            "r", "repair ", false, false},
+          {"repair_queries", "repair-queries", {}, "Training queries of the stretch repair (default: none); job ids "
+                                                   "then end in -qN",
+           "q", "queries ", false, false},
           {"reinsert", "reinsert", {"paper"}, "Re-insertion rules of the contracting methods (paper, changed, off)",
            "", "", false, true},
           {"redraws", "redraws", {}, "Re-draws under the changed rule (default 2)", "redraws", "redraws=", false, true}};
@@ -110,6 +119,9 @@ Sparsified contracted(Roadmap g, const RsecStats& st) {
                               {"restored_edges", st.repair.restored_edges},
                               {"unrepaired", st.repair.unrepaired},
                               {"passes", st.repair.passes},
+                              {"query_violations", st.repair.query_violations},
+                              {"queries_repaired", st.repair.queries_repaired},
+                              {"queries_unrepaired", st.repair.queries_unrepaired},
                               {"seconds", st.repair.seconds}};
   out.collision_checks = st.collision_checks, out.distance_queries = st.distance_queries;
   return out;

@@ -91,7 +91,9 @@ TEST_F(Evaluation, LazyJoiningAnswersAsCheckingEveryMotion) {
       EXPECT_EQ(querier.shortestPath(q), eager);
       const auto path = querier.pathStates(q);
       ASSERT_EQ(path.has_value(), eager.has_value());
-      if (path) EXPECT_NEAR(pathLength(*path), *eager, 1e-9 * *eager);
+      if (path) {
+        EXPECT_NEAR(pathLength(*path), *eager, 1e-9 * *eager);
+      }
       refused += from.size() < prmStarK(r->vertexCount()) || to.size() < prmStarK(r->vertexCount());
     }
   }

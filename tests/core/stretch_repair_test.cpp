@@ -62,11 +62,47 @@ TEST(StretchRepair, EveryPairOfTheContractedVerticesMeetsTheBound) {
     }
 }
 
+// Training queries: each one the original answers is within the bound on
+// the repaired roadmap (checked by a querier of its own), unless counted
+// unrepaired; the evaluation's queries, drawn from the same seed, are others.
+TEST(StretchRepair, TrainingQueriesAreHeldToTheBound) {
+  const Scenario s = world();
+  PrmSettings prm;
+  prm.vertices = 600;
+  const Roadmap original = PrmStar(s, prm, kSerial).build();
+  RsecSettings st;
+  st.drift = 0.2;
+  const Roadmap contracted = Rsec(s, st, kSerial).run(original);
+  StretchRepairSettings repair{.stretch = 1.2, .training_queries = 80, .seed = 3};
+  StretchRepairStats stats;
+  const Roadmap repaired = repairStretch(s, original, contracted, kSerial, repair, &stats);
+  ASSERT_GT(stats.query_violations, 0u) << "the test needs queries to repair";
+  EXPECT_GT(stats.queries_repaired, 0u);
+  RoadmapCheckOptions check;
+  check.drift_bound = st.drift * s.workspaceDiagonal();
+  EXPECT_EQ(checkRoadmap(s, repaired, kSerial, check), std::vector<std::string>{});
+  const RoadmapQuerier before(s, original, kSerial), after(s, repaired, kSerial);
+  std::size_t beyond = 0;
+  for (const Query& q : drawTrainingQueries(s, 80, 3)) {
+    const auto reference = before.shortestPath(q);
+    if (!reference) continue;
+    const auto length = after.shortestPath(q);
+    beyond += !length || *length > 1.2 * *reference * (1 + 1e-12);
+  }
+  EXPECT_EQ(beyond, stats.queries_unrepaired);
+  EXPECT_LT(beyond, stats.query_violations);
+  const auto training = drawTrainingQueries(s, 5, 3), evaluation = drawQueries(s, 5, 3);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_FALSE(training[i].start.t == evaluation[i].start.t) << i;
+}
+
 TEST(StretchRepair, RefusesABoundBelowOne) {
   EXPECT_THROW(StretchRepairSettings{0.9}.validate(), SettingsError);
   RsecSettings st;
   st.repair_stretch = 0.5;
   EXPECT_THROW(st.validate(), SettingsError);
+  RsecSettings queries_alone;
+  queries_alone.repair_queries = 10;  // without a bound to hold them to
+  EXPECT_THROW(queries_alone.validate(), SettingsError);
 }
 
 }  // namespace

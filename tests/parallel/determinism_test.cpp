@@ -107,6 +107,7 @@ TEST_F(Parallel, StretchRepairIsTheSameAtAnyThreadCount) {
   RsecSettings st;
   st.drift = 0.16;
   st.repair_stretch = 1.1;
+  st.repair_queries = 40;
   const Roadmap serial = Rsec(scenario(), st, kSerial).run(original);
   for (int threads : {2, 4})
     expectIdentical(serial, withThreads(threads, [&] { return Rsec(scenario(), st, kTbb).run(original); }));

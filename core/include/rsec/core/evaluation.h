@@ -30,6 +30,10 @@ struct Query {
 // Valid query pairs and valid samples from seeded per-index streams: the same
 // for every roadmap of a scenario.
 std::vector<Query> drawQueries(const Scenario& s, std::size_t n, std::uint64_t seed);
+// Query pairs from a stream of their own: a roadmap may be built on them
+// (the stretch repair's training queries) while the evaluation, drawn with
+// drawQueries from the same seed, stays independent of them.
+std::vector<Query> drawTrainingQueries(const Scenario& s, std::size_t n, std::uint64_t seed);
 std::vector<State> drawConnectivitySamples(const Scenario& s, std::size_t n, std::uint64_t seed);
 
 class RoadmapQuerier {

@@ -46,6 +46,8 @@ struct RsecSettings {
   // vertices within this times their distance through the original roadmap,
   // by direct motions or original path pieces brought back.
   std::optional<double> repair_stretch;
+  // With it: training queries (drawTrainingQueries from `seed`) held to the same bound.
+  std::size_t repair_queries = 0;
   std::optional<double> target_compression;  // stop once size(original)/size(current) reaches it
   std::optional<double> max_seconds;         // stop after this much time
 

@@ -10,7 +10,15 @@
 // vertices along the shortest original path between them. Pairs are taken
 // shortest first (as the greedy spanner does), over passes until every pair
 // holds or a pass repairs nothing.
+//
+// Vertex pairs do not bound short queries, whose ends join vertices far from
+// each other. With training queries, random query pairs drawn from the
+// repair's own seed (never the evaluation's: drawTrainingQueries), each
+// query still beyond the bound after the pairs (or no longer answered) gets
+// the original roadmap's vertices along its original path back, shortest
+// query first, anchored to the vertices that held them, over passes.
 #include <cstddef>
+#include <cstdint>
 
 #include "rsec/core/executor.h"
 #include "rsec/core/roadmap.h"
@@ -21,6 +29,8 @@ namespace rsec {
 struct StretchRepairSettings {
   double stretch = 1.5;    // t >= 1
   unsigned max_passes = 4;
+  std::size_t training_queries = 0;  // none: vertex pairs only
+  std::uint64_t seed = 1;            // of the training queries
   void validate() const;   // throws SettingsError naming the field
 };
 
@@ -30,6 +40,8 @@ struct StretchRepairStats {
   std::size_t direct_edges = 0;      // repaired by their own motion
   std::size_t restored_vertices = 0, restored_edges = 0;  // original path pieces brought back
   std::size_t unrepaired = 0;        // pairs still beyond the bound at the end
+  // Training queries: beyond the bound after the pairs, mended, and still beyond at the end.
+  std::size_t query_violations = 0, queries_repaired = 0, queries_unrepaired = 0;
   std::uint64_t collision_checks = 0;
   unsigned passes = 0;
   double seconds = 0;
