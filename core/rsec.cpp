@@ -82,9 +82,11 @@ class Rsec::Loop {
   // park the edge again, and leaving it out changes no other entry's order.
   bool unreachable(VertexId u, VertexId v) const {
     const VertexFacts facts{radius_, clearance_};
-    return std::ranges::all_of(point_.fractions(), [&](const auto& range) {
-      return checker_.driftUnreachable(g_, facts, u, v, range[0], range[1]);
-    });
+    return std::ranges::all_of(point_.fractions(),
+                               [&](const auto& range) {
+                                 return checker_.driftUnreachable(g_, facts, u, v, range[0], range[1]);
+                               }) ||
+           checker_.ancestorsApart(g_, facts, u, v);
   }
 
   // Runs in parallel with other evaluations: reads the graph and the vertex facts only.

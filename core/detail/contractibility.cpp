@@ -77,6 +77,29 @@ bool ContractibilityChecker::driftUnreachable(const Roadmap& g, const VertexFact
   return lo > hi;
 }
 
+// By the triangle inequality, |a p| + |p b| >= |a b| > 2·bound puts one of
+// them beyond it; the margin covers rotationDistance's clamp and rounding.
+// Every ancestor pair is within r(u) + |uv| + r(v), so most edges need no
+// scan; otherwise the pair is sought from each end's ancestor farthest from
+// the other end, and the other end's farthest from that one.
+bool ContractibilityChecker::ancestorsApart(const Roadmap& g, const VertexFacts& facts, VertexId u, VertexId v) const {
+  const double apart = 2 * (drift_bound_ + margin_);
+  if (facts.ancestor_radius[u] + SE3Space::distance(g.state(u), g.state(v)) + facts.ancestor_radius[v] <= apart)
+    return false;
+  const auto farthest = [&](VertexId x, const State& from) {
+    const State* best = &g.state(x);
+    double most = -1;
+    for (VertexId a : g.ancestors(x))
+      if (const double d = SE3Space::distance(g.originalState(a), from); d > most) most = d, best = &g.originalState(a);
+    return *best;
+  };
+  for (const auto& [x, y] : {std::pair{u, v}, std::pair{v, u}}) {
+    const State a = farthest(x, g.state(y));
+    if (SE3Space::distance(a, farthest(y, a)) > apart) return true;
+  }
+  return false;
+}
+
 // The likeliest failure first. A motion's clearance-free stretch is what
 // fails; w's known clearance certifies a stretch at w's end, so the key is
 // w's displacement bound from p less its clearance. The clearance counts

@@ -6,6 +6,9 @@
 
 #include <optional>
 
+#include "rsec/core/prm_star.h"
+#include "rsec/core/rsec.h"
+
 #include "worlds.h"
 
 namespace rsec {
@@ -76,6 +79,43 @@ TEST(ContractibilityChecker, TheLeastCertifiedMotionIsCheckedFirst) {
   const std::vector<double> clearance{0.0, 0.0, 3.5, 0.1};  // 8 - 2·3.5 < 2 - 2·0.1
   EXPECT_EQ(checker.checkOrder(g, {radius, clearance}, at(1, 0), both), (std::vector<VertexId>{3, 2}));
   EXPECT_EQ(checker.checkOrder(g, {radius, clearance}, at(1, 0), both, VertexId{2}), (std::vector<VertexId>{2, 3}));
+}
+
+// An edge whose ends hold ancestors more than twice the bound apart is never
+// contractible: no point along it (nor anywhere) is within the bound of every
+// ancestor. Checked on a contracted roadmap against a tighter bound, so that
+// many edges are apart, at points all along each edge.
+TEST(ContractibilityChecker, EndsWhoseAncestorsAreApartNeverPassTheDriftTest) {
+  const Scenario s = test::flatWorld({});
+  PrmSettings prm;
+  prm.vertices = 400;
+  const Roadmap original = PrmStar(s, prm, kSerial).build();
+  RsecSettings st;
+  st.drift = 0.08;
+  const Roadmap g = Rsec(s, st, kSerial).run(original);
+  const double bound = 0.07 * s.workspaceDiagonal();
+  std::vector<double> radius(g.idBound(), 0.0);
+  for (VertexId v : g.vertexIds()) radius[v] = ContractibilityChecker::ancestorRadius(g, g.ancestors(v), g.state(v));
+  const LocalPlanner planner(s.space, *s.world);
+  const ContractibilityChecker checker(planner, kSerial, bound);
+  int apart = 0, kept = 0;
+  for (VertexId u : g.vertexIds())
+    for (const auto& n : g.neighbors(u)) {
+      if (n.id < u) continue;
+      if (!checker.ancestorsApart(g, {radius, {}}, u, n.id)) {
+        ++kept;
+        continue;
+      }
+      ++apart;
+      for (int i = 0; i <= 20; ++i) {
+        const State p = SE3Space::interpolate(g.state(u), g.state(n.id), i / 20.0);
+        CheckStats stats;
+        EXPECT_FALSE(checker.driftHolds(g, u, radius[u], p, stats) && checker.driftHolds(g, n.id, radius[n.id], p, stats))
+            << u << "-" << n.id << " at " << i / 20.0;
+      }
+    }
+  EXPECT_GT(apart, 20);
+  EXPECT_GT(kept, 20);
 }
 
 }  // namespace

@@ -84,6 +84,10 @@ class ContractibilityChecker {
   // contracted while u and v stand: it need not be queued at all.
   bool driftUnreachable(const Roadmap& g, const VertexFacts& facts, VertexId u, VertexId v, double t_lo,
                         double t_hi) const;
+  // True when an ancestor of u and one of v lie more than twice the bound
+  // apart: no point at all is within the bound of both. For the same reason
+  // as above, such an edge need not be queued.
+  bool ancestorsApart(const Roadmap& g, const VertexFacts& facts, VertexId u, VertexId v) const;
 
   // The suspect first (when it is one of them), then the motions from p that
   // the known clearances certify least of, longest first: they fail most
