@@ -85,7 +85,7 @@ std::vector<Axis> contractionSweep() {
            "r", "repair ", false, false},
           {"repair_queries", "repair-queries", {}, "Training queries of the stretch repair (default: none); job ids "
                                                    "then end in -qN",
-           "q", "queries ", false, false},
+           "q", "queries ", false, true},
           {"reinsert", "reinsert", {"paper"}, "Re-insertion rules of the contracting methods (paper, changed, off)",
            "", "", false, true},
           {"redraws", "redraws", {}, "Re-draws under the changed rule (default 2)", "redraws", "redraws=", false, true}};
