@@ -38,7 +38,9 @@ TEST(Methods, EverySettingRoundTripsThroughItsRecord) {
     EXPECT_EQ(j["method"], m.name());
     EXPECT_EQ(m.toJson(m.fromJson(j)), j);
     for (const auto& p : m.params()) {
-      EXPECT_EQ(j.contains(p.name), p.recorded && m.text(d, p.name).has_value() && p.name != "redraws") << p.name;
+      // redraws and repair_queries are recorded only where they matter (below).
+      const bool conditional = p.name == "redraws" || p.name == "repair_queries";
+      EXPECT_EQ(j.contains(p.name), p.recorded && m.text(d, p.name).has_value() && !conditional) << p.name;
       if (!p.choices.empty()) {
         EXPECT_THROW(settingsOf(m.name(), {{p.name, "nonsense"}}), SettingsError);
       }
@@ -49,6 +51,9 @@ TEST(Methods, EverySettingRoundTripsThroughItsRecord) {
   EXPECT_EQ(j["drift"], 0.08);
   EXPECT_EQ(j["redraws"], 3);  // recorded under the changed rule only
   EXPECT_EQ(rsecMethod().text(rsecMethod().fromJson(j), "redraws"), "3");
+  const nlohmann::json trained = rsecMethod().toJson(settingsOf("rsec", {{"repair_stretch", "1.2"}, {"repair_queries", "300"}}));
+  EXPECT_EQ(trained["repair_queries"], 300);
+  EXPECT_EQ(rsecMethod().text(rsecMethod().fromJson(trained), "repair_queries"), "300");
   // Files of earlier versions recorded the rule as a flag.
   EXPECT_EQ(rsecMethod().text(rsecMethod().fromJson({{"reinsert", true}}), "reinsert"), "paper");
 }
