@@ -47,6 +47,10 @@ void printRsecStats(const RsecStats& st) {
                 "and %zu edges brought back; %zu pairs left beyond it; %u passes, %.2f s\n",
                 r.violations, r.pairs, r.direct_edges, r.restored_vertices, r.restored_edges, r.unrepaired, r.passes,
                 r.seconds);
+  if (r.query_violations || r.queries_repaired)
+    std::printf("  training queries: %zu beyond the bound after the pairs, %zu mended by their original paths, %zu left "
+                "beyond it\n",
+                r.query_violations, r.queries_repaired, r.queries_unrepaired);
 }
 
 // The method and its recorded settings, for the summary line.
