@@ -41,11 +41,11 @@ std::vector<State> drawConnectivitySamples(const Scenario& s, std::size_t n, std
 }
 
 RoadmapQuerier::RoadmapQuerier(const Scenario& scenario, const Roadmap& g, const Executor& executor,
-                               CertificateMode certificates)
+                               CertificateMode certificates, unsigned k)
     : g_(g),
       planner_(scenario.space, *scenario.world, calibrateCertificates(scenario, certificates)),
       ids_(g.vertexIds()),
-      k_(prmStarK(g.vertexCount())) {
+      k_(k ? k : prmStarK(g.vertexCount())) {
   states_.reserve(ids_.size());
   for (VertexId v : ids_) states_.push_back(g.state(v));
   if (!planner_.certificates().enabled) return;
@@ -130,8 +130,8 @@ std::optional<std::vector<State>> RoadmapQuerier::pathStates(const Query& q) con
 
 RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std::vector<Query>& queries,
                                   const std::vector<State>& samples, const Executor& executor,
-                                  CertificateMode certificates, const PathRefiner& refine) {
-  const RoadmapQuerier querier(s, g, executor, certificates);
+                                  CertificateMode certificates, const PathRefiner& refine, unsigned query_k) {
+  const RoadmapQuerier querier(s, g, executor, certificates, query_k);
   RoadmapEvaluation out;
   out.lengths.resize(queries.size());
   std::vector<double> seconds(queries.size(), 0.0);

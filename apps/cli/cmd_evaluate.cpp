@@ -24,6 +24,7 @@ struct Options {
   std::optional<std::string> json;
   CertificateMode certificates = CertificateMode::Auto;
   bool simplify = false;
+  unsigned query_k = 0;
 };
 
 nlohmann::json describe(const std::string& file, const StoredRoadmap& r) {
@@ -46,11 +47,11 @@ int evaluate(const Options& o) {
   const auto samples = drawConnectivitySamples(scenario, o.connectivity, o.seed);
   const PathRefiner refine = o.simplify ? simplifyingRefiner(scenario, o.seed) : PathRefiner();
   const auto evaluateOne = [&](const Roadmap& g) {
-    return evaluateRoadmap(scenario, g, queries, samples, executor, o.certificates, refine);
+    return evaluateRoadmap(scenario, g, queries, samples, executor, o.certificates, refine, o.query_k);
   };
   const RoadmapEvaluation base = evaluateOne(original.roadmap);
   nlohmann::json report{{"scenario", scenario.name}, {"queries", o.queries}, {"connectivity_samples", o.connectivity},
-                        {"seed", o.seed}, {"original", describe(o.original, original)}};
+                        {"seed", o.seed}, {"query_k", o.query_k}, {"original", describe(o.original, original)}};
   report["original"]["evaluation"] = toJson(base);
   std::printf("%-32s %7s %8s %11s %11s %10s %8s %8s %8s %8s %9s %9s\n", "roadmap", "|V|", "|E|", "compression",
               "degradation", "mean ratio", "p95", "worst", "long", "answered", "connects", "query ms");
@@ -98,6 +99,10 @@ void addEvaluateCommand(CLI::App& app, Run& run) {
       "the roadmap's size) whose straight motion is valid");
   cmd->add_option("--original", o->original, "The original roadmap (.h5)")->required();
   cmd->add_option("--sparse", o->sparse, "A sparse roadmap to compare (repeatable)");
+  cmd->add_option("--query-k", o->query_k,
+                  "How many nearest vertices a query state may join (0, the default: PRM*'s k for each roadmap's "
+                  "size, as OMPL's PRM; the same k for every roadmap otherwise, e.g. the original's)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--queries", o->queries, "Random query pairs of valid states")
       ->check(wholeNumber())
       ->capture_default_str();

@@ -100,6 +100,20 @@ TEST_F(Evaluation, LazyJoiningAnswersAsCheckingEveryMotion) {
   EXPECT_GT(refused, 50);  // the lazy search met refused motions
 }
 
+// More vertices to join (a larger query k) never lengthens a path nor loses a query.
+TEST_F(Evaluation, ALargerQueryKOnlyShortensPaths) {
+  const RoadmapQuerier rule(s, g, kSerial), wide(s, g, kSerial, CertificateMode::Auto, 3 * prmStarK(g.vertexCount()));
+  int shorter = 0;
+  for (const Query& q : queries) {
+    const auto a = rule.shortestPath(q), b = wide.shortestPath(q);
+    if (!a) continue;
+    ASSERT_TRUE(b.has_value());
+    EXPECT_LE(*b, *a * (1 + 1e-12));
+    shorter += *b < *a * (1 - 1e-9);
+  }
+  EXPECT_GT(shorter, 0);
+}
+
 TEST_F(Evaluation, RemovingAnEdgeOnTheOnlyShortestPathRaisesDegradation) {
   // A straight chain along y = 0 and a detour chain along y = 3, joined at
   // both ends; the query runs along the straight one, just below it.

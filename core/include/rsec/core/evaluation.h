@@ -40,9 +40,10 @@ class RoadmapQuerier {
  public:
   // With certificates, every vertex's clearance is computed up front (by the
   // executor) and each query state's once per connect.
+  // `k`: the nearest vertices a query state may join (0: prmStarK(|V|), OMPL's rule).
   RoadmapQuerier(const Scenario& scenario, const Roadmap& g, const Executor& executor,
-                 CertificateMode certificates = CertificateMode::Auto);
-  RoadmapQuerier(const Scenario&, Roadmap&&, const Executor&, CertificateMode = {}) = delete;  // the roadmap must outlive it
+                 CertificateMode certificates = CertificateMode::Auto, unsigned k = 0);
+  RoadmapQuerier(const Scenario&, Roadmap&&, const Executor&, CertificateMode = {}, unsigned = 0) = delete;  // the roadmap must outlive it
 
   using Connection = PathEnd;
   // Every valid joining motion of q (checked eagerly).
@@ -92,7 +93,8 @@ struct RoadmapEvaluation {
 
 RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std::vector<Query>& queries,
                                   const std::vector<State>& samples, const Executor& executor,
-                                  CertificateMode certificates = CertificateMode::Auto, const PathRefiner& refine = {});
+                                  CertificateMode certificates = CertificateMode::Auto, const PathRefiner& refine = {},
+                                  unsigned query_k = 0);
 
 // One query both roadmaps answer: its index in the query list and both lengths.
 struct QueryStretch {
