@@ -31,14 +31,25 @@ double through(const Roadmap& g, std::span<const PathEnd> from, std::span<const 
   return search.length(from, to, goal).value_or(std::numeric_limits<double>::infinity());
 }
 
-TEST(StretchRepair, EveryPairOfTheContractedVerticesMeetsTheBound) {
+// A 600-vertex roadmap of the world and its RSEC contraction at d = 0.2.
+class StretchRepair : public ::testing::Test {
+ protected:
+  static RsecSettings settings() {
+    RsecSettings st;
+    st.drift = 0.2;
+    return st;
+  }
   const Scenario s = world();
-  PrmSettings prm;
-  prm.vertices = 600;
-  const Roadmap original = PrmStar(s, prm, kSerial).build();
-  RsecSettings st;
-  st.drift = 0.2;
+  const Roadmap original = [this] {
+    PrmSettings prm;
+    prm.vertices = 600;
+    return PrmStar(s, prm, kSerial).build();
+  }();
+  const RsecSettings st = settings();
   const Roadmap contracted = Rsec(s, st, kSerial).run(original);
+};
+
+TEST_F(StretchRepair, EveryPairOfTheContractedVerticesMeetsTheBound) {
   constexpr double t = 1.1;
   StretchRepairStats stats;
   const Roadmap repaired = repairStretch(s, original, contracted, kSerial, {t}, &stats);
@@ -65,14 +76,7 @@ TEST(StretchRepair, EveryPairOfTheContractedVerticesMeetsTheBound) {
 // Training queries: each one the original answers is within the bound on
 // the repaired roadmap (checked by a querier of its own), unless counted
 // unrepaired; the evaluation's queries, drawn from the same seed, are others.
-TEST(StretchRepair, TrainingQueriesAreHeldToTheBound) {
-  const Scenario s = world();
-  PrmSettings prm;
-  prm.vertices = 600;
-  const Roadmap original = PrmStar(s, prm, kSerial).build();
-  RsecSettings st;
-  st.drift = 0.2;
-  const Roadmap contracted = Rsec(s, st, kSerial).run(original);
+TEST_F(StretchRepair, TrainingQueriesAreHeldToTheBound) {
   StretchRepairSettings repair{.stretch = 1.2, .training_queries = 80, .seed = 3};
   StretchRepairStats stats;
   const Roadmap repaired = repairStretch(s, original, contracted, kSerial, repair, &stats);
@@ -95,7 +99,7 @@ TEST(StretchRepair, TrainingQueriesAreHeldToTheBound) {
   for (std::size_t i = 0; i < 5; ++i) EXPECT_FALSE(training[i].start.t == evaluation[i].start.t) << i;
 }
 
-TEST(StretchRepair, RefusesABoundBelowOne) {
+TEST(StretchRepairSettings, RefusesABoundBelowOne) {
   EXPECT_THROW(StretchRepairSettings{0.9}.validate(), SettingsError);
   RsecSettings st;
   st.repair_stretch = 0.5;
