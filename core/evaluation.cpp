@@ -103,7 +103,7 @@ bool RoadmapQuerier::connects(const State& q) const {
   return false;
 }
 
-std::optional<FoundPath> RoadmapQuerier::route(const Query& q) const {
+std::optional<FoundPath> RoadmapQuerier::shortestRoute(const Query& q) const {
   End from = candidates(q.start), to = candidates(q.goal);
   PathSearch search(g_);
   while (auto found = search.path(from.joins, to.joins, q.goal)) {
@@ -114,18 +114,21 @@ std::optional<FoundPath> RoadmapQuerier::route(const Query& q) const {
   return std::nullopt;
 }
 
+std::vector<State> RoadmapQuerier::statesOf(const Query& q, const FoundPath& path) const {
+  std::vector<State> out{q.start};
+  for (VertexId v : path.vertices) out.push_back(g_.state(v));
+  out.push_back(q.goal);
+  return out;
+}
+
 std::optional<double> RoadmapQuerier::shortestPath(const Query& q) const {
-  const auto found = route(q);
+  const auto found = shortestRoute(q);
   return found ? std::optional(found->length) : std::nullopt;
 }
 
 std::optional<std::vector<State>> RoadmapQuerier::pathStates(const Query& q) const {
-  const auto found = route(q);
-  if (!found) return std::nullopt;
-  std::vector<State> out{q.start};
-  for (VertexId v : found->vertices) out.push_back(g_.state(v));
-  out.push_back(q.goal);
-  return out;
+  const auto found = shortestRoute(q);
+  return found ? std::optional(statesOf(q, *found)) : std::nullopt;
 }
 
 RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std::vector<Query>& queries,
@@ -135,18 +138,15 @@ RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std
   RoadmapEvaluation out;
   out.lengths.resize(queries.size());
   std::vector<double> seconds(queries.size(), 0.0);
+  if (refine) out.refined_lengths.resize(queries.size());
   executor.forEach(queries.size(), [&](std::size_t i) {
     const Stopwatch clock;
-    out.lengths[i] = querier.shortestPath(queries[i]);
-    seconds[i] = clock.seconds();
+    const auto found = querier.shortestRoute(queries[i]);
+    seconds[i] = clock.seconds();  // the query's own time, not its refinement's
+    if (!found) return;
+    out.lengths[i] = found->length;
+    if (refine) out.refined_lengths[i] = pathLength(refine(querier.statesOf(queries[i], *found), i));
   });
-  if (refine) {
-    out.refined_lengths.resize(queries.size());
-    executor.forEach(queries.size(), [&](std::size_t i) {
-      if (const auto path = out.lengths[i] ? querier.pathStates(queries[i]) : std::nullopt)
-        out.refined_lengths[i] = pathLength(refine(*path, i));
-    });
-  }
   std::vector<char> connects(samples.size(), 0);
   executor.forEach(samples.size(), [&](std::size_t i) { connects[i] = querier.connects(samples[i]); });
 

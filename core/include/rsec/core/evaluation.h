@@ -50,6 +50,10 @@ class RoadmapQuerier {
   std::vector<Connection> connect(const State& q) const;
   // Whether any joining motion of q is valid: the nearest first, up to the first valid one.
   bool connects(const State& q) const;
+  // A shortest path (its length and roadmap vertices), or nothing when the query is not answered.
+  std::optional<FoundPath> shortestRoute(const Query& q) const;
+  // Its states: the start, its vertices', the goal.
+  std::vector<State> statesOf(const Query& q, const FoundPath& path) const;
   // Shortest path length, or nothing when the query is not answered.
   std::optional<double> shortestPath(const Query& q) const;
   // The states of a shortest path, start and goal included, or nothing.
@@ -63,7 +67,6 @@ class RoadmapQuerier {
   // Whether the motion to v (a candidate of e) is valid; on the first
   // refusal, checks all of e's candidates and drops the invalid ones.
   bool confirm(End& e, VertexId v) const;
-  std::optional<FoundPath> route(const Query& q) const;
 
   const Roadmap& g_;
   LocalPlanner planner_;
