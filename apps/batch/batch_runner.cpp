@@ -69,6 +69,16 @@ ProgressFn innerProgress(ProgressPrinter* printer, const std::string& what) {
   return [printer, what](const Progress& p) { (*printer)(Progress{what + " " + p.stage, p.done, p.total, p.detail}); };
 }
 
+// A stage's progress in a few words, for the batch line of concurrent jobs.
+std::string brief(const Progress& p) {
+  std::string out = p.stage;
+  out += ' ';
+  out += std::to_string(p.done);
+  if (p.total) out.append("/").append(std::to_string(p.total));
+  if (!p.detail.empty()) out.append(", ").append(p.detail);
+  return out;
+}
+
 }  // namespace
 
 struct LoadedRun {
@@ -186,13 +196,31 @@ std::size_t BatchRunner::runScheduled(const std::vector<std::vector<const Job*>>
   std::condition_variable changed;
   std::map<std::size_t, Loaded> loaded;
   std::size_t next_run = 0, loading = 0, done = 0;
-  std::vector<std::string> running;  // ids, for the progress line
+  std::vector<std::string> running;  // what is under way (job ids, runs' PRM* builds), for the progress line
+  std::map<std::string, std::string> latest;  // concurrent work: each one's last progress, in the batch line
   std::exception_ptr failure;
-  ProgressPrinter* inner = count == 1 ? &progress : nullptr;  // concurrent jobs' inner progress would interleave
   const auto report = [&] {
     std::string now;
-    for (const auto& id : running) now += (now.empty() ? "now " : ", ") + id;
+    for (const auto& id : running) {
+      now += (now.empty() ? "now " : "; ") + id;
+      if (const auto it = latest.find(id); it != latest.end()) now += " (" + it->second + ")";
+    }
     progress(Progress{"batch jobs", done, total, now});
+  };
+  // One worker prints its work's own progress lines; concurrent ones would
+  // interleave, so each puts its last figures into the batch line instead
+  // (which the printer shows at most every 10 s in a log).
+  const auto progressOf = [&](const std::string& what) -> ProgressFn {
+    if (count == 1) return innerProgress(&progress, what);
+    return [&, what](const Progress& p) {
+      const std::lock_guard lock(mutex);
+      latest[what] = brief(p);
+      report();
+    };
+  };
+  const auto ended = [&](const std::string& what) {
+    std::erase(running, what);
+    latest.erase(what);
   };
   const auto work = [&] {
     std::unique_lock lock(mutex);
@@ -208,10 +236,10 @@ std::size_t BatchRunner::runScheduled(const std::vector<std::vector<const Job*>>
         running.push_back(job->id());
         report();
         lock.unlock();
-        runJob(*best->run, *job, inner);
+        runJob(*best->run, *job, progressOf(job->id()));
         lock.lock();
         --best->running, ++done;
-        std::erase(running, job->id());
+        ended(job->id());
         for (auto it = loaded.begin(); it != loaded.end();)
           it = it->second.running == 0 && it->second.next == todo[it->first].size() ? loaded.erase(it) : std::next(it);
         changed.notify_all();
@@ -221,10 +249,13 @@ std::size_t BatchRunner::runScheduled(const std::vector<std::vector<const Job*>>
       if (next_run < todo.size() && loaded.size() + loading < count) {
         const std::size_t r = next_run++;
         ++loading;
+        const std::string what = plan_[r].label + " run " + std::to_string(plan_[r].run) + " PRM*";
+        running.push_back(what);
         lock.unlock();
-        auto run = loadRun(plan_[r], inner);
+        auto run = loadRun(plan_[r], progressOf(what));
         lock.lock();
         --loading;
+        ended(what);
         loaded[r].run = std::move(run);
         changed.notify_all();
         continue;
@@ -255,12 +286,12 @@ void BatchRunner::runJob(JobRef ref, HeldRun& cache) const {
   auto& context = cache.context_;
   if (!context || context->run != &plan_[ref.run]) {
     context.reset();  // one run's roadmap in memory at a time
-    context = loadRun(plan_[ref.run], nullptr);
+    context = loadRun(plan_[ref.run], {});
   }
-  runJob(*context, job(ref), nullptr);
+  runJob(*context, job(ref), {});
 }
 
-std::unique_ptr<LoadedRun> BatchRunner::loadRun(const BatchRun& run, ProgressPrinter* progress) const {
+std::unique_ptr<LoadedRun> BatchRunner::loadRun(const BatchRun& run, const ProgressFn& progress) const {
   auto c = std::make_unique<LoadedRun>(&run, loadScenario(run.scenario));
   const PrmSettings prm = prmSettingsOf(settings_, run.seed);
   const std::string roadmap_path = roadmapPath(run);
@@ -269,8 +300,7 @@ std::unique_ptr<LoadedRun> BatchRunner::loadRun(const BatchRun& run, ProgressPri
   const bool built = buildOnce(
       roadmap_path,
       [&] {
-        Generated g = generateRoadmap(settings_.generator, c->scenario, prm, kExecutor,
-                                      innerProgress(progress, run.label + " run " + std::to_string(run.run) + " PRM*"));
+        Generated g = generateRoadmap(settings_.generator, c->scenario, prm, kExecutor, progress);
         c->original = std::move(g.roadmap);
         c->generated = {g.seconds, g.collision_checks, g.distance_queries};
         saveRoadmap(roadmap_path, c->original, roadmapInfo(run.scenario, c->scenario, g.generator, params, run.seed));
@@ -304,7 +334,7 @@ std::unique_ptr<LoadedRun> BatchRunner::loadRun(const BatchRun& run, ProgressPri
   return c;
 }
 
-void BatchRunner::runJob(const LoadedRun& c, const Job& job, ProgressPrinter* progress) const {
+void BatchRunner::runJob(const LoadedRun& c, const Job& job, const ProgressFn& progress) const {
   const Stopwatch clock;
   JobRecord r;
   r.id = job.id();
@@ -319,7 +349,7 @@ void BatchRunner::runJob(const LoadedRun& c, const Job& job, ProgressPrinter* pr
     AttemptProfile profile;
     const AttemptObserver observe = [&](const Roadmap& g, const AttemptRecord& a) { profile.record(g, a); };
     const Sparsified sparse = m.run(*job.settings, c.original,
-                                    {c.scenario, kExecutor, innerProgress(progress, r.id),
+                                    {c.scenario, kExecutor, progress,
                                      settings_.profiles ? observe : AttemptObserver()});
     if (!profile.byTry().empty()) {
       fs::create_directories(profilesDir());

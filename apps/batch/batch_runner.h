@@ -65,8 +65,9 @@ class BatchRunner {
  private:
   std::size_t runScheduled(const std::vector<std::vector<const Job*>>& todo, std::size_t total,
                            ProgressPrinter& progress) const;
-  std::unique_ptr<LoadedRun> loadRun(const BatchRun& run, ProgressPrinter* progress) const;
-  void runJob(const LoadedRun& run, const Job& job, ProgressPrinter* progress) const;
+  // `progress`: the PRM* build's, the job's (none: silent).
+  std::unique_ptr<LoadedRun> loadRun(const BatchRun& run, const ProgressFn& progress) const;
+  void runJob(const LoadedRun& run, const Job& job, const ProgressFn& progress) const;
 
   BatchSettings settings_;
   std::vector<BatchRun> plan_;

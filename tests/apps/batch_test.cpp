@@ -43,6 +43,11 @@ TEST(Batch, QuickGridProducesSaneTablesAndResumes) {
   // Long jobs are not silent: PRM* and RSEC report under the job's name (one job at a time).
   EXPECT_NE(log.find("easy run 0 PRM* validating edges"), std::string::npos) << log;
   EXPECT_NE(log.find("easy-run0-rsec-deg_sum-d0.02 contracting"), std::string::npos) << log;
+  // With two workers, the batch line carries each one's last figures instead.
+  std::string concurrent;
+  ASSERT_EQ(run("batch --quick --vertices 300 --scenarios easy --runs 1 --queries 15 --connectivity 40 --drifts 0.1 "
+                "--spanner-k 1 --jobs 2 --out " + dir.file("c"), &concurrent), 0) << concurrent;
+  EXPECT_NE(concurrent.find("now easy run 0 PRM* ("), std::string::npos) << concurrent;
   for (const char* f : {"/tables.md", "/quick-n300/results.csv", "/quick-n300/results.jsonl"})
     EXPECT_TRUE(std::filesystem::exists(out + f)) << f;
 
