@@ -55,14 +55,19 @@ class Repair {
 
   // Every training query within the bound, or what passes could mend.
   void repairQueries(const std::vector<Query>& queries) {
+    // Each query's route through the original: its length bounds the sparse
+    // path, its vertices are what a repair brings back.
+    std::vector<std::optional<FoundPath>> original(queries.size());
+    ex_.forEach(queries.size(), [&](std::size_t i) { original[i] = querier_.shortestRoute(queries[i]); });
     std::vector<std::optional<double>> reference(queries.size());
-    ex_.forEach(queries.size(), [&](std::size_t i) { reference[i] = querier_.shortestPath(queries[i]); });
+    for (std::size_t i = 0; i < queries.size(); ++i)
+      if (original[i]) reference[i] = original[i]->length;
     for (unsigned pass = 0; pass < st_.max_passes; ++pass) {
       const auto beyond = queriesBeyond(queries, reference);
       if (pass == 0) stats_.query_violations = beyond.size();
       std::size_t repaired = 0;
       for (std::size_t i : beyond)
-        if (!queryHolds(queries[i], *reference[i]) && restoreQueryPath(queries[i])) ++repaired;
+        if (!queryHolds(queries[i], *reference[i])) restoreQueryPath(original[i]->vertices), ++repaired;
       stats_.queries_repaired += repaired;
       if (repaired == 0) break;
     }
@@ -168,13 +173,10 @@ class Repair {
     return length && *length <= st_.stretch * reference * (1 + 1e-12);
   }
 
-  // The query's original path back: its vertices and edges, the first and
-  // the last anchored to the vertices that held them when the motion is
-  // valid, so that the path joins the rest of the roadmap.
-  bool restoreQueryPath(const Query& q) {
-    const auto path = PathSearch(o_).path(querier_.connect(q.start), querier_.connect(q.goal), q.goal);
-    if (!path) return false;
-    const auto& xs = path->vertices;
+  // A query's original path back: its vertices and edges, the first and the
+  // last anchored to the vertices that held them when the motion is valid,
+  // so that the path joins the rest of the roadmap.
+  void restoreQueryPath(std::span<const VertexId> xs) {
     VertexId previous = kNoVertex;
     for (std::size_t i = 0; i < xs.size(); ++i) {
       const VertexId holder = owner_.at(xs[i]);
@@ -185,7 +187,6 @@ class Repair {
         ++stats_.restored_edges;
       previous = copy;
     }
-    return true;
   }
 
   // The original vertex back as a vertex of its own, taken out of the
