@@ -1,7 +1,6 @@
 #include "rsec/core/certificates.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "rsec/core/enum_names.h"
 #include "rsec/core/scenario.h"
@@ -49,7 +48,6 @@ CertificatePolicy calibrateCertificates(const Scenario& scenario, CertificateMod
   CertificatePolicy p;
   p.slack = slack;
   p.cost_ratio = distance / check;
-  p.stretch_cutoff = static_cast<int>(std::ceil(p.cost_ratio));
   p.enabled = mode == CertificateMode::On || p.cost_ratio <= kAutoMaxCostRatio;
   return p;
 }

@@ -1,8 +1,11 @@
 #include "rsec/core/local_planner.h"
 
+#include <climits>
 #include <cmath>
 #include <utility>
 #include <vector>
+
+#include "rsec/core/stopwatch.h"
 
 namespace rsec {
 
@@ -64,11 +67,21 @@ bool LocalPlanner::motionValid(const State& a, double clearance_a, const State& 
   calls_.fetch_add(1, std::memory_order_relaxed);
   const Interior in = interior(a, clearance_a, b, clearance_b);
   if (in.n < 2) return true;
-  const bool certify = certificates_.enabled;
+  if (!certificates_.enabled) return checkedValid(a, b, in, INT_MAX, cancelled);
+  if (certificates_.stretch_cutoff > 0) return checkedValid(a, b, in, certificates_.stretch_cutoff, cancelled);
+  const std::size_t choice = cutoffs_.choose();
+  const Stopwatch clock;
+  const bool valid = checkedValid(a, b, in, detail::StretchCutoffTuner::kCutoffs[choice], cancelled);
+  cutoffs_.record(choice, clock.seconds());
+  return valid;
+}
+
+bool LocalPlanner::checkedValid(const State& a, const State& b, const Interior& in, int cutoff,
+                                const std::atomic<bool>* cancelled) const {
   return bisect(in.lo, in.hi, [&](int mid, int stretch) {
     if (cancelled && cancelled->load(std::memory_order_relaxed)) return -1;
     const State s = SE3Space::interpolate(a, b, static_cast<double>(mid) / in.n);
-    if (certify && stretch > certificates_.stretch_cutoff) {
+    if (stretch > cutoff) {
       // A long uncertified stretch: a clearance at its middle settles more than one check.
       const double c = space_.inBounds(s) ? clearance(s) : 0.0;
       if (c <= kMinClearance && !isValid(s)) return -1;  // near contact: the plain check decides

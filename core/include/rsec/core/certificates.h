@@ -14,9 +14,13 @@ enum class CertificateMode { Auto, On, Off };
 
 struct CertificatePolicy {
   bool enabled = false;
-  double cost_ratio = 0;  // one clearance query, in collision checks (measured)
+  // One clearance query, in collision checks (measured at start-up; auto
+  // turns certificates off above kAutoMaxCostRatio).
+  double cost_ratio = 0;
   // An uncertified stretch of more states than this gets a clearance at its
-  // middle; shorter ones are checked state by state.
+  // middle, shorter ones are checked state by state. 0: chosen per motion
+  // from the times motions take (detail::StretchCutoffTuner); fixed, the
+  // counts are the same from run to run.
   int stretch_cutoff = 0;
   // Certificates use a lower bound on clearance within a factor 1 + slack of
   // it (CollisionWorld::clearanceLowerBound): at 0.5 it costs a third of the

@@ -17,6 +17,7 @@
 
 #include "rsec/core/certificates.h"
 #include "rsec/core/collision_world.h"
+#include "rsec/core/detail/stretch_cutoff_tuner.h"
 #include "rsec/core/executor.h"
 #include "rsec/core/se3_space.h"
 
@@ -39,8 +40,9 @@ class LocalPlanner {
 
   // True when every interior state is valid. `clearance_a` and `clearance_b`
   // are the ends' known clearances (0: unknown); with certificates on, states
-  // they certify are skipped, and a long uncertified stretch gets a clearance
-  // at its middle rather than plain checks. Stops early (returning false)
+  // they certify are skipped, and an uncertified stretch long enough for a
+  // clearance to pay (detail::StretchCutoffTuner) gets one at its middle
+  // rather than plain checks. Stops early (returning false)
   // once `cancelled` is set by another task that already found a failure.
   bool motionValid(const State& a, double clearance_a, const State& b, double clearance_b,
                    const std::atomic<bool>* cancelled = nullptr) const;
@@ -72,6 +74,10 @@ class LocalPlanner {
     double step;      // a segment's displacement bound (certificates only)
   };
   Interior interior(const State& a, double clearance_a, const State& b, double clearance_b) const;
+  // motionValid's bisection, a clearance at the middle of each uncertified
+  // stretch of more than `cutoff` states.
+  bool checkedValid(const State& a, const State& b, const Interior& in, int cutoff,
+                    const std::atomic<bool>* cancelled) const;
   template <typename Visit>
   static bool bisect(int lo, int hi, Visit&& visit);
   // How many segments from a state of clearance c its certificate covers.
@@ -80,6 +86,7 @@ class LocalPlanner {
   const SE3Space& space_;
   const CollisionWorld& world_;
   CertificatePolicy certificates_;
+  detail::StretchCutoffTuner cutoffs_;
   mutable std::atomic<std::uint64_t> calls_{0}, collisions_{0}, distances_{0};
 };
 
