@@ -37,6 +37,19 @@ std::vector<std::string> sweptParams() {
   return names;
 }
 
+// Job files before rsec 0.3 hold no per-query lengths, so no 95th percentile
+// or worst long query: the tables leave those out rather than count them 0.
+bool hasPerQueryFigures(const JobRecord& r) { return !r.comparison.queries.empty(); }
+
+// A per-query figure as a CSV cell: 1 for an original, empty where unknown.
+std::string perQuery(const JobRecord& r, double figure) {
+  if (r.original_job()) return "1";
+  if (!hasPerQueryFigures(r)) return "";
+  std::ostringstream s;
+  s << std::setprecision(10) << figure;
+  return s.str();
+}
+
 }  // namespace
 
 std::string csv(const BatchRows& rows) {
@@ -56,8 +69,8 @@ std::string csv(const BatchRows& rows) {
     for (const auto& p : params) s << ',' << (orig ? std::nullopt : r.method->text(*r.settings, p)).value_or("");
     s << ',' << vertexCount(r) << ',' << edgeCount(r) << ',' << (orig ? 1 : r.comparison.compression) << ','
       << (orig ? 1 : r.comparison.path_degradation) << ',' << (orig ? 1 : r.comparison.mean_query_ratio) << ','
-      << (orig ? 1 : r.comparison.p95_query_ratio) << ',' << (orig ? 1 : r.comparison.worst_query_ratio) << ','
-      << (orig ? 1 : r.comparison.worst_long_query_ratio) << ',' << (orig ? o.answered_share : r.evaluation.answered_share)
+      << perQuery(r, r.comparison.p95_query_ratio) << ',' << (orig ? 1 : r.comparison.worst_query_ratio) << ','
+      << perQuery(r, r.comparison.worst_long_query_ratio) << ',' << (orig ? o.answered_share : r.evaluation.answered_share)
       << ',' << (orig ? o.connectivity : r.evaluation.connectivity) << ','
       << (orig ? o.mean_query_seconds : r.evaluation.mean_query_seconds) << ','
       << (orig ? r.generate_seconds : r.sparsify_seconds) << ','
@@ -156,8 +169,9 @@ Sweeps sweepsOf(const BatchRows& rows, const std::string& setting) {
     if (r.original.setting != setting || r.original_job()) continue;
     SweepPoint& p = by[r.original.scenario][r.series()][r.along()];
     p.compression.add(r.comparison.compression), p.degradation.add(r.comparison.path_degradation);
-    p.p95.add(r.comparison.p95_query_ratio), p.worst.add(r.comparison.worst_query_ratio);
-    p.worst_long.add(r.comparison.worst_long_query_ratio), p.connectivity.add(r.evaluation.connectivity);
+    p.worst.add(r.comparison.worst_query_ratio), p.connectivity.add(r.evaluation.connectivity);
+    if (hasPerQueryFigures(r))
+      p.p95.add(r.comparison.p95_query_ratio), p.worst_long.add(r.comparison.worst_long_query_ratio);
     if (const auto& c = r.simplified) {
       p.simplified_degradation.add(c->path_degradation), p.simplified_p95.add(c->p95_query_ratio);
       p.simplified_worst.add(c->worst_query_ratio);
@@ -174,9 +188,9 @@ std::string best(const std::map<double, SweepPoint>& sweep, Keep keep, bool simp
   for (const auto& [_, p] : sweep)
     if (keep(p) && (!found || p.compression.get() > found->compression.get())) found = &p;
   if (!found) return "-";
+  const auto ratio = [](const Mean& m) { return m.n ? fmt("%.2f", m.get()) : std::string("-"); };
   return fmt("%.1f", found->compression.get()) + " (" + fmt("%.1f%%", 100 * found->degradation.get()) + ", p95 " +
-         fmt("%.2f", found->p95.get()) + ", worst " + fmt("%.2f", found->worst.get()) + ", long " +
-         fmt("%.2f", found->worst_long.get()) +
+         ratio(found->p95) + ", worst " + ratio(found->worst) + ", long " + ratio(found->worst_long) +
          (simplified ? ", simplified worst " + fmt("%.2f", found->simplified_worst.get()) : "") + ")";
 }
 

@@ -58,6 +58,7 @@ TEST(BatchTables, MethodsTablePicksTheBestPointWithinEachBound) {
     JobRecord r = sparse(method, {{param, value}});
     r.comparison.compression = compression, r.comparison.path_degradation = degradation;
     r.comparison.worst_query_ratio = worst, r.comparison.p95_query_ratio = 1.1, r.comparison.worst_long_query_ratio = 1.05;
+    r.comparison.queries = {{0, 100, 110}};
     return std::pair{nlohmann::json::object(), r};
   };
   const std::string text = methodsTable({{{}, denseOriginal()},
@@ -72,6 +73,23 @@ TEST(BatchTables, MethodsTablePicksTheBestPointWithinEachBound) {
   EXPECT_NE(text.find("| cubicles | SPARS2 | - | 120.0 (101.9%, p95 1.10, worst 1.40, long 1.05) |"), std::string::npos)
       << text;
   EXPECT_EQ(methodsTable({{{}, denseOriginal()}}, "dense"), "");
+}
+
+// Runs whose job files hold no per-query lengths (before rsec 0.3) leave the
+// 95th percentile and the worst long query to the runs that have them.
+TEST(BatchTables, PerQueryFiguresAverageOnlyTheRunsThatHaveThem) {
+  JobRecord old = sparse("rsec", {{"drift", "0.16"}});
+  old.comparison.compression = 20, old.comparison.path_degradation = 1.0, old.comparison.worst_query_ratio = 2.0;
+  JobRecord recent = old;
+  recent.original.run = 1, recent.comparison.worst_query_ratio = 1.0;
+  recent.comparison.p95_query_ratio = 1.3, recent.comparison.worst_long_query_ratio = 1.2;
+  recent.comparison.queries = {{0, 100, 130}};
+  const BatchRows rows{{{}, denseOriginal()}, {{}, old}, {{}, recent}};
+  const std::string methods = methodsTable(rows, "dense");
+  EXPECT_NE(methods.find("20.0 (100.0%, p95 1.30, worst 1.50, long 1.20) |"), std::string::npos) << methods;
+  const std::string table = csv(rows);
+  EXPECT_NE(table.find(",20,1,0,,2,,"), std::string::npos) << table;  // old: p95 and long unknown
+  EXPECT_NE(table.find(",20,1,0,1.3,1,1.2,"), std::string::npos) << table;
 }
 
 // batch --simplify: the simplified figures beside the raw ones, in the CSV,
@@ -92,7 +110,7 @@ TEST(BatchTables, SimplifiedComparisonsAppearWhereTheyWereMeasured) {
   EXPECT_EQ(simplifiedTable(rows, "dense").find("| 0.04 |"), std::string::npos);
   EXPECT_EQ(simplifiedTable({{{}, denseOriginal()}, {{}, raw}}, "dense"), "");
   const std::string methods = methodsTable(rows, "dense");
-  EXPECT_NE(methods.find("worst 1.20, long 0.00) | 60.0 (101.5%, p95 0.00, worst 2.10, long 0.00, simplified worst 1.31) |\n"),
+  EXPECT_NE(methods.find("worst 1.20, long -) | 60.0 (101.5%, p95 -, worst 2.10, long -, simplified worst 1.31) |\n"),
             std::string::npos)
       << methods;
   const std::string table = csv(rows);
