@@ -38,7 +38,7 @@ def paper_rsec(row):
     """Only the paper's RSEC: deg_sum with no guard, repair or other re-insertion rule."""
     extras = ("max_stretch", "repair_stretch", "repair_queries")  # redraws only count under reinsert=changed
     return (row["kind"] == "rsec" and row["heuristic"] == "deg_sum" and row.get("reinsert", "paper") in ("", "paper")
-            and not any(row.get(k) for k in extras))
+            and all(row.get(k) in (None, "", "0") for k in extras))
 
 
 def load(path):
