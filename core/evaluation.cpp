@@ -75,12 +75,24 @@ bool RoadmapQuerier::motionValid(const End& e, std::size_t i) const {
   return planner_.motionValid(e.q, e.clearance, states_[v], clearance_.empty() ? 0.0 : clearance_[v]);
 }
 
-bool RoadmapQuerier::confirm(End& e, VertexId v) const {
+// A refusal costs either a new search without the refused join, or checking
+// every other candidate so that the next search is the last. Searching again
+// while the query's searches have cost less than its motions keeps the two
+// within a factor of each other (new searches on a sparse roadmap, the checks
+// on a dense one). The shortest valid path is the same either way.
+bool RoadmapQuerier::confirm(End& e, VertexId v, QueryCost& cost) const {
   if (e.all_checked) return true;
   const auto i = static_cast<std::size_t>(
       std::ranges::find_if(e.nearest, [&](const NeighborCandidate& c) { return ids_[c.index] == v; }) -
       e.nearest.begin());
-  if (e.valid[i] || (e.valid[i] = motionValid(e, i))) return true;
+  const Stopwatch motion;
+  const bool valid = e.valid[i] || (e.valid[i] = motionValid(e, i));
+  cost.motion_seconds += motion.seconds();
+  if (valid) return true;
+  if (cost.search_seconds < cost.motion_seconds) {
+    std::erase_if(e.joins, [&](const Connection& c) { return c.vertex == v; });
+    return false;
+  }
   e.joins.clear();
   for (std::size_t j = 0; j < e.nearest.size(); ++j)
     if (j != i && (e.valid[j] || motionValid(e, j))) e.joins.push_back({ids_[e.nearest[j].index], e.nearest[j].distance});
@@ -106,12 +118,16 @@ bool RoadmapQuerier::connects(const State& q) const {
 std::optional<FoundPath> RoadmapQuerier::shortestRoute(const Query& q) const {
   End from = candidates(q.start), to = candidates(q.goal);
   PathSearch search(g_);
-  while (auto found = search.path(from.joins, to.joins, q.goal)) {
+  QueryCost cost;
+  for (;;) {
+    const Stopwatch clock;
+    const auto found = search.path(from.joins, to.joins, q.goal);
+    cost.search_seconds += clock.seconds();
+    if (!found) return std::nullopt;
     // Both ends are confirmed (no short-circuit): a refusal at one end need not wait for the other's.
-    const bool start_valid = confirm(from, found->vertices.front());
-    if (confirm(to, found->vertices.back()) && start_valid) return found;
+    const bool start_valid = confirm(from, found->vertices.front(), cost);
+    if (confirm(to, found->vertices.back(), cost) && start_valid) return found;
   }
-  return std::nullopt;
 }
 
 std::vector<State> RoadmapQuerier::statesOf(const Query& q, const FoundPath& path) const {

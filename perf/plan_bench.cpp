@@ -4,7 +4,8 @@
 // og::PRM seeded with the same roadmap through PlannerDataStorage (what
 // `rsec export --ompl` writes), solving each query (clearQuery, then solve
 // until its first solution). Counters: queries per second per core, the
-// share answered and the mean length (rsec's metric).
+// share answered and the mean length (rsec's metric). rsec also runs with each
+// certificate mode fixed.
 //   RSEC_BENCH_ORIGINAL=dense.h5 RSEC_BENCH_SPARSE=sparse.h5 build/perf/plan_bench --benchmark_repetitions=3
 // (RSEC_BENCH_QUERIES: how many, default 100; the scenario is the one the files record; both
 // planners get each roadmap's largest component, which OMPL 1.5's PRM needs.)
@@ -67,11 +68,11 @@ void report(benchmark::State& state, const Loaded& in, std::size_t answered, dou
   state.counters["edges"] = static_cast<double>(in.stored.roadmap.edgeCount());
 }
 
-void BM_RsecPlan(benchmark::State& state, const char* env) {
+void BM_RsecPlan(benchmark::State& state, const char* env, CertificateMode certificates) {
   const Loaded* in = loaded(env);
   if (!in) return state.SkipWithError((std::string(env) + " is not set").c_str());
   const SerialExecutor serial;
-  const RoadmapQuerier querier(in->scenario, in->stored.roadmap, serial);
+  const RoadmapQuerier querier(in->scenario, in->stored.roadmap, serial, certificates);
   std::size_t answered = 0;
   double length = 0;
   for (auto _ : state) {
@@ -118,8 +119,13 @@ void BM_OmplSeededPrm(benchmark::State& state, const char* env) {
   report(state, *in, answered, length);
 }
 
-BENCHMARK_CAPTURE(BM_RsecPlan, original, "RSEC_BENCH_ORIGINAL")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_RsecPlan, sparse, "RSEC_BENCH_SPARSE")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_RsecPlan, original, "RSEC_BENCH_ORIGINAL", CertificateMode::Auto)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_RsecPlan, sparse, "RSEC_BENCH_SPARSE", CertificateMode::Auto)->Unit(benchmark::kMillisecond)->UseRealTime();
+// The fixed certificate modes beside auto: what the stretch cutoff tuner leaves on the table for queries.
+BENCHMARK_CAPTURE(BM_RsecPlan, original_certs_on, "RSEC_BENCH_ORIGINAL", CertificateMode::On)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_RsecPlan, original_certs_off, "RSEC_BENCH_ORIGINAL", CertificateMode::Off)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_RsecPlan, sparse_certs_on, "RSEC_BENCH_SPARSE", CertificateMode::On)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_RsecPlan, sparse_certs_off, "RSEC_BENCH_SPARSE", CertificateMode::Off)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_OmplSeededPrm, original, "RSEC_BENCH_ORIGINAL")->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_OmplSeededPrm, sparse, "RSEC_BENCH_SPARSE")->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 

@@ -73,7 +73,8 @@ TEST_F(Evaluation, PathsIncludeTheConnectionSegmentsAndNeverBeatTheStraightLine)
 
 // The lazily checked joining motions answer as checking every one first
 // (connect() at both ends, then the search), on the full roadmap and on a
-// sparse one whose far-apart vertices refuse many motions.
+// sparse one whose far-apart vertices refuse many motions, whether a refusal
+// leads to a new search or to checking every candidate.
 TEST_F(Evaluation, LazyJoiningAnswersAsCheckingEveryMotion) {
   Roadmap sparse;
   for (VertexId v : g.vertexIds())

@@ -64,9 +64,13 @@ class RoadmapQuerier {
   struct End;  // a query state and its candidate vertices, checked or not
   End candidates(const State& q) const;
   bool motionValid(const End& e, std::size_t candidate) const;
-  // Whether the motion to v (a candidate of e) is valid; on the first
-  // refusal, checks all of e's candidates and drops the invalid ones.
-  bool confirm(End& e, VertexId v) const;
+  struct QueryCost {
+    double search_seconds = 0, motion_seconds = 0;
+  };
+  // Whether the motion to v (a candidate of e) is valid. A refusal drops v,
+  // or (once the query's searches cost more than its motions) checks all of
+  // e's candidates and drops the invalid ones.
+  bool confirm(End& e, VertexId v, QueryCost& cost) const;
 
   const Roadmap& g_;
   LocalPlanner planner_;
