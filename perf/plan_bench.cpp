@@ -73,6 +73,7 @@ void BM_RsecPlan(benchmark::State& state, const char* env, CertificateMode certi
   if (!in) return state.SkipWithError((std::string(env) + " is not set").c_str());
   const SerialExecutor serial;
   const RoadmapQuerier querier(in->scenario, in->stored.roadmap, serial, certificates);
+  const CheckCounts built = querier.counts();  // the vertices' clearances, up front
   std::size_t answered = 0;
   double length = 0;
   for (auto _ : state) {
@@ -81,6 +82,11 @@ void BM_RsecPlan(benchmark::State& state, const char* env, CertificateMode certi
       if (const auto path = querier.pathStates(q)) ++answered, length += pathLength(*path);
   }
   report(state, *in, answered, length);
+  // What a query costs in the world's calls: the joining motions' checks and clearances.
+  const double queries = static_cast<double>(in->queries.size() * state.iterations());
+  const CheckCounts used = querier.counts();
+  state.counters["collision_checks_per_query"] = static_cast<double>(used.collision - built.collision) / queries;
+  state.counters["distance_queries_per_query"] = static_cast<double>(used.distance - built.distance) / queries;
 }
 
 void BM_OmplSeededPrm(benchmark::State& state, const char* env) {

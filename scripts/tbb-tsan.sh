@@ -18,7 +18,10 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 (cd "$work" && apt-get source -qq --download-only "onetbb=$version" >/dev/null 2>&1 && tar xf onetbb_*.orig.tar.xz)
 src=$(find "$work" -maxdepth 1 -type d -name 'oneTBB-*' | head -1)
+# -Wno-tsan: GCC 12 warns at each of TBB's seq_cst fences that TSan does not
+# model them (47 warnings, all in TBB's own sources, none in ours).
 cmake -S "$src" -B "$work/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTBB_TEST=OFF -DTBB_EXAMPLES=OFF \
-  -DTBB_STRICT=OFF -DTBBMALLOC_BUILD=OFF -DTBB_SANITIZE=thread -DCMAKE_INSTALL_PREFIX="$prefix" >/dev/null
+  -DTBB_STRICT=OFF -DTBBMALLOC_BUILD=OFF -DTBB_SANITIZE=thread -DCMAKE_CXX_FLAGS=-Wno-tsan \
+  -DCMAKE_INSTALL_PREFIX="$prefix" >/dev/null
 cmake --build "$work/build" -j"$(nproc)" >/dev/null
 cmake --install "$work/build" >/dev/null
