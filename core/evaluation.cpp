@@ -115,8 +115,18 @@ bool RoadmapQuerier::connects(const State& q) const {
   return false;
 }
 
-std::optional<FoundPath> RoadmapQuerier::shortestRoute(const Query& q) const {
+bool RoadmapQuerier::joinsDirectly(const End& start, const End& goal) const {
+  const double d = SE3Space::distance(start.q, goal.q);
+  const bool near = goal.nearest.size() < k_ || d < goal.nearest.back().distance;
+  return near && planner_.motionValid(start.q, start.clearance, goal.q, goal.clearance);
+}
+
+std::optional<FoundPath> RoadmapQuerier::shortestRoute(const Query& q) const { return route(q, false); }
+
+// With `direct`, a valid straight motion between the ends is the shortest path there is.
+std::optional<FoundPath> RoadmapQuerier::route(const Query& q, bool direct) const {
   End from = candidates(q.start), to = candidates(q.goal);
+  if (direct && joinsDirectly(from, to)) return FoundPath{SE3Space::distance(q.start, q.goal), {}};
   PathSearch search(g_);
   QueryCost cost;
   for (;;) {
@@ -143,7 +153,12 @@ std::optional<double> RoadmapQuerier::shortestPath(const Query& q) const {
 }
 
 std::optional<std::vector<State>> RoadmapQuerier::pathStates(const Query& q) const {
-  const auto found = shortestRoute(q);
+  const auto found = route(q, false);
+  return found ? std::optional(statesOf(q, *found)) : std::nullopt;
+}
+
+std::optional<std::vector<State>> RoadmapQuerier::planStates(const Query& q) const {
+  const auto found = route(q, true);
   return found ? std::optional(statesOf(q, *found)) : std::nullopt;
 }
 

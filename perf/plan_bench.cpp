@@ -1,6 +1,7 @@
 // Query throughput side by side, in one run, on the same roadmaps and
 // queries: rsec's querier (what `rsec plan --queries` runs: each end joined to
-// its k nearest vertices by valid motions, A*) at one thread, and OMPL's
+// its k nearest vertices by valid motions, the goal to the start when it is
+// among them, A*) at one thread, and OMPL's
 // og::PRM seeded with the same roadmap through PlannerDataStorage (what
 // `rsec export --ompl` writes), solving each query (clearQuery, then solve
 // until its first solution). Counters: queries per second per core, the
@@ -79,7 +80,7 @@ void BM_RsecPlan(benchmark::State& state, const char* env, CertificateMode certi
   for (auto _ : state) {
     answered = 0, length = 0;
     for (const Query& q : in->queries)
-      if (const auto path = querier.pathStates(q)) ++answered, length += pathLength(*path);
+      if (const auto path = querier.planStates(q)) ++answered, length += pathLength(*path);
   }
   report(state, *in, answered, length);
   // What a query costs in the world's calls: the joining motions' checks and clearances.

@@ -1,6 +1,7 @@
 // rsec plan: answer queries with a stored roadmap, as OMPL's PRM answers
-// them (each end joined to its k nearest vertices whose motion is valid, A*
-// over the roadmap), optionally simplified by OMPL's PathSimplifier.
+// them (each end joined to its k nearest vertices whose motion is valid, and
+// the goal to the start as well when it is among them; A* over the
+// roadmap), optionally simplified by OMPL's PathSimplifier.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -108,7 +109,7 @@ Planned plan(const Scenario& s, const RoadmapQuerier& querier, const Query& q, c
   p.failure = invalidEnd(s, q.start, "the start");
   if (p.failure.empty()) p.failure = invalidEnd(s, q.goal, "the goal");
   if (p.failure.empty()) {
-    p.path = querier.pathStates(q);
+    p.path = querier.planStates(q);
     if (!p.path) p.failure = "no path: an end joins no vertex, or they join different components";
   }
   if (p.path) {
@@ -190,7 +191,9 @@ void addPlanCommand(CLI::App& app, Run& run) {
   auto* cmd = app.add_subcommand(
       "plan",
       "Answer queries with a stored roadmap: each end joined to its k nearest vertices whose motion is valid (k as "
-      "PRM* for the roadmap's size, as OMPL's PRM does), A* over the roadmap. Prints the path as OMPL's "
+      "PRM* for the roadmap's size, as OMPL's PRM does), A* over the roadmap; as in OMPL's PRM, which adds the "
+      "start to its roadmap before the goal, the goal also joins the start when the start is among its k nearest "
+      "(the path is then the straight motion). Prints the path as OMPL's "
       "PathGeometric::printAsMatrix does (one state a line: x y z qx qy qz qw), or writes it with -o/--json. Exit 1 "
       "when a query has no path (its start or goal invalid, or not connected), naming it");
   cmd->add_option("roadmap", o->roadmap, "The roadmap (.h5)")->required();

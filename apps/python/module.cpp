@@ -170,7 +170,7 @@ py::object plan(const PyRoadmap& r, const std::optional<Array>& start, const std
     py::gil_scoped_release released;
     const TbbExecutor executor;
     const RoadmapQuerier querier(scenario, r.g(), executor);
-    path = querier.pathStates(q);
+    path = querier.planStates(q);
     if (path && simplify) path = simplifyPath(scenario, *path, seed);
   }
   if (!path) return py::none();

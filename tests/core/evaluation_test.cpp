@@ -1,6 +1,8 @@
 // Evaluation: path degradation, compression, answered share, connectivity.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "rsec/core/evaluation.h"
 #include "rsec/core/prm_star.h"
 #include "worlds.h"
@@ -113,6 +115,42 @@ TEST_F(Evaluation, ALargerQueryKOnlyShortensPaths) {
     shorter += *b < *a * (1 - 1e-9);
   }
   EXPECT_GT(shorter, 0);
+}
+
+bool samePath(const std::optional<std::vector<State>>& a, const std::optional<std::vector<State>>& b) {
+  if (!a || !b) return a.has_value() == b.has_value();
+  return std::ranges::equal(*a, *b, [](const State& x, const State& y) {
+    return x.t == y.t && x.q.coeffs() == y.q.coeffs();
+  });
+}
+
+// As og::PRM, planning lets the goal join the start: ends in sight of each
+// other get the straight motion, ends behind the wall the roadmap's path,
+// and no query gets a longer path than the paper's protocol gives it.
+TEST_F(Evaluation, PlanningJoinsTheGoalToTheStartAsOmplsPrm) {
+  const RoadmapQuerier querier(s, g, kSerial);
+  const Query in_sight{at(-3, 5), at(-3, 5.2)}, behind_wall{at(-0.9, 6), at(0.9, 6)};
+  const auto direct = querier.planStates(in_sight);
+  ASSERT_TRUE(direct.has_value());
+  ASSERT_EQ(direct->size(), 2u);
+  EXPECT_NEAR(pathLength(*direct), 0.2, 1e-12);
+  EXPECT_GT(querier.pathStates(in_sight)->size(), 2u);
+  EXPECT_TRUE(querier.pathStates(behind_wall).has_value());
+  EXPECT_TRUE(samePath(querier.planStates(behind_wall), querier.pathStates(behind_wall)));
+  int straight = 0;
+  for (const Query& q : drawQueries(s, 150, 11)) {
+    const auto planned = querier.planStates(q), paper = querier.pathStates(q);
+    if (!paper) continue;
+    ASSERT_TRUE(planned.has_value());
+    EXPECT_LE(pathLength(*planned), pathLength(*paper) * (1 + 1e-12));
+    if (planned->size() == 2) {
+      ++straight;
+      EXPECT_TRUE(LocalPlanner(s.space, *s.world).motionValid(q.start, q.goal));
+    } else {
+      EXPECT_TRUE(samePath(planned, paper));
+    }
+  }
+  EXPECT_LT(straight, 150);  // most ends are too far apart to be each other's nearest
 }
 
 TEST_F(Evaluation, RemovingAnEdgeOnTheOnlyShortestPathRaisesDegradation) {

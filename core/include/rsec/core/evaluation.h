@@ -58,11 +58,20 @@ class RoadmapQuerier {
   std::optional<double> shortestPath(const Query& q) const;
   // The states of a shortest path, start and goal included, or nothing.
   std::optional<std::vector<State>> pathStates(const Query& q) const;
+  // The path og::PRM returns from this roadmap: as pathStates, except that
+  // the goal may also join the start (PRM adds the start to its roadmap
+  // before the goal): when the start is among the goal's k nearest and the
+  // straight motion is valid, the path is that motion. pathStates is the
+  // paper's protocol, which joins both ends to the roadmap only.
+  std::optional<std::vector<State>> planStates(const Query& q) const;
   CheckCounts counts() const { return planner_.counts(); }
 
  private:
   struct End;  // a query state and its candidate vertices, checked or not
   End candidates(const State& q) const;
+  // Whether the goal joins the start directly, as above.
+  bool joinsDirectly(const End& start, const End& goal) const;
+  std::optional<FoundPath> route(const Query& q, bool direct) const;
   bool motionValid(const End& e, std::size_t candidate) const;
   struct QueryCost {
     double search_seconds = 0, motion_seconds = 0;
