@@ -1,5 +1,8 @@
 // rsec sparsify IN -o OUT: any registered method (methods/method.h) on a
 // stored roadmap. Its options are the methods' declared parameters.
+// rsec repair ORIGINAL SPARSE -o OUT: the global stretch repair alone, on a
+// roadmap RSEC already contracted: what `sparsify --repair-stretch` gives,
+// without contracting again.
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -11,6 +14,8 @@
 #include "common/roadmap_files.h"
 #include "methods/method.h"
 #include "rsec/core/attempt_profile.h"
+#include "rsec/core/stretch_repair.h"
+#include "rsec/io/errors.h"
 #include "rsec/io/atomic_file.h"
 #include "rsec/parallel/tbb_executor.h"
 
@@ -24,6 +29,18 @@ struct Options {
   std::map<std::string, std::string> given;  // parameter -> its text, as given
   bool quiet = false;
 };
+
+void printRepairStats(const StretchRepairStats& r) {
+  if (r.passes)
+    std::printf("  stretch repair: %zu of %zu vertex pairs beyond the bound; %zu direct motions, %zu original vertices "
+                "and %zu edges brought back; %zu pairs left beyond it; %u passes, %.2f s\n",
+                r.violations, r.pairs, r.direct_edges, r.restored_vertices, r.restored_edges, r.unrepaired, r.passes,
+                r.seconds);
+  if (r.query_violations || r.queries_repaired)
+    std::printf("  training queries: %zu beyond the bound after the pairs, %zu mended by their original paths, %zu left "
+                "beyond it\n",
+                r.query_violations, r.queries_repaired, r.queries_unrepaired);
+}
 
 void printRsecStats(const RsecStats& st) {
   const auto n = [](std::uint64_t x) { return static_cast<unsigned long long>(x); };
@@ -41,16 +58,7 @@ void printRsecStats(const RsecStats& st) {
     std::printf("  relaxed: %llu contractions left %llu neighbours unjoined; %llu refused (a detour too long)\n",
                 n(st.relaxed_contractions), n(st.unjoined_neighbors), n(st.relax_refusals));
   if (st.stretch_refusals) std::printf("  stretch guard: %llu contractions refused\n", n(st.stretch_refusals));
-  const auto& r = st.repair;
-  if (r.passes)
-    std::printf("  stretch repair: %zu of %zu vertex pairs beyond the bound; %zu direct motions, %zu original vertices "
-                "and %zu edges brought back; %zu pairs left beyond it; %u passes, %.2f s\n",
-                r.violations, r.pairs, r.direct_edges, r.restored_vertices, r.restored_edges, r.unrepaired, r.passes,
-                r.seconds);
-  if (r.query_violations || r.queries_repaired)
-    std::printf("  training queries: %zu beyond the bound after the pairs, %zu mended by their original paths, %zu left "
-                "beyond it\n",
-                r.query_violations, r.queries_repaired, r.queries_unrepaired);
+  printRepairStats(st.repair);
 }
 
 // The method and its recorded settings, for the summary line.
@@ -93,6 +101,64 @@ int sparsify(const Options& o) {
   if (out.rsec) printRsecStats(*out.rsec);
   for (const auto& [key, value] : out.counters.items())
     if (!out.rsec) std::printf("  %s: %s\n", key.c_str(), value.dump().c_str());
+  return 0;
+}
+
+struct RepairOptions {
+  std::string original, sparse, output;
+  std::optional<std::string> scenario;
+  double stretch = 1.5;
+  std::size_t queries = 0;
+  bool quiet = false;
+};
+
+// The sparse roadmap must be RSEC's (or the relaxed variant's) contraction of
+// this very original, not repaired yet: then the repair is the one sparsify
+// would have run, and the recorded parameters say so. (The hybrid's RSEC
+// stage starts from the spanner's output, which its file does not hold.)
+nlohmann::json repairableParameters(const RepairOptions& o, const StoredRoadmap& original, const StoredRoadmap& sparse) {
+  const std::string& made_by = sparse.info.generator;
+  if (made_by != "rsec" && made_by != "relaxed")
+    throw InputError(o.sparse, "attribute generator", "is " + made_by + "; the repair follows rsec or relaxed");
+  nlohmann::json params = nlohmann::json::parse(sparse.info.parameters);
+  if (params.contains("repair_stretch"))
+    throw InputError(o.sparse, "attribute parameters: repair_stretch", "already repaired (" + params["repair_stretch"].dump() + ")");
+  const auto vertices = recordedNumber(sparse, o.sparse, "input_vertices"), edges = recordedNumber(sparse, o.sparse, "input_edges");
+  if (vertices != static_cast<double>(original.roadmap.vertexCount()) || edges != static_cast<double>(original.roadmap.edgeCount()))
+    throw InputError(o.sparse, "attribute parameters: input_vertices, input_edges",
+                     "it was made from a roadmap of another size than " + o.original);
+  if (sparse.info.scenario_hash != original.info.scenario_hash)
+    throw InputError(o.sparse, "attribute scenario_hash", "another scenario than " + o.original + "'s");
+  return params;
+}
+
+int repair(const RepairOptions& o) {
+  checkOutputs({o.output}, {o.original, o.sparse});
+  StretchRepairSettings settings{.stretch = o.stretch, .training_queries = o.queries};
+  settings.validate();
+  const StoredRoadmap original = loadRoadmap(o.original);
+  StoredRoadmap sparse = loadRoadmap(o.sparse);
+  nlohmann::json params = repairableParameters(o, original, sparse);
+  settings.seed = static_cast<std::uint64_t>(recordedNumber(sparse, o.sparse, "seed").value_or(1));
+  const Scenario scenario = scenarioOfRoadmap(sparse, o.sparse, o.scenario);
+  const TbbExecutor executor;
+  ProgressPrinter progress(o.quiet);
+  if (auto fn = progress.fn()) fn(Progress{"repairing stretch", 0, 0, "every pair of remaining vertices"});
+  const double size_before = roadmapSize(sparse.roadmap);
+  StretchRepairStats stats;
+  const Roadmap out = repairStretch(scenario, original.roadmap, std::move(sparse.roadmap), executor, settings, &stats);
+  progress.finish();
+  params["repair_stretch"] = o.stretch;
+  if (o.queries) params["repair_queries"] = o.queries;
+  RoadmapInfo info = sparse.info;
+  info.parameters = params.dump();
+  info.rsec_version = rsecVersion();
+  saveRoadmap(o.output, out, info);
+  std::printf("repaired %s to stretch %g against %s: |V| %zu, |E| %zu, compression %.2f (%.2f before), %.2f s -> %s\n",
+              o.sparse.c_str(), o.stretch, o.original.c_str(), out.vertexCount(), out.edgeCount(),
+              roadmapSize(original.roadmap) / roadmapSize(out), roadmapSize(original.roadmap) / size_before, stats.seconds,
+              o.output.c_str());
+  printRepairStats(stats);
   return 0;
 }
 
@@ -150,6 +216,28 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
                   "1); what changed before an edge that had failed was contracted");
   cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
   cmd->callback([&run, o] { run = [o] { return sparsify(*o); }; });
+}
+
+void addRepairCommand(CLI::App& app, Run& run) {
+  auto o = std::make_shared<RepairOptions>();
+  auto* cmd = app.add_subcommand(
+      "repair",
+      "The global stretch repair alone (as sparsify --repair-stretch runs it after contracting) on a roadmap rsec or "
+      "relaxed contracted without it: every pair of remaining vertices joined within the stretch times their distance "
+      "through the original, by a direct motion or the original's vertices brought back. The same roadmap as "
+      "sparsify --repair-stretch with the same settings, in seconds instead of a contraction's time, so bounds can be "
+      "tried on one contraction");
+  cmd->add_option("original", o->original, "The original roadmap the sparse one was contracted from (.h5)")->required();
+  cmd->add_option("sparse", o->sparse, "The contracted roadmap (.h5; generator rsec or relaxed, not repaired)")->required();
+  cmd->add_option("--output,-o", o->output, "Output roadmap (.h5): the sparse one's provenance, with repair_stretch")
+      ->required();
+  cmd->add_option("--scenario,-s", o->scenario, "Scenario (default: the one the roadmap names)");
+  cmd->add_option("--repair-stretch,-t", o->stretch, "The bound T (>= 1)")->capture_default_str();
+  cmd->add_option("--repair-queries", o->queries,
+                  "Training queries (drawn from the sparse roadmap's seed, never the evaluation's) held to T too")
+      ->capture_default_str();
+  cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
+  cmd->callback([&run, o] { run = [o] { return repair(*o); }; });
 }
 
 }  // namespace rsec::app

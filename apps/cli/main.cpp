@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   rsec::app::addGenerateCommand(app, run);
   rsec::app::addRoadmapCommand(app, run);
   rsec::app::addSparsifyCommand(app, run);
+  rsec::app::addRepairCommand(app, run);
   rsec::app::addEvaluateCommand(app, run);
   rsec::app::addPlanCommand(app, run);
   rsec::app::addBatchCommand(app, run);

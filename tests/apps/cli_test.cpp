@@ -10,6 +10,8 @@
 
 #include "command.h"
 #include "files.h"
+#include "roadmaps.h"
+#include "rsec/io/roadmap_h5.h"
 #include "worlds.h"
 
 namespace {
@@ -27,7 +29,7 @@ class Cli : public ::testing::Test {
 TEST_F(Cli, HelpExplainsEveryCommand) {
   const Result r = rsec("--help");
   EXPECT_EQ(r.code, 0);
-  for (const char* cmd : {"scenario", "generate", "sparsify", "roadmap", "--threads"}) EXPECT_TRUE(contains(r.output, cmd)) << cmd;
+  for (const char* cmd : {"scenario", "generate", "sparsify", "repair", "roadmap", "--threads"}) EXPECT_TRUE(contains(r.output, cmd)) << cmd;
   EXPECT_TRUE(contains(rsec("sparsify --help").output, "--drift"));
   EXPECT_EQ(rsec("").code, 2);
   EXPECT_EQ(rsec("frobnicate").code, 2);
@@ -94,6 +96,37 @@ TEST_F(Cli, RelaxedAndGuardedRoadmapsPassTheCheck) {
     EXPECT_TRUE(contains(rsec("roadmap info " + out).output, method.starts_with("--max") ? "\"max_stretch\":1.3" : "\"relax\":"))
         << method;
     std::filesystem::remove(out);
+  }
+}
+
+// `rsec repair` on a contraction gives what `sparsify --repair-stretch` gives
+// (every dataset and the recorded parameters), and refuses what it cannot
+// repair, writing nothing.
+TEST_F(Cli, RepairAloneEqualsTheRepairAfterContracting) {
+  const std::string prm = dir.file("easy.h5"), sparse = dir.file("s.h5"), both = dir.file("sr.h5"), out = dir.file("r.h5");
+  ASSERT_EQ(rsec("generate -s easy -n 600 --seed 3 -q -o " + prm).code, 0);
+  ASSERT_EQ(rsec("sparsify " + prm + " -o " + sparse + " --drift 0.16 --seed 2 -q").code, 0);
+  const Result s = rsec("sparsify " + prm + " -o " + both + " --drift 0.16 --seed 2 --repair-stretch 1.1 -q");
+  ASSERT_EQ(s.code, 0) << s.output;
+  ASSERT_TRUE(contains(s.output, "stretch repair: ")) << s.output;
+  EXPECT_FALSE(contains(s.output, "stretch repair: 0 of")) << "the bound must have something to repair";
+  const Result r = rsec("repair " + prm + " " + sparse + " -o " + out + " --repair-stretch 1.1 -q");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "repaired " + sparse + " to stretch 1.1")) << r.output;
+  const auto a = ::rsec::loadRoadmap(both), b = ::rsec::loadRoadmap(out);
+  ::rsec::test::expectIdentical(a.roadmap, b.roadmap);
+  EXPECT_EQ(a.info.parameters, b.info.parameters);
+  EXPECT_EQ(a.info.generator, b.info.generator);
+  for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
+           {prm + " " + out, "repair_stretch: already repaired"},
+           {sparse + " " + sparse, "made from a roadmap of another size"},
+           {prm + " " + prm, "attribute generator: is prm_star"},
+           {prm + " " + sparse + " --repair-stretch 0.9", "repair_stretch: must be a number >= 1"}}) {
+    const std::string refused = dir.file("refused.h5");
+    const Result bad = rsec("repair " + args + " -o " + refused + " -q");
+    EXPECT_EQ(bad.code, 2) << args << "\n" << bad.output;
+    EXPECT_TRUE(contains(bad.output, says)) << bad.output;
+    EXPECT_FALSE(std::filesystem::exists(refused));
   }
 }
 
