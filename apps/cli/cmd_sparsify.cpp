@@ -11,11 +11,10 @@
 #include "common/commands.h"
 #include "common/console.h"
 #include "common/json_records.h"
+#include "common/repair.h"
 #include "common/roadmap_files.h"
 #include "methods/method.h"
 #include "rsec/core/attempt_profile.h"
-#include "rsec/core/stretch_repair.h"
-#include "rsec/io/errors.h"
 #include "rsec/io/atomic_file.h"
 #include "rsec/parallel/tbb_executor.h"
 
@@ -112,53 +111,25 @@ struct RepairOptions {
   bool quiet = false;
 };
 
-// The sparse roadmap must be RSEC's (or the relaxed variant's) contraction of
-// this very original, not repaired yet: then the repair is the one sparsify
-// would have run, and the recorded parameters say so. (The hybrid's RSEC
-// stage starts from the spanner's output, which its file does not hold.)
-nlohmann::json repairableParameters(const RepairOptions& o, const StoredRoadmap& original, const StoredRoadmap& sparse) {
-  const std::string& made_by = sparse.info.generator;
-  if (made_by != "rsec" && made_by != "relaxed")
-    throw InputError(o.sparse, "attribute generator", "is " + made_by + "; the repair follows rsec or relaxed");
-  nlohmann::json params = nlohmann::json::parse(sparse.info.parameters);
-  if (params.contains("repair_stretch"))
-    throw InputError(o.sparse, "attribute parameters: repair_stretch", "already repaired (" + params["repair_stretch"].dump() + ")");
-  const auto vertices = recordedNumber(sparse, o.sparse, "input_vertices"), edges = recordedNumber(sparse, o.sparse, "input_edges");
-  if (vertices != static_cast<double>(original.roadmap.vertexCount()) || edges != static_cast<double>(original.roadmap.edgeCount()))
-    throw InputError(o.sparse, "attribute parameters: input_vertices, input_edges",
-                     "it was made from a roadmap of another size than " + o.original);
-  if (sparse.info.scenario_hash != original.info.scenario_hash)
-    throw InputError(o.sparse, "attribute scenario_hash", "another scenario than " + o.original + "'s");
-  return params;
-}
-
 int repair(const RepairOptions& o) {
   checkOutputs({o.output}, {o.original, o.sparse});
-  StretchRepairSettings settings{.stretch = o.stretch, .training_queries = o.queries};
-  settings.validate();
+  StretchRepairSettings{.stretch = o.stretch}.validate();  // before the inputs are read
   const StoredRoadmap original = loadRoadmap(o.original);
   StoredRoadmap sparse = loadRoadmap(o.sparse);
-  nlohmann::json params = repairableParameters(o, original, sparse);
-  settings.seed = static_cast<std::uint64_t>(recordedNumber(sparse, o.sparse, "seed").value_or(1));
   const Scenario scenario = scenarioOfRoadmap(sparse, o.sparse, o.scenario);
   const TbbExecutor executor;
   ProgressPrinter progress(o.quiet);
-  if (auto fn = progress.fn()) fn(Progress{"repairing stretch", 0, 0, "every pair of remaining vertices"});
   const double size_before = roadmapSize(sparse.roadmap);
-  StretchRepairStats stats;
-  const Roadmap out = repairStretch(scenario, original.roadmap, std::move(sparse.roadmap), executor, settings, &stats);
+  const RepairedRoadmap out = repairStored(original, o.original, std::move(sparse), o.sparse, scenario, executor,
+                                           o.stretch, o.queries, progress.fn());
   progress.finish();
-  params["repair_stretch"] = o.stretch;
-  if (o.queries) params["repair_queries"] = o.queries;
-  RoadmapInfo info = sparse.info;
-  info.parameters = params.dump();
-  info.rsec_version = rsecVersion();
-  saveRoadmap(o.output, out, info);
+  saveRoadmap(o.output, out.stored.roadmap, out.stored.info);
+  const double size = roadmapSize(original.roadmap);
   std::printf("repaired %s to stretch %g against %s: |V| %zu, |E| %zu, compression %.2f (%.2f before), %.2f s -> %s\n",
-              o.sparse.c_str(), o.stretch, o.original.c_str(), out.vertexCount(), out.edgeCount(),
-              roadmapSize(original.roadmap) / roadmapSize(out), roadmapSize(original.roadmap) / size_before, stats.seconds,
-              o.output.c_str());
-  printRepairStats(stats);
+              o.sparse.c_str(), o.stretch, o.original.c_str(), out.stored.roadmap.vertexCount(),
+              out.stored.roadmap.edgeCount(), size / roadmapSize(out.stored.roadmap), size / size_before,
+              out.stats.seconds, o.output.c_str());
+  printRepairStats(out.stats);
   return 0;
 }
 

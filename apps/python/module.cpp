@@ -1,6 +1,6 @@
 // The Python module `rsec`: roadmaps as numpy arrays, to and from HDF5, and
 // what the command line does (generate, sparsify with any registered method,
-// evaluate, plan) as functions with keyword settings. Long calls release the
+// repair, evaluate, plan) as functions with keyword settings. Long calls release the
 // GIL and report through an optional progress callback; errors are Python
 // exceptions carrying the message the command line prints (docs/PYTHON.md).
 #include <pybind11/functional.h>
@@ -10,6 +10,7 @@
 
 #include "common/generation.h"
 #include "common/json_records.h"
+#include "common/repair.h"
 #include "common/roadmap_files.h"
 #include "common/state_values.h"
 #include "methods/method.h"
@@ -139,6 +140,16 @@ PyRoadmap sparsify(const PyRoadmap& input, const std::string& method_name, const
                                             input.g().edgeCount(), scenario, settings, out)}};
 }
 
+PyRoadmap repair(const PyRoadmap& original, const PyRoadmap& sparse, double stretch, std::size_t queries,
+                 const Progress& progress) {
+  const Scenario scenario = app::scenarioOfRoadmap(sparse.stored, sparse.stored.info.scenario_path);
+  py::gil_scoped_release released;
+  const TbbExecutor executor;
+  return {app::repairStored(original.stored, "original", sparse.stored, "sparse", scenario, executor, stretch, queries,
+                            progressOf(progress))
+              .stored};
+}
+
 py::object jsonToPython(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
 py::object evaluate(const PyRoadmap& original, const PyRoadmap& sparse, std::size_t queries, std::size_t connectivity,
@@ -213,6 +224,10 @@ PYBIND11_MODULE(rsec, m) {
   m.def("sparsify", &sparsify, py::arg("roadmap"), py::arg("method") = "rsec", py::arg("progress") = py::none(),
         "Sparsify with a registered method (rsec, spanner, hybrid, relaxed, greedy_spanner, spars2); its settings "
         "as keywords, named as `rsec sparsify` takes them (drift=0.04, heuristic='deg_sum', k=3, ...)");
+  m.def("repair", &repair, py::arg("original"), py::arg("sparse"), py::arg("stretch") = 1.5, py::arg("queries") = 0,
+        py::arg("progress") = py::none(),
+        "The global stretch repair alone on rsec's (or relaxed's) contraction of `original`, as `rsec repair`: the "
+        "roadmap sparsify(original, repair_stretch=stretch, repair_queries=queries, ...) gives, in seconds");
   m.def("evaluate", &evaluate, py::arg("original"), py::arg("sparse"), py::arg("queries") = 150,
         py::arg("connectivity") = 1000, py::arg("seed") = 1, py::arg("simplify") = false,
         "Compare a sparse roadmap with its original as `rsec evaluate --json` does; a dict");

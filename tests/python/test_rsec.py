@@ -57,6 +57,21 @@ def test_sparsify_evaluate_plan(prm):
     assert path is not None and path.shape[1] == 7
 
 
+def test_repair_alone_equals_sparsify_with_the_repair(prm):
+    sparse = rsec.sparsify(prm, drift=0.16, seed=2)
+    both = rsec.sparsify(prm, drift=0.16, seed=2, repair_stretch=1.1)
+    assert both.vertex_count > sparse.vertex_count, "the bound must have something to repair"
+    stages = []
+    repaired = rsec.repair(prm, sparse, stretch=1.1, progress=lambda s, d, t: stages.append(s))
+    assert "repairing stretch" in stages
+    assert np.array_equal(repaired.states, both.states) and np.array_equal(repaired.edges, both.edges)
+    assert repaired.parameters == both.parameters
+    with pytest.raises(rsec.InputError, match="already repaired"):
+        rsec.repair(prm, repaired, stretch=1.05)
+    with pytest.raises(rsec.SettingsError, match="repair_stretch"):
+        rsec.repair(prm, sparse, stretch=0.5)
+
+
 def test_errors_carry_the_command_lines_message(prm, tmp_path):
     with pytest.raises(rsec.SettingsError, match="drift"):
         rsec.sparsify(prm, drift=-1)

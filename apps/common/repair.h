@@ -1,0 +1,28 @@
+#pragma once
+// The global stretch repair (core/stretch_repair.h) on a stored contraction,
+// for `rsec repair` and Python's rsec.repair: what `sparsify
+// --repair-stretch` gives, without contracting again.
+#include <string>
+
+#include "rsec/core/executor.h"
+#include "rsec/core/progress.h"
+#include "rsec/core/scenario.h"
+#include "rsec/core/stretch_repair.h"
+#include "rsec/io/roadmap_h5.h"
+
+namespace rsec::app {
+
+struct RepairedRoadmap {
+  StoredRoadmap stored;  // the sparse roadmap's provenance, its parameters with repair_stretch (and repair_queries)
+  StretchRepairStats stats;
+};
+
+// `sparse` must be rsec's or relaxed's contraction of `original`, not repaired
+// yet (InputError naming the file, by the given name, and the attribute
+// otherwise): then the repair is the one sparsify would have run, with the
+// contraction's seed. SettingsError for a stretch below 1.
+RepairedRoadmap repairStored(const StoredRoadmap& original, const std::string& original_name, StoredRoadmap sparse,
+                             const std::string& sparse_name, const Scenario& scenario, const Executor& executor,
+                             double stretch, std::size_t training_queries = 0, const ProgressFn& progress = {});
+
+}  // namespace rsec::app
