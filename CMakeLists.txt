@@ -32,6 +32,8 @@ find_package(fcl REQUIRED)
 find_package(ompl REQUIRED)
 find_package(TBB REQUIRED)
 find_package(assimp REQUIRED)
+find_package(urdfdom REQUIRED)  # robots (io/urdf_robot)
+find_library(TINYXML_LIBRARY tinyxml REQUIRED)  # SRDF files; urdfdom's own XML parser
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -89,8 +91,8 @@ if(RSEC_BUILD_PERF AND NOT RSEC_FUZZ)
 endif()
 
 # The library for other projects: find_package(rsec [COMPONENTS ...]) gives
-# rsec::core (Eigen, FCL), rsec::parallel (TBB) and rsec::io (assimp; HDF5 is
-# linked by path), each with only its own dependencies (tests/consumer has a
+# rsec::core (Eigen, FCL), rsec::parallel (TBB) and rsec::io (assimp, urdfdom;
+# HDF5 and tinyxml are linked by path), each with only its own dependencies (tests/consumer has a
 # project using core alone and one using all three). What uses OMPL
 # (core/ompl, io/ompl) is not installed.
 include(CMakePackageConfigHelpers)

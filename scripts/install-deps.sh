@@ -7,6 +7,8 @@ packages=(
   build-essential cmake pkg-config
   libompl-dev libfcl-dev libtbb-dev libeigen3-dev libassimp-dev libhdf5-dev
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
+  # robots: URDF (urdfdom) and SRDF (tinyxml, urdfdom's own parser)
+  liburdfdom-dev libtinyxml-dev
   # OMPL 1.5's CMake config links these by path; libompl-dev does not pull them in.
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   # rsec import --graphml (boost::read_graphml)

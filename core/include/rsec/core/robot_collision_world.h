@@ -1,0 +1,46 @@
+#pragma once
+// A robot of links and its environment as immutable FCL BVH models, shared
+// by all threads, as CollisionWorld for a rigid body. A state is valid when
+// it is within the joint limits, no link touches the environment and no two
+// links touch, except the pairs disabled (an SRDF's disable_collisions, and
+// always the links a joint joins).
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "rsec/core/joint_space.h"
+#include "rsec/core/mesh.h"
+#include "rsec/core/robot_model.h"
+
+namespace rsec {
+
+class RobotCollisionWorld {
+ public:
+  // `disabled` holds link index pairs in any order; an empty environment is
+  // allowed (self-collision only).
+  RobotCollisionWorld(RobotModel robot, const TriangleMesh& environment, std::vector<std::pair<int, int>> disabled);
+  ~RobotCollisionWorld();
+  RobotCollisionWorld(const RobotCollisionWorld&) = delete;
+  RobotCollisionWorld& operator=(const RobotCollisionWorld&) = delete;
+
+  const RobotModel& robot() const { return robot_; }
+  const JointSpace& limits() const { return limits_; }
+  // The link pairs checked against each other (smaller index first).
+  const std::vector<std::pair<int, int>>& selfPairs() const { return self_pairs_; }
+
+  // Within the limits, and no contact. Thread-safe.
+  bool isValid(const JointState& q) const;
+  // How far every link point may move before a contact is possible: the
+  // smallest link-environment distance and half the smallest distance of a
+  // checked pair (both of its links move). 0 in contact. Thread-safe.
+  double clearance(const JointState& q) const;
+
+ private:
+  struct Models;
+  RobotModel robot_;
+  JointSpace limits_;
+  std::unique_ptr<const Models> models_;
+  std::vector<std::pair<int, int>> self_pairs_;
+};
+
+}  // namespace rsec

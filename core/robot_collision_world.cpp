@@ -1,0 +1,75 @@
+#include "rsec/core/robot_collision_world.h"
+
+#include <algorithm>
+#include <limits>
+#include <optional>
+
+#include "rsec/core/detail/fcl_models.h"
+
+namespace rsec {
+
+struct RobotCollisionWorld::Models {
+  std::vector<std::optional<detail::BvhModel>> links;  // none for a link without triangles
+  std::optional<detail::BvhModel> environment;
+};
+
+namespace {
+
+std::optional<detail::BvhModel> modelOf(const TriangleMesh& mesh) {
+  if (mesh.triangles.empty()) return std::nullopt;
+  std::optional<detail::BvhModel> model(std::in_place);
+  detail::buildBvh(*model, mesh);
+  return model;
+}
+
+std::pair<int, int> ordered(std::pair<int, int> p) { return {std::min(p.first, p.second), std::max(p.first, p.second)}; }
+
+}  // namespace
+
+RobotCollisionWorld::RobotCollisionWorld(RobotModel robot, const TriangleMesh& environment,
+                                         std::vector<std::pair<int, int>> disabled)
+    : robot_(std::move(robot)), limits_(robot_.jointLimits()) {
+  auto models = std::make_unique<Models>();
+  for (const RobotLink& link : robot_.links()) models->links.push_back(modelOf(link.collision));
+  models->environment = modelOf(environment);
+  for (auto& p : disabled) p = ordered(p);
+  for (const auto& p : robot_.adjacentLinks()) disabled.push_back(p);
+  std::sort(disabled.begin(), disabled.end());
+  const int n = static_cast<int>(models->links.size());
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      if (models->links[a] && models->links[b] && !std::binary_search(disabled.begin(), disabled.end(), std::pair{a, b}))
+        self_pairs_.emplace_back(a, b);
+  models_ = std::move(models);
+}
+
+RobotCollisionWorld::~RobotCollisionWorld() = default;
+
+bool RobotCollisionWorld::isValid(const JointState& q) const {
+  if (!limits_.inBounds(q)) return false;
+  const auto poses = robot_.linkPoses(q);
+  const auto& links = models_->links;
+  if (models_->environment)
+    for (std::size_t l = 0; l < links.size(); ++l)
+      if (links[l] && detail::inContact(*links[l], poses[l], *models_->environment, fcl::Transform3d::Identity()))
+        return false;
+  for (const auto& [a, b] : self_pairs_)
+    if (detail::inContact(*links[a], poses[a], *links[b], poses[b])) return false;
+  return true;
+}
+
+double RobotCollisionWorld::clearance(const JointState& q) const {
+  const auto poses = robot_.linkPoses(q);
+  const auto& links = models_->links;
+  double c = std::numeric_limits<double>::infinity();
+  if (models_->environment)
+    for (std::size_t l = 0; l < links.size(); ++l)
+      if (links[l])
+        c = std::min(c, detail::distanceLowerBound(*links[l], poses[l], *models_->environment,
+                                                   fcl::Transform3d::Identity(), 0.0));
+  for (const auto& [a, b] : self_pairs_)
+    c = std::min(c, 0.5 * detail::distanceLowerBound(*links[a], poses[a], *links[b], poses[b], 0.0));
+  return c;
+}
+
+}  // namespace rsec
