@@ -101,7 +101,7 @@ foreach(layer core parallel io)
   install(DIRECTORY ${layer}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(EXPORT rsec-${layer}-targets NAMESPACE rsec:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rsec)
 endforeach()
-install(DIRECTORY data/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/rsec)
+install(DIRECTORY data/scenarios data/robots DESTINATION ${CMAKE_INSTALL_DATADIR}/rsec)
 configure_package_config_file(cmake/rsecConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rsecConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rsec)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rsecConfigVersion.cmake COMPATIBILITY SameMinorVersion)

@@ -64,11 +64,14 @@ double RobotCollisionWorld::clearance(const JointState& q) const {
   double c = std::numeric_limits<double>::infinity();
   if (models_->environment)
     for (std::size_t l = 0; l < links.size(); ++l)
-      if (links[l])
+      if (links[l] && robot_.linkMoves(static_cast<int>(l)))
         c = std::min(c, detail::distanceLowerBound(*links[l], poses[l], *models_->environment,
                                                    fcl::Transform3d::Identity(), 0.0));
-  for (const auto& [a, b] : self_pairs_)
-    c = std::min(c, 0.5 * detail::distanceLowerBound(*links[a], poses[a], *links[b], poses[b], 0.0));
+  for (const auto& [a, b] : self_pairs_) {
+    const int moving = robot_.linkMoves(a) + robot_.linkMoves(b);
+    if (moving > 0)
+      c = std::min(c, detail::distanceLowerBound(*links[a], poses[a], *links[b], poses[b], 0.0) / moving);
+  }
   return c;
 }
 

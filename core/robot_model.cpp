@@ -34,6 +34,8 @@ RobotModel::RobotModel(std::string name, std::vector<RobotLink> links, std::vect
     if (moves(j)) j.axis.normalize();
   }
   orderJoints();
+  link_moves_.assign(links_.size(), false);
+  for (const RobotJoint& j : joints_) link_moves_[j.child] = moves(j) || link_moves_[j.parent];
   for (int i = 0; i < static_cast<int>(joints_.size()); ++i) {
     if (!moves(joints_[i])) continue;
     active_.push_back(i);
@@ -115,8 +117,17 @@ double RobotModel::displacementBound(const JointSpace& space, const JointState& 
 }
 
 std::vector<std::pair<int, int>> RobotModel::adjacentLinks() const {
+  std::vector<int> parent(links_.size(), -1);
+  for (const RobotJoint& j : joints_) parent[j.child] = j.parent;
   std::vector<std::pair<int, int>> pairs;
-  for (const RobotJoint& j : joints_) pairs.emplace_back(std::min(j.parent, j.child), std::max(j.parent, j.child));
+  for (const RobotJoint& j : joints_) {
+    int p = j.parent;
+    pairs.emplace_back(std::min(p, j.child), std::max(p, j.child));
+    while (links_[p].collision.triangles.empty() && parent[p] >= 0) {
+      p = parent[p];
+      pairs.emplace_back(std::min(p, j.child), std::max(p, j.child));
+    }
+  }
   return pairs;
 }
 

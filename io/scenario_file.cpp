@@ -1,5 +1,6 @@
 #include "rsec/io/scenario_file.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include "rsec/io/errors.h"
 #include "rsec/io/mesh_loader.h"
 #include "rsec/io/read_file.h"
+#include "rsec/io/urdf_robot.h"
 
 namespace rsec {
 
@@ -65,7 +67,17 @@ class Keys {
   std::string text(const std::string& key, const std::string& fallback) const {
     return keys_.contains(key) ? text(key) : fallback;
   }
+  bool has(const std::string& key) const { return keys_.contains(key); }
   double number(const std::string& key) const { return toNumber(key, text(key)); }
+  // Numbers separated by spaces or commas.
+  std::vector<double> numbers(const std::string& key) const {
+    std::string list = text(key);
+    std::replace(list.begin(), list.end(), ',', ' ');
+    std::istringstream in(list);
+    std::vector<double> out;
+    for (std::string word; in >> word;) out.push_back(toNumber(key, word));
+    return out;
+  }
   double number(const std::string& key, double fallback) const {
     return keys_.contains(key) ? number(key) : fallback;
   }
@@ -119,6 +131,9 @@ TriangleMesh meshOf(const ScenarioFile& f, const char* key, const std::string& m
 
 ScenarioFile parseScenarioFile(const std::string& path) {
   const Keys keys(path, problemSection(path));
+  if (keys.has("urdf"))
+    throw InputError(path, "urdf", "a robot scenario: so far only `rsec scenario info` reads robots; generate, "
+                                   "sparsify, evaluate and plan take rigid-body scenarios");
   ScenarioFile f;
   f.path = path;
   f.name = keys.text("name", fs::path(path).stem().string());
@@ -172,6 +187,71 @@ Scenario scenarioOf(const ScenarioFile& f, const ScenarioMeshes& meshes, Endpoin
   if (check == EndpointCheck::Require) {
     if (!s.world->isValid(s.start)) throw InputError(f.path, "start", "start pose is in collision or out of bounds");
     if (!s.world->isValid(s.goal)) throw InputError(f.path, "goal", "goal pose is in collision or out of bounds");
+  }
+  return s;
+}
+
+namespace {
+
+JointState jointsOf(const Keys& keys, const std::string& key, const RobotModel& robot, const std::string& path) {
+  const std::vector<double> values = keys.numbers(key);
+  if (values.size() != robot.activeJoints().size()) {
+    std::string names;
+    for (const int j : robot.activeJoints()) names += (names.empty() ? "" : " ") + robot.joints()[j].name;
+    throw InputError(path, key, std::to_string(values.size()) + " values for the " +
+                                    std::to_string(robot.activeJoints().size()) + " joints " + names);
+  }
+  return Eigen::Map<const JointState>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+}  // namespace
+
+bool isRobotScenario(const std::string& name_or_path) {
+  return problemSection(resolveScenarioPath(name_or_path)).contains("urdf");
+}
+
+RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck check) {
+  const std::string path = resolveScenarioPath(name_or_path);
+  const Keys keys(path, problemSection(path));
+  const fs::path dir = fs::path(path).parent_path();
+  const auto relative = [&](const std::string& key) { return (dir / keys.text(key)).string(); };
+  std::vector<std::string> read{path, relative("urdf")};
+  RobotModel robot = [&] {
+    try {
+      return loadUrdf(read[1], &read);
+    } catch (const InputError& e) {
+      throw InputError(path, "urdf", e.what());
+    }
+  }();
+  std::vector<std::pair<int, int>> disabled;
+  if (keys.has("srdf")) {
+    read.push_back(relative("srdf"));
+    try {
+      disabled = loadDisabledPairs(read.back(), robot);
+    } catch (const InputError& e) {
+      throw InputError(path, "srdf", e.what());
+    }
+  }
+  TriangleMesh world;
+  if (keys.has("world")) {
+    read.push_back(relative("world"));
+    try {
+      world = loadMesh(read.back());
+    } catch (const InputError& e) {
+      throw InputError(path, "world", e.what());
+    }
+  }
+  RobotScenario s;
+  s.name = keys.text("name", fs::path(path).stem().string());
+  s.source = path;
+  s.hash = 0xcbf29ce484222325ULL;
+  for (const auto& file : read) s.hash = fnv1a(readFile(file), s.hash);
+  s.start = jointsOf(keys, "start", robot, path);
+  s.goal = jointsOf(keys, "goal", robot, path);
+  s.world = std::make_unique<RobotCollisionWorld>(std::move(robot), world, std::move(disabled));
+  if (check == EndpointCheck::Require) {
+    if (!s.world->isValid(s.start)) throw InputError(path, "start", "start state is in collision or beyond a joint limit");
+    if (!s.world->isValid(s.goal)) throw InputError(path, "goal", "goal state is in collision or beyond a joint limit");
   }
   return s;
 }

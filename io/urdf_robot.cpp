@@ -67,12 +67,20 @@ TriangleMesh cylinderMesh(double radius, double length) {
   return m;
 }
 
-TriangleMesh geometryMesh(const urdf::Geometry& g, const fs::path& urdf_dir, const std::string& urdf,
-                          const std::string& field) {
+// Where a URDF's mesh paths start, and what it has read.
+struct UrdfFile {
+  std::string path;
+  fs::path dir;
+  std::vector<std::string>* mesh_files;
+};
+
+TriangleMesh geometryMesh(const urdf::Geometry& g, const UrdfFile& urdf, const std::string& field) {
   switch (g.type) {
     case urdf::Geometry::MESH: {
       const auto& mesh = static_cast<const urdf::Mesh&>(g);
-      TriangleMesh m = loadMesh(resolveMesh(urdf_dir, mesh.filename, urdf, field).string());
+      const std::string file = resolveMesh(urdf.dir, mesh.filename, urdf.path, field).string();
+      TriangleMesh m = loadMesh(file);
+      if (urdf.mesh_files) urdf.mesh_files->push_back(file);
       for (auto& p : m.vertices) p = p.cwiseProduct(Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z));
       return m;
     }
@@ -86,16 +94,16 @@ TriangleMesh geometryMesh(const urdf::Geometry& g, const fs::path& urdf_dir, con
       return cylinderMesh(c.radius, c.length);
     }
     default:
-      throw InputError(urdf, field, "sphere geometry is not supported; give the link a mesh");
+      throw InputError(urdf.path, field, "sphere geometry is not supported; give the link a mesh");
   }
 }
 
-TriangleMesh linkMesh(const urdf::Link& link, const fs::path& urdf_dir, const std::string& urdf) {
+TriangleMesh linkMesh(const urdf::Link& link, const UrdfFile& urdf) {
   TriangleMesh merged;
   const std::string field = "link " + link.name + " collision";
   for (const auto& c : link.collision_array) {
-    if (!c || !c->geometry) throw InputError(urdf, field, "a collision element without geometry");
-    TriangleMesh m = geometryMesh(*c->geometry, urdf_dir, urdf, field);
+    if (!c || !c->geometry) throw InputError(urdf.path, field, "a collision element without geometry");
+    TriangleMesh m = geometryMesh(*c->geometry, urdf, field);
     const Eigen::Isometry3d origin = isometryOf(c->origin);
     for (auto& p : m.vertices) p = origin * p;
     merged.append(m);
@@ -135,15 +143,15 @@ RobotJoint jointOf(const urdf::Joint& j, const std::vector<std::string>& names,
 
 }  // namespace
 
-RobotModel loadUrdf(const std::string& path) {
+RobotModel loadUrdf(const std::string& path, std::vector<std::string>* mesh_files) {
   const std::string xml = readFile(path);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   if (!model) throw InputError(path, "", "not a valid URDF (urdfdom could not parse it)");
-  const fs::path dir = fs::path(path).parent_path();
+  const UrdfFile file{path, fs::path(path).parent_path(), mesh_files};
   std::vector<RobotLink> links;
   std::vector<std::string> names;
   for (const auto& [name, link] : model->links_) {
-    links.push_back({name, linkMesh(*link, dir, path)});
+    links.push_back({name, linkMesh(*link, file)});
     names.push_back(name);
   }
   std::vector<RobotJoint> joints;

@@ -1,5 +1,6 @@
 // rsec scenario info <name|path.cfg>
 #include <cstdio>
+#include <string>
 
 #include "common/commands.h"
 #include "rsec/core/stopwatch.h"
@@ -10,20 +11,64 @@ namespace rsec::app {
 
 namespace {
 
-// Single-thread validity checks per second on uniform random states.
-double checksPerSecond(const Scenario& s) {
+struct CheckRate {
+  double per_second;
+  double valid_share;
+};
+
+// Single-thread validity checks on uniform random states for a second.
+template <typename Space, typename World>
+CheckRate checkRate(const Space& space, const World& world) {
   Rng rng(mixBits(1));
   const Stopwatch clock;
-  std::size_t n = 0;
+  std::size_t n = 0, valid = 0;
   double elapsed = 0;
   while (elapsed < 1.0) {
-    for (int i = 0; i < 256; ++i, ++n) s.world->isValid(s.space.sampleUniform(rng));
+    for (int i = 0; i < 256; ++i, ++n) valid += world.isValid(space.sampleUniform(rng));
     elapsed = clock.seconds();
   }
-  return static_cast<double>(n) / elapsed;
+  return {static_cast<double>(n) / elapsed, static_cast<double>(valid) / static_cast<double>(n)};
+}
+
+std::string joints(const JointState& q) {
+  std::string out;
+  char value[32];
+  for (const double v : q) std::snprintf(value, sizeof value, out.empty() ? "%g" : " %g", v), out += value;
+  return out;
+}
+
+int robotInfo(const std::string& which) {
+  const RobotScenario s = loadRobotScenario(which, EndpointCheck::Skip);
+  const RobotModel& robot = s.world->robot();
+  std::size_t triangles = 0, solid = 0;
+  for (const RobotLink& l : robot.links()) triangles += l.collision.triangles.size(), solid += !l.collision.triangles.empty();
+  std::printf("scenario      %s (%s), robot %s\n", s.name.c_str(), s.source.c_str(), robot.name().c_str());
+  std::printf("links         %zu, %zu with %zu triangles; %zu link pairs checked\n", robot.links().size(), solid, triangles,
+              s.world->selfPairs().size());
+  for (std::size_t k = 0; k < robot.activeJoints().size(); ++k) {
+    const RobotJoint& j = robot.joints()[robot.activeJoints()[k]];
+    const JointLimits& l = s.space().joints()[k];
+    if (l.continuous)
+      std::printf("joint %-7zu %s continuous, reach %.3f\n", k + 1, j.name.c_str(), robot.jointReach()[k]);
+    else
+      std::printf("joint %-7zu %s [%g, %g], reach %.3f\n", k + 1, j.name.c_str(), l.lower, l.upper, robot.jointReach()[k]);
+  }
+  std::printf("diagonal      %g (joint space)\n", s.diagonal());
+  const bool start_ok = s.world->isValid(s.start), goal_ok = s.world->isValid(s.goal);
+  std::printf("start         %s %s, clearance %.4g\n", joints(s.start).c_str(), start_ok ? "valid" : "INVALID",
+              s.world->clearance(s.start));
+  std::printf("goal          %s %s, clearance %.4g\n", joints(s.goal).c_str(), goal_ok ? "valid" : "INVALID",
+              s.world->clearance(s.goal));
+  const CheckRate rate = checkRate(s.space(), *s.world);
+  std::printf("checks/s      %.0f (one thread, uniform random states, %.1f %% of them valid)\n", rate.per_second,
+              100.0 * rate.valid_share);
+  if (!start_ok) throw InputError(s.source, "start", "start state is in collision or beyond a joint limit");
+  if (!goal_ok) throw InputError(s.source, "goal", "goal state is in collision or beyond a joint limit");
+  return 0;
 }
 
 int info(const std::string& which) {
+  if (isRobotScenario(which)) return robotInfo(which);
   const Scenario s = loadScenario(which, EndpointCheck::Skip);
   const auto& b = s.space.bounds();
   const bool start_ok = s.world->isValid(s.start), goal_ok = s.world->isValid(s.goal);
@@ -34,7 +79,7 @@ int info(const std::string& which) {
   std::printf("start         (%g, %g, %g) %s\n", s.start.t.x(), s.start.t.y(), s.start.t.z(),
               start_ok ? "valid" : "INVALID");
   std::printf("goal          (%g, %g, %g) %s\n", s.goal.t.x(), s.goal.t.y(), s.goal.t.z(), goal_ok ? "valid" : "INVALID");
-  std::printf("checks/s      %.0f (one thread, uniform random states)\n", checksPerSecond(s));
+  std::printf("checks/s      %.0f (one thread, uniform random states)\n", checkRate(s.space, *s.world).per_second);
   if (!start_ok) throw InputError(s.source, "start", "start pose is in collision or out of bounds");
   if (!goal_ok) throw InputError(s.source, "goal", "goal pose is in collision or out of bounds");
   return 0;
@@ -46,9 +91,10 @@ void addScenarioCommand(CLI::App& app, Run& run) {
   auto* cmd = app.add_subcommand("scenario", "Inspect a scenario");
   cmd->require_subcommand(1);
   auto* info_cmd = cmd->add_subcommand(
-      "info", "Print triangle counts, bounds, start/goal validity and collision checks per second");
+      "info", "Print triangle counts, bounds, start/goal validity and collision checks per second; for a robot "
+              "scenario (urdf=), its joints, limits, links and checked link pairs");
   auto which = std::make_shared<std::string>();
-  info_cmd->add_option("scenario", *which, "Built-in name (easy, cubicles, bugtrap, alpha) or path to a .cfg")
+  info_cmd->add_option("scenario", *which, "Built-in name (easy, cubicles, bugtrap, alpha, panda_shelf) or path to a .cfg")
       ->required();
   info_cmd->callback([&run, which] { run = [which] { return info(*which); }; });
 }

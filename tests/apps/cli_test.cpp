@@ -45,6 +45,26 @@ TEST_F(Cli, ScenarioInfoReportsTheBuiltins) {
   EXPECT_TRUE(contains(missing.output, "nope.cfg: file not found")) << missing.output;
 }
 
+TEST_F(Cli, ScenarioInfoReportsARobotScenario) {
+  const Result r = rsec("scenario info panda_shelf");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "robot panda")) << r.output;
+  EXPECT_TRUE(contains(r.output, "panda_joint4 [-3.0718, -0.0698]")) << r.output;
+  EXPECT_TRUE(contains(r.output, "13 link pairs checked")) << r.output;
+  EXPECT_TRUE(contains(r.output, "start         0 -0.785 0 -2.356 0 1.571 0.785 valid")) << r.output;
+  // The arm's base sits on the table: reaching down through it is refused, naming the key.
+  const std::string cfg = dir.file("down.cfg");
+  dir.write("down.cfg", "[problem]\nurdf=" + std::string(RSEC_DATA_DIR) + "/robots/panda/panda.urdf\nworld=" +
+                            std::string(RSEC_DATA_DIR) + "/scenarios/panda_shelf_env.obj\n"
+                            "start=0 1.7 0 -0.1 0 1.5 0\ngoal=0 -0.785 0 -2.356 0 1.571 0.785\n");
+  const Result down = rsec("scenario info " + cfg);
+  EXPECT_EQ(down.code, 2) << down.output;
+  EXPECT_TRUE(contains(down.output, "down.cfg: start: start state is in collision")) << down.output;
+  const Result generate = rsec("generate -s panda_shelf -n 10 -o " + dir.file("p.h5"));
+  EXPECT_EQ(generate.code, 2);
+  EXPECT_TRUE(contains(generate.output, "urdf: a robot scenario")) << generate.output;
+}
+
 TEST_F(Cli, GenerateSparsifyCheckPipeline) {
   const std::string prm = dir.file("easy.h5"), sparse = dir.file("easy-rsec.h5");
   const Result g = rsec("generate -s easy -n 300 --seed 3 -q -o " + prm);

@@ -9,6 +9,7 @@
 
 #include "rsec/core/robot_collision_world.h"
 #include "rsec/io/errors.h"
+#include "rsec/io/scenario_file.h"
 #include "rsec/io/urdf_robot.h"
 #include "files.h"
 
@@ -133,6 +134,46 @@ TEST_F(UrdfErrors, PackageUrisAreFoundAboveTheUrdf) {
   const auto& original = panda_robot.links()[panda_robot.linkIndex("panda_link1")].collision.vertices;
   ASSERT_EQ(robot.links()[0].collision.vertices.size(), original.size());
   EXPECT_TRUE(robot.links()[0].collision.vertices[5].isApprox(2 * original[5] + Eigen::Vector3d(0, 0, 1)));
+}
+
+TEST(RobotScenario, ThePandaShelfIsABuiltIn) {
+  ASSERT_TRUE(isRobotScenario("panda_shelf"));
+  EXPECT_FALSE(isRobotScenario("easy"));
+  const RobotScenario s = loadRobotScenario("panda_shelf");
+  EXPECT_EQ(s.name, "panda_shelf");
+  EXPECT_EQ(s.world->robot().name(), "panda");
+  EXPECT_EQ(s.space().dimension(), 7);
+  EXPECT_TRUE(s.start.isApprox(kReady));
+  EXPECT_EQ(s.world->selfPairs().size(), 13u);  // 36 pairs of 9 links with geometry, less the SRDF's 23
+  // The hand in the lowest compartment: the goal's hand is inside the shelf.
+  const auto hand = s.world->robot().linkPoses(s.goal)[s.world->robot().linkIndex("panda_hand")].translation();
+  EXPECT_GT(hand.x(), 0.5);
+  EXPECT_LT(hand.z(), 0.3);
+  EXPECT_NEAR(s.diagonal(), JointSpace(s.world->robot().jointLimits()).maximumExtent(), 0);
+}
+
+TEST_F(UrdfErrors, RobotScenarioErrorsNameTheCfgAndTheKey) {
+  const std::string urdf = kPanda + "panda.urdf\nsrdf=" + kPanda + "panda.srdf",
+                    ready = "0 -0.785 0 -2.356 0 1.571 0.785";
+  const auto cfg = [&](const std::string& keys) { return write("r.cfg", "[problem]\n" + keys); };
+  expectError([&] { loadRobotScenario(cfg("urdf=" + urdf + "\nstart=0 1 2\ngoal=" + ready + "\n")); },
+              {"r.cfg: start: 3 values for the 7 joints panda_joint1 panda_joint2"});
+  expectError([&] { loadRobotScenario(cfg("urdf=" + urdf + "\nstart=" + ready + "\ngoal=0 a 0 0 0 0 0\n")); },
+              {"r.cfg: goal: not a number: 'a'"});
+  expectError([&] { loadRobotScenario(cfg("urdf=" + urdf + "\nstart=" + ready + "\ngoal=0 0 0 0 0 0 0\n")); },
+              {"r.cfg: goal: goal state is in collision or beyond a joint limit"});  // joint 4 at 0
+  expectError([&] { loadRobotScenario(cfg("urdf=missing.urdf\nstart=0\ngoal=0\n")); }, {"r.cfg: urdf:", "missing.urdf"});
+  expectError([&] { loadRobotScenario(cfg("urdf=" + kPanda + "panda.urdf\nsrdf=no.srdf\nstart=" + ready + "\ngoal=" + ready)); },
+              {"r.cfg: srdf:", "no.srdf"});
+  expectError([&] { loadRobotScenario(cfg("urdf=" + urdf + "\nworld=no.obj\nstart=" + ready + "\ngoal=" + ready)); },
+              {"r.cfg: world:", "no.obj"});
+  expectError([&] { parseScenarioFile(cfg("urdf=" + urdf + "\n")); }, {"r.cfg: urdf: a robot scenario"});
+  // Without an SRDF only the links a joint joins are skipped.
+  const RobotScenario bare =
+      loadRobotScenario(cfg("urdf=" + kPanda + "panda.urdf\nstart=" + ready + "\ngoal=" + ready + "\n"));
+  // 36 less the 7 joints between meshes and link7-hand, joined through link8, which has none.
+  EXPECT_EQ(bare.world->selfPairs().size(), 28u);
+  EXPECT_NE(bare.hash, loadRobotScenario("panda_shelf").hash);
 }
 
 }  // namespace

@@ -31,8 +31,10 @@ class RobotCollisionWorld {
   // Within the limits, and no contact. Thread-safe.
   bool isValid(const JointState& q) const;
   // How far every link point may move before a contact is possible: the
-  // smallest link-environment distance and half the smallest distance of a
-  // checked pair (both of its links move). 0 in contact. Thread-safe.
+  // smallest distance of a moving link to the environment and of a checked
+  // pair (halved when both of its links move). Links that no joint moves
+  // keep their distances. 0 in contact; infinite when nothing can meet.
+  // Thread-safe.
   double clearance(const JointState& q) const;
 
  private:

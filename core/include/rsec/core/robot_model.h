@@ -61,7 +61,10 @@ class RobotModel {
   // interpolated motion from a to b: sum_i reach_i |dq_i|.
   double displacementBound(const JointSpace& space, const JointState& a, const JointState& b) const;
 
-  // Pairs of links joined by a joint (smaller index first).
+  // Whether a moving joint lies between the root and the link.
+  bool linkMoves(int link) const { return link_moves_[link]; }
+  // Pairs of links joined by a joint, or by a chain of joints through links
+  // without geometry (as MoveIt's "Adjacent"); smaller index first.
   std::vector<std::pair<int, int>> adjacentLinks() const;
 
  private:
@@ -73,6 +76,7 @@ class RobotModel {
   std::vector<RobotJoint> joints_;
   std::vector<int> active_;
   std::vector<double> reach_;
+  std::vector<bool> link_moves_;
   int root_ = -1;
 };
 

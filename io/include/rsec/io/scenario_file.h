@@ -3,6 +3,11 @@
 // the robot and world meshes (relative to the .cfg), the start and goal poses
 // (position and axis-angle rotation, radians) and the translation bounds.
 // Other sections and keys are ignored.
+//
+// A robot scenario's [problem] names a URDF instead (`urdf`, and optionally
+// `srdf` for the link pairs never checked and `world` for a mesh; paths
+// relative to the .cfg) and gives `start` and `goal` as joint values, one
+// per moving joint in the order RobotModel::activeJoints lists them.
 #include <string>
 
 #include "rsec/core/mesh.h"
@@ -20,7 +25,7 @@ struct ScenarioFile {
   Bounds volume;
 };
 
-// Throws InputError naming the file and the key.
+// Throws InputError naming the file and the key (also for a robot scenario).
 ScenarioFile parseScenarioFile(const std::string& path);
 
 // A built-in name (easy, cubicles, bugtrap, alpha) or a path to a .cfg.
@@ -39,5 +44,12 @@ enum class EndpointCheck { Require, Skip };
 Scenario loadScenario(const std::string& name_or_path, EndpointCheck check = EndpointCheck::Require);
 // The same from a parsed file and its loaded meshes (for a caller that needs the meshes too).
 Scenario scenarioOf(const ScenarioFile& f, const ScenarioMeshes& meshes, EndpointCheck check = EndpointCheck::Require);
+
+// Whether the .cfg names a URDF.
+bool isRobotScenario(const std::string& name_or_path);
+// Loads the robot, its disabled pairs and the world; with Require, a start
+// or goal in collision or beyond a limit is an InputError. Every error names
+// the .cfg and its key.
+RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck check = EndpointCheck::Require);
 
 }  // namespace rsec

@@ -14,8 +14,9 @@ namespace rsec {
 // link frame. Mesh files are found relative to the URDF, or for
 // package://NAME/... in a directory NAME beside the URDF or above it.
 // Throws InputError naming the file and the link or joint: unreadable XML, a
-// floating, planar or mimic joint, a sphere, a missing or empty mesh.
-RobotModel loadUrdf(const std::string& path);
+// floating, planar or mimic joint, a sphere, a missing or empty mesh. The
+// mesh files read are appended to `mesh_files` when it is given.
+RobotModel loadUrdf(const std::string& path, std::vector<std::string>* mesh_files = nullptr);
 
 // The disable_collisions pairs of an SRDF file as link indices of `robot`.
 // Throws InputError for unreadable XML or a link the robot does not have.
