@@ -122,6 +122,30 @@ TEST_F(UrdfErrors, NameTheFileAndTheLinkOrJoint) {
   expectError([&] { loadDisabledPairs(write("b.srdf", "<robot><disable"), robot); }, {"b.srdf", "not valid XML"});
 }
 
+TEST_F(UrdfErrors, EveryCutOfThePandasFilesIsReadOrRefusedByName) {
+  const std::string urdf = test::readText(kPanda + "panda.urdf"), srdf = test::readText(kPanda + "panda.srdf");
+  const RobotModel robot = loadUrdf(kPanda + "panda.urdf");
+  std::filesystem::create_directories(dir.file("meshes"));
+  for (const auto& e : std::filesystem::directory_iterator(kPanda + "meshes"))
+    std::filesystem::copy_file(e.path(), dir.file("meshes/" + e.path().filename().string()));
+  int refused = 0;
+  for (std::size_t n = 0; n < urdf.size(); n += 61) {
+    const std::string path = write("cut.urdf", urdf.substr(0, n));
+    const std::string message = test::inputErrorOf([&] { loadUrdf(path); });
+    if (message == "no error") continue;
+    ++refused;
+    EXPECT_NE(message.find("cut.urdf"), std::string::npos) << message;
+  }
+  EXPECT_GT(refused, 0);
+  for (std::size_t n = 0; n < srdf.size(); n += 37) {
+    const std::string path = write("cut.srdf", srdf.substr(0, n));
+    const std::string message = test::inputErrorOf([&] { loadDisabledPairs(path, robot); });
+    if (message != "no error") {
+      EXPECT_NE(message.find("cut.srdf"), std::string::npos) << message;
+    }
+  }
+}
+
 TEST_F(UrdfErrors, PackageUrisAreFoundAboveTheUrdf) {
   std::filesystem::create_directories(dir.file("ws/my_robot/meshes"));
   std::filesystem::create_directories(dir.file("ws/my_robot/urdf"));
