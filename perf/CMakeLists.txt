@@ -6,6 +6,10 @@ foreach(bench prm_bench rsec_bench)
   target_link_libraries(${bench} PRIVATE benchmark::benchmark rsec_core_ompl rsec_parallel rsec_io)
 endforeach()
 
+# What a robot state costs: kinematics, validity, clearance (the Panda before its shelf).
+add_executable(robot_bench robot_bench.cpp)
+target_link_libraries(robot_bench PRIVATE benchmark::benchmark rsec_io)
+
 # Queries per second: rsec's querier against OMPL's PRM seeded with the same roadmap.
 add_executable(plan_bench plan_bench.cpp)
 target_link_libraries(plan_bench PRIVATE benchmark::benchmark rsec_core_ompl rsec_io_ompl)
