@@ -170,7 +170,8 @@ TEST(RobotScenario, ThePandaShelfIsABuiltIn) {
   EXPECT_TRUE(s.start.isApprox(kReady));
   EXPECT_EQ(s.world->selfPairs().size(), 13u);  // 36 pairs of 9 links with geometry, less the SRDF's 23
   // The hand in the lowest compartment: the goal's hand is inside the shelf.
-  const auto hand = s.world->robot().linkPoses(s.goal)[s.world->robot().linkIndex("panda_hand")].translation();
+  const Eigen::Vector3d hand =
+      s.world->robot().linkPoses(s.goal)[s.world->robot().linkIndex("panda_hand")].translation();
   EXPECT_GT(hand.x(), 0.5);
   EXPECT_LT(hand.z(), 0.3);
   EXPECT_NEAR(s.diagonal(), JointSpace(s.world->robot().jointLimits()).maximumExtent(), 0);
