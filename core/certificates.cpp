@@ -25,12 +25,13 @@ double secondsOf(F&& f) {
 
 }  // namespace
 
-CertificatePolicy calibrateCertificates(const Scenario& scenario, CertificateMode mode, double slack) {
+template <class Sc>
+CertificatePolicy calibrateCertificates(const Sc& scenario, CertificateMode mode, double slack) {
   if (mode == CertificateMode::Off) return {};
   Rng rng(mixBits(0xce47));
-  std::vector<State> states;
+  std::vector<typename Sc::State> states;
   for (std::size_t i = 0; i < kMaxSamples && states.size() < kCalibrationStates; ++i) {
-    const State s = scenario.space.sampleUniform(rng);
+    const auto s = scenario.space.sampleUniform(rng);
     if (scenario.world->isValid(s)) states.push_back(s);
   }
   if (states.empty()) return {};
@@ -51,6 +52,9 @@ CertificatePolicy calibrateCertificates(const Scenario& scenario, CertificateMod
   p.enabled = mode == CertificateMode::On || p.cost_ratio <= kAutoMaxCostRatio;
   return p;
 }
+
+template CertificatePolicy calibrateCertificates(const Scenario&, CertificateMode, double);
+template CertificatePolicy calibrateCertificates(const RobotScenario&, CertificateMode, double);
 
 std::string toString(CertificateMode m) { return nameOf(kModes, m); }
 CertificateMode parseCertificateMode(const std::string& s) { return parseName(kModes, s, "certificates"); }

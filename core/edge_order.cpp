@@ -8,22 +8,22 @@ namespace rsec {
 
 namespace {
 
-double degreeSum(const Roadmap& g, VertexId u, VertexId v, std::uint64_t, std::span<const double>) {
+double degreeSum(const RoadmapGraph& g, VertexId u, VertexId v, std::uint64_t, std::span<const double>) {
   return static_cast<double>(g.degree(u) + g.degree(v));
 }
 
-double pushOrder(const Roadmap&, VertexId, VertexId, std::uint64_t ticket, std::span<const double>) {
+double pushOrder(const RoadmapGraph&, VertexId, VertexId, std::uint64_t ticket, std::span<const double>) {
   return static_cast<double>(ticket);
 }
 
 // |N(u) ∩ N(v)| / |N(u) ∪ N(v)|, high first.
-double compressibility(const Roadmap& g, VertexId u, VertexId v, std::uint64_t, std::span<const double>) {
+double compressibility(const RoadmapGraph& g, VertexId u, VertexId v, std::uint64_t, std::span<const double>) {
   const double common = static_cast<double>(g.commonNeighborCount(u, v));
   return -common / (static_cast<double>(g.degree(u) + g.degree(v)) - common);
 }
 
 // An edge's clearance is the smaller of its ends', high first.
-double edgeClearance(const Roadmap&, VertexId u, VertexId v, std::uint64_t, std::span<const double> clearance) {
+double edgeClearance(const RoadmapGraph&, VertexId u, VertexId v, std::uint64_t, std::span<const double> clearance) {
   return -std::min(clearance[u], clearance[v]);
 }
 

@@ -15,9 +15,10 @@ namespace rsec {
 namespace {
 constexpr std::uint64_t kQuerySalt = 0x9e1, kSampleSalt = 0xc0, kTrainingSalt = 0x7a1;
 
-std::vector<Query> queriesOf(const Scenario& s, std::size_t n, std::uint64_t seed, std::uint64_t salt) {
-  const LocalPlanner planner(s.space, *s.world);
-  std::vector<Query> out(n);
+template <class Sc>
+QueriesOf<Sc> queriesOf(const Sc& s, std::size_t n, std::uint64_t seed, std::uint64_t salt) {
+  const BasicLocalPlanner<Sc> planner(s.space, *s.world);
+  QueriesOf<Sc> out(n);
   for (std::size_t i = 0; i < n; ++i)
     out[i] = {sampleValidState(s, planner, seed, salt, 2 * i), sampleValidState(s, planner, seed, salt, 2 * i + 1)};
   return out;
@@ -25,27 +26,31 @@ std::vector<Query> queriesOf(const Scenario& s, std::size_t n, std::uint64_t see
 
 }  // namespace
 
-std::vector<Query> drawQueries(const Scenario& s, std::size_t n, std::uint64_t seed) {
+template <class Sc>
+QueriesOf<Sc> drawQueries(const Sc& s, std::size_t n, std::uint64_t seed) {
   return queriesOf(s, n, seed, kQuerySalt);
 }
 
-std::vector<Query> drawTrainingQueries(const Scenario& s, std::size_t n, std::uint64_t seed) {
+template <class Sc>
+QueriesOf<Sc> drawTrainingQueries(const Sc& s, std::size_t n, std::uint64_t seed) {
   return queriesOf(s, n, seed, kTrainingSalt);
 }
 
-std::vector<State> drawConnectivitySamples(const Scenario& s, std::size_t n, std::uint64_t seed) {
-  const LocalPlanner planner(s.space, *s.world);
-  std::vector<State> out(n);
+template <class Sc>
+std::vector<typename Sc::State> drawConnectivitySamples(const Sc& s, std::size_t n, std::uint64_t seed) {
+  const BasicLocalPlanner<Sc> planner(s.space, *s.world);
+  std::vector<typename Sc::State> out(n);
   for (std::size_t i = 0; i < n; ++i) out[i] = sampleValidState(s, planner, seed, kSampleSalt, i);
   return out;
 }
 
-RoadmapQuerier::RoadmapQuerier(const Scenario& scenario, const Roadmap& g, const Executor& executor,
-                               CertificateMode certificates, unsigned k)
+template <class Sc>
+BasicRoadmapQuerier<Sc>::BasicRoadmapQuerier(const Sc& scenario, const Roadmap& g, const Executor& executor,
+                                             CertificateMode certificates, unsigned k)
     : g_(g),
       planner_(scenario.space, *scenario.world, calibrateCertificates(scenario, certificates)),
       ids_(g.vertexIds()),
-      k_(k ? k : prmStarK(g.vertexCount())) {
+      k_(k ? k : prmStarK(g.vertexCount(), g.metric().dimension())) {
   states_.reserve(ids_.size());
   for (VertexId v : ids_) states_.push_back(g.state(v));
   if (!planner_.certificates().enabled) return;
@@ -53,7 +58,8 @@ RoadmapQuerier::RoadmapQuerier(const Scenario& scenario, const Roadmap& g, const
   executor.forEach(states_.size(), [&](std::size_t i) { clearance_[i] = planner_.clearance(states_[i]); });
 }
 
-struct RoadmapQuerier::End {
+template <class Sc>
+struct BasicRoadmapQuerier<Sc>::End {
   State q;
   double clearance = 0;
   std::vector<NeighborCandidate> nearest;  // by distance
@@ -62,15 +68,17 @@ struct RoadmapQuerier::End {
   bool all_checked = false;
 };
 
-RoadmapQuerier::End RoadmapQuerier::candidates(const State& q) const {
-  End e{q, 0.0, kNearest(states_, q, k_), {}, {}, false};
+template <class Sc>
+auto BasicRoadmapQuerier<Sc>::candidates(const State& q) const -> End {
+  End e{q, 0.0, kNearest(g_.metric(), std::span<const State>(states_), q, k_), {}, {}, false};
   if (!clearance_.empty() && !e.nearest.empty()) e.clearance = planner_.clearance(q);
   e.valid.assign(e.nearest.size(), 0);
   for (const auto& c : e.nearest) e.joins.push_back({ids_[c.index], c.distance});
   return e;
 }
 
-bool RoadmapQuerier::motionValid(const End& e, std::size_t i) const {
+template <class Sc>
+auto BasicRoadmapQuerier<Sc>::motionValid(const End& e, std::size_t i) const -> bool {
   const std::size_t v = e.nearest[i].index;
   return planner_.motionValid(e.q, e.clearance, states_[v], clearance_.empty() ? 0.0 : clearance_[v]);
 }
@@ -80,7 +88,8 @@ bool RoadmapQuerier::motionValid(const End& e, std::size_t i) const {
 // while the query's searches have cost less than its motions keeps the two
 // within a factor of each other (new searches on a sparse roadmap, the checks
 // on a dense one). The shortest valid path is the same either way.
-bool RoadmapQuerier::confirm(End& e, VertexId v, QueryCost& cost) const {
+template <class Sc>
+auto BasicRoadmapQuerier<Sc>::confirm(End& e, VertexId v, QueryCost& cost) const -> bool {
   if (e.all_checked) return true;
   const auto i = static_cast<std::size_t>(
       std::ranges::find_if(e.nearest, [&](const NeighborCandidate& c) { return ids_[c.index] == v; }) -
@@ -100,7 +109,8 @@ bool RoadmapQuerier::confirm(End& e, VertexId v, QueryCost& cost) const {
   return false;
 }
 
-std::vector<RoadmapQuerier::Connection> RoadmapQuerier::connect(const State& q) const {
+template <class Sc>
+auto BasicRoadmapQuerier<Sc>::connect(const State& q) const -> std::vector<Connection> {
   const End e = candidates(q);
   std::vector<Connection> out;
   for (std::size_t i = 0; i < e.nearest.size(); ++i)
@@ -108,26 +118,30 @@ std::vector<RoadmapQuerier::Connection> RoadmapQuerier::connect(const State& q) 
   return out;
 }
 
-bool RoadmapQuerier::connects(const State& q) const {
+template <class Sc>
+auto BasicRoadmapQuerier<Sc>::connects(const State& q) const -> bool {
   const End e = candidates(q);
   for (std::size_t i = 0; i < e.nearest.size(); ++i)
     if (motionValid(e, i)) return true;
   return false;
 }
 
-bool RoadmapQuerier::joinsDirectly(const End& start, const End& goal) const {
-  const double d = SE3Space::distance(start.q, goal.q);
+template <class Sc>
+auto BasicRoadmapQuerier<Sc>::joinsDirectly(const End& start, const End& goal) const -> bool {
+  const double d = g_.distance(start.q, goal.q);
   const bool near = goal.nearest.size() < k_ || d < goal.nearest.back().distance;
   return near && planner_.motionValid(start.q, start.clearance, goal.q, goal.clearance);
 }
 
-std::optional<FoundPath> RoadmapQuerier::shortestRoute(const Query& q) const { return route(q, false); }
+template <class Sc>
+auto BasicRoadmapQuerier<Sc>::shortestRoute(const Query& q) const -> std::optional<FoundPath> { return route(q, false); }
 
 // With `direct`, a valid straight motion between the ends is the shortest path there is.
-std::optional<FoundPath> RoadmapQuerier::route(const Query& q, bool direct) const {
+template <class Sc>
+auto BasicRoadmapQuerier<Sc>::route(const Query& q, bool direct) const -> std::optional<FoundPath> {
   End from = candidates(q.start), to = candidates(q.goal);
-  if (direct && joinsDirectly(from, to)) return FoundPath{SE3Space::distance(q.start, q.goal), {}};
-  PathSearch search(g_);
+  if (direct && joinsDirectly(from, to)) return FoundPath{g_.distance(q.start, q.goal), {}};
+  BasicPathSearch<Roadmap> search(g_);
   QueryCost cost;
   for (;;) {
     const Stopwatch clock;
@@ -140,32 +154,38 @@ std::optional<FoundPath> RoadmapQuerier::route(const Query& q, bool direct) cons
   }
 }
 
-std::vector<State> RoadmapQuerier::statesOf(const Query& q, const FoundPath& path) const {
+template <class Sc>
+auto BasicRoadmapQuerier<Sc>::statesOf(const Query& q, const FoundPath& path) const -> std::vector<State> {
   std::vector<State> out{q.start};
   for (VertexId v : path.vertices) out.push_back(g_.state(v));
   out.push_back(q.goal);
   return out;
 }
 
-std::optional<double> RoadmapQuerier::shortestPath(const Query& q) const {
+template <class Sc>
+auto BasicRoadmapQuerier<Sc>::shortestPath(const Query& q) const -> std::optional<double> {
   const auto found = shortestRoute(q);
   return found ? std::optional(found->length) : std::nullopt;
 }
 
-std::optional<std::vector<State>> RoadmapQuerier::pathStates(const Query& q) const {
+template <class Sc>
+auto BasicRoadmapQuerier<Sc>::pathStates(const Query& q) const -> std::optional<std::vector<State>> {
   const auto found = route(q, false);
   return found ? std::optional(statesOf(q, *found)) : std::nullopt;
 }
 
-std::optional<std::vector<State>> RoadmapQuerier::planStates(const Query& q) const {
+template <class Sc>
+auto BasicRoadmapQuerier<Sc>::planStates(const Query& q) const -> std::optional<std::vector<State>> {
   const auto found = route(q, true);
   return found ? std::optional(statesOf(q, *found)) : std::nullopt;
 }
 
-RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std::vector<Query>& queries,
-                                  const std::vector<State>& samples, const Executor& executor,
-                                  CertificateMode certificates, const PathRefiner& refine, unsigned query_k) {
-  const RoadmapQuerier querier(s, g, executor, certificates, query_k);
+template <class Sc>
+RoadmapEvaluation evaluateRoadmap(const Sc& s, const typename Sc::Roadmap& g, const QueriesOf<Sc>& queries,
+                                  const std::vector<typename Sc::State>& samples, const Executor& executor,
+                                  CertificateMode certificates, const BasicPathRefiner<typename Sc::State>& refine,
+                                  unsigned query_k) {
+  const BasicRoadmapQuerier<Sc> querier(s, g, executor, certificates, query_k);
   RoadmapEvaluation out;
   out.lengths.resize(queries.size());
   std::vector<double> seconds(queries.size(), 0.0);
@@ -176,7 +196,7 @@ RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std
     seconds[i] = clock.seconds();  // the query's own time, not its refinement's
     if (!found) return;
     out.lengths[i] = found->length;
-    if (refine) out.refined_lengths[i] = pathLength(refine(querier.statesOf(queries[i], *found), i));
+    if (refine) out.refined_lengths[i] = pathLength(g.metric(), refine(querier.statesOf(queries[i], *found), i));
   });
   std::vector<char> connects(samples.size(), 0);
   executor.forEach(samples.size(), [&](std::size_t i) { connects[i] = querier.connects(samples[i]); });
@@ -228,9 +248,10 @@ void summarizeStretch(Comparison& c) {
 
 }  // namespace
 
-double pathLength(const std::vector<State>& path) {
+template <class Metric>
+double pathLength(const Metric& metric, const std::vector<typename Metric::State>& path) {
   double length = 0;
-  for (std::size_t i = 1; i < path.size(); ++i) length += SE3Space::distance(path[i - 1], path[i]);
+  for (std::size_t i = 1; i < path.size(); ++i) length += metric.distance(path[i - 1], path[i]);
   return length;
 }
 
@@ -250,5 +271,18 @@ Comparison compare(const RoadmapEvaluation& original, const RoadmapEvaluation& s
   c.edge_share = original.edges ? static_cast<double>(sparse.edges) / original.edges : 0.0;
   return c;
 }
+
+#define RSEC_EVALUATION(Sc)                                                                                       \
+  template QueriesOf<Sc> drawQueries(const Sc&, std::size_t, std::uint64_t);                                        \
+  template QueriesOf<Sc> drawTrainingQueries(const Sc&, std::size_t, std::uint64_t);                                \
+  template std::vector<Sc::State> drawConnectivitySamples(const Sc&, std::size_t, std::uint64_t);                   \
+  template class BasicRoadmapQuerier<Sc>;                                                                           \
+  template RoadmapEvaluation evaluateRoadmap(const Sc&, const Sc::Roadmap&, const QueriesOf<Sc>&,                   \
+                                             const std::vector<Sc::State>&, const Executor&, CertificateMode,        \
+                                             const BasicPathRefiner<Sc::State>&, unsigned);                         \
+  template double pathLength(const Sc::Space::Metric&, const std::vector<Sc::State>&);
+RSEC_EVALUATION(Scenario)
+RSEC_EVALUATION(RobotScenario)
+#undef RSEC_EVALUATION
 
 }  // namespace rsec

@@ -16,17 +16,20 @@ constexpr double kCertificateMargin = 1e-6;
 constexpr double kMinClearance = 1e-6;
 }  // namespace
 
-bool LocalPlanner::isValid(const State& s) const {
+template <class Sc>
+bool BasicLocalPlanner<Sc>::isValid(const State& s) const {
   collisions_.fetch_add(1, std::memory_order_relaxed);
   return world_.isValid(s);
 }
 
-double LocalPlanner::clearance(const State& s) const {
+template <class Sc>
+double BasicLocalPlanner<Sc>::clearance(const State& s) const {
   distances_.fetch_add(1, std::memory_order_relaxed);
   return world_.clearanceLowerBound(s, certificates_.slack);
 }
 
-int LocalPlanner::certifiedSegments(double c, double segment_displacement, int n) const {
+template <class Sc>
+int BasicLocalPlanner<Sc>::certifiedSegments(double c, double segment_displacement, int n) const {
   if (!(c > kMinClearance)) return 0;
   if (segment_displacement <= 0) return n;
   return static_cast<int>(std::min<double>(n, std::floor(c * (1.0 - kCertificateMargin) / segment_displacement)));
@@ -34,19 +37,21 @@ int LocalPlanner::certifiedSegments(double c, double segment_displacement, int n
 
 // The interior indices [lo, hi] of a's and b's motion that the ends' known
 // clearances do not certify, out of n segments.
-LocalPlanner::Interior LocalPlanner::interior(const State& a, double clearance_a, const State& b,
+template <class Sc>
+typename BasicLocalPlanner<Sc>::Interior BasicLocalPlanner<Sc>::interior(const State& a, double clearance_a, const State& b,
                                               double clearance_b) const {
   const int n = static_cast<int>(space_.validSegmentCount(a, b));
   if (!certificates_.enabled || n < 2) return {n, 1, n - 1, 0.0};
-  const double step = SE3Space::displacementBound(a, b, world_.robotRadius()) / n;
-  const double lag = SE3Space::rotationLag(a, b, world_.robotRadius());
+  const double step = world_.displacementBound(a, b) / n;
+  const double lag = world_.rotationLag(a, b);
   return {n, 1 + certifiedSegments(clearance_a, step, n), n - 1 - certifiedSegments(clearance_b - lag, step, n), step};
 }
 
 // Breadth-first bisection of [lo, hi], as OMPL does: visit(mid) returns how
 // many indices on each side of mid are settled with it, or -1 to stop.
+template <class Sc>
 template <typename Visit>
-bool LocalPlanner::bisect(int lo, int hi, Visit&& visit) {
+bool BasicLocalPlanner<Sc>::bisect(int lo, int hi, Visit&& visit) {
   if (lo > hi) return true;
   std::vector<std::pair<int, int>> ranges;
   ranges.reserve(static_cast<std::size_t>(hi - lo + 1));
@@ -62,7 +67,8 @@ bool LocalPlanner::bisect(int lo, int hi, Visit&& visit) {
   return true;
 }
 
-bool LocalPlanner::motionValid(const State& a, double clearance_a, const State& b, double clearance_b,
+template <class Sc>
+bool BasicLocalPlanner<Sc>::motionValid(const State& a, double clearance_a, const State& b, double clearance_b,
                                const std::atomic<bool>* cancelled) const {
   calls_.fetch_add(1, std::memory_order_relaxed);
   const Interior in = interior(a, clearance_a, b, clearance_b);
@@ -76,11 +82,12 @@ bool LocalPlanner::motionValid(const State& a, double clearance_a, const State& 
   return valid;
 }
 
-bool LocalPlanner::checkedValid(const State& a, const State& b, const Interior& in, int cutoff,
+template <class Sc>
+bool BasicLocalPlanner<Sc>::checkedValid(const State& a, const State& b, const Interior& in, int cutoff,
                                 const std::atomic<bool>* cancelled) const {
   return bisect(in.lo, in.hi, [&](int mid, int stretch) {
     if (cancelled && cancelled->load(std::memory_order_relaxed)) return -1;
-    const State s = SE3Space::interpolate(a, b, static_cast<double>(mid) / in.n);
+    const State s = space_.interpolate(a, b, static_cast<double>(mid) / in.n);
     if (stretch > cutoff) {
       // A long uncertified stretch: a clearance at its middle settles more than one check.
       const double c = space_.inBounds(s) ? clearance(s) : 0.0;
@@ -91,7 +98,8 @@ bool LocalPlanner::checkedValid(const State& a, const State& b, const Interior& 
   });
 }
 
-bool LocalPlanner::screenValid(const State& a, double clearance_a, const State& b, double clearance_b, int from,
+template <class Sc>
+bool BasicLocalPlanner<Sc>::screenValid(const State& a, double clearance_a, const State& b, double clearance_b, int from,
                                int to, const std::atomic<bool>* cancelled) const {
   const Interior in = interior(a, clearance_a, b, clearance_b);
   if (in.n < 2) return true;
@@ -99,13 +107,14 @@ bool LocalPlanner::screenValid(const State& a, double clearance_a, const State& 
   bool valid = true;
   bisect(in.lo, in.hi, [&](int mid, int) {
     if (visited >= to || (cancelled && cancelled->load(std::memory_order_relaxed))) return -1;
-    if (visited++ >= from) valid = isValid(SE3Space::interpolate(a, b, static_cast<double>(mid) / in.n));
+    if (visited++ >= from) valid = isValid(space_.interpolate(a, b, static_cast<double>(mid) / in.n));
     return valid ? 0 : -1;
   });
   return valid;
 }
 
-bool LocalPlanner::probeValid(const State& a, double clearance_a, const State& b, double clearance_b,
+template <class Sc>
+bool BasicLocalPlanner<Sc>::probeValid(const State& a, double clearance_a, const State& b, double clearance_b,
                               const Executor& executor) const {
   calls_.fetch_add(1, std::memory_order_relaxed);
   const Interior in = interior(a, clearance_a, b, clearance_b);
@@ -116,8 +125,11 @@ bool LocalPlanner::probeValid(const State& a, double clearance_a, const State& b
     return 0;
   });
   return executor.allOf(order.size(), [&](std::size_t i, const std::atomic<bool>&) {
-    return isValid(SE3Space::interpolate(a, b, static_cast<double>(order[i]) / in.n));
+    return isValid(space_.interpolate(a, b, static_cast<double>(order[i]) / in.n));
   });
 }
+
+template class BasicLocalPlanner<Scenario>;
+template class BasicLocalPlanner<RobotScenario>;
 
 }  // namespace rsec

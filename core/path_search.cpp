@@ -9,40 +9,54 @@ namespace rsec {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// SE3Space::rotationDistance reads angles below acos(1 - 1e-9) = 4.47e-5 as 0,
-// so a weight may fall short of the true metric by that much per edge.
-constexpr double kClampPerEdge = 4.5e-5;
+
+// The metric without its rounding down, and how far below it a weight may
+// fall per edge: SE3Space::rotationDistance reads angles below
+// acos(1 - 1e-9) = 4.47e-5 as 0; a joint space's distance has no clamp.
+double unclamped(const SE3Metric&, const State& s, const State& goal) {
+  const double angle = std::acos(std::min(1.0, std::fabs(s.q.coeffs().dot(goal.q.coeffs()))));
+  return (s.t - goal.t).norm() + angle;
+}
+constexpr double clampPerEdge(const SE3Metric&) { return 4.5e-5; }
+double unclamped(const JointSpace& space, const JointState& s, const JointState& goal) {
+  return space.distance(s, goal);
+}
+constexpr double clampPerEdge(const JointSpace&) { return 0.0; }
+
 }  // namespace
 
-PathSearch::PathSearch(const Roadmap& g)
+template <class G>
+BasicPathSearch<G>::BasicPathSearch(const G& g)
     : g_(g),
-      margin_(kClampPerEdge * static_cast<double>(g.idBound() + 1)),
+      margin_(clampPerEdge(g.metric()) * static_cast<double>(g.idBound() + 1)),
       dist_(g.idBound(), kInf),
       to_goal_(g.idBound(), kInf),
       parent_(g.idBound(), kNoVertex) {}
 
-// A lower bound on any path's length from x to the goal: the true SE(3)
-// metric (unclamped angle) less the clamp's loss on at most |V| + 1 edges,
-// and less a relative 1e-12 for rounding.
-double PathSearch::heuristic(VertexId x, const State& goal) const {
-  const State& s = g_.state(x);
-  const double angle = std::acos(std::min(1.0, std::fabs(s.q.coeffs().dot(goal.q.coeffs()))));
-  return std::max(0.0, ((s.t - goal.t).norm() + angle) * (1 - 1e-12) - margin_);
+// A lower bound on any path's length from x to the goal: the true metric
+// (for SE(3) with the unclamped angle) less the clamp's loss on at most
+// |V| + 1 edges, and less a relative 1e-12 for rounding.
+template <class G>
+double BasicPathSearch<G>::heuristic(VertexId x, const State& goal) const {
+  return std::max(0.0, unclamped(g_.metric(), g_.state(x), goal) * (1 - 1e-12) - margin_);
 }
 
-void PathSearch::settle(VertexId x, double d) {
+template <class G>
+void BasicPathSearch<G>::settle(VertexId x, double d) {
   if (dist_[x] == kInf && to_goal_[x] == kInf) touched_.push_back(x);
   dist_[x] = d;
 }
 
-std::optional<double> PathSearch::length(std::span<const PathEnd> from, std::span<const PathEnd> to,
+template <class G>
+std::optional<double> BasicPathSearch<G>::length(std::span<const PathEnd> from, std::span<const PathEnd> to,
                                          const State& goal, double limit) {
   const auto best = search(from, to, goal, limit);
   reset();
   return best;
 }
 
-std::optional<FoundPath> PathSearch::path(std::span<const PathEnd> from, std::span<const PathEnd> to,
+template <class G>
+std::optional<FoundPath> BasicPathSearch<G>::path(std::span<const PathEnd> from, std::span<const PathEnd> to,
                                           const State& goal) {
   std::optional<FoundPath> out;
   if (const auto length = search(from, to, goal, kInf)) {
@@ -54,7 +68,8 @@ std::optional<FoundPath> PathSearch::path(std::span<const PathEnd> from, std::sp
   return out;
 }
 
-std::optional<double> PathSearch::search(std::span<const PathEnd> from, std::span<const PathEnd> to,
+template <class G>
+std::optional<double> BasicPathSearch<G>::search(std::span<const PathEnd> from, std::span<const PathEnd> to,
                                          const State& goal, double limit) {
   for (const auto& t : to) {
     if (dist_[t.vertex] == kInf && to_goal_[t.vertex] == kInf) touched_.push_back(t.vertex);
@@ -88,9 +103,13 @@ std::optional<double> PathSearch::search(std::span<const PathEnd> from, std::spa
   return best;
 }
 
-void PathSearch::reset() {
+template <class G>
+void BasicPathSearch<G>::reset() {
   for (VertexId x : touched_) dist_[x] = to_goal_[x] = kInf, parent_[x] = kNoVertex;
   touched_.clear();
 }
+
+template class BasicPathSearch<Roadmap>;
+template class BasicPathSearch<JointRoadmap>;
 
 }  // namespace rsec

@@ -85,18 +85,20 @@ std::string toString(PrmConnect c) { return nameOf(kConnects, c); }
 PrmConnect parsePrmConnect(const std::string& s) { return parseName(kConnects, s, "connect"); }
 std::vector<std::string> prmConnectNames() { return namesOf(kConnects); }
 
-State sampleValidState(const Scenario& scenario, const LocalPlanner& planner, std::uint64_t seed, std::uint64_t salt,
-                       std::uint64_t index, std::size_t max_attempts) {
+template <class Sc>
+typename Sc::State sampleValidState(const Sc& scenario, const BasicLocalPlanner<Sc>& planner, std::uint64_t seed,
+                                    std::uint64_t salt, std::uint64_t index, std::size_t max_attempts) {
   Rng rng = indexedStream(seed, salt, index);
   for (std::size_t attempt = 0; attempt < max_attempts; ++attempt) {
-    State s = scenario.space.sampleUniform(rng);
+    auto s = scenario.space.sampleUniform(rng);
     if (planner.isValid(s)) return s;
   }
   throw std::runtime_error("no valid state found in " + std::to_string(max_attempts) +
                            " samples: is the free space of scenario '" + scenario.name + "' empty?");
 }
 
-PrmStar::PrmStar(const Scenario& scenario, PrmSettings settings, const Executor& executor)
+template <class Sc>
+BasicPrmStar<Sc>::BasicPrmStar(const Sc& scenario, PrmSettings settings, const Executor& executor)
     : scenario_(scenario),
       settings_(settings),
       executor_(executor),
@@ -104,7 +106,8 @@ PrmStar::PrmStar(const Scenario& scenario, PrmSettings settings, const Executor&
   settings_.validate();
 }
 
-std::vector<State> PrmStar::sample(const ProgressFn& progress) const {
+template <class Sc>
+auto BasicPrmStar<Sc>::sample(const ProgressFn& progress) const -> std::vector<State> {
   std::vector<State> states(settings_.vertices);
   chunked(executor_, states.size(), "sampling", progress, [&](std::size_t i) {
     states[i] = sampleValidState(scenario_, planner_, settings_.seed, kSampleSalt, i, settings_.max_attempts_per_sample);
@@ -112,22 +115,28 @@ std::vector<State> PrmStar::sample(const ProgressFn& progress) const {
   return states;
 }
 
-std::vector<std::vector<VertexId>> PrmStar::nearest(const std::vector<State>& states) const {
+template <class Sc>
+std::vector<std::vector<VertexId>> BasicPrmStar<Sc>::nearest(const std::vector<State>& states) const {
   std::vector<std::vector<VertexId>> nn(states.size());
-  const unsigned k = settings_.effectiveK();
+  const int dof = scenario_.space.dimension();
+  const unsigned k = settings_.effectiveK(dof);
+  const auto metric = scenario_.space.metric();
   executor_.forEach(states.size(), [&](std::size_t i) {
     const auto self = static_cast<std::uint32_t>(i);
     const std::span<const State> earlier(states.data(), i);
-    const auto found = settings_.connect == PrmConnect::Ompl ? kNearest(earlier, states[i], i ? prmStarK(i + 1) : 0)
-                       : settings_.radius                    ? withinRadius(states, states[i], *settings_.radius, self)
-                                                             : kNearest(states, states[i], k, self);
+    const std::span<const State> all(states);
+    const auto found = settings_.connect == PrmConnect::Ompl
+                           ? kNearest(metric, earlier, states[i], i ? prmStarK(i + 1, dof) : 0)
+                       : settings_.radius ? withinRadius(metric, all, states[i], *settings_.radius, self)
+                                          : kNearest(metric, all, states[i], k, self);
     nn[i].reserve(found.size());
     for (const auto& c : found) nn[i].push_back(c.index);
   });
   return nn;
 }
 
-std::vector<std::pair<VertexId, VertexId>> PrmStar::candidateEdges(const std::vector<std::vector<VertexId>>& nn) {
+template <class Sc>
+std::vector<std::pair<VertexId, VertexId>> BasicPrmStar<Sc>::candidateEdges(const std::vector<std::vector<VertexId>>& nn) {
   std::vector<std::pair<VertexId, VertexId>> edges;
   for (VertexId i = 0; i < nn.size(); ++i)
     for (VertexId j : nn[i]) edges.emplace_back(std::min(i, j), std::max(i, j));
@@ -136,7 +145,8 @@ std::vector<std::pair<VertexId, VertexId>> PrmStar::candidateEdges(const std::ve
   return edges;
 }
 
-std::vector<char> PrmStar::validate(const std::vector<State>& states,
+template <class Sc>
+std::vector<char> BasicPrmStar<Sc>::validate(const std::vector<State>& states,
                                     const std::vector<std::pair<VertexId, VertexId>>& edges,
                                     const ProgressFn& progress) const {
   // A vertex's clearance certifies part of each of its edges (all of those
@@ -156,7 +166,8 @@ std::vector<char> PrmStar::validate(const std::vector<State>& states,
   return valid;
 }
 
-Roadmap PrmStar::build(const ProgressFn& progress) {
+template <class Sc>
+auto BasicPrmStar<Sc>::build(const ProgressFn& progress) -> Roadmap {
   const Stopwatch clock;
   const auto states = sample(progress);
   const Stopwatch nearest_clock;
@@ -165,7 +176,7 @@ Roadmap PrmStar::build(const ProgressFn& progress) {
   const auto edges = candidateEdges(nn);
   const auto valid = validate(states, edges, progress);
 
-  Roadmap g;
+  Roadmap g(scenario_.space.metric());
   for (const auto& s : states) g.addVertex(s);
   for (std::size_t e = 0; e < edges.size(); ++e)
     if (valid[e]) g.addEdge(edges[e].first, edges[e].second);
@@ -175,5 +186,12 @@ Roadmap PrmStar::build(const ProgressFn& progress) {
   stats_.seconds = clock.seconds();
   return g;
 }
+
+template class BasicPrmStar<Scenario>;
+template class BasicPrmStar<RobotScenario>;
+template State sampleValidState(const Scenario&, const LocalPlanner&, std::uint64_t, std::uint64_t, std::uint64_t,
+                                std::size_t);
+template JointState sampleValidState(const RobotScenario&, const JointLocalPlanner&, std::uint64_t, std::uint64_t,
+                                     std::uint64_t, std::size_t);
 
 }  // namespace rsec

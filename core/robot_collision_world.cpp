@@ -58,7 +58,7 @@ bool RobotCollisionWorld::isValid(const JointState& q) const {
   return true;
 }
 
-double RobotCollisionWorld::clearance(const JointState& q) const {
+double RobotCollisionWorld::clearanceLowerBound(const JointState& q, double rel_err) const {
   const auto poses = robot_.linkPoses(q);
   const auto& links = models_->links;
   double c = std::numeric_limits<double>::infinity();
@@ -66,11 +66,11 @@ double RobotCollisionWorld::clearance(const JointState& q) const {
     for (std::size_t l = 0; l < links.size(); ++l)
       if (links[l] && robot_.linkMoves(static_cast<int>(l)))
         c = std::min(c, detail::distanceLowerBound(*links[l], poses[l], *models_->environment,
-                                                   fcl::Transform3d::Identity(), 0.0));
+                                                   fcl::Transform3d::Identity(), rel_err));
   for (const auto& [a, b] : self_pairs_) {
     const int moving = robot_.linkMoves(a) + robot_.linkMoves(b);
     if (moving > 0)
-      c = std::min(c, detail::distanceLowerBound(*links[a], poses[a], *links[b], poses[b], 0.0) / moving);
+      c = std::min(c, detail::distanceLowerBound(*links[a], poses[a], *links[b], poses[b], rel_err) / moving);
   }
   return c;
 }

@@ -20,21 +20,26 @@ constexpr std::size_t kWindowPerThread = 8;    // speculation window, per thread
 // Algorithm 3 of the paper: take the first edge of the queue; if it is
 // contractible, contract it and queue around the new vertex, else park it.
 // Evaluating an attempt reads the graph; committing it writes the graph.
-class Rsec::Loop {
+template <class Sc>
+class BasicRsec<Sc>::Loop {
  public:
-  Loop(const Scenario& sc, const RsecSettings& st, RsecStats& stats, Roadmap& g, const Executor& ex)
+  using State = typename Sc::State;
+  using Attempt = BasicAttempt<State>;
+
+  Loop(const Sc& sc, const RsecSettings& st, RsecStats& stats, Roadmap& g, const Executor& ex)
       : settings_(st),
         stats_(stats),
         g_(g),
+        space_(sc.space),
         planner_(sc.space, *sc.world, calibrateCertificates(sc, st.certificates, clearanceSlack(st))),
         executor_(ex),
-        checker_(planner_, ex, st.drift * sc.workspaceDiagonal(), st.relax),
+        checker_(planner_, ex, st.drift * sc.diagonal(), st.relax),
         queue_(st.reinsert, policyOf(st.point).random ? st.redraws : 0),
         window_(windowSize(st, ex), ex, [this](Attempt& a) { evaluate(a); }) {
     const auto ids = g.vertexIds();
     radius_.assign(g.idBound(), 0.0);
     ex.forEach(ids.size(), [&](std::size_t i) {
-      radius_[ids[i]] = ContractibilityChecker::ancestorRadius(g, g.ancestors(ids[i]), g.state(ids[i]));
+      radius_[ids[i]] = BasicContractibilityChecker<Sc>::ancestorRadius(g, g.ancestors(ids[i]), g.state(ids[i]));
     });
     if (keepsClearances()) {
       clearance_.assign(g.idBound(), 0.0);
@@ -52,8 +57,8 @@ class Rsec::Loop {
   }
 
   std::size_t queued() const { return queue_.size(); }
-  const LocalPlanner& planner() const { return planner_; }
-  const SpeculationWindow& window() const { return window_; }
+  const BasicLocalPlanner<Sc>& planner() const { return planner_; }
+  const BasicSpeculationWindow<State>& window() const { return window_; }
 
  private:
   static std::size_t windowSize(const RsecSettings& st, const Executor& ex) {
@@ -104,7 +109,7 @@ class Rsec::Loop {
     if (point_.endpoint) return g_.state(u);
     const double t = point_.random ? uniformAt(settings_.seed, kPointSalt, mixBits(edgeKey(u, v)) + tries)
                                    : point_.fractions()[0][0];
-    return SE3Space::interpolate(g_.state(u), g_.state(v), t);
+    return space_.interpolate(g_.state(u), g_.state(v), t);
   }
 
   void commit(const Attempt& a, const AttemptObserver& observe) {
@@ -128,7 +133,7 @@ class Rsec::Loop {
     const VertexId id = g_.contract(u, v, p, joined);
     ++stats_.contractions;
     if (!a.verdict.unjoined.empty()) ++stats_.relaxed_contractions, stats_.unjoined_neighbors += a.verdict.unjoined.size();
-    radius_.push_back(ContractibilityChecker::ancestorRadius(g_, g_.ancestors(id), p));
+    radius_.push_back(BasicContractibilityChecker<Sc>::ancestorRadius(g_, g_.ancestors(id), p));
     if (keepsClearances()) clearance_.push_back(a.verdict.clearance_p > 0 ? a.verdict.clearance_p : planner_.clearance(p));
     reinsertAround(id, u, v);
     rekeyAround(id, common);
@@ -159,7 +164,7 @@ class Rsec::Loop {
     const auto& unjoined = a.verdict.unjoined;
     if (unjoined.empty() && !settings_.max_stretch) return true;
     const auto& c = a.candidate;
-    const ContractedView view{g_, c.u, c.v, c.p, joined};
+    const BasicContractedView<Roadmap> view{g_, c.u, c.v, c.p, joined};
     if (!unjoined.empty() && !unjoinedStayClose(view, unjoined, settings_.relax_stretch)) {
       ++stats_.relax_refusals;
       return false;
@@ -206,29 +211,33 @@ class Rsec::Loop {
   const ContractionPointPolicy& point_ = policyOf(settings_.point);
   RsecStats& stats_;
   Roadmap& g_;
-  LocalPlanner planner_;
+  const typename Sc::Space& space_;
+  BasicLocalPlanner<Sc> planner_;
   const Executor& executor_;
-  ContractibilityChecker checker_;
+  BasicContractibilityChecker<Sc> checker_;
   EdgeQueue queue_;
-  SpeculationWindow window_;
+  BasicSpeculationWindow<State> window_;
   CheckCounts reported_{};  // the planner's counts at the last report, and the time since
   Stopwatch since_report_;
   std::vector<double> radius_;     // per vertex: its ancestor radius, for the drift pre-tests
   std::vector<double> clearance_;  // per vertex, for the clearance order and certificates
 };
 
-Rsec::Rsec(const Scenario& scenario, RsecSettings settings, const Executor& executor)
+template <class Sc>
+BasicRsec<Sc>::BasicRsec(const Sc& scenario, RsecSettings settings, const Executor& executor)
     : scenario_(scenario), settings_(settings), executor_(executor) {
   settings_.validate();
 }
 
-Rsec::~Rsec() = default;
+template <class Sc>
+BasicRsec<Sc>::~BasicRsec() = default;
 
-Roadmap Rsec::run(Roadmap g, const ProgressFn& progress, const AttemptObserver& observe) {
+template <class Sc>
+auto BasicRsec<Sc>::run(Roadmap g, const ProgressFn& progress, const AttemptObserver& observe) -> Roadmap {
   const Stopwatch clock;
   stats_ = {};
   const double original_size = roadmapSize(g);
-  const Roadmap original = settings_.repair_stretch ? g : Roadmap();
+  const Roadmap original = settings_.repair_stretch ? g : Roadmap(g.metric());
   Loop loop(scenario_, settings_, stats_, g, executor_);
   while (loop.step(observe)) {
     const double compression = original_size / roadmapSize(g);
@@ -260,5 +269,8 @@ Roadmap Rsec::run(Roadmap g, const ProgressFn& progress, const AttemptObserver& 
   stats_.seconds = clock.seconds();
   return g;
 }
+
+template class BasicRsec<Scenario>;
+template class BasicRsec<RobotScenario>;
 
 }  // namespace rsec

@@ -22,15 +22,16 @@ struct Edge {
 };
 
 // The input's edges in (u, v) order, over compacted ids.
-std::vector<Edge> edgesOf(const Roadmap& g) {
+std::vector<Edge> edgesOf(const RoadmapGraph& g) {
   std::vector<Edge> edges;
   edges.reserve(g.edgeCount());
   g.forEachEdge([&](VertexId u, VertexId v, double w) { edges.push_back({u, v, w}); });
   return edges;
 }
 
-Roadmap withEdges(const Roadmap& g, const std::vector<Edge>& edges, const std::vector<char>& keep) {
-  Roadmap out = g;
+template <class G>
+G withEdges(const G& g, const std::vector<Edge>& edges, const std::vector<char>& keep) {
+  G out = g;
   for (std::size_t e = 0; e < edges.size(); ++e)
     if (!keep[e]) out.removeEdge(edges[e].u, edges[e].v);
   return out;
@@ -43,7 +44,7 @@ bool lighter(const Edge& a, VertexId a_other, const Edge& b, VertexId b_other) {
 // Baswana–Sen over the remaining edge set, vertex by vertex.
 class BaswanaSen {
  public:
-  BaswanaSen(const Roadmap& g, unsigned k, std::uint64_t seed)
+  BaswanaSen(const RoadmapGraph& g, unsigned k, std::uint64_t seed)
       : edges_(edgesOf(g)), alive_(edges_.size(), 1), keep_(edges_.size(), 0), incident_(g.idBound()),
         cluster_(g.idBound()), k_(k), seed_(seed), n_(g.idBound()) {
     for (std::size_t e = 0; e < edges_.size(); ++e) {
@@ -137,12 +138,16 @@ unsigned effectiveSpannerK(unsigned k, std::size_t vertices) {
   return static_cast<unsigned>(std::min<std::size_t>(k, std::max<std::size_t>(1, (vertices + 1) / 2)));
 }
 
-Roadmap baswanaSenSpanner(const Roadmap& input, const SpannerSettings& settings) {
+template <class G>
+G baswanaSenSpanner(const G& input, const SpannerSettings& settings) {
   settings.validate();
-  const Roadmap g = input.compacted();
+  const G g = input.compacted();
   BaswanaSen bs(g, effectiveSpannerK(settings.k, g.vertexCount()), settings.seed);
   const auto keep = bs.run();
   return withEdges(g, bs.edges(), keep);
 }
+
+template Roadmap baswanaSenSpanner(const Roadmap&, const SpannerSettings&);
+template JointRoadmap baswanaSenSpanner(const JointRoadmap&, const SpannerSettings&);
 
 }  // namespace rsec

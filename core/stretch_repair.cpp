@@ -24,9 +24,13 @@ struct Pair {
   double reference;  // through the original roadmap
 };
 
+template <class Sc>
 class Repair {
  public:
-  Repair(const Scenario& scenario, const Roadmap& original, Roadmap& sparse, const Executor& ex,
+  using Roadmap = typename Sc::Roadmap;
+  using Query = BasicQuery<typename Sc::State>;
+
+  Repair(const Sc& scenario, const Roadmap& original, Roadmap& sparse, const Executor& ex,
          const StretchRepairSettings& st, StretchRepairStats& stats)
       : scenario_(scenario), o_(original), g_(sparse), querier_(scenario, original, ex),
         planner_(scenario.space, *scenario.world),
@@ -134,7 +138,7 @@ class Repair {
   // The original roadmap's shortest path between the two as queries: from
   // a, through original vertices brought back (or brought back before), to b.
   bool restorePath(const Pair& p) {
-    PathSearch search(o_);
+    BasicPathSearch<Roadmap> search(o_);
     const auto path = search.path(connections_[p.a], connections_[p.b], g_.state(ids_[p.b]));
     if (!path) return false;
     VertexId previous = ids_[p.a];
@@ -151,7 +155,7 @@ class Repair {
   // sparse roadmap as it is now, or unanswered; shortest reference first.
   std::vector<std::size_t> queriesBeyond(const std::vector<Query>& queries,
                                          const std::vector<std::optional<double>>& reference) {
-    const RoadmapQuerier sparse(scenario_, g_, ex_, CertificateMode::Off);
+    const BasicRoadmapQuerier<Sc> sparse(scenario_, g_, ex_, CertificateMode::Off);
     std::vector<char> beyond(queries.size(), 0);
     ex_.forEach(queries.size(), [&](std::size_t i) {
       if (!reference[i]) return;
@@ -167,7 +171,7 @@ class Repair {
   }
 
   bool queryHolds(const Query& q, double reference) {
-    const RoadmapQuerier sparse(scenario_, g_, SerialExecutor(), CertificateMode::Off);
+    const BasicRoadmapQuerier<Sc> sparse(scenario_, g_, SerialExecutor(), CertificateMode::Off);
     const auto length = sparse.shortestPath(q);
     sparse_query_checks_ += sparse.counts().collision;
     return length && *length <= st_.stretch * reference * (1 + 1e-12);
@@ -198,11 +202,11 @@ class Repair {
     return copy;
   }
 
-  const Scenario& scenario_;
+  const Sc& scenario_;
   const Roadmap& o_;
   Roadmap& g_;
-  const RoadmapQuerier querier_;  // joins a state to the original roadmap
-  LocalPlanner planner_;
+  const BasicRoadmapQuerier<Sc> querier_;  // joins a state to the original roadmap
+  BasicLocalPlanner<Sc> planner_;
   const Executor& ex_;
   const StretchRepairSettings& st_;
   StretchRepairStats& stats_;
@@ -215,13 +219,15 @@ class Repair {
 
 }  // namespace
 
-Roadmap repairStretch(const Scenario& scenario, const Roadmap& original, Roadmap sparse, const Executor& executor,
-                      const StretchRepairSettings& settings, StretchRepairStats* stats) {
+template <class Sc>
+typename Sc::Roadmap repairStretch(const Sc& scenario, const typename Sc::Roadmap& original, typename Sc::Roadmap sparse,
+                                   const Executor& executor, const StretchRepairSettings& settings,
+                                   StretchRepairStats* stats) {
   settings.validate();
   const Stopwatch clock;
   StretchRepairStats st;
   if (sparse.vertexCount() > 1) {
-    Repair repair(scenario, original, sparse, executor, settings, st);
+    Repair<Sc> repair(scenario, original, sparse, executor, settings, st);
     while (repair.pass() > 0 && st.passes < settings.max_passes) {
     }
     if (settings.training_queries) repair.repairQueries(drawTrainingQueries(scenario, settings.training_queries, settings.seed));
@@ -231,5 +237,10 @@ Roadmap repairStretch(const Scenario& scenario, const Roadmap& original, Roadmap
   if (stats) *stats = st;
   return sparse;
 }
+
+template Roadmap repairStretch(const Scenario&, const Roadmap&, Roadmap, const Executor&, const StretchRepairSettings&,
+                               StretchRepairStats*);
+template JointRoadmap repairStretch(const RobotScenario&, const JointRoadmap&, JointRoadmap, const Executor&,
+                                    const StretchRepairSettings&, StretchRepairStats*);
 
 }  // namespace rsec

@@ -119,12 +119,19 @@ std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h) {
 namespace {
 
 // A mesh's errors name the .cfg and its key as well as the mesh file.
-TriangleMesh meshOf(const ScenarioFile& f, const char* key, const std::string& mesh) {
+// What `load` returns; its InputError, about a file the .cfg names, is
+// re-thrown naming the .cfg and the key too.
+template <typename Load>
+auto naming(const std::string& path, const std::string& key, Load&& load) {
   try {
-    return loadMesh(mesh);
+    return load();
   } catch (const InputError& e) {
-    throw InputError(f.path, key, e.what());
+    throw InputError(path, key, e.what());
   }
+}
+
+TriangleMesh meshOf(const ScenarioFile& f, const char* key, const std::string& mesh) {
+  return naming(f.path, key, [&] { return loadMesh(mesh); });
 }
 
 }  // namespace
@@ -216,39 +223,28 @@ RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck c
   const fs::path dir = fs::path(path).parent_path();
   const auto relative = [&](const std::string& key) { return (dir / keys.text(key)).string(); };
   std::vector<std::string> read{path, relative("urdf")};
-  RobotModel robot = [&] {
-    try {
-      return loadUrdf(read[1], &read);
-    } catch (const InputError& e) {
-      throw InputError(path, "urdf", e.what());
-    }
-  }();
+  RobotModel robot = naming(path, "urdf", [&] { return loadUrdf(read[1], &read); });
   std::vector<std::pair<int, int>> disabled;
   if (keys.has("srdf")) {
     read.push_back(relative("srdf"));
-    try {
-      disabled = loadDisabledPairs(read.back(), robot);
-    } catch (const InputError& e) {
-      throw InputError(path, "srdf", e.what());
-    }
+    disabled = naming(path, "srdf", [&] { return loadDisabledPairs(read.back(), robot); });
   }
   TriangleMesh world;
   if (keys.has("world")) {
     read.push_back(relative("world"));
-    try {
-      world = loadMesh(read.back());
-    } catch (const InputError& e) {
-      throw InputError(path, "world", e.what());
-    }
+    world = naming(path, "world", [&] { return loadMesh(read.back()); });
   }
-  RobotScenario s;
-  s.name = keys.text("name", fs::path(path).stem().string());
-  s.source = path;
-  s.hash = 0xcbf29ce484222325ULL;
-  for (const auto& file : read) s.hash = fnv1a(readFile(file), s.hash);
-  s.start = jointsOf(keys, "start", robot, path);
-  s.goal = jointsOf(keys, "goal", robot, path);
-  s.world = std::make_unique<RobotCollisionWorld>(std::move(robot), world, std::move(disabled));
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (const auto& file : read) hash = fnv1a(readFile(file), hash);
+  JointState start = jointsOf(keys, "start", robot, path), goal = jointsOf(keys, "goal", robot, path);
+  JointSpace space(robot.jointLimits());
+  RobotScenario s{keys.text("name", fs::path(path).stem().string()),
+                  path,
+                  hash,
+                  std::move(space),
+                  std::make_unique<RobotCollisionWorld>(std::move(robot), world, std::move(disabled)),
+                  std::move(start),
+                  std::move(goal)};
   if (check == EndpointCheck::Require) {
     if (!s.world->isValid(s.start)) throw InputError(path, "start", "start state is in collision or beyond a joint limit");
     if (!s.world->isValid(s.goal)) throw InputError(path, "goal", "goal state is in collision or beyond a joint limit");

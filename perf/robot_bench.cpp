@@ -23,7 +23,7 @@ const std::vector<JointState>& states() {
   static const std::vector<JointState> all = [] {
     Rng rng(1);
     std::vector<JointState> v;
-    for (int i = 0; i < 1024; ++i) v.push_back(scenario().space().sampleUniform(rng));
+    for (int i = 0; i < 1024; ++i) v.push_back(scenario().space.sampleUniform(rng));
     return v;
   }();
   return all;

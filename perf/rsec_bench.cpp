@@ -101,7 +101,7 @@ void BM_IsContractible(benchmark::State& state) {
   const Roadmap& g = dense();
   const LocalPlanner planner(cubicles().space, *cubicles().world);
   const ContractibilityChecker checker(planner, speculative ? static_cast<const Executor&>(kTbb) : kSerial,
-                                       1.6 * cubicles().workspaceDiagonal());
+                                       1.6 * cubicles().diagonal());
   const auto& queries = contractions();
   const std::vector<double> radius(g.idBound(), 0.0);
   CheckStats stats;

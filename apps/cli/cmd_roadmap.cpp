@@ -30,7 +30,7 @@ std::optional<double> recordedDrift(const StoredRoadmap& stored, const std::stri
       methodNamed(stored.info.generator).vertices() != VertexKind::Contracts)
     return std::nullopt;
   const auto drift = recordedNumber(stored, path, "drift");
-  return drift ? std::optional(*drift * s.workspaceDiagonal()) : std::nullopt;
+  return drift ? std::optional(*drift * s.diagonal()) : std::nullopt;
 }
 
 int check(const Options& o) {

@@ -47,7 +47,7 @@ int robotInfo(const std::string& which) {
               s.world->selfPairs().size());
   for (std::size_t k = 0; k < robot.activeJoints().size(); ++k) {
     const RobotJoint& j = robot.joints()[robot.activeJoints()[k]];
-    const JointLimits& l = s.space().joints()[k];
+    const JointLimits& l = s.space.joints()[k];
     if (l.continuous)
       std::printf("joint %-7zu %s continuous, reach %.3f\n", k + 1, j.name.c_str(), robot.jointReach()[k]);
     else
@@ -59,7 +59,7 @@ int robotInfo(const std::string& which) {
               s.world->clearance(s.start));
   std::printf("goal          %s %s, clearance %.4g\n", joints(s.goal).c_str(), goal_ok ? "valid" : "INVALID",
               s.world->clearance(s.goal));
-  const CheckRate rate = checkRate(s.space(), *s.world);
+  const CheckRate rate = checkRate(s.space, *s.world);
   std::printf("checks/s      %.0f (one thread, uniform random states, %.1f %% of them valid)\n", rate.per_second,
               100.0 * rate.valid_share);
   if (!start_ok) throw InputError(s.source, "start", "start state is in collision or beyond a joint limit");

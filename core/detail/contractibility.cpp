@@ -12,7 +12,8 @@ namespace {
 // inline (a task dispatch would cost more than the scan).
 constexpr std::size_t kDriftBlock = 4096;
 // SE3Space::rotationDistance reads angles below ~4.5e-5 as 0, so computed
-// distances may break the triangle inequality by about 1e-4.
+// distances may break the triangle inequality by about 1e-4 (a joint space's
+// only by rounding: the same margin serves).
 constexpr double kPretestMargin = 4e-4;
 // The screen's passes over the motions, each the next states of their
 // bisection orders: the middle first, then the two quarters (results/README.md).
@@ -26,24 +27,28 @@ CheckStats& CheckStats::operator+=(const CheckStats& o) {
   return *this;
 }
 
-ContractibilityChecker::ContractibilityChecker(const LocalPlanner& planner, const Executor& executor, double drift_bound,
-                                               std::size_t relax)
+template <class Sc>
+BasicContractibilityChecker<Sc>::BasicContractibilityChecker(const BasicLocalPlanner<Sc>& planner,
+                                                             const Executor& executor, double drift_bound,
+                                                             std::size_t relax)
     : planner_(planner),
       executor_(executor),
       drift_bound_(drift_bound),
       margin_(kPretestMargin + 1e-9 * drift_bound),
       relax_(relax) {}
 
-double ContractibilityChecker::ancestorRadius(const Roadmap& g, std::span<const VertexId> ancestors, const State& s) {
+template <class Sc>
+double BasicContractibilityChecker<Sc>::ancestorRadius(const Roadmap& g, std::span<const VertexId> ancestors, const State& s) {
   double r = 0;
-  for (VertexId a : ancestors) r = std::max(r, SE3Space::distance(g.originalState(a), s));
+  for (VertexId a : ancestors) r = std::max(r, g.distance(g.originalState(a), s));
   return r;
 }
 
-bool ContractibilityChecker::scanHolds(const Roadmap& g, std::span<const VertexId> ancestors, const State& p) const {
+template <class Sc>
+bool BasicContractibilityChecker<Sc>::scanHolds(const Roadmap& g, std::span<const VertexId> ancestors, const State& p) const {
   const auto within = [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
-      if (SE3Space::distance(g.originalState(ancestors[i]), p) > drift_bound_) return false;
+      if (g.distance(g.originalState(ancestors[i]), p) > drift_bound_) return false;
     return true;
   };
   if (ancestors.size() <= kDriftBlock) return within(0, ancestors.size());
@@ -56,18 +61,20 @@ bool ContractibilityChecker::scanHolds(const Roadmap& g, std::span<const VertexI
 // With r the ancestor radius of x and dp = |p x|, the triangle inequality puts
 // every ancestor's distance to p within [|dp - r|, dp + r] (the farthest one
 // at least |dp - r| away), so most answers need no scan.
-bool ContractibilityChecker::driftHolds(const Roadmap& g, VertexId x, double radius, const State& p,
+template <class Sc>
+bool BasicContractibilityChecker<Sc>::driftHolds(const Roadmap& g, VertexId x, double radius, const State& p,
                                         CheckStats& stats) const {
-  const double dp = SE3Space::distance(g.state(x), p);
+  const double dp = g.distance(g.state(x), p);
   if (dp + radius <= drift_bound_ - margin_) return true;
   if (std::fabs(dp - radius) > drift_bound_ + margin_) return false;
   ++stats.drift_scans;
   return scanHolds(g, g.ancestors(x), p);
 }
 
-bool ContractibilityChecker::driftUnreachable(const Roadmap& g, const VertexFacts& facts, VertexId u, VertexId v,
+template <class Sc>
+bool BasicContractibilityChecker<Sc>::driftUnreachable(const Roadmap& g, const VertexFacts& facts, VertexId u, VertexId v,
                                               double t_lo, double t_hi) const {
-  const double w = SE3Space::distance(g.state(u), g.state(v));
+  const double w = g.distance(g.state(u), g.state(v));
   if (!(w > kPretestMargin)) return false;
   // |p u| is t·w up to interpolation rounding and rotationDistance's clamp.
   const double reach = drift_bound_ + margin_ + kPretestMargin + 1e-9 * w;
@@ -82,20 +89,21 @@ bool ContractibilityChecker::driftUnreachable(const Roadmap& g, const VertexFact
 // Every ancestor pair is within r(u) + |uv| + r(v), so most edges need no
 // scan; otherwise the pair is sought from each end's ancestor farthest from
 // the other end, and the other end's farthest from that one.
-bool ContractibilityChecker::ancestorsApart(const Roadmap& g, const VertexFacts& facts, VertexId u, VertexId v) const {
+template <class Sc>
+bool BasicContractibilityChecker<Sc>::ancestorsApart(const Roadmap& g, const VertexFacts& facts, VertexId u, VertexId v) const {
   const double apart = 2 * (drift_bound_ + margin_);
-  if (facts.ancestor_radius[u] + SE3Space::distance(g.state(u), g.state(v)) + facts.ancestor_radius[v] <= apart)
+  if (facts.ancestor_radius[u] + g.distance(g.state(u), g.state(v)) + facts.ancestor_radius[v] <= apart)
     return false;
   const auto farthest = [&](VertexId x, const State& from) {
     const State* best = &g.state(x);
     double most = -1;
     for (VertexId a : g.ancestors(x))
-      if (const double d = SE3Space::distance(g.originalState(a), from); d > most) most = d, best = &g.originalState(a);
+      if (const double d = g.distance(g.originalState(a), from); d > most) most = d, best = &g.originalState(a);
     return *best;
   };
   for (const auto& [x, y] : {std::pair{u, v}, std::pair{v, u}}) {
     const State a = farthest(x, g.state(y));
-    if (SE3Space::distance(a, farthest(y, a)) > apart) return true;
+    if (g.distance(a, farthest(y, a)) > apart) return true;
   }
   return false;
 }
@@ -105,16 +113,16 @@ bool ContractibilityChecker::ancestorsApart(const Roadmap& g, const VertexFacts&
 // w's displacement bound from p less its clearance. The clearance counts
 // twice: of the weights 1, 2 and 4, 2 checked fewest states on bugtrap
 // (results/README.md, "Round 2, eighth session").
-std::vector<VertexId> ContractibilityChecker::checkOrder(const Roadmap& g, const VertexFacts& facts, const State& p,
+template <class Sc>
+std::vector<VertexId> BasicContractibilityChecker<Sc>::checkOrder(const Roadmap& g, const VertexFacts& facts, const State& p,
                                                          std::span<const VertexId> to_connect,
                                                          std::optional<VertexId> suspect) const {
   constexpr double kClearanceWeight = 2.0;
-  const double radius = planner_.robotRadius();
   std::vector<std::pair<double, VertexId>> keyed;
   keyed.reserve(to_connect.size());
   for (VertexId w : to_connect) {
     const double uncertified =
-        SE3Space::displacementBound(g.state(w), p, radius) - kClearanceWeight * facts.knownClearance(w);
+        planner_.displacementBound(g.state(w), p) - kClearanceWeight * facts.knownClearance(w);
     keyed.emplace_back(w == suspect ? -std::numeric_limits<double>::infinity() : -uncertified, w);
   }
   std::sort(keyed.begin(), keyed.end());
@@ -124,13 +132,15 @@ std::vector<VertexId> ContractibilityChecker::checkOrder(const Roadmap& g, const
   return order;
 }
 
-std::vector<VertexId> ContractibilityChecker::toConnect(const Roadmap& g, const Candidate& c) {
+template <class Sc>
+std::vector<VertexId> BasicContractibilityChecker<Sc>::toConnect(const Roadmap& g, const Candidate& c) {
   auto all = g.neighborUnion(c.u, c.v);
   if (c.p_is_u) std::erase_if(all, [&](VertexId w) { return g.hasEdge(c.u, w); });  // u's edges are valid already
   return all;
 }
 
-Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts, const Candidate& c,
+template <class Sc>
+Verdict BasicContractibilityChecker<Sc>::check(const Roadmap& g, const VertexFacts& facts, const Candidate& c,
                                       CheckStats& stats, std::optional<VertexId> suspect) const {
   if (!driftHolds(g, c.u, facts.ancestor_radius[c.u], c.p, stats) ||
       !driftHolds(g, c.v, facts.ancestor_radius[c.v], c.p, stats)) {
@@ -161,7 +171,8 @@ Verdict ContractibilityChecker::check(const Roadmap& g, const VertexFacts& facts
 
 // A retry's old blocker often blocks again: its screen alone, before the
 // other motions are even ordered, refutes most retries.
-bool ContractibilityChecker::suspectBlocked(const Roadmap& g, const VertexFacts& facts, const Candidate& c,
+template <class Sc>
+bool BasicContractibilityChecker<Sc>::suspectBlocked(const Roadmap& g, const VertexFacts& facts, const Candidate& c,
                                             VertexId suspect) const {
   const bool needs_motion = c.p_is_u ? !g.hasEdge(c.u, suspect) && g.hasEdge(c.v, suspect)
                                      : g.hasEdge(c.u, suspect) || g.hasEdge(c.v, suspect);
@@ -172,7 +183,8 @@ bool ContractibilityChecker::suspectBlocked(const Roadmap& g, const VertexFacts&
 // Each stage's answer is the lowest blocked motion in `order` it finds,
 // the serial one at any thread count: a deterministic blocker, which the
 // suspect and the changed re-insertion rule take.
-std::optional<std::size_t> ContractibilityChecker::firstBlocked(const Roadmap& g, const VertexFacts& facts,
+template <class Sc>
+std::optional<std::size_t> BasicContractibilityChecker<Sc>::firstBlocked(const Roadmap& g, const VertexFacts& facts,
                                                                 const Candidate& c, std::span<const VertexId> order,
                                                                 Verdict& verdict, CheckStats& stats) const {
   if (order.empty()) return std::nullopt;
@@ -219,7 +231,8 @@ std::optional<std::size_t> ContractibilityChecker::firstBlocked(const Roadmap& g
 // A relaxed check tolerates up to relax_ blocked motions, so it runs them
 // all unless more fail; its verdict names no blocker (which failures it
 // finds first depends on timing).
-Verdict ContractibilityChecker::relaxedMotions(const Roadmap& g, const VertexFacts& facts, const Candidate& c,
+template <class Sc>
+Verdict BasicContractibilityChecker<Sc>::relaxedMotions(const Roadmap& g, const VertexFacts& facts, const Candidate& c,
                                                std::span<const VertexId> order, Verdict& verdict,
                                                CheckStats& stats) const {
   std::vector<char> blocked(order.size(), 0);
@@ -265,5 +278,8 @@ Verdict ContractibilityChecker::relaxedMotions(const Roadmap& g, const VertexFac
   std::ranges::sort(verdict.unjoined);
   return verdict;
 }
+
+template class BasicContractibilityChecker<Scenario>;
+template class BasicContractibilityChecker<RobotScenario>;
 
 }  // namespace rsec

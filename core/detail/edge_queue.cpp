@@ -39,18 +39,18 @@ void EdgeQueue::renew(EdgeState& edge, VertexId u, VertexId v, double key) {
 
 void EdgeQueue::putBack(const QueueEntry& e) { heapPush(e); }
 
-bool EdgeQueue::live(const Roadmap& g, const QueueEntry& e) const {
+bool EdgeQueue::live(const RoadmapGraph& g, const QueueEntry& e) const {
   if (!g.alive(e.u) || !g.alive(e.v)) return false;
   const auto it = edges_.find(edgeKey(e.u, e.v));
   return it != edges_.end() && it->second.ticket == e.ticket;
 }
 
-const QueueEntry* EdgeQueue::peek(const Roadmap& g) {
+const QueueEntry* EdgeQueue::peek(const RoadmapGraph& g) {
   while (!heap_.empty() && !live(g, heap_.front())) heapPop();
   return heap_.empty() ? nullptr : &heap_.front();
 }
 
-std::optional<QueueEntry> EdgeQueue::pop(const Roadmap& g) {
+std::optional<QueueEntry> EdgeQueue::pop(const RoadmapGraph& g) {
   if (!peek(g)) return std::nullopt;
   const QueueEntry e = heap_.front();
   heapPop();
@@ -71,7 +71,7 @@ bool EdgeQueue::parked(VertexId u, VertexId v) const {
   return it != edges_.end() && it->second.ticket == kParked;
 }
 
-void EdgeQueue::park(const Roadmap& g, VertexId u, VertexId v, std::optional<VertexId> blocker) {
+void EdgeQueue::park(const RoadmapGraph& g, VertexId u, VertexId v, std::optional<VertexId> blocker) {
   auto& edge = edges_[edgeKey(u, v)];
   edge.ticket = kParked;
   if (blocker) edge.blocker = *blocker;
@@ -86,7 +86,7 @@ void EdgeQueue::park(const Roadmap& g, VertexId u, VertexId v, std::optional<Ver
 // other end) and ends whose edge is gone. Trimming both, keeping first
 // occurrences (their order is the order of re-insertion), bounds a list by
 // its vertex's degree once it outgrows it: O(|E|) in total.
-void EdgeQueue::remember(const Roadmap& g, VertexId x, VertexId other) {
+void EdgeQueue::remember(const RoadmapGraph& g, VertexId x, VertexId other) {
   if (parked_with_.size() <= x) parked_with_.resize(g.idBound());
   auto& list = parked_with_[x];
   list.push_back(other);
@@ -95,7 +95,7 @@ void EdgeQueue::remember(const Roadmap& g, VertexId x, VertexId other) {
   std::erase_if(list, [&](VertexId y) { return !g.hasEdge(x, y) || !seen.insert(y).second; });
 }
 
-std::vector<VertexId> EdgeQueue::takeParked(const Roadmap& g, VertexId x) {
+std::vector<VertexId> EdgeQueue::takeParked(const RoadmapGraph& g, VertexId x) {
   if (x >= parked_with_.size()) return {};
   std::vector<VertexId> out;
   for (VertexId y : parked_with_[x]) {
@@ -110,7 +110,7 @@ std::vector<VertexId> EdgeQueue::takeParked(const Roadmap& g, VertexId x) {
   return out;
 }
 
-std::vector<std::pair<VertexId, VertexId>> EdgeQueue::takeBlockedBy(const Roadmap& g, VertexId gone) {
+std::vector<std::pair<VertexId, VertexId>> EdgeQueue::takeBlockedBy(const RoadmapGraph& g, VertexId gone) {
   const auto list = blocked_by_.find(gone);
   if (list == blocked_by_.end()) return {};
   std::vector<std::pair<VertexId, VertexId>> out;
@@ -126,7 +126,7 @@ std::vector<std::pair<VertexId, VertexId>> EdgeQueue::takeBlockedBy(const Roadma
   return out;
 }
 
-void EdgeQueue::forget(const Roadmap& g, VertexId x) {
+void EdgeQueue::forget(const RoadmapGraph& g, VertexId x) {
   for (const auto& n : g.neighbors(x)) edges_.erase(edgeKey(x, n.id));
   if (x < parked_with_.size()) parked_with_[x] = {};
 }

@@ -54,35 +54,37 @@ std::vector<double> boundedDijkstra(std::size_t id_bound, std::span<const PathEn
 
 }  // namespace
 
-std::vector<double> graphDistances(const Roadmap& g, std::span<const PathEnd> sources, std::span<const VertexId> targets,
+std::vector<double> graphDistances(const RoadmapGraph& g, std::span<const PathEnd> sources, std::span<const VertexId> targets,
                                    double limit) {
   return boundedDijkstra(g.idBound(), sources, targets, limit, [&](VertexId x, const auto& f) {
     for (const auto& n : g.neighbors(x)) f(n.id, n.weight);
   });
 }
 
-std::vector<double> graphDistances(const Roadmap& g, VertexId source, std::span<const VertexId> targets, double limit) {
+std::vector<double> graphDistances(const RoadmapGraph& g, VertexId source, std::span<const VertexId> targets, double limit) {
   const PathEnd from[] = {{source, 0.0}};
   return graphDistances(g, from, targets, limit);
 }
 
-std::vector<double> distancesBefore(const ContractedView& view, VertexId source, std::span<const VertexId> targets,
+template <class G>
+std::vector<double> distancesBefore(const BasicContractedView<G>& view, VertexId source, std::span<const VertexId> targets,
                                     double limit) {
   return graphDistances(view.g, source, targets, limit);
 }
 
-std::vector<double> distancesAfter(const ContractedView& view, VertexId source, std::span<const VertexId> targets,
+template <class G>
+std::vector<double> distancesAfter(const BasicContractedView<G>& view, VertexId source, std::span<const VertexId> targets,
                                    double limit) {
   const VertexId p = view.pId();
   const PathEnd from[] = {{source, 0.0}};
   return boundedDijkstra(view.g.idBound() + 1, from, targets, limit, [&](VertexId x, const auto& f) {
     if (x == p) {
-      for (VertexId w : view.joined) f(w, SE3Space::distance(view.p, view.g.state(w)));
+      for (VertexId w : view.joined) f(w, view.g.distance(view.p, view.g.state(w)));
       return;
     }
     for (const auto& n : view.g.neighbors(x))
       if (n.id != view.u && n.id != view.v) f(n.id, n.weight);
-    if (std::ranges::binary_search(view.joined, x)) f(p, SE3Space::distance(view.p, view.g.state(x)));
+    if (std::ranges::binary_search(view.joined, x)) f(p, view.g.distance(view.p, view.g.state(x)));
   });
 }
 
@@ -91,19 +93,20 @@ namespace {
 bool noLonger(double after, double before) { return after <= before * (1 + 1e-12) + 1e-12; }
 }  // namespace
 
-bool pathsStayShort(const ContractedView& view, double t, const Executor& executor) {
+template <class G>
+bool pathsStayShort(const BasicContractedView<G>& view, double t, const Executor& executor) {
   const auto nb = view.joined;
   return executor.allOf(nb.size(), [&](std::size_t i, const std::atomic<bool>&) {
     const VertexId a = nb[i];
-    const double ap = SE3Space::distance(view.p, view.g.state(a));
+    const double ap = view.g.distance(view.p, view.g.state(a));
     // Settled without a search: an edge between the two survives (and no
     // path is shorter than it), or the way through p is short enough.
     std::vector<VertexId> pending;
     std::vector<double> bound;
     for (std::size_t j = i + 1; j < nb.size(); ++j) {
       const VertexId b = nb[j];
-      const double limit = t * SE3Space::distance(view.g.state(a), view.g.state(b));
-      if (view.g.hasEdge(a, b) || ap + SE3Space::distance(view.p, view.g.state(b)) <= limit) continue;
+      const double limit = t * view.g.distance(view.g.state(a), view.g.state(b));
+      if (view.g.hasEdge(a, b) || ap + view.g.distance(view.p, view.g.state(b)) <= limit) continue;
       pending.push_back(b), bound.push_back(limit);
     }
     if (pending.empty()) return true;
@@ -120,7 +123,8 @@ bool pathsStayShort(const ContractedView& view, double t, const Executor& execut
   });
 }
 
-bool unjoinedStayClose(const ContractedView& view, std::span<const VertexId> unjoined, double stretch) {
+template <class G>
+bool unjoinedStayClose(const BasicContractedView<G>& view, std::span<const VertexId> unjoined, double stretch) {
   const VertexId ends[] = {view.u, view.v}, p[] = {view.pId()};
   for (VertexId w : unjoined) {
     const auto before = distancesBefore(view, w, ends);
@@ -129,5 +133,16 @@ bool unjoinedStayClose(const ContractedView& view, std::span<const VertexId> unj
   }
   return true;
 }
+
+#define RSEC_LOCAL_PATHS(G)                                                                                   \
+  template std::vector<double> distancesBefore(const BasicContractedView<G>&, VertexId, std::span<const VertexId>,  \
+                                               double);                                                          \
+  template std::vector<double> distancesAfter(const BasicContractedView<G>&, VertexId, std::span<const VertexId>,   \
+                                              double);                                                           \
+  template bool pathsStayShort(const BasicContractedView<G>&, double, const Executor&);                         \
+  template bool unjoinedStayClose(const BasicContractedView<G>&, std::span<const VertexId>, double);
+RSEC_LOCAL_PATHS(Roadmap)
+RSEC_LOCAL_PATHS(JointRoadmap)
+#undef RSEC_LOCAL_PATHS
 
 }  // namespace rsec

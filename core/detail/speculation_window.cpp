@@ -8,7 +8,8 @@ namespace {
 std::uint64_t at(const std::vector<std::uint64_t>& v, VertexId x) { return x < v.size() ? v[x] : 0; }
 }  // namespace
 
-bool SpeculationWindow::stale(const Attempt& a) const {
+template <class State>
+bool BasicSpeculationWindow<State>::stale(const Attempt& a) const {
   return a.evaluated_at == 0 || at(changed_at_, a.entry.u) >= a.evaluated_at ||
          at(changed_at_, a.entry.v) >= a.evaluated_at;
 }
@@ -21,14 +22,16 @@ constexpr double kShrinkAbove = 0.06, kGrowBelow = 0.02;
 constexpr std::uint64_t kEpochMotions = 4096;
 }  // namespace
 
-void SpeculationWindow::discard(const Attempt& a) {
+template <class State>
+void BasicSpeculationWindow<State>::discard(const Attempt& a) {
   if (a.evaluated_at == 0) return;
   ++wasted_;
   wasted_motions_ += a.stats.motion_checks;
   epoch_wasted_motions_ += a.stats.motion_checks;
 }
 
-void SpeculationWindow::adapt() {
+template <class State>
+void BasicSpeculationWindow<State>::adapt() {
   if (epoch_motions_ < kEpochMotions) return;
   const double waste = static_cast<double>(epoch_wasted_motions_) / static_cast<double>(epoch_motions_);
   if (waste > kShrinkAbove) size_ = std::max<std::size_t>(1, size_ / 2);
@@ -36,7 +39,8 @@ void SpeculationWindow::adapt() {
   epoch_motions_ = epoch_wasted_motions_ = 0;
 }
 
-void SpeculationWindow::refill(EdgeQueue& queue, const Roadmap& g) {
+template <class State>
+void BasicSpeculationWindow<State>::refill(EdgeQueue& queue, const RoadmapGraph& g) {
   while (const QueueEntry* top = queue.peek(g)) {
     if (attempts_.size() >= size_) {
       if (!top->before(attempts_.back().entry)) return;
@@ -55,7 +59,8 @@ void SpeculationWindow::refill(EdgeQueue& queue, const Roadmap& g) {
   }
 }
 
-Attempt* SpeculationWindow::next(EdgeQueue& queue, const Roadmap& g) {
+template <class State>
+auto BasicSpeculationWindow<State>::next(EdgeQueue& queue, const RoadmapGraph& g) -> Attempt* {
   while (!attempts_.empty() && !queue.live(g, attempts_.front().entry)) {  // re-keyed or gone
     discard(attempts_.front());
     attempts_.pop_front();
@@ -80,7 +85,8 @@ Attempt* SpeculationWindow::next(EdgeQueue& queue, const Roadmap& g) {
   return &attempts_.front();
 }
 
-void SpeculationWindow::committed(std::span<const VertexId> changed) {
+template <class State>
+void BasicSpeculationWindow<State>::committed(std::span<const VertexId> changed) {
   ++commits_;
   for (VertexId x : changed) {
     if (x >= changed_at_.size()) changed_at_.resize(x + 1, 0);
@@ -88,5 +94,8 @@ void SpeculationWindow::committed(std::span<const VertexId> changed) {
   }
   attempts_.pop_front();
 }
+
+template class BasicSpeculationWindow<State>;
+template class BasicSpeculationWindow<JointState>;
 
 }  // namespace rsec

@@ -110,7 +110,7 @@ TEST_F(Sparsifiers, HybridKeepsProvenanceAndTheDriftBound) {
   EXPECT_EQ(out.roadmap.originalCount(), original_->vertexCount());
   // Ancestors partition the original vertices, each within the drift bound
   // of its contracted vertex; every edge is collision-free.
-  const auto problems = checkRoadmap(*easy_, out.roadmap, kTbb, {true, 0.08 * easy_->workspaceDiagonal()});
+  const auto problems = checkRoadmap(*easy_, out.roadmap, kTbb, {true, 0.08 * easy_->diagonal()});
   EXPECT_TRUE(problems.empty()) << problems.front();
 }
 

@@ -146,7 +146,7 @@ TEST(OmplInterop, GraphMLRoundTripKeepsTheGraphAndTheStatesToSixDigits) {
   ASSERT_EQ(a.vertexCount(), b.vertexCount());
   ASSERT_EQ(a.edgeCount(), b.edgeCount());
   for (rsec::VertexId v = 0; v < a.idBound(); ++v) {
-    EXPECT_LT((a.state(v).t - b.state(v).t).norm(), 1e-5 * s.workspaceDiagonal()) << v;
+    EXPECT_LT((a.state(v).t - b.state(v).t).norm(), 1e-5 * s.diagonal()) << v;
     EXPECT_LT(a.state(v).q.angularDistance(b.state(v).q), 1e-4) << v;
   }
   a.forEachEdge([&](rsec::VertexId u, rsec::VertexId v, double) { EXPECT_TRUE(b.hasEdge(u, v)) << u << "-" << v; });

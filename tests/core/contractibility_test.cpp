@@ -93,7 +93,7 @@ TEST(ContractibilityChecker, EndsWhoseAncestorsAreApartNeverPassTheDriftTest) {
   RsecSettings st;
   st.drift = 0.08;
   const Roadmap g = Rsec(s, st, kSerial).run(original);
-  const double bound = 0.07 * s.workspaceDiagonal();
+  const double bound = 0.07 * s.diagonal();
   std::vector<double> radius(g.idBound(), 0.0);
   for (VertexId v : g.vertexIds()) radius[v] = ContractibilityChecker::ancestorRadius(g, g.ancestors(v), g.state(v));
   const LocalPlanner planner(s.space, *s.world);

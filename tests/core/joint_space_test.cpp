@@ -23,7 +23,7 @@ TEST(JointSpace, MatchesOmplsRealVectorStateSpace) {
   ompl_space->setBounds(bounds);
   ompl_space->setLongestValidSegmentFraction(0.02);
   ompl_space->setup();
-  EXPECT_NEAR(space.maximumExtent(), ompl_space->getMaximumExtent(), 1e-12);
+  EXPECT_NEAR(space.diagonal(), ompl_space->getMaximumExtent(), 1e-12);
   ob::ScopedState<ob::RealVectorStateSpace> a(ompl_space), b(ompl_space), mid(ompl_space);
   Rng rng(5);
   for (int n = 0; n < 300; ++n) {
@@ -44,7 +44,7 @@ TEST(JointSpace, AContinuousJointGoesTheShortWayAsOmplsSO2) {
   const JointSpace space({{0, 0, true}});
   auto so2 = std::make_shared<ob::SO2StateSpace>();
   ob::ScopedState<ob::SO2StateSpace> a(so2), b(so2), mid(so2);
-  EXPECT_NEAR(space.maximumExtent(), so2->getMaximumExtent(), 1e-12);
+  EXPECT_NEAR(space.diagonal(), so2->getMaximumExtent(), 1e-12);
   Rng rng(9);
   for (int n = 0; n < 300; ++n) {
     const JointState p = space.sampleUniform(rng), q = space.sampleUniform(rng);
@@ -65,7 +65,7 @@ TEST(JointSpace, WeightsScaleEachJointsShareOfTheDistance) {
   a << 0, 0;
   b << 0.3, 0.4;
   EXPECT_NEAR(space.distance(a, b), std::hypot(0.6, 0.2), 1e-12);
-  EXPECT_NEAR(space.maximumExtent(), std::hypot(4.0, 1.0), 1e-12);
+  EXPECT_NEAR(space.diagonal(), std::hypot(4.0, 1.0), 1e-12);
 }
 
 TEST(JointSpace, RefusesLimitsThatAreNoRange) {

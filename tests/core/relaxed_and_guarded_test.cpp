@@ -97,7 +97,7 @@ TEST_F(LocalPathsOnPrm, TheStretchGuardsBoundHoldsOnEveryNeighbourPair) {
   EXPECT_GT(pairs, 1000u);
   EXPECT_GT(beyond, 0u);                         // pairs already longer than the bound were kept, not refused
   EXPECT_GT(rsec.stats().stretch_refusals, 0u);  // and the bound was reached: the test is not vacuous
-  const auto problems = checkRoadmap(scenario, sparse, kSerial, {true, st.drift * scenario.workspaceDiagonal()});
+  const auto problems = checkRoadmap(scenario, sparse, kSerial, {true, st.drift * scenario.diagonal()});
   EXPECT_TRUE(problems.empty()) << problems.front();
 }
 
@@ -110,7 +110,7 @@ Roadmap relaxedRun(std::size_t relax, double stretch, RsecStats& stats) {
   for (const State& x : {at(0, 0), at(3, 0), at(1.5, 9), at(-3, 6)}) g.addVertex(x);
   g.addEdge(0, 1), g.addEdge(0, 2), g.addEdge(1, 2), g.addEdge(2, 3), g.addEdge(0, 3);
   RsecSettings st;
-  st.drift = 1.6 / s.workspaceDiagonal();
+  st.drift = 1.6 / s.diagonal();
   st.point = ContractionPoint::Midpoint;
   st.relax = relax;
   st.relax_stretch = stretch;
@@ -154,7 +154,7 @@ TEST_F(LocalPathsOnPrm, RelaxedContractionKeepsEveryGuarantee) {
   const Roadmap b = run(2, relaxed);
   EXPECT_GT(relaxed.relaxed_contractions, 0u);
   EXPECT_EQ(componentCount(b), componentCount(original));
-  const auto problems = checkRoadmap(scenario, b, kSerial, {true, st.drift * scenario.workspaceDiagonal()});
+  const auto problems = checkRoadmap(scenario, b, kSerial, {true, st.drift * scenario.diagonal()});
   EXPECT_TRUE(problems.empty()) << problems.front();
 }
 

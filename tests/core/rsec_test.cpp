@@ -20,7 +20,7 @@ using test::at;
 
 RsecSettings absoluteDrift(const Scenario& s, double bound) {
   RsecSettings st;
-  st.drift = bound / s.workspaceDiagonal();
+  st.drift = bound / s.diagonal();
   st.point = ContractionPoint::Midpoint;
   return st;
 }
@@ -137,7 +137,7 @@ TEST_P(RsecOnPrm, KeepsEveryGuarantee) {
   // Drift bound, collision-free edges and vertices, no self-loops or
   // duplicates, ancestors a partition of the originals: all re-checked.
   const auto problems = checkRoadmap(scenario, sparse, kSerial,
-                                     {true, st.drift * scenario.workspaceDiagonal()});
+                                     {true, st.drift * scenario.diagonal()});
   EXPECT_TRUE(problems.empty()) << problems.front();
 }
 

@@ -57,7 +57,7 @@ TEST_F(StretchRepair, EveryPairOfTheContractedVerticesMeetsTheBound) {
   EXPECT_EQ(stats.unrepaired, 0u);
   EXPECT_EQ(repaired.vertexCount(), contracted.vertexCount() + stats.restored_vertices);
   RoadmapCheckOptions check;
-  check.drift_bound = st.drift * s.workspaceDiagonal();
+  check.drift_bound = st.drift * s.diagonal();
   EXPECT_EQ(checkRoadmap(s, repaired, kSerial, check), std::vector<std::string>{});
 
   const RoadmapQuerier querier(s, original, kSerial);
@@ -83,7 +83,7 @@ TEST_F(StretchRepair, TrainingQueriesAreHeldToTheBound) {
   ASSERT_GT(stats.query_violations, 0u) << "the test needs queries to repair";
   EXPECT_GT(stats.queries_repaired, 0u);
   RoadmapCheckOptions check;
-  check.drift_bound = st.drift * s.workspaceDiagonal();
+  check.drift_bound = st.drift * s.diagonal();
   EXPECT_EQ(checkRoadmap(s, repaired, kSerial, check), std::vector<std::string>{});
   const RoadmapQuerier before(s, original, kSerial), after(s, repaired, kSerial);
   std::size_t beyond = 0;

@@ -49,7 +49,7 @@ TEST_F(CfgFiles, LoadsAGoodFileWithOmplAppSemantics) {
   EXPECT_EQ(s.name, "tiny");
   EXPECT_EQ(s.start.t, Eigen::Vector3d(5, 0, 0));
   EXPECT_NEAR(SE3Space::rotationDistance(s.goal.q, Eigen::Quaterniond::Identity()), 1.5708 / 2, 1e-9);
-  EXPECT_DOUBLE_EQ(s.workspaceDiagonal(), std::sqrt(1200.0));
+  EXPECT_DOUBLE_EQ(s.diagonal(), std::sqrt(1200.0));
   EXPECT_EQ(s.world->robotTriangles(), 12u);
   EXPECT_FALSE(s.world->isValid(State{}));  // the robot cube overlaps the world cube at the origin
 }

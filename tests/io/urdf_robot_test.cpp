@@ -166,7 +166,7 @@ TEST(RobotScenario, ThePandaShelfIsABuiltIn) {
   const RobotScenario s = loadRobotScenario("panda_shelf");
   EXPECT_EQ(s.name, "panda_shelf");
   EXPECT_EQ(s.world->robot().name(), "panda");
-  EXPECT_EQ(s.space().dimension(), 7);
+  EXPECT_EQ(s.space.dimension(), 7);
   EXPECT_TRUE(s.start.isApprox(kReady));
   EXPECT_EQ(s.world->selfPairs().size(), 13u);  // 36 pairs of 9 links with geometry, less the SRDF's 23
   // The hand in the lowest compartment: the goal's hand is inside the shelf.
@@ -174,7 +174,7 @@ TEST(RobotScenario, ThePandaShelfIsABuiltIn) {
       s.world->robot().linkPoses(s.goal)[s.world->robot().linkIndex("panda_hand")].translation();
   EXPECT_GT(hand.x(), 0.5);
   EXPECT_LT(hand.z(), 0.3);
-  EXPECT_NEAR(s.diagonal(), JointSpace(s.world->robot().jointLimits()).maximumExtent(), 0);
+  EXPECT_NEAR(s.diagonal(), JointSpace(s.world->robot().jointLimits()).diagonal(), 0);
 }
 
 TEST_F(UrdfErrors, RobotScenarioErrorsNameTheCfgAndTheKey) {

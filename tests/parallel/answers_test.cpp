@@ -42,7 +42,7 @@ TEST_P(Answers, CertificatesChangeNoRoadmap) {
     SCOPED_TRACE(drift);
     const Roadmap sparse = rsec(s, off, drift, CertificateMode::On);
     test::expectIdentical(rsec(s, off, drift, CertificateMode::Off), sparse);
-    const auto problems = checkRoadmap(s, sparse, kTbb, {true, drift * s.workspaceDiagonal()});
+    const auto problems = checkRoadmap(s, sparse, kTbb, {true, drift * s.diagonal()});
     EXPECT_TRUE(problems.empty()) << problems.front();
   }
 }

@@ -116,7 +116,7 @@ TEST_F(Parallel, StretchRepairIsTheSameAtAnyThreadCount) {
 TEST_F(Parallel, SpeculativeAndSerialCheckersAgreeOnEveryQuery) {
   const Roadmap g = prm(kSerial, 300, 9);
   const LocalPlanner planner(scenario().space, *scenario().world);
-  const double drift = 0.05 * scenario().workspaceDiagonal();
+  const double drift = 0.05 * scenario().diagonal();
   const ContractibilityChecker serial(planner, kSerial, drift), speculative(planner, kTbb, drift);
   const std::vector<double> radius(g.idBound(), 0.0);  // an original vertex is its own only ancestor
   Rng rng(3);

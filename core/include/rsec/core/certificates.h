@@ -8,8 +8,6 @@
 
 namespace rsec {
 
-struct Scenario;
-
 enum class CertificateMode { Auto, On, Off };
 
 struct CertificatePolicy {
@@ -32,7 +30,9 @@ struct CertificatePolicy {
 // of the scenario. Off: disabled without measuring. Auto: enabled below
 // kAutoMaxCostRatio.
 constexpr double kCertificateSlack = 0.5;
-CertificatePolicy calibrateCertificates(const Scenario& scenario, CertificateMode mode,
+// Sc: Scenario or RobotScenario.
+template <class Sc>
+CertificatePolicy calibrateCertificates(const Sc& scenario, CertificateMode mode,
                                         double slack = kCertificateSlack);
 constexpr double kAutoMaxCostRatio = 250;
 

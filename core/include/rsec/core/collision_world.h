@@ -28,6 +28,13 @@ class CollisionWorld {
   // bring the distance below 1/(1 + rel_err) of the best found). Thread-safe.
   double clearanceLowerBound(const State& s, double rel_err) const;
 
+  // At least the largest distance any robot point travels along the
+  // interpolated motion from a to b, and the lag of OMPL's interpolation
+  // (SE3Space::displacementBound, rotationLag).
+  double displacementBound(const State& a, const State& b) const {
+    return SE3Space::displacementBound(a, b, robot_radius_);
+  }
+  double rotationLag(const State& a, const State& b) const { return SE3Space::rotationLag(a, b, robot_radius_); }
   // Largest distance of a robot vertex from the robot frame's origin.
   double robotRadius() const { return robot_radius_; }
   const Bounds& bounds() const { return bounds_; }

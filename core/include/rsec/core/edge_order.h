@@ -29,7 +29,7 @@ struct EdgeOrderPolicy {
   const char* help;
   // Lower is contracted first. `ticket` is the push's sequence number,
   // `clearance` the vertices' clearances (empty unless needs_clearances).
-  double (*key)(const Roadmap& g, VertexId u, VertexId v, std::uint64_t ticket, std::span<const double> clearance);
+  double (*key)(const RoadmapGraph& g, VertexId u, VertexId v, std::uint64_t ticket, std::span<const double> clearance);
   Rekey rekey;
   bool needs_clearances;  // exact ones, per vertex
 };

@@ -23,27 +23,42 @@
 
 namespace rsec {
 
-struct Query {
+template <class State>
+struct BasicQuery {
   State start, goal;
 };
+using Query = BasicQuery<State>;
+
+// Sc is Scenario or RobotScenario below.
+template <class Sc>
+using QueriesOf = std::vector<BasicQuery<typename Sc::State>>;
 
 // Valid query pairs and valid samples from seeded per-index streams: the same
 // for every roadmap of a scenario.
-std::vector<Query> drawQueries(const Scenario& s, std::size_t n, std::uint64_t seed);
+template <class Sc>
+QueriesOf<Sc> drawQueries(const Sc& s, std::size_t n, std::uint64_t seed);
 // Query pairs from a stream of their own: a roadmap may be built on them
 // (the stretch repair's training queries) while the evaluation, drawn with
 // drawQueries from the same seed, stays independent of them.
-std::vector<Query> drawTrainingQueries(const Scenario& s, std::size_t n, std::uint64_t seed);
-std::vector<State> drawConnectivitySamples(const Scenario& s, std::size_t n, std::uint64_t seed);
+template <class Sc>
+QueriesOf<Sc> drawTrainingQueries(const Sc& s, std::size_t n, std::uint64_t seed);
+template <class Sc>
+std::vector<typename Sc::State> drawConnectivitySamples(const Sc& s, std::size_t n, std::uint64_t seed);
 
-class RoadmapQuerier {
+template <class Sc>
+class BasicRoadmapQuerier {
  public:
+  using State = typename Sc::State;
+  using Roadmap = typename Sc::Roadmap;
+  using Query = BasicQuery<State>;
+
   // With certificates, every vertex's clearance is computed up front (by the
   // executor) and each query state's once per connect.
   // `k`: the nearest vertices a query state may join (0: prmStarK(|V|), OMPL's rule).
-  RoadmapQuerier(const Scenario& scenario, const Roadmap& g, const Executor& executor,
-                 CertificateMode certificates = CertificateMode::Auto, unsigned k = 0);
-  RoadmapQuerier(const Scenario&, Roadmap&&, const Executor&, CertificateMode = {}, unsigned = 0) = delete;  // the roadmap must outlive it
+  BasicRoadmapQuerier(const Sc& scenario, const Roadmap& g, const Executor& executor,
+                      CertificateMode certificates = CertificateMode::Auto, unsigned k = 0);
+  BasicRoadmapQuerier(const Sc&, Roadmap&&, const Executor&, CertificateMode = {},
+                      unsigned = 0) = delete;  // the roadmap must outlive it
 
   using Connection = PathEnd;
   // Every valid joining motion of q (checked eagerly).
@@ -82,19 +97,25 @@ class RoadmapQuerier {
   bool confirm(End& e, VertexId v, QueryCost& cost) const;
 
   const Roadmap& g_;
-  LocalPlanner planner_;
+  BasicLocalPlanner<Sc> planner_;
   std::vector<State> states_;    // of the vertices, dense
   std::vector<VertexId> ids_;    // dense index -> vertex id
   std::vector<double> clearance_;  // dense, with certificates
   unsigned k_;
 };
 
+using RoadmapQuerier = BasicRoadmapQuerier<Scenario>;
+
 // What a user does to a roadmap's path before using it (rsec evaluate
 // --simplify: OMPL's PathSimplifier), given the path and the query's index.
-using PathRefiner = std::function<std::vector<State>(const std::vector<State>& path, std::size_t query)>;
+template <class State>
+using BasicPathRefiner = std::function<std::vector<State>(const std::vector<State>& path, std::size_t query)>;
+using PathRefiner = BasicPathRefiner<State>;
 
-// The length of a path (start to goal) under SE3Space::distance.
-double pathLength(const std::vector<State>& path);
+// The length of a path (start to goal) under the metric; the rigid body's.
+template <class Metric>
+double pathLength(const Metric& metric, const std::vector<typename Metric::State>& path);
+inline double pathLength(const std::vector<State>& path) { return pathLength(SE3Metric(), path); }
 
 struct RoadmapEvaluation {
   std::vector<std::optional<double>> lengths;  // per query
@@ -107,10 +128,11 @@ struct RoadmapEvaluation {
   CheckCounts checks;            // spent connecting queries and samples
 };
 
-RoadmapEvaluation evaluateRoadmap(const Scenario& s, const Roadmap& g, const std::vector<Query>& queries,
-                                  const std::vector<State>& samples, const Executor& executor,
-                                  CertificateMode certificates = CertificateMode::Auto, const PathRefiner& refine = {},
-                                  unsigned query_k = 0);
+template <class Sc>
+RoadmapEvaluation evaluateRoadmap(const Sc& s, const typename Sc::Roadmap& g, const QueriesOf<Sc>& queries,
+                                  const std::vector<typename Sc::State>& samples, const Executor& executor,
+                                  CertificateMode certificates = CertificateMode::Auto,
+                                  const BasicPathRefiner<typename Sc::State>& refine = {}, unsigned query_k = 0);
 
 // One query both roadmaps answer: its index in the query list and both lengths.
 struct QueryStretch {

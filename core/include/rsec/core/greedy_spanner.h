@@ -12,6 +12,8 @@ struct GreedySpannerSettings {
   void validate() const;  // throws SettingsError naming the field
 };
 
-Roadmap greedySpanner(const Roadmap& g, const GreedySpannerSettings& settings);
+// G: Roadmap or JointRoadmap.
+template <class G>
+G greedySpanner(const G& g, const GreedySpannerSettings& settings);
 
 }  // namespace rsec

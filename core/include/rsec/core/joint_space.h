@@ -23,19 +23,24 @@ struct JointLimits {
 
 class JointSpace {
  public:
+  using State = JointState;
+  using Metric = JointSpace;  // the distance needs the joints' weights and wrapping
   static constexpr double kDefaultSegmentFraction = 0.01;  // OMPL's default
 
   explicit JointSpace(std::vector<JointLimits> joints, double segment_fraction = kDefaultSegmentFraction);
 
   int dimension() const { return static_cast<int>(joints_.size()); }
+  const JointSpace& metric() const { return *this; }
   const std::vector<JointLimits>& joints() const { return joints_; }
   bool inBounds(const JointState& q) const;
   // to - from on joint i: the shorter way round for a continuous joint.
   double difference(int i, double from, double to) const;
   double distance(const JointState& a, const JointState& b) const;
   JointState interpolate(const JointState& from, const JointState& to, double t) const;
-  // OMPL's getMaximumExtent: the weighted diagonal of the joint box.
-  double maximumExtent() const { return extent_; }
+  // OMPL's getMaximumExtent: the weighted diagonal of the joint box. The
+  // drift bound and the query rules are relative to it, as the paper's are
+  // to the workspace's diagonal.
+  double diagonal() const { return extent_; }
   unsigned validSegmentCount(const JointState& a, const JointState& b) const;
   JointState sampleUniform(Rng& rng) const;
 

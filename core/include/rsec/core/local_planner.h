@@ -6,7 +6,7 @@
 //
 // Safety certificates (Bialkowski, Otte, Karaman, Frazzoli, IJRR 2016): a
 // state whose clearance c is known certifies every state of the motion whose
-// robot points move less than c from it (SE3Space::displacementBound), so such
+// robot points move less than c from it (the world's displacementBound), so such
 // a state is valid without a check. A certificate only skips states that are
 // provably valid: every answer is the plain discrete check's.
 //
@@ -16,10 +16,9 @@
 #include <cstdint>
 
 #include "rsec/core/certificates.h"
-#include "rsec/core/collision_world.h"
 #include "rsec/core/detail/stretch_cutoff_tuner.h"
 #include "rsec/core/executor.h"
-#include "rsec/core/se3_space.h"
+#include "rsec/core/scenario.h"
 
 namespace rsec {
 
@@ -28,9 +27,15 @@ struct CheckCounts {
   std::uint64_t distance = 0;   // clearance queries
 };
 
-class LocalPlanner {
+// Sc: Scenario (a rigid body in SE(3)) or RobotScenario (a robot in its joint space).
+template <class Sc>
+class BasicLocalPlanner {
  public:
-  LocalPlanner(const SE3Space& space, const CollisionWorld& world, CertificatePolicy certificates = {})
+  using Space = typename Sc::Space;
+  using World = typename Sc::World;
+  using State = typename Sc::State;
+
+  BasicLocalPlanner(const Space& space, const World& world, CertificatePolicy certificates = {})
       : space_(space), world_(world), certificates_(certificates) {}
 
   // The world's answers, counted. Thread-safe. clearance() is a lower bound
@@ -61,7 +66,7 @@ class LocalPlanner {
                    const std::atomic<bool>* cancelled = nullptr) const;
 
   const CertificatePolicy& certificates() const { return certificates_; }
-  double robotRadius() const { return world_.robotRadius(); }
+  double displacementBound(const State& a, const State& b) const { return world_.displacementBound(a, b); }
   std::uint64_t callCount() const { return calls_.load(std::memory_order_relaxed); }
   CheckCounts counts() const {
     return {collisions_.load(std::memory_order_relaxed), distances_.load(std::memory_order_relaxed)};
@@ -83,11 +88,14 @@ class LocalPlanner {
   // How many segments from a state of clearance c its certificate covers.
   int certifiedSegments(double c, double segment_displacement, int n) const;
 
-  const SE3Space& space_;
-  const CollisionWorld& world_;
+  const Space& space_;
+  const World& world_;
   CertificatePolicy certificates_;
   detail::StretchCutoffTuner cutoffs_;
   mutable std::atomic<std::uint64_t> calls_{0}, collisions_{0}, distances_{0};
 };
+
+using LocalPlanner = BasicLocalPlanner<Scenario>;
+using JointLocalPlanner = BasicLocalPlanner<RobotScenario>;
 
 }  // namespace rsec

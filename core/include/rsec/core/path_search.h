@@ -1,8 +1,8 @@
 #pragma once
 // Shortest paths over a roadmap's edge weights, as OMPL's PRM answers a
-// query: A* with the SE(3) distance to the goal as its heuristic. Edge
-// weights are SE(3) distances, so that distance never overestimates what is
-// left, and the lengths found are Dijkstra's.
+// query: A* with the space's distance to the goal as its heuristic. Edge
+// weights are that distance, so it never overestimates what is left, and the
+// lengths found are Dijkstra's.
 #include <limits>
 #include <optional>
 #include <span>
@@ -26,11 +26,15 @@ struct FoundPath {
   std::vector<VertexId> vertices;
 };
 
-class PathSearch {
+// G: Roadmap or JointRoadmap.
+template <class G>
+class BasicPathSearch {
  public:
+  using State = typename G::State;
+
   // Keeps working memory for the roadmap's ids; g may gain edges between
   // searches (the greedy spanner grows it) but no vertices.
-  explicit PathSearch(const Roadmap& g);
+  explicit BasicPathSearch(const G& g);
 
   // The length of the shortest path from any source to any target, or
   // nothing when none is at most `limit`. `goal` is the state the targets
@@ -48,12 +52,14 @@ class PathSearch {
   double heuristic(VertexId x, const State& goal) const;
   void settle(VertexId x, double d);
 
-  const Roadmap& g_;
+  const G& g_;
   double margin_;  // see heuristic()
   std::vector<double> dist_, to_goal_;
   std::vector<VertexId> parent_;  // on the best path found so far to each vertex
   VertexId best_target_ = 0;      // the target the last search's best path ends at
   std::vector<VertexId> touched_;
 };
+
+using PathSearch = BasicPathSearch<Roadmap>;
 
 }  // namespace rsec

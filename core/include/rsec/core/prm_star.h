@@ -1,6 +1,6 @@
 #pragma once
 // k-nearest PRM* in batch form: sample N valid states, find each one's k
-// nearest neighbours (or all within a radius) under the SE(3) metric, collect
+// nearest neighbours (or all within a radius) under the space's metric, collect
 // the undirected candidate edges once each, validate them with the local
 // planner, keep the valid ones. Every stage is a loop of independent pieces
 // run by an Executor; sample i draws from its own stream (seed, i), so the
@@ -25,7 +25,7 @@ unsigned prmStarK(std::size_t n, int dof = SE3Space::kDof);
 //  - KNearest: each vertex with its k nearest among all (the union over both
 //    ends: average degree above k).
 //  - Ompl: OMPL's PRMstar edge set: vertex i (0-based) with its
-//    ceil(e(1 + 1/6) ln(i + 1)) nearest among vertices 0 ... i-1, as
+//    ceil(e(1 + 1/dof) ln(i + 1)) nearest among vertices 0 ... i-1, as
 //    KStarStrategy computes it; sparser, the density users get from OMPL.
 enum class PrmConnect { KNearest, Ompl };
 std::string toString(PrmConnect c);
@@ -36,14 +36,14 @@ struct PrmSettings {
   std::size_t vertices = 5000;
   PrmConnect connect = PrmConnect::KNearest;
   std::optional<unsigned> k;        // nearest neighbours (KNearest); default prmStarK(vertices)
-  std::optional<double> radius;     // connect all within this SE(3) distance instead of k-nearest
+  std::optional<double> radius;     // connect all within this distance instead of k-nearest
   std::uint64_t seed = 1;
   std::size_t max_attempts_per_sample = 100000;
   // Safety certificates: the same roadmap, fewer checks. Not part of the
   // roadmap's parameters, since it cannot change the roadmap.
   CertificateMode certificates = CertificateMode::Auto;
 
-  unsigned effectiveK() const { return k.value_or(prmStarK(vertices)); }
+  unsigned effectiveK(int dof = SE3Space::kDof) const { return k.value_or(prmStarK(vertices, dof)); }
   // Throws SettingsError naming the field.
   void validate() const;
   // "normal": 5,000 vertices, default k; "dense": 20,000 vertices, k calibrated
@@ -63,10 +63,15 @@ struct PrmStats {
   double nearest_seconds = 0;  // spent in nearest-neighbour search
 };
 
-class PrmStar {
+// Sc: Scenario or RobotScenario.
+template <class Sc>
+class BasicPrmStar {
  public:
-  PrmStar(const Scenario& scenario, PrmSettings settings, const Executor& executor);
-  PrmStar(const Scenario&, PrmSettings, const Executor&&) = delete;  // the executor must outlive it
+  using State = typename Sc::State;
+  using Roadmap = typename Sc::Roadmap;
+
+  BasicPrmStar(const Sc& scenario, PrmSettings settings, const Executor& executor);
+  BasicPrmStar(const Sc&, PrmSettings, const Executor&&) = delete;  // the executor must outlive it
   Roadmap build(const ProgressFn& progress = {});
   const PrmStats& stats() const { return stats_; }
   const PrmSettings& settings() const { return settings_; }
@@ -77,19 +82,23 @@ class PrmStar {
   static std::vector<std::pair<VertexId, VertexId>> candidateEdges(const std::vector<std::vector<VertexId>>& nn);
   std::vector<char> validate(const std::vector<State>& states, const std::vector<std::pair<VertexId, VertexId>>& edges,
                              const ProgressFn& progress = {}) const;
-  const LocalPlanner& planner() const { return planner_; }
+  const BasicLocalPlanner<Sc>& planner() const { return planner_; }
 
  private:
-  const Scenario& scenario_;
+  const Sc& scenario_;
   PrmSettings settings_;
   const Executor& executor_;
-  LocalPlanner planner_;
+  BasicLocalPlanner<Sc> planner_;
   PrmStats stats_;
 };
 
 // Draws a valid state from stream (seed, salt, index), checked by `planner`;
 // throws after max_attempts.
-State sampleValidState(const Scenario& scenario, const LocalPlanner& planner, std::uint64_t seed, std::uint64_t salt,
-                       std::uint64_t index, std::size_t max_attempts = 100000);
+template <class Sc>
+typename Sc::State sampleValidState(const Sc& scenario, const BasicLocalPlanner<Sc>& planner, std::uint64_t seed,
+                                    std::uint64_t salt, std::uint64_t index, std::size_t max_attempts = 100000);
+
+using PrmStar = BasicPrmStar<Scenario>;
+using JointPrmStar = BasicPrmStar<RobotScenario>;
 
 }  // namespace rsec

@@ -35,7 +35,17 @@ class RobotCollisionWorld {
   // pair (halved when both of its links move). Links that no joint moves
   // keep their distances. 0 in contact; infinite when nothing can meet.
   // Thread-safe.
-  double clearance(const JointState& q) const;
+  double clearance(const JointState& q) const { return clearanceLowerBound(q, 0.0); }
+  // A lower bound on clearance(q) within a factor 1 + rel_err of it (as
+  // CollisionWorld's). Thread-safe.
+  double clearanceLowerBound(const JointState& q, double rel_err) const;
+  // At least the largest distance any link point travels along the
+  // interpolated motion from a to b (RobotModel::displacementBound).
+  double displacementBound(const JointState& a, const JointState& b) const {
+    return robot_.displacementBound(limits_, a, b);
+  }
+  // Interpolation has no lag in joint space (see CollisionWorld's).
+  static double rotationLag(const JointState&, const JointState&) { return 0.0; }
 
  private:
   struct Models;

@@ -68,23 +68,33 @@ struct AttemptRecord {
 
 // Called after each committed attempt, in commit order, with the graph as it
 // stands after it.
-using AttemptObserver = std::function<void(const Roadmap& g, const AttemptRecord& a)>;
+template <class G>
+using BasicAttemptObserver = std::function<void(const G& g, const AttemptRecord& a)>;
+using AttemptObserver = BasicAttemptObserver<Roadmap>;
 
-class Rsec {
+// Sc: Scenario or RobotScenario.
+template <class Sc>
+class BasicRsec {
  public:
-  Rsec(const Scenario& scenario, RsecSettings settings, const Executor& executor);
-  Rsec(const Scenario&, RsecSettings, const Executor&&) = delete;  // the executor must outlive it
-  ~Rsec();
+  using Roadmap = typename Sc::Roadmap;
+  using AttemptObserver = BasicAttemptObserver<Roadmap>;
+
+  BasicRsec(const Sc& scenario, RsecSettings settings, const Executor& executor);
+  BasicRsec(const Sc&, RsecSettings, const Executor&&) = delete;  // the executor must outlive it
+  ~BasicRsec();
   Roadmap run(Roadmap g, const ProgressFn& progress = {}, const AttemptObserver& observe = {});
   const RsecStats& stats() const { return stats_; }
   const RsecSettings& settings() const { return settings_; }
 
  private:
   class Loop;
-  const Scenario& scenario_;
+  const Sc& scenario_;
   RsecSettings settings_;
   const Executor& executor_;
   RsecStats stats_;
 };
+
+using Rsec = BasicRsec<Scenario>;
+using JointRsec = BasicRsec<RobotScenario>;
 
 }  // namespace rsec

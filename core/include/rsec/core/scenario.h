@@ -7,12 +7,20 @@
 
 #include "rsec/core/collision_world.h"
 #include "rsec/core/joint_space.h"
+#include "rsec/core/roadmap.h"
 #include "rsec/core/robot_collision_world.h"
 #include "rsec/core/se3_space.h"
 
 namespace rsec {
 
+// Both kinds name their space, world and roadmap the same way, so PRM*,
+// RSEC, SPANNER and the evaluation are templates over them (BasicRsec<Sc>, ...).
 struct Scenario {
+  using Space = SE3Space;
+  using World = CollisionWorld;
+  using State = rsec::State;
+  using Roadmap = BasicRoadmap<SE3Metric>;
+
   std::string name;
   std::string source;        // the .cfg it was read from
   std::uint64_t hash = 0;    // of the .cfg and its meshes: tells roadmaps of different scenarios apart
@@ -21,22 +29,24 @@ struct Scenario {
   State start;
   State goal;
 
-  // The drift bound and the query rules are relative to this.
-  double workspaceDiagonal() const { return space.bounds().diagonal(); }
+  double diagonal() const { return space.diagonal(); }
 };
 
 struct RobotScenario {
+  using Space = JointSpace;
+  using World = RobotCollisionWorld;
+  using State = JointState;
+  using Roadmap = BasicRoadmap<JointSpace>;
+
   std::string name;
   std::string source;
   std::uint64_t hash = 0;  // of the .cfg, the URDF, the SRDF, the world and every link mesh
+  JointSpace space;        // the robot's joint limits
   std::unique_ptr<const RobotCollisionWorld> world;
   JointState start;
   JointState goal;
 
-  const JointSpace& space() const { return world->limits(); }
-  // The drift bound is relative to the joint space's diagonal, as the
-  // paper's is to the workspace's.
-  double diagonal() const { return space().maximumExtent(); }
+  double diagonal() const { return space.diagonal(); }
 };
 
 }  // namespace rsec

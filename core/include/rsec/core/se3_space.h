@@ -23,8 +23,18 @@ struct Bounds {
   }
 };
 
+// SE(3)'s distance as a value (roadmaps and nearest neighbours take one):
+// the metric needs no bounds.
+struct SE3Metric {
+  using State = rsec::State;
+  static constexpr int dimension() { return 6; }
+  static double distance(const State& a, const State& b);
+};
+
 class SE3Space {
  public:
+  using State = rsec::State;
+  using Metric = SE3Metric;
   static constexpr int kDof = 6;
   static constexpr double kRotationExtent = std::numbers::pi / 2;  // OMPL's SO3 maximum extent
   static constexpr double kDefaultSegmentFraction = 0.01;          // OMPL's default
@@ -32,12 +42,14 @@ class SE3Space {
   explicit SE3Space(Bounds bounds, double segment_fraction = kDefaultSegmentFraction);
 
   const Bounds& bounds() const { return bounds_; }
+  static constexpr int dimension() { return kDof; }
+  static Metric metric() { return {}; }
+  // The drift bound and the query rules are relative to this.
+  double diagonal() const { return bounds_.diagonal(); }
   bool inBounds(const State& s) const { return bounds_.contains(s.t); }
 
   static double rotationDistance(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b);
-  static double distance(const State& a, const State& b) {
-    return (a.t - b.t).norm() + rotationDistance(a.q, b.q);
-  }
+  static double distance(const State& a, const State& b) { return SE3Metric::distance(a, b); }
   // At least the largest distance any point of a robot within `robot_radius`
   // of its frame's origin travels along the interpolated motion from a to b:
   // |dt| + radius * (rotation angle). The angle is computed without the
@@ -58,5 +70,9 @@ class SE3Space {
   double translation_segment_;
   double rotation_segment_;
 };
+
+inline double SE3Metric::distance(const State& a, const State& b) {
+  return (a.t - b.t).norm() + SE3Space::rotationDistance(a.q, b.q);
+}
 
 }  // namespace rsec

@@ -23,6 +23,8 @@ struct SpannerSettings {
 // at k = 24), even past the size bound's optimum at ⌈log₂|V|⌉.
 unsigned effectiveSpannerK(unsigned k, std::size_t vertices);
 // Runs with effectiveSpannerK(k, |V|).
-Roadmap baswanaSenSpanner(const Roadmap& g, const SpannerSettings& settings);
+// G: Roadmap or JointRoadmap.
+template <class G>
+G baswanaSenSpanner(const G& g, const SpannerSettings& settings);
 
 }  // namespace rsec

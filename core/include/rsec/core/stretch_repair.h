@@ -50,7 +50,10 @@ struct StretchRepairStats {
 // Restored vertices are the original's, each its own ancestor (`original`'s
 // vertex ids are `sparse`'s ancestor ids, as PRM* and a contracting method
 // leave them). Memory: a distance per pair of `sparse`'s vertices.
-Roadmap repairStretch(const Scenario& scenario, const Roadmap& original, Roadmap sparse, const Executor& executor,
-                      const StretchRepairSettings& settings, StretchRepairStats* stats = nullptr);
+// Sc: Scenario or RobotScenario.
+template <class Sc>
+typename Sc::Roadmap repairStretch(const Sc& scenario, const typename Sc::Roadmap& original, typename Sc::Roadmap sparse,
+                                   const Executor& executor, const StretchRepairSettings& settings,
+                                   StretchRepairStats* stats = nullptr);
 
 }  // namespace rsec

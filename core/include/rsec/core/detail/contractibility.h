@@ -45,7 +45,8 @@ struct CheckStats {
 enum class CheckResult { Contractible, DriftViolated, PointInvalid, MotionBlocked };
 
 // One proposed contraction.
-struct Candidate {
+template <class State>
+struct BasicCandidate {
   VertexId u, v;
   State p;
   bool p_is_u = false;  // p is u's own state: valid, and u's edges need no check
@@ -66,10 +67,16 @@ struct Verdict {
   std::optional<VertexId> blocker;  // MotionBlocked: the first blocked neighbour in check order (not relaxed)
 };
 
-class ContractibilityChecker {
+// Sc: Scenario or RobotScenario.
+template <class Sc>
+class BasicContractibilityChecker {
  public:
-  ContractibilityChecker(const LocalPlanner& planner, const Executor& executor, double drift_bound,
-                         std::size_t relax = 0);
+  using State = typename Sc::State;
+  using Roadmap = typename Sc::Roadmap;
+  using Candidate = BasicCandidate<State>;
+
+  BasicContractibilityChecker(const BasicLocalPlanner<Sc>& planner, const Executor& executor, double drift_bound,
+                              std::size_t relax = 0);
 
   Verdict check(const Roadmap& g, const VertexFacts& facts, const Candidate& c, CheckStats& stats,
                 std::optional<VertexId> suspect = {}) const;
@@ -110,11 +117,14 @@ class ContractibilityChecker {
   // The vertices that would need a new edge to p (sorted ids).
   static std::vector<VertexId> toConnect(const Roadmap& g, const Candidate& c);
 
-  const LocalPlanner& planner_;
+  const BasicLocalPlanner<Sc>& planner_;
   const Executor& executor_;
   double drift_bound_;  // absolute: already multiplied by the workspace diagonal
   double margin_;       // of the pre-tests: covers rounding, so they never contradict a scan
   std::size_t relax_;   // blocked motions tolerated
 };
+
+using Candidate = BasicCandidate<State>;
+using ContractibilityChecker = BasicContractibilityChecker<Scenario>;
 
 }  // namespace rsec

@@ -48,13 +48,13 @@ class EdgeQueue {
   // A new live entry; any older entry of the edge dies.
   void push(VertexId u, VertexId v, double key);
   // The first live entry, removed; nothing when the queue is empty.
-  std::optional<QueueEntry> pop(const Roadmap& g);
+  std::optional<QueueEntry> pop(const RoadmapGraph& g);
   // The first live entry, left in place.
-  const QueueEntry* peek(const Roadmap& g);
+  const QueueEntry* peek(const RoadmapGraph& g);
   // An entry popped but not processed goes back (it stays live).
   void putBack(const QueueEntry& e);
 
-  bool live(const Roadmap& g, const QueueEntry& e) const;
+  bool live(const RoadmapGraph& g, const QueueEntry& e) const;
   // When the edge has a live entry and key_of() differs from its key, pushes
   // it again under that key (as push). True when it did. One lookup, and
   // key_of runs only for a queued edge.
@@ -76,17 +76,17 @@ class EdgeQueue {
   void countTry(VertexId u, VertexId v);
 
   // `blocker`: the neighbour whose motion failed, if one did (else the last one is kept).
-  void park(const Roadmap& g, VertexId u, VertexId v, std::optional<VertexId> blocker = {});
+  void park(const RoadmapGraph& g, VertexId u, VertexId v, std::optional<VertexId> blocker = {});
   // x's parked edges that still exist (under the changed rule: with a
   // re-draw left, which they use), each unparked (the caller pushes it), in
   // parking order.
-  std::vector<VertexId> takeParked(const Roadmap& g, VertexId x);
+  std::vector<VertexId> takeParked(const RoadmapGraph& g, VertexId x);
   // Changed rule: the parked edges that still exist whose last try was
   // refused by a motion to `gone`, which a contraction just removed; each
   // unparked, in parking order.
-  std::vector<std::pair<VertexId, VertexId>> takeBlockedBy(const Roadmap& g, VertexId gone);
+  std::vector<std::pair<VertexId, VertexId>> takeBlockedBy(const RoadmapGraph& g, VertexId gone);
   // Drops all that is known of x's edges (x is about to be contracted away).
-  void forget(const Roadmap& g, VertexId x);
+  void forget(const RoadmapGraph& g, VertexId x);
 
   std::size_t size() const { return heap_.size(); }  // entries, live or dead
 
@@ -101,7 +101,7 @@ class EdgeQueue {
   static constexpr std::uint64_t kParked = ~0ULL;
   static constexpr std::uint64_t kUnparked = ~0ULL - 1;  // taken from the parked lists, about to be pushed
   bool parked(VertexId u, VertexId v) const;
-  void remember(const Roadmap& g, VertexId x, VertexId other);
+  void remember(const RoadmapGraph& g, VertexId x, VertexId other);
   bool redrawLeft(const EdgeState& e) const { return rule_ != Reinsertion::Changed || e.redraws < redraws_; }
 
   // The edge's entry under `key` with the next ticket; any older one dies.

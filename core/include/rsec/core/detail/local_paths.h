@@ -18,10 +18,11 @@ inline constexpr double kUnreached = std::numeric_limits<double>::infinity();
 
 // The graph after contracting u and v to p, where p joins `joined` (sorted,
 // without u and v).
-struct ContractedView {
-  const Roadmap& g;
+template <class G>
+struct BasicContractedView {
+  const G& g;
   VertexId u, v;
-  const State& p;
+  const typename G::State& p;
   std::span<const VertexId> joined;
   // p's id in the view: no vertex of g has it.
   VertexId pId() const { return static_cast<VertexId>(g.idBound()); }
@@ -29,27 +30,33 @@ struct ContractedView {
 
 // Shortest-path lengths in g from `source` to each target; kUnreached for a
 // target farther than `limit`.
-std::vector<double> graphDistances(const Roadmap& g, VertexId source, std::span<const VertexId> targets,
+std::vector<double> graphDistances(const RoadmapGraph& g, VertexId source, std::span<const VertexId> targets,
                                    double limit = kUnreached);
 // From several sources at once, each starting at its cost.
-std::vector<double> graphDistances(const Roadmap& g, std::span<const PathEnd> sources, std::span<const VertexId> targets,
+std::vector<double> graphDistances(const RoadmapGraph& g, std::span<const PathEnd> sources, std::span<const VertexId> targets,
                                    double limit = kUnreached);
 
 // Shortest-path lengths from `source` to each target before (in view.g) and
 // after the contraction; kUnreached for a target farther than `limit`.
-std::vector<double> distancesBefore(const ContractedView& view, VertexId source, std::span<const VertexId> targets,
+template <class G>
+std::vector<double> distancesBefore(const BasicContractedView<G>& view, VertexId source, std::span<const VertexId> targets,
                                     double limit = kUnreached);
-std::vector<double> distancesAfter(const ContractedView& view, VertexId source, std::span<const VertexId> targets,
+template <class G>
+std::vector<double> distancesAfter(const BasicContractedView<G>& view, VertexId source, std::span<const VertexId> targets,
                                    double limit = kUnreached);
 
 // The stretch guard's test: after the contraction, every two of p's
 // neighbours a and b are joined by a path of at most t·|ab| (their distance
 // in the space), or of at most what they had before when that was longer
 // already. Sources run in parallel on the executor.
-bool pathsStayShort(const ContractedView& view, double t, const Executor& executor);
+template <class G>
+bool pathsStayShort(const BasicContractedView<G>& view, double t, const Executor& executor);
 
 // Whether each vertex of `unjoined` (neighbours of u or v that p does not
 // join) still reaches p within `stretch` times its distance to u or v before.
-bool unjoinedStayClose(const ContractedView& view, std::span<const VertexId> unjoined, double stretch);
+template <class G>
+bool unjoinedStayClose(const BasicContractedView<G>& view, std::span<const VertexId> unjoined, double stretch);
+
+using ContractedView = BasicContractedView<Roadmap>;
 
 }  // namespace rsec

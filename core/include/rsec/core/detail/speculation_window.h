@@ -18,27 +18,30 @@
 
 namespace rsec {
 
-struct Attempt {
+template <class State>
+struct BasicAttempt {
   QueueEntry entry{};
   std::uint32_t tries = 0;  // of the edge before this attempt: keys its contraction point
   std::optional<VertexId> suspect;  // its motion is checked first (EdgeQueue::History)
-  Candidate candidate{};
+  BasicCandidate<State> candidate{};
   Verdict verdict;
   CheckStats stats;
   std::uint64_t evaluated_at = 0;  // commit count when evaluated; 0: not evaluated
 };
 
-class SpeculationWindow {
+template <class State>
+class BasicSpeculationWindow {
  public:
+  using Attempt = BasicAttempt<State>;
   using Evaluate = std::function<void(Attempt&)>;
   // `capacity` bounds the window; its size adapts below that to the work
   // speculation wastes (see adapt()).
-  SpeculationWindow(std::size_t capacity, const Executor& executor, Evaluate evaluate)
+  BasicSpeculationWindow(std::size_t capacity, const Executor& executor, Evaluate evaluate)
       : capacity_(capacity), size_(1), executor_(executor), evaluate_(std::move(evaluate)) {}
 
   // The first attempt in queue order, evaluated and still valid; nothing when
   // the queue is exhausted. The caller commits it, then calls committed().
-  Attempt* next(EdgeQueue& queue, const Roadmap& g);
+  Attempt* next(EdgeQueue& queue, const RoadmapGraph& g);
   // The front attempt was committed; `changed` are the vertices whose
   // neighbourhood it changed (none for a failure).
   void committed(std::span<const VertexId> changed);
@@ -53,7 +56,7 @@ class SpeculationWindow {
   // Keeps the invariant: the attempts, sorted, come before every live entry
   // of the queue. A push since the last call may come before some of them:
   // it takes its place and, in a full window, the last attempt goes back.
-  void refill(EdgeQueue& queue, const Roadmap& g);
+  void refill(EdgeQueue& queue, const RoadmapGraph& g);
 
   std::size_t capacity_;
   std::size_t size_;  // in force: 1 ... capacity_
