@@ -93,7 +93,7 @@ std::vector<JointLimits> RobotModel::jointLimits() const {
   std::vector<JointLimits> limits;
   for (const int i : active_) {
     const RobotJoint& j = joints_[i];
-    limits.push_back({j.lower, j.upper, j.type == JointType::kContinuous});
+    limits.push_back({j.lower, j.upper, j.type == JointType::kContinuous, 1.0, j.name});
   }
   return limits;
 }

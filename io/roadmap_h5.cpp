@@ -97,8 +97,26 @@ class Writer {
   Handle file_;
 };
 
+// What the state space decides of a file: the state_space attribute, the
+// width of a state's row, how a state is written and read back.
+std::string spaceName(const SE3Metric&) { return "SE3"; }
+std::string spaceName(const JointSpace& space) { return std::string("R").append(std::to_string(space.dimension())); }
+std::size_t stateWidth(const SE3Metric&) { return 7; }
+std::size_t stateWidth(const JointSpace& space) { return static_cast<std::size_t>(space.dimension()); }
+
 void appendState(std::vector<double>& out, const State& s) {
   out.insert(out.end(), {s.t.x(), s.t.y(), s.t.z(), s.q.x(), s.q.y(), s.q.z(), s.q.w()});
+}
+void appendState(std::vector<double>& out, const JointState& q) { out.insert(out.end(), q.data(), q.data() + q.size()); }
+
+// The joint names, space-separated (URDF names have no spaces).
+std::string jointNames(const JointSpace& space) {
+  std::string names;
+  for (const JointLimits& j : space.joints()) {
+    if (!names.empty()) names += ' ';
+    names += j.name;
+  }
+  return names;
 }
 
 // Deflate expands at most ~1032:1, so a compressed dataset cannot hold more
@@ -209,17 +227,51 @@ class Reader {
   Handle file_;
 };
 
-std::vector<State> statesFrom(const Reader& r, const char* field, const std::vector<double>& rows) {
-  std::vector<State> out(rows.size() / 7);
+void writeSpace(Writer& w, const SE3Metric& metric) { w.attribute("state_space", spaceName(metric)); }
+void writeSpace(Writer& w, const JointSpace& space) {
+  w.attribute("state_space", spaceName(space));
+  w.attribute("joint_names", jointNames(space));
+}
+
+// A finite row's state; "" or why it is not one.
+std::string parseState(const SE3Metric&, const double* x, State& out) {
+  out.t = {x[0], x[1], x[2]};
+  out.q = Eigen::Quaterniond(x[6], x[3], x[4], x[5]);
+  return std::fabs(out.q.norm() - 1.0) > 1e-6 ? "quaternion not of unit norm" : "";
+}
+std::string parseState(const JointSpace& space, const double* x, JointState& out) {
+  out = Eigen::Map<const JointState>(x, space.dimension());
+  return "";
+}
+
+template <class Metric>
+std::vector<typename Metric::State> statesFrom(const Reader& r, const Metric& metric, const char* field,
+                                               const std::vector<double>& rows) {
+  const std::size_t width = stateWidth(metric);
+  std::vector<typename Metric::State> out(rows.size() / width);
   for (std::size_t i = 0; i < out.size(); ++i) {
-    const double* x = &rows[7 * i];
-    if (!std::all_of(x, x + 7, [](double c) { return std::isfinite(c); }))
+    const double* x = &rows[width * i];
+    if (!std::all_of(x, x + width, [](double c) { return std::isfinite(c); }))
       r.fail(field, "row " + std::to_string(i) + " is not finite");
-    out[i].t = {x[0], x[1], x[2]};
-    out[i].q = Eigen::Quaterniond(x[6], x[3], x[4], x[5]);
-    if (std::fabs(out[i].q.norm() - 1.0) > 1e-6) r.fail(field, "row " + std::to_string(i) + ": quaternion not of unit norm");
+    if (const std::string why = parseState(metric, x, out[i]); !why.empty())
+      r.fail(field, "row " + std::to_string(i) + ": " + why);
   }
   return out;
+}
+
+// The file's state space is the reader's: SE(3), or the scenario's joints by name.
+void checkSpace(const Reader& r, const SE3Metric& metric) {
+  if (r.stringAttribute("state_space") != spaceName(metric))
+    r.fail("attribute state_space", "'" + r.stringAttribute("state_space") + "', not SE3: a robot's roadmap?");
+}
+void checkSpace(const Reader& r, const JointSpace& space) {
+  const std::string found = r.stringAttribute("state_space");
+  if (found != spaceName(space))
+    r.fail("attribute state_space", "'" + found + "', but the scenario's robot has " +
+                                        std::to_string(space.dimension()) + " joints (" + spaceName(space) + ")");
+  if (r.stringAttribute("joint_names") != jointNames(space))
+    r.fail("attribute joint_names", "'" + r.stringAttribute("joint_names") + "', but the scenario's joints are '" +
+                                        jointNames(space) + "'");
 }
 
 // Ancestor lists: offsets start at 0, never go down and end at the list's
@@ -249,25 +301,27 @@ std::vector<std::vector<VertexId>> ancestorsFrom(const Reader& r, const std::vec
   return out;
 }
 
-void addEdges(const Reader& r, Roadmap& g, const std::vector<std::uint32_t>& edges, const std::vector<double>& weights) {
+template <class G>
+void addEdges(const Reader& r, G& g, const std::vector<std::uint32_t>& edges, const std::vector<double>& weights) {
   for (std::size_t e = 0; e < weights.size(); ++e) {
     const VertexId u = edges[2 * e], v = edges[2 * e + 1];
     const std::string row = "row " + std::to_string(e);
     if (u >= g.idBound() || v >= g.idBound()) r.fail("dataset edges", row + ": endpoint out of range");
     if (u >= v || (e > 0 && std::pair(edges[2 * e - 2], edges[2 * e - 1]) >= std::pair(u, v)))
       r.fail("dataset edges", row + ": rows must be (u, v) with u < v, sorted and distinct");
-    if (!weightAgrees(weights[e], SE3Space::distance(g.state(u), g.state(v))))
+    if (!weightAgrees(weights[e], g.distance(g.state(u), g.state(v))))
       r.fail("dataset weights", row + ": weight " + std::to_string(weights[e]) + " is not the distance of its endpoints");
     g.addEdge(u, v, weights[e]);
   }
 }
 
-StoredRoadmap readRoadmap(const Reader& r) {
+template <class Metric>
+BasicStoredRoadmap<BasicRoadmap<Metric>> readRoadmap(const Reader& r, const Metric& metric) {
   if (r.stringAttribute("format") != kRoadmapFormat) r.fail("attribute format", "not an rsec roadmap");
   if (r.integerAttribute("format_version") != kRoadmapFormatVersion)
     r.fail("attribute format_version", "unsupported version (this rsec reads " + std::to_string(kRoadmapFormatVersion) + ")");
-  if (r.stringAttribute("state_space") != "SE3") r.fail("attribute state_space", "only SE3 is supported");
-  StoredRoadmap out;
+  checkSpace(r, metric);
+  BasicStoredRoadmap<BasicRoadmap<Metric>> out{BasicRoadmap<Metric>(metric), {}};
   out.info = {r.stringAttribute("scenario"), r.integerAttribute("scenario_hash"), r.stringAttribute("generator"),
               r.stringAttribute("parameters"), r.integerAttribute("seed"), r.stringAttribute("rsec_version"),
               r.has("scenario_path") ? r.stringAttribute("scenario_path") : ""};
@@ -275,21 +329,23 @@ StoredRoadmap readRoadmap(const Reader& r) {
   if (generator.empty() || !std::ranges::all_of(generator, [](unsigned char c) { return std::islower(c) || std::isdigit(c) || c == '_'; }))
     r.fail("attribute generator", "'" + generator + "' is not a generator's name");
 
-  const auto states = statesFrom(r, "dataset states", r.dataset<double>("states", H5T_FLOAT, 7, H5T_NATIVE_DOUBLE));
+  const std::size_t width = stateWidth(metric);
+  const auto states =
+      statesFrom(r, metric, "dataset states", r.dataset<double>("states", H5T_FLOAT, width, H5T_NATIVE_DOUBLE));
   const auto edges = r.dataset<std::uint32_t>("edges", H5T_INTEGER, 2, H5T_NATIVE_UINT32);
   const auto weights = r.dataset<double>("weights", H5T_FLOAT, 1, H5T_NATIVE_DOUBLE, edges.size() / 2);
   const auto offsets =
       r.dataset<std::uint64_t>("provenance/offsets", H5T_INTEGER, 1, H5T_NATIVE_UINT64, states.size() + 1);
   const auto ancestors = r.dataset<std::uint32_t>("provenance/ancestors", H5T_INTEGER, 1, H5T_NATIVE_UINT32);
-  auto originals = statesFrom(r, "dataset provenance/original_states",
-                              r.dataset<double>("provenance/original_states", H5T_FLOAT, 7, H5T_NATIVE_DOUBLE));
+  auto originals = statesFrom(r, metric, "dataset provenance/original_states",
+                              r.dataset<double>("provenance/original_states", H5T_FLOAT, width, H5T_NATIVE_DOUBLE));
   auto lists = ancestorsFrom(r, offsets, ancestors, originals.size());
   if (std::ranges::find(kOriginalGenerators, generator) != kOriginalGenerators.end())
     for (std::size_t v = 0; v < lists.size(); ++v)
       if (lists[v] != std::vector<VertexId>{static_cast<VertexId>(v)})
         r.fail("attribute generator",
                out.info.generator + ", but vertex " + std::to_string(v) + " is not its own single ancestor");
-  Roadmap& g = out.roadmap;
+  auto& g = out.roadmap;
   for (std::size_t v = 0; v < states.size(); ++v) g.addVertex(states[v], std::move(lists[v]));
   g.setOriginals(std::move(originals));
   addEdges(r, g, edges, weights);
@@ -300,16 +356,19 @@ StoredRoadmap readRoadmap(const Reader& r) {
 
 std::string rsecVersion() { return RSEC_VERSION; }
 
-bool isOriginalRoadmap(const Roadmap& g) {
+template <class Metric>
+bool isOriginalRoadmap(const BasicRoadmap<Metric>& g) {
   if (g.originalCount() != g.vertexCount()) return false;
   for (VertexId v : g.vertexIds())
     if (g.ancestors(v).size() != 1 || g.ancestors(v)[0] != v) return false;
   return true;
 }
 
-void saveRoadmap(const std::string& path, const Roadmap& input, const RoadmapInfo& info) {
+template <class Metric>
+void saveRoadmap(const std::string& path, const BasicRoadmap<Metric>& input, const RoadmapInfo& info) {
   silenceHdf5();
-  const Roadmap g = input.compacted();
+  const BasicRoadmap<Metric> g = input.compacted();
+  const std::size_t width = stateWidth(g.metric());
   std::vector<double> states, weights, originals;
   std::vector<std::uint32_t> edges, ancestors;
   std::vector<std::uint64_t> offsets{0};
@@ -322,14 +381,14 @@ void saveRoadmap(const std::string& path, const Roadmap& input, const RoadmapInf
     edges.insert(edges.end(), {u, v});
     weights.push_back(w);
   });
-  for (const State& s : g.originals()) appendState(originals, s);
+  for (const auto& s : g.originals()) appendState(originals, s);
 
   AtomicFile file(path);
   {
     Writer w(file.tempPath(), path);
     w.attribute("format", kRoadmapFormat);
     w.attribute("format_version", static_cast<std::uint64_t>(kRoadmapFormatVersion));
-    w.attribute("state_space", "SE3");
+    writeSpace(w, g.metric());
     w.attribute("scenario", info.scenario);
     w.attribute("scenario_hash", info.scenario_hash);
     w.attribute("generator", info.generator);
@@ -337,25 +396,35 @@ void saveRoadmap(const std::string& path, const Roadmap& input, const RoadmapInf
     w.attribute("seed", info.seed);
     w.attribute("rsec_version", info.rsec_version);
     w.attribute("scenario_path", info.scenario_path);
-    w.dataset("states", H5T_IEEE_F64LE, states, 7);
+    w.dataset("states", H5T_IEEE_F64LE, states, width);
     w.dataset("edges", H5T_STD_U32LE, edges, 2);
     w.dataset("weights", H5T_IEEE_F64LE, weights, 1);
     w.group("provenance");
     w.dataset("provenance/offsets", H5T_STD_U64LE, offsets, 1);
     w.dataset("provenance/ancestors", H5T_STD_U32LE, ancestors, 1);
-    w.dataset("provenance/original_states", H5T_IEEE_F64LE, originals, 7);
+    w.dataset("provenance/original_states", H5T_IEEE_F64LE, originals, width);
   }  // closed before the rename
   file.commit();
 }
 
 StoredRoadmap loadRoadmap(const std::string& path) {
   silenceHdf5();
-  return readRoadmap(Reader(path));
+  return readRoadmap(Reader(path), SE3Metric());
+}
+
+StoredJointRoadmap loadJointRoadmap(const std::string& path, const JointSpace& space) {
+  silenceHdf5();
+  return readRoadmap(Reader(path), space);
 }
 
 StoredRoadmap loadRoadmapImage(const std::string& name, std::span<const std::byte> image) {
   silenceHdf5();
-  return readRoadmap(Reader(name, image));
+  return readRoadmap(Reader(name, image), SE3Metric());
 }
+
+template bool isOriginalRoadmap(const Roadmap&);
+template bool isOriginalRoadmap(const JointRoadmap&);
+template void saveRoadmap(const std::string&, const Roadmap&, const RoadmapInfo&);
+template void saveRoadmap(const std::string&, const JointRoadmap&, const RoadmapInfo&);
 
 }  // namespace rsec

@@ -254,5 +254,67 @@ TEST(RoadmapH5, AnImageInMemoryReadsAsItsFile) {
   EXPECT_THROW(loadRoadmapImage("half.h5", std::as_bytes(std::span(half))), InputError);
 }
 
+// A robot's roadmap: its joint space's name and joint names stored, and
+// checked against the scenario's on loading.
+const JointSpace kArm({{-1, 1, false, 1.0, "shoulder"}, {-2, 2, false, 1.0, "elbow"}, {0, 0, true, 1.0, "wrist"}});
+
+JointRoadmap jointSample() {
+  JointRoadmap g(kArm);
+  for (int i = 0; i < 5; ++i) g.addVertex(Eigen::Vector3d(0.1 * i, -0.3 * i, 3.0 - 0.7 * i));
+  for (auto [a, b] : {std::pair{0, 1}, {1, 2}, {2, 3}, {3, 4}, {0, 4}}) g.addEdge(a, b);
+  g.contract(1, 2, kArm.interpolate(g.state(1), g.state(2), 0.5));
+  return g;
+}
+
+std::string jointLoadError(const std::string& path, const JointSpace& space) {
+  return test::inputErrorOf([&] { loadJointRoadmap(path, space); });
+}
+
+TEST(RoadmapH5, AJointRoadmapRoundTripsExactly) {
+  test::TempDir dir;
+  const JointRoadmap g = jointSample();
+  saveRoadmap(dir.file("arm.h5"), g, kInfo);
+  const StoredJointRoadmap loaded = loadJointRoadmap(dir.file("arm.h5"), kArm);
+  const JointRoadmap c = g.compacted();
+  ASSERT_EQ(loaded.roadmap.vertexCount(), c.vertexCount());
+  ASSERT_EQ(loaded.roadmap.edgeCount(), c.edgeCount());
+  for (VertexId v = 0; v < c.idBound(); ++v) {
+    EXPECT_EQ(loaded.roadmap.state(v), c.state(v));
+    EXPECT_TRUE(std::ranges::equal(loaded.roadmap.ancestors(v), c.ancestors(v)));
+  }
+  EXPECT_EQ(loaded.roadmap.originalCount(), 5u);
+  saveRoadmap(dir.file("again.h5"), loaded.roadmap, loaded.info);
+  EXPECT_EQ(test::readText(dir.file("arm.h5")), test::readText(dir.file("again.h5")));
+}
+
+TEST(RoadmapH5, AJointRoadmapLoadsOnlyForItsOwnJoints) {
+  test::TempDir dir;
+  saveRoadmap(dir.file("arm.h5"), jointSample(), kInfo);
+  saveRoadmap(dir.file("body.h5"), sample(), kInfo);
+  const auto as_body = loadError(dir.file("arm.h5"));
+  EXPECT_NE(as_body.find("attribute state_space: 'R3', not SE3"), std::string::npos) << as_body;
+  const auto as_arm = jointLoadError(dir.file("body.h5"), kArm);
+  EXPECT_NE(as_arm.find("attribute state_space: 'SE3', but the scenario's robot has 3 joints (R3)"),
+            std::string::npos)
+      << as_arm;
+  const JointSpace two({{-1, 1, false, 1.0, "shoulder"}, {-2, 2, false, 1.0, "elbow"}});
+  EXPECT_NE(jointLoadError(dir.file("arm.h5"), two).find("robot has 2 joints (R2)"), std::string::npos);
+  const JointSpace renamed({{-1, 1, false, 1.0, "shoulder"}, {-2, 2, false, 1.0, "knee"}, {0, 0, true, 1.0, "wrist"}});
+  const auto names = jointLoadError(dir.file("arm.h5"), renamed);
+  EXPECT_NE(names.find("attribute joint_names: 'shoulder elbow wrist', but the scenario's joints are 'shoulder knee wrist'"),
+            std::string::npos)
+      << names;
+}
+
+TEST(RoadmapH5, AJointRoadmapsWeightsAreItsJointDistances) {
+  test::TempDir dir;
+  const std::string file = dir.file("arm.h5");
+  saveRoadmap(file, jointSample(), kInfo);
+  auto weights = readDataset<double>(file, "weights", H5T_NATIVE_DOUBLE);
+  weights[0] *= 1.5;
+  replaceDataset(file, "weights", H5T_NATIVE_DOUBLE, weights, 1);
+  EXPECT_NE(jointLoadError(file, kArm).find("dataset weights: row 0: weight"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace rsec

@@ -6,6 +6,7 @@
 // SO2StateSpace: its difference and interpolation go the short way round,
 // and its extent is pi.
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "rsec/core/random.h"
@@ -19,6 +20,7 @@ struct JointLimits {
   double upper = 0;
   bool continuous = false;  // lower and upper are ignored
   double weight = 1.0;
+  std::string name{};  // the URDF's joint name (stored with roadmaps, checked on loading)
 };
 
 class JointSpace {

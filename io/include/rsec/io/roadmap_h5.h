@@ -26,10 +26,13 @@ struct RoadmapInfo {
   std::string scenario_path;        // the .cfg, absolute (empty in files of rsec 0.1.0)
 };
 
-struct StoredRoadmap {
-  Roadmap roadmap;
+template <class G>
+struct BasicStoredRoadmap {
+  G roadmap;
   RoadmapInfo info;
 };
+using StoredRoadmap = BasicStoredRoadmap<Roadmap>;
+using StoredJointRoadmap = BasicStoredRoadmap<JointRoadmap>;
 
 inline constexpr const char* kRoadmapFormat = "rsec-roadmap";
 // The generators besides the sparsification methods (whose names are the
@@ -39,12 +42,18 @@ inline constexpr const char* kRoadmapFormat = "rsec-roadmap";
 inline constexpr std::array<const char*, 3> kOriginalGenerators{"prm_star", "ompl_prmstar", "ompl_import"};
 // Every vertex its own single ancestor, and no other original: a roadmap as
 // generated or imported, not sparsified from another.
-bool isOriginalRoadmap(const Roadmap& g);
+template <class Metric>
+bool isOriginalRoadmap(const BasicRoadmap<Metric>& g);
 inline constexpr int kRoadmapFormatVersion = 1;
 
 // Compacts the ids; writes to a temporary file and renames it into place.
-void saveRoadmap(const std::string& path, const Roadmap& g, const RoadmapInfo& info);
+// A rigid body's roadmap (state_space SE3) or a robot's (R<n>, with its
+// joint names).
+template <class Metric>
+void saveRoadmap(const std::string& path, const BasicRoadmap<Metric>& g, const RoadmapInfo& info);
 StoredRoadmap loadRoadmap(const std::string& path);
+// A robot's roadmap: its state space and joint names must be `space`'s.
+StoredJointRoadmap loadJointRoadmap(const std::string& path, const JointSpace& space);
 // The same from an HDF5 file image in memory (the fuzzer's entry); `name`
 // stands for the file in errors.
 StoredRoadmap loadRoadmapImage(const std::string& name, std::span<const std::byte> image);
