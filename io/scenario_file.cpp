@@ -139,8 +139,8 @@ TriangleMesh meshOf(const ScenarioFile& f, const char* key, const std::string& m
 ScenarioFile parseScenarioFile(const std::string& path) {
   const Keys keys(path, problemSection(path));
   if (keys.has("urdf"))
-    throw InputError(path, "urdf", "a robot scenario: so far only `rsec scenario info` reads robots; generate, "
-                                   "sparsify, evaluate and plan take rigid-body scenarios");
+    throw InputError(path, "urdf", "a robot scenario: so far `rsec scenario info` and `rsec generate` read robots; "
+                                   "sparsify, evaluate and plan take rigid-body roadmaps");
   ScenarioFile f;
   f.path = path;
   f.name = keys.text("name", fs::path(path).stem().string());

@@ -3,7 +3,8 @@
 // roadmap, RSEC (deg_sum) at each drift bound and SPANNER at each k, each
 // evaluated on the run's queries against the roadmap it came from, as the
 // batch's normal setting does (its drifts, k values, 150 queries, 1,000
-// connectivity samples). Prints one line per job, then the table.
+// connectivity samples; and d = 0.32, as a 7-dimensional roadmap is sparse
+// at the paper's bounds). Prints one line per job, then the table.
 // Usage: arm_table [SCENARIO] [RUNS] [VERTICES]   (panda_shelf 5 5000)
 #include <cstdio>
 #include <map>
@@ -21,7 +22,7 @@
 namespace rsec {
 namespace {
 
-constexpr double kDrifts[] = {0.01, 0.02, 0.04, 0.08, 0.16};
+constexpr double kDrifts[] = {0.01, 0.02, 0.04, 0.08, 0.16, 0.32};  // the paper's, and 0.32 beyond it
 constexpr unsigned kSpannerKs[] = {2, 3, 4, 6, 8};
 constexpr std::size_t kQueries = 150, kSamples = 1000;
 

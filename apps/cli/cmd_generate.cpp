@@ -27,9 +27,7 @@ struct Options {
   bool quiet = false;
 };
 
-int generate(const Options& o) {
-  checkOutputs({o.output}, {});
-  const Generator generator = parseGenerator(o.planner);
+PrmSettings settingsOf(const Options& o, Generator generator) {
   PrmSettings settings = PrmSettings::preset(o.preset, o.vertices, o.k);
   if (o.radius) {
     settings.radius = o.radius;
@@ -42,19 +40,39 @@ int generate(const Options& o) {
   settings.seed = o.seed;
   settings.certificates = o.certificates;
   settings.validate();
-  const Scenario scenario = loadScenario(o.scenario);
-  const TbbExecutor executor;
-  ProgressPrinter progress(o.quiet);
-  const Generated out = generateRoadmap(generator, scenario, settings, executor, progress.fn());
-  progress.finish();
-  saveRoadmap(o.output, out.roadmap, roadmapInfo(o.scenario, scenario, out.generator, out.parameters.dump(), settings.seed));
+  return settings;
+}
+
+// Stores the roadmap and prints the summary line: the same for a rigid body and a robot.
+template <class Sc, class G>
+int store(const Options& o, const Sc& scenario, const BasicGenerated<G>& out, std::uint64_t seed, int threads) {
+  saveRoadmap(o.output, out.roadmap, roadmapInfo(o.scenario, scenario, out.generator, out.parameters.dump(), seed));
   const auto sum = summarize(out.roadmap);
   std::printf("generated %s: %zu vertices, %zu edges (%s), average degree %.1f, %llu collision checks, %.2f s, "
               "threads %d -> %s\n",
               scenario.name.c_str(), sum.vertices, sum.edges, out.summary.c_str(), sum.average_degree,
-              static_cast<unsigned long long>(out.collision_checks), out.seconds,
-              generator == Generator::Rsec ? executor.concurrency() : 1, o.output.c_str());
+              static_cast<unsigned long long>(out.collision_checks), out.seconds, threads, o.output.c_str());
   return 0;
+}
+
+int generate(const Options& o) {
+  checkOutputs({o.output}, {});
+  const Generator generator = parseGenerator(o.planner);
+  const PrmSettings settings = settingsOf(o, generator);
+  const TbbExecutor executor;
+  ProgressPrinter progress(o.quiet);
+  if (isRobotScenario(o.scenario)) {
+    if (generator != Generator::Rsec)
+      throw SettingsError("planner: a robot's roadmap is built by rsec's PRM* (OMPL's takes rigid bodies so far)");
+    const RobotScenario scenario = loadRobotScenario(o.scenario);
+    const auto out = rsecPrmStar(scenario, settings, executor, progress.fn());
+    progress.finish();
+    return store(o, scenario, out, settings.seed, executor.concurrency());
+  }
+  const Scenario scenario = loadScenario(o.scenario);
+  const Generated out = generateRoadmap(generator, scenario, settings, executor, progress.fn());
+  progress.finish();
+  return store(o, scenario, out, settings.seed, generator == Generator::Rsec ? executor.concurrency() : 1);
 }
 
 }  // namespace
@@ -62,7 +80,9 @@ int generate(const Options& o) {
 void addGenerateCommand(CLI::App& app, Run& run) {
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("generate", "Build a PRM* roadmap (rsec's, in parallel, or OMPL's own PRMstar) and store it as HDF5");
-  cmd->add_option("--scenario,-s", o->scenario, "Built-in name (easy, cubicles, bugtrap, alpha) or path to a .cfg")
+  cmd->add_option("--scenario,-s", o->scenario,
+                  "Built-in name (easy, cubicles, bugtrap, alpha; panda_shelf, a robot arm in its joint space) or "
+                  "path to a .cfg")
       ->required();
   cmd->add_option("--output,-o", o->output, "Output roadmap file (.h5)")->required();
   cmd->add_option("--preset", o->preset,
@@ -72,9 +92,12 @@ void addGenerateCommand(CLI::App& app, Run& run) {
       ->check(CLI::IsMember(PrmSettings::presetNames()));
   cmd->add_option("--vertices,-n", o->vertices, "Number of vertices (overrides the preset)")
       ->check(wholeNumber());
-  cmd->add_option("--k", o->k, "Nearest neighbours per vertex (default: ceil(e(1+1/6) ln n) as OMPL's PRMstar)")
+  cmd->add_option("--k", o->k,
+                  "Nearest neighbours per vertex (default: ceil(e(1+1/d) ln n) as OMPL's PRMstar, d the space's "
+                  "dimension: 6 for a rigid body, the joint count for a robot)")
       ->check(wholeNumber());
-  cmd->add_option("--radius", o->radius, "Connect all pairs within this SE(3) distance instead of k-nearest")
+  cmd->add_option("--radius", o->radius,
+                  "Connect all pairs within this distance (SE(3)'s, or the joint space's) instead of k-nearest")
       ->excludes("--k");
   cmd->add_option("--connect", o->connect,
                   "knearest: each vertex with its k nearest (edges from both ends: average degree above k); ompl: "

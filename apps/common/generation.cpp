@@ -20,10 +20,15 @@ OmplPrmStarSettings omplSettingsOf(const PrmSettings& prm) {
   return s;
 }
 
-Generated rsecPrmStar(const Scenario& scenario, const PrmSettings& settings, const Executor& executor,
-                      const ProgressFn& progress) {
-  PrmStar prm(scenario, settings, executor);
-  Generated out{prm.build(progress), generatorAttribute(Generator::Rsec), generatorParameters(Generator::Rsec, settings), 0, 0, 0, {}};
+}  // namespace
+
+template <class Sc>
+BasicGenerated<typename Sc::Roadmap> rsecPrmStar(const Sc& scenario, const PrmSettings& settings,
+                                                 const Executor& executor, const ProgressFn& progress) {
+  BasicPrmStar<Sc> prm(scenario, settings, executor);
+  BasicGenerated<typename Sc::Roadmap> out{prm.build(progress), generatorAttribute(Generator::Rsec),
+                                           generatorParameters(Generator::Rsec, settings, scenario.space.dimension()),
+                                           0, 0, 0, {}};
   const auto& st = prm.stats();
   out.seconds = st.seconds, out.collision_checks = st.collision_checks, out.distance_queries = st.distance_queries;
   char text[200];
@@ -33,6 +38,12 @@ Generated rsecPrmStar(const Scenario& scenario, const PrmSettings& settings, con
   out.summary = text;
   return out;
 }
+
+template Generated rsecPrmStar(const Scenario&, const PrmSettings&, const Executor&, const ProgressFn&);
+template BasicGenerated<JointRoadmap> rsecPrmStar(const RobotScenario&, const PrmSettings&, const Executor&,
+                                                  const ProgressFn&);
+
+namespace {
 
 Generated omplPrmStar(const Scenario& scenario, const PrmSettings& prm) {
   OmplPrmStarStats st;
@@ -51,8 +62,8 @@ std::string toString(Generator g) { return nameOf(kGeneratorNames, g); }
 Generator parseGenerator(const std::string& s) { return parseName(kGeneratorNames, s, "planner"); }
 std::vector<std::string> generatorNames() { return namesOf(kGeneratorNames); }
 
-nlohmann::json generatorParameters(Generator generator, const PrmSettings& prm) {
-  if (generator == Generator::Rsec) return toJson(prm);
+nlohmann::json generatorParameters(Generator generator, const PrmSettings& prm, int dof) {
+  if (generator == Generator::Rsec) return toJson(prm, dof);
   const auto s = omplSettingsOf(prm);
   nlohmann::json j{{"planner", s.k ? "ompl-prm" : "ompl-prmstar"},
                    {"vertices", s.vertices},

@@ -18,21 +18,28 @@ std::string toString(Generator g);              // "rsec", "ompl-prmstar"
 Generator parseGenerator(const std::string& s);  // SettingsError listing the names
 std::vector<std::string> generatorNames();
 
-struct Generated {
-  Roadmap roadmap;
+template <class G>
+struct BasicGenerated {
+  G roadmap;
   std::string generator;     // the file's generator attribute: prm_star or ompl_prmstar
   nlohmann::json parameters;  // what the file records of how it was made
   double seconds = 0;
   std::uint64_t collision_checks = 0, distance_queries = 0;
   std::string summary;  // for the command's summary line
 };
+using Generated = BasicGenerated<Roadmap>;
 
 // `prm`: vertices and seed for both; k, radius, connection and certificates
 // for rsec's own; for OMPL's a k given (not PRM*'s) makes it og::PRM with that k.
 Generated generateRoadmap(Generator generator, const Scenario& scenario, const PrmSettings& prm,
                           const Executor& executor, const ProgressFn& progress = {});
-// What the file of such a roadmap records as its parameters (known before it is built: the batch's cache checks it).
-nlohmann::json generatorParameters(Generator generator, const PrmSettings& prm);
+// rsec's own PRM* in any scenario kind (a robot's roadmaps are rsec's only, so far).
+template <class Sc>
+BasicGenerated<typename Sc::Roadmap> rsecPrmStar(const Sc& scenario, const PrmSettings& settings,
+                                                 const Executor& executor, const ProgressFn& progress = {});
+// What the file of such a roadmap records as its parameters (known before it
+// is built: the batch's cache checks it); `dof`: the space's, for PRM*'s k.
+nlohmann::json generatorParameters(Generator generator, const PrmSettings& prm, int dof = SE3Space::kDof);
 // The generator attribute of its file.
 std::string generatorAttribute(Generator generator);
 

@@ -39,12 +39,12 @@ void JsonFields::fail(const std::string& key, const std::string& what) const {
   throw InputError(file_, prefix_ + key, what);
 }
 
-nlohmann::json toJson(const PrmSettings& s) {
+nlohmann::json toJson(const PrmSettings& s, int dof) {
   nlohmann::json j{{"vertices", s.vertices}, {"seed", s.seed}};
   // `connect` only when it is not the k-nearest default, so that older files' parameters still match.
   if (s.connect != PrmConnect::KNearest) j["connect"] = toString(s.connect);
   else if (s.radius) j["radius"] = *s.radius;
-  else j["k"] = s.effectiveK();
+  else j["k"] = s.effectiveK(dof);
   return j;
 }
 

@@ -36,7 +36,8 @@ class JsonFields {
   std::string prefix_;
 };
 
-nlohmann::json toJson(const PrmSettings& s);
+// `dof`: the space's, for PRM*'s k.
+nlohmann::json toJson(const PrmSettings& s, int dof = SE3Space::kDof);
 nlohmann::json toJson(const RoadmapEvaluation& e);  // without the per-query lengths
 nlohmann::json toJson(const Comparison& c);
 // What the tables need is required; the rest (keys older files lack) is read when there.

@@ -19,12 +19,6 @@ void checkOutputs(const std::vector<std::string>& outputs, const std::vector<std
   }
 }
 
-RoadmapInfo roadmapInfo(const std::string& scenario_as_given, const Scenario& scenario, const std::string& generator,
-                        const std::string& parameters, std::uint64_t seed) {
-  return {scenario_as_given, scenario.hash, generator, parameters, seed, rsecVersion(),
-          std::filesystem::absolute(scenario.source).lexically_normal().string()};
-}
-
 Scenario scenarioOfRoadmap(const StoredRoadmap& stored, const std::string& roadmap_path,
                     const std::optional<std::string>& override) {
   const RoadmapInfo& info = stored.info;
@@ -45,7 +39,7 @@ Scenario scenarioOfRoadmap(const StoredRoadmap& stored, const std::string& roadm
   throw InputError(roadmap_path, "attribute scenario", "scenario not found (tried " + tried + ")");
 }
 
-RoadmapSummary summarize(const Roadmap& g) {
+RoadmapSummary summarize(const RoadmapGraph& g) {
   const double n = static_cast<double>(g.vertexCount());
   return {g.vertexCount(), g.edgeCount(), n > 0 ? 2.0 * static_cast<double>(g.edgeCount()) / n : 0.0};
 }

@@ -2,6 +2,7 @@
 // What commands do around roadmap files: check outputs before the work,
 // record where a roadmap came from, find the scenario it was made for, and
 // summarise it.
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,8 +17,13 @@ namespace rsec::app {
 void checkOutputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs);
 
 // What a roadmap file records of the scenario and the stage that made it.
-RoadmapInfo roadmapInfo(const std::string& scenario_as_given, const Scenario& scenario, const std::string& generator,
-                        const std::string& parameters, std::uint64_t seed);
+// Sc: Scenario or RobotScenario.
+template <class Sc>
+RoadmapInfo roadmapInfo(const std::string& scenario_as_given, const Sc& scenario, const std::string& generator,
+                        const std::string& parameters, std::uint64_t seed) {
+  return {scenario_as_given, scenario.hash, generator, parameters, seed, rsecVersion(),
+          std::filesystem::absolute(scenario.source).lexically_normal().string()};
+}
 
 // Loads the scenario a stored roadmap was made for (or `override`): as the
 // user gave it, else its recorded absolute path, else the given path taken
@@ -40,6 +46,6 @@ struct RoadmapSummary {
   std::size_t vertices, edges;
   double average_degree;
 };
-RoadmapSummary summarize(const Roadmap& g);
+RoadmapSummary summarize(const RoadmapGraph& g);
 
 }  // namespace rsec::app

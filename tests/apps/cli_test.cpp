@@ -60,9 +60,22 @@ TEST_F(Cli, ScenarioInfoReportsARobotScenario) {
   const Result down = rsec("scenario info " + cfg);
   EXPECT_EQ(down.code, 2) << down.output;
   EXPECT_TRUE(contains(down.output, "down.cfg: start: start state is in collision")) << down.output;
-  const Result generate = rsec("generate -s panda_shelf -n 10 -o " + dir.file("p.h5"));
-  EXPECT_EQ(generate.code, 2);
-  EXPECT_TRUE(contains(generate.output, "urdf: a robot scenario")) << generate.output;
+}
+
+TEST_F(Cli, GenerateBuildsARobotsRoadmapInItsJointSpace) {
+  const Result generate = rsec("generate -s panda_shelf -n 60 -q -o " + dir.file("p.h5"));
+  ASSERT_EQ(generate.code, 0) << generate.output;
+  EXPECT_TRUE(contains(generate.output, "generated panda_shelf: 60 vertices")) << generate.output;
+  // The commands that take rigid bodies refuse it by its state space, and a robot scenario by its key.
+  const Result info = rsec("roadmap info " + dir.file("p.h5"));
+  EXPECT_EQ(info.code, 2);
+  EXPECT_TRUE(contains(info.output, "attribute state_space: 'R7', not SE3")) << info.output;
+  const Result batch = rsec("batch --scenarios panda_shelf --setting quick --dry-run --out " + dir.file("b"));
+  EXPECT_EQ(batch.code, 2);
+  EXPECT_TRUE(contains(batch.output, "urdf: a robot scenario")) << batch.output;
+  const Result ompl = rsec("generate -s panda_shelf -n 60 --planner ompl-prmstar -o " + dir.file("o.h5"));
+  EXPECT_EQ(ompl.code, 2);
+  EXPECT_TRUE(contains(ompl.output, "a robot's roadmap is built by rsec's PRM*")) << ompl.output;
 }
 
 TEST_F(Cli, GenerateSparsifyCheckPipeline) {

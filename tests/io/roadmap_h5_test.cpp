@@ -9,6 +9,7 @@
 #include <span>
 
 #include "files.h"
+#include "roadmaps.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/roadmap_h5.h"
 #include "worlds.h"
@@ -32,26 +33,26 @@ Roadmap sample() {
 
 const RoadmapInfo kInfo{"cubicles", 123456789, "rsec", R"({"drift":0.4})", 7, rsecVersion(), "/data/cubicles.cfg"};
 
-TEST(RoadmapH5, RoundTripIsExact) {
+// Saved and loaded back: the compacted roadmap bit for bit, and the same
+// bytes when saved again. Returns what was loaded of the info.
+template <class G, class Load>
+RoadmapInfo expectExactRoundTrip(const G& g, Load&& load) {
   test::TempDir dir;
-  const Roadmap g = sample();
   saveRoadmap(dir.file("a.h5"), g, kInfo);
-  const StoredRoadmap loaded = loadRoadmap(dir.file("a.h5"));
-  EXPECT_EQ(loaded.info.scenario, "cubicles");
-  EXPECT_EQ(loaded.info.scenario_hash, 123456789u);
-  EXPECT_EQ(loaded.info.parameters, R"({"drift":0.4})");
-  EXPECT_EQ(loaded.info.seed, 7u);
-  const Roadmap c = g.compacted();
-  ASSERT_EQ(loaded.roadmap.vertexCount(), c.vertexCount());
-  ASSERT_EQ(loaded.roadmap.edgeCount(), c.edgeCount());
-  for (VertexId v = 0; v < c.idBound(); ++v) {
-    EXPECT_EQ(loaded.roadmap.state(v).t, c.state(v).t);
-    EXPECT_EQ(loaded.roadmap.state(v).q.coeffs(), c.state(v).q.coeffs());
-    EXPECT_TRUE(std::ranges::equal(loaded.roadmap.ancestors(v), c.ancestors(v)));
-  }
-  EXPECT_EQ(loaded.roadmap.originalCount(), 6u);
+  const auto loaded = load(dir.file("a.h5"));
+  test::expectIdentical(g.compacted(), loaded.roadmap);
+  EXPECT_EQ(loaded.roadmap.originalCount(), g.originalCount());
   saveRoadmap(dir.file("b.h5"), loaded.roadmap, loaded.info);
   EXPECT_EQ(test::readText(dir.file("a.h5")), test::readText(dir.file("b.h5")));
+  return loaded.info;
+}
+
+TEST(RoadmapH5, RoundTripIsExact) {
+  const RoadmapInfo info = expectExactRoundTrip(sample(), [](const std::string& f) { return loadRoadmap(f); });
+  EXPECT_EQ(info.scenario, "cubicles");
+  EXPECT_EQ(info.scenario_hash, 123456789u);
+  EXPECT_EQ(info.parameters, R"({"drift":0.4})");
+  EXPECT_EQ(info.seed, 7u);
 }
 
 TEST(RoadmapH5, LargeRoadmapsAreChunkedAndCompressed) {
@@ -271,20 +272,7 @@ std::string jointLoadError(const std::string& path, const JointSpace& space) {
 }
 
 TEST(RoadmapH5, AJointRoadmapRoundTripsExactly) {
-  test::TempDir dir;
-  const JointRoadmap g = jointSample();
-  saveRoadmap(dir.file("arm.h5"), g, kInfo);
-  const StoredJointRoadmap loaded = loadJointRoadmap(dir.file("arm.h5"), kArm);
-  const JointRoadmap c = g.compacted();
-  ASSERT_EQ(loaded.roadmap.vertexCount(), c.vertexCount());
-  ASSERT_EQ(loaded.roadmap.edgeCount(), c.edgeCount());
-  for (VertexId v = 0; v < c.idBound(); ++v) {
-    EXPECT_EQ(loaded.roadmap.state(v), c.state(v));
-    EXPECT_TRUE(std::ranges::equal(loaded.roadmap.ancestors(v), c.ancestors(v)));
-  }
-  EXPECT_EQ(loaded.roadmap.originalCount(), 5u);
-  saveRoadmap(dir.file("again.h5"), loaded.roadmap, loaded.info);
-  EXPECT_EQ(test::readText(dir.file("arm.h5")), test::readText(dir.file("again.h5")));
+  expectExactRoundTrip(jointSample(), [](const std::string& f) { return loadJointRoadmap(f, kArm); });
 }
 
 TEST(RoadmapH5, AJointRoadmapLoadsOnlyForItsOwnJoints) {
