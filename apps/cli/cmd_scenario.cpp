@@ -30,6 +30,13 @@ CheckRate checkRate(const Space& space, const World& world) {
   return {static_cast<double>(n) / elapsed, static_cast<double>(valid) / static_cast<double>(n)};
 }
 
+// What `--certificates auto` decides here, and why.
+void printCertificates(const CertificatePolicy& p) {
+  std::printf("certificates  %s under auto: a clearance costs %.0f checks and covers %.2f motion segments (on at "
+              "most %.0f checks and at least %.0f segment)\n",
+              p.enabled ? "on" : "off", p.cost_ratio, p.coverage, kAutoMaxCostRatio, kAutoMinCoverage);
+}
+
 std::string joints(const JointState& q) {
   std::string out;
   char value[32];
@@ -62,6 +69,7 @@ int robotInfo(const std::string& which) {
   const CheckRate rate = checkRate(s.space, *s.world);
   std::printf("checks/s      %.0f (one thread, uniform random states, %.1f %% of them valid)\n", rate.per_second,
               100.0 * rate.valid_share);
+  printCertificates(calibrateCertificates(s, CertificateMode::Auto));
   if (!start_ok) throw InputError(s.source, "start", "start state is in collision or beyond a joint limit");
   if (!goal_ok) throw InputError(s.source, "goal", "goal state is in collision or beyond a joint limit");
   return 0;
@@ -80,6 +88,7 @@ int info(const std::string& which) {
               start_ok ? "valid" : "INVALID");
   std::printf("goal          (%g, %g, %g) %s\n", s.goal.t.x(), s.goal.t.y(), s.goal.t.z(), goal_ok ? "valid" : "INVALID");
   std::printf("checks/s      %.0f (one thread, uniform random states)\n", checkRate(s.space, *s.world).per_second);
+  printCertificates(calibrateCertificates(s, CertificateMode::Auto));
   if (!start_ok) throw InputError(s.source, "start", "start pose is in collision or out of bounds");
   if (!goal_ok) throw InputError(s.source, "goal", "goal pose is in collision or out of bounds");
   return 0;

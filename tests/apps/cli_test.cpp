@@ -52,6 +52,7 @@ TEST_F(Cli, ScenarioInfoReportsARobotScenario) {
   EXPECT_TRUE(contains(r.output, "panda_joint4 [-3.0718, -0.0698]")) << r.output;
   EXPECT_TRUE(contains(r.output, "13 link pairs checked")) << r.output;
   EXPECT_TRUE(contains(r.output, "start         0 -0.785 0 -2.356 0 1.571 0.785 valid")) << r.output;
+  EXPECT_TRUE(contains(r.output, "certificates  off under auto")) << r.output;
   // The arm's base sits on the table: reaching down through it is refused, naming the key.
   const std::string cfg = dir.file("down.cfg");
   dir.write("down.cfg", "[problem]\nurdf=" + std::string(RSEC_DATA_DIR) + "/robots/panda/panda.urdf\nworld=" +

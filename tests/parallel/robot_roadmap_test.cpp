@@ -110,6 +110,19 @@ TEST_F(ParallelRobot, CertifiedMotionsAnswerAsPlainOnes) {
   EXPECT_LT(certified.counts().collision, plain.counts().collision);
 }
 
+// The Panda's wrist links stay 2 cm apart while a segment moves a link 20 cm:
+// a clearance would certify no state, so auto leaves certificates off (on
+// where asked); on a rigid body a clearance covers several segments.
+TEST_F(ParallelRobot, AutoCertificatesNeedAClearanceThatCoversASegment) {
+  const CertificatePolicy arm = calibrateCertificates(scenario(), CertificateMode::Auto);
+  EXPECT_LT(arm.coverage, 0.2);
+  EXPECT_FALSE(arm.enabled);
+  EXPECT_TRUE(calibrateCertificates(scenario(), CertificateMode::On).enabled);
+  const CertificatePolicy body = calibrateCertificates(loadScenario("bugtrap"), CertificateMode::Auto);
+  EXPECT_GT(body.coverage, kAutoMinCoverage);
+  EXPECT_TRUE(body.enabled);
+}
+
 TEST_F(ParallelRobot, TheSparseRoadmapAnswersQueriesAsTheOriginalDoes) {
   const JointRoadmap sparse = sparsify(kTbb);
   const auto queries = drawQueries(scenario(), 20, 1);
