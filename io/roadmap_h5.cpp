@@ -315,19 +315,25 @@ void addEdges(const Reader& r, G& g, const std::vector<std::uint32_t>& edges, co
   }
 }
 
-template <class Metric>
-BasicStoredRoadmap<BasicRoadmap<Metric>> readRoadmap(const Reader& r, const Metric& metric) {
+// The format and version checked, the info read.
+RoadmapInfo infoOf(const Reader& r) {
   if (r.stringAttribute("format") != kRoadmapFormat) r.fail("attribute format", "not an rsec roadmap");
   if (r.integerAttribute("format_version") != kRoadmapFormatVersion)
     r.fail("attribute format_version", "unsupported version (this rsec reads " + std::to_string(kRoadmapFormatVersion) + ")");
-  checkSpace(r, metric);
-  BasicStoredRoadmap<BasicRoadmap<Metric>> out{BasicRoadmap<Metric>(metric), {}};
-  out.info = {r.stringAttribute("scenario"), r.integerAttribute("scenario_hash"), r.stringAttribute("generator"),
-              r.stringAttribute("parameters"), r.integerAttribute("seed"), r.stringAttribute("rsec_version"),
-              r.has("scenario_path") ? r.stringAttribute("scenario_path") : ""};
-  const std::string& generator = out.info.generator;
+  RoadmapInfo info{r.stringAttribute("scenario"), r.integerAttribute("scenario_hash"), r.stringAttribute("generator"),
+                   r.stringAttribute("parameters"), r.integerAttribute("seed"), r.stringAttribute("rsec_version"),
+                   r.has("scenario_path") ? r.stringAttribute("scenario_path") : ""};
+  const std::string& generator = info.generator;
   if (generator.empty() || !std::ranges::all_of(generator, [](unsigned char c) { return std::islower(c) || std::isdigit(c) || c == '_'; }))
     r.fail("attribute generator", "'" + generator + "' is not a generator's name");
+  return info;
+}
+
+template <class Metric>
+BasicStoredRoadmap<BasicRoadmap<Metric>> readRoadmap(const Reader& r, const Metric& metric) {
+  checkSpace(r, metric);
+  BasicStoredRoadmap<BasicRoadmap<Metric>> out{BasicRoadmap<Metric>(metric), infoOf(r)};
+  const std::string& generator = out.info.generator;
 
   const std::size_t width = stateWidth(metric);
   const auto states =
@@ -410,6 +416,13 @@ void saveRoadmap(const std::string& path, const BasicRoadmap<Metric>& input, con
 StoredRoadmap loadRoadmap(const std::string& path) {
   silenceHdf5();
   return readRoadmap(Reader(path), SE3Metric());
+}
+
+RoadmapHeader loadRoadmapHeader(const std::string& path) {
+  silenceHdf5();
+  const Reader r(path);
+  RoadmapInfo info = infoOf(r);
+  return {std::move(info), r.stringAttribute("state_space")};
 }
 
 StoredJointRoadmap loadJointRoadmap(const std::string& path, const JointSpace& space) {

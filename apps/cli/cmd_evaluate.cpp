@@ -8,6 +8,7 @@
 #include "common/roadmap_files.h"
 #include "rsec/core/evaluation.h"
 #include "rsec/core/path_simplifier.h"
+#include "rsec/core/settings_error.h"
 #include "rsec/io/atomic_file.h"
 #include "rsec/io/errors.h"
 #include "rsec/parallel/tbb_executor.h"
@@ -27,31 +28,37 @@ struct Options {
   unsigned query_k = 0;
 };
 
-nlohmann::json describe(const std::string& file, const StoredRoadmap& r) {
+nlohmann::json describe(const std::string& file, const RoadmapInfo& info) {
   return {{"file", file},
-          {"generator", r.info.generator},
-          {"parameters", nlohmann::json::parse(r.info.parameters, nullptr, false)},
-          {"seed", r.info.seed}};
+          {"generator", info.generator},
+          {"parameters", nlohmann::json::parse(info.parameters, nullptr, false)},
+          {"seed", info.seed}};
 }
 
-int evaluate(const Options& o) {
-  if (o.json) {
-    std::vector<std::string> inputs = o.sparse;
-    inputs.push_back(o.original);
-    checkOutputs({*o.json}, inputs);
-  }
-  const StoredRoadmap original = loadRoadmap(o.original);
-  const Scenario scenario = scenarioOfRoadmap(original, o.original);
+// OMPL's PathSimplifier, on a rigid body's paths.
+PathRefiner refinerOf(const Options& o, const Scenario& scenario) {
+  return o.simplify ? simplifyingRefiner(scenario, o.seed) : PathRefiner();
+}
+BasicPathRefiner<JointState> refinerOf(const Options& o, const RobotScenario&) {
+  if (o.simplify) throw SettingsError("simplify: OMPL's PathSimplifier takes a rigid body's paths so far");
+  return {};
+}
+
+// Every sparse roadmap against the original, in the scenario's space;
+// `load` reads a roadmap file of that space.
+template <class Sc, class Load>
+int evaluateIn(const Options& o, const Sc& scenario, Load&& load) {
+  const auto original = load(o.original);
   const TbbExecutor executor;
   const auto queries = drawQueries(scenario, o.queries, o.seed);
   const auto samples = drawConnectivitySamples(scenario, o.connectivity, o.seed);
-  const PathRefiner refine = o.simplify ? simplifyingRefiner(scenario, o.seed) : PathRefiner();
-  const auto evaluateOne = [&](const Roadmap& g) {
+  const auto refine = refinerOf(o, scenario);
+  const auto evaluateOne = [&](const typename Sc::Roadmap& g) {
     return evaluateRoadmap(scenario, g, queries, samples, executor, o.certificates, refine, o.query_k);
   };
   const RoadmapEvaluation base = evaluateOne(original.roadmap);
   nlohmann::json report{{"scenario", scenario.name}, {"queries", o.queries}, {"connectivity_samples", o.connectivity},
-                        {"seed", o.seed}, {"query_k", o.query_k}, {"original", describe(o.original, original)}};
+                        {"seed", o.seed}, {"query_k", o.query_k}, {"original", describe(o.original, original.info)}};
   report["original"]["evaluation"] = toJson(base);
   std::printf("%-32s %7s %8s %11s %11s %10s %8s %8s %8s %8s %9s %9s\n", "roadmap", "|V|", "|E|", "compression",
               "degradation", "mean ratio", "p95", "worst", "long", "answered", "connects", "query ms");
@@ -63,7 +70,7 @@ int evaluate(const Options& o) {
   };
   row(o.original, base, compare(base, base));
   for (const std::string& file : o.sparse) {
-    const StoredRoadmap sparse = loadRoadmap(file);
+    const auto sparse = load(file);
     if (sparse.info.scenario_hash != original.info.scenario_hash)
       throw InputError(file, "attribute scenario_hash",
                        "built for another scenario than " + o.original + " ('" + sparse.info.scenario + "' vs '" +
@@ -71,7 +78,7 @@ int evaluate(const Options& o) {
     const RoadmapEvaluation e = evaluateOne(sparse.roadmap);
     const Comparison c = compare(base, e);
     row(file, e, c);
-    auto entry = describe(file, sparse);
+    auto entry = describe(file, sparse.info);
     entry["evaluation"] = toJson(e);
     entry["comparison"] = toJson(c);
     if (o.simplify) {
@@ -85,6 +92,21 @@ int evaluate(const Options& o) {
   std::printf("evaluated %zu roadmap(s) against %s on %zu queries and %zu connectivity samples%s\n", o.sparse.size(),
               o.original.c_str(), o.queries, o.connectivity, o.json ? (" -> " + *o.json).c_str() : "");
   return 0;
+}
+
+int evaluate(const Options& o) {
+  if (o.json) {
+    std::vector<std::string> inputs = o.sparse;
+    inputs.push_back(o.original);
+    checkOutputs({*o.json}, inputs);
+  }
+  const RoadmapHeader header = loadRoadmapHeader(o.original);
+  if (header.isRobot()) {
+    const RobotScenario scenario = scenarioOfRoadmap<RobotScenario>(header.info, o.original);
+    return evaluateIn(o, scenario, [&](const std::string& f) { return loadJointRoadmap(f, scenario.space); });
+  }
+  const Scenario scenario = scenarioOfRoadmap<Scenario>(header.info, o.original);
+  return evaluateIn(o, scenario, [](const std::string& f) { return loadRoadmap(f); });
 }
 
 }  // namespace

@@ -15,6 +15,9 @@
 #include "common/roadmap_files.h"
 #include "methods/method.h"
 #include "rsec/core/attempt_profile.h"
+#include "rsec/core/settings_error.h"
+#include "rsec/core/spanner.h"
+#include "rsec/core/stopwatch.h"
 #include "rsec/io/atomic_file.h"
 #include "rsec/parallel/tbb_executor.h"
 
@@ -69,12 +72,58 @@ std::string described(const Settings& s) {
   return s.method().name() + " (" + out + ")";
 }
 
+// The summary line and the method's figures: the same for a rigid body and a robot.
+void report(const Options& o, const Settings& settings, const RoadmapSummary& before, double size_before,
+            const RoadmapSummary& after, double size_after, const Sparsified& out, int threads) {
+  std::printf("sparsified %s with %s: |V| %zu -> %zu, |E| %zu -> %zu, compression %.2f, %.2f s, threads %d -> %s\n",
+              o.input.c_str(), described(settings).c_str(), before.vertices, after.vertices, before.edges, after.edges,
+              size_before / size_after, out.seconds, threads, o.output.c_str());
+  if (out.facts.contains("spanner_edges"))
+    std::printf("  spanner stage: |E| %zu -> %zu\n", before.edges, out.facts["spanner_edges"].get<std::size_t>());
+  if (out.rsec) printRsecStats(*out.rsec);
+  for (const auto& [key, value] : out.counters.items())
+    if (!out.rsec) std::printf("  %s: %s\n", key.c_str(), value.dump().c_str());
+}
+
+// A robot's roadmap, in its joint space: RSEC and SPANNER so far.
+int sparsifyRobot(const Options& o, const Settings& settings) {
+  const RoadmapInfo info = loadRoadmapHeader(o.input).info;
+  const RobotScenario scenario = scenarioOfRoadmap<RobotScenario>(info, o.input, o.scenario);
+  StoredJointRoadmap stored = loadJointRoadmap(o.input, scenario.space);
+  const TbbExecutor executor;
+  ProgressPrinter progress(o.quiet);
+  const auto before = summarize(stored.roadmap);
+  const double size_before = roadmapSize(stored.roadmap);
+  Sparsified figures;  // its roadmap stays empty: the robot's is `sparse`
+  JointRoadmap sparse(scenario.space);
+  const Stopwatch clock;
+  if (const auto* s = settings.as<RsecSettings>(); s && o.method == "rsec") {
+    JointRsec rsec(scenario, *s, executor);
+    sparse = rsec.run(std::move(stored.roadmap), progress.fn());
+    figures.rsec = rsec.stats();
+  } else if (const auto* k = settings.as<SpannerSettings>()) {
+    sparse = baswanaSenSpanner(stored.roadmap, *k);
+  } else {
+    throw SettingsError("method: " + o.method + " takes a rigid body's roadmap so far; a robot's takes rsec or spanner");
+  }
+  figures.seconds = clock.seconds();
+  progress.finish();
+  saveRoadmap(o.output, sparse, sparsifiedInfo(o.input, stored.info, before.vertices, before.edges, scenario, settings,
+                                             nlohmann::json::object()));
+  report(o, settings, before, size_before, summarize(sparse), roadmapSize(sparse), figures, executor.concurrency());
+  return 0;
+}
+
 int sparsify(const Options& o) {
   checkOutputs(o.profile ? std::vector{o.output, *o.profile} : std::vector{o.output}, {o.input});
   const Method& method = methodNamed(o.method);
   Settings settings = method.defaults();
   for (const auto& [name, text] : o.given) method.set(settings, name, text);
   method.validate(settings);  // before the input is read
+  if (loadRoadmapHeader(o.input).isRobot()) {
+    if (o.profile) throw SettingsError("profile: a robot's roadmap has no attempt profile yet");
+    return sparsifyRobot(o, settings);
+  }
   StoredRoadmap stored = loadRoadmap(o.input);
   const Scenario scenario = scenarioOfRoadmap(stored, o.input, o.scenario);
   if (const std::string note = method.note(settings, stored.roadmap); !note.empty())
@@ -89,17 +138,10 @@ int sparsify(const Options& o) {
                                     {scenario, executor, progress.fn(), o.profile ? observe : AttemptObserver()});
   progress.finish();
   saveRoadmap(o.output, out.roadmap,
-              sparsifiedInfo(o.input, stored.info, before.vertices, before.edges, scenario, settings, out));
+              sparsifiedInfo(o.input, stored.info, before.vertices, before.edges, scenario, settings, out.facts));
   if (o.profile) writeFileAtomically(*o.profile, toJson(profile, out.roadmap).dump(2) + "\n");
-  const auto after = summarize(out.roadmap);
-  std::printf("sparsified %s with %s: |V| %zu -> %zu, |E| %zu -> %zu, compression %.2f, %.2f s, threads %d -> %s\n",
-              o.input.c_str(), described(settings).c_str(), before.vertices, after.vertices, before.edges, after.edges,
-              size_before / roadmapSize(out.roadmap), out.seconds, executor.concurrency(), o.output.c_str());
-  if (out.facts.contains("spanner_edges"))
-    std::printf("  spanner stage: |E| %zu -> %zu\n", before.edges, out.facts["spanner_edges"].get<std::size_t>());
-  if (out.rsec) printRsecStats(*out.rsec);
-  for (const auto& [key, value] : out.counters.items())
-    if (!out.rsec) std::printf("  %s: %s\n", key.c_str(), value.dump().c_str());
+  report(o, settings, before, size_before, summarize(out.roadmap), roadmapSize(out.roadmap), out,
+         executor.concurrency());
   return 0;
 }
 

@@ -19,16 +19,20 @@ void checkOutputs(const std::vector<std::string>& outputs, const std::vector<std
   }
 }
 
-Scenario scenarioOfRoadmap(const StoredRoadmap& stored, const std::string& roadmap_path,
-                    const std::optional<std::string>& override) {
-  const RoadmapInfo& info = stored.info;
+namespace {
+Scenario loadAs(const std::string& c, const Scenario*) { return loadScenario(c); }
+RobotScenario loadAs(const std::string& c, const RobotScenario*) { return loadRobotScenario(c); }
+}  // namespace
+
+template <class Sc>
+Sc scenarioOfRoadmap(const RoadmapInfo& info, const std::string& roadmap_path, const std::optional<std::string>& override) {
   const auto beside = (std::filesystem::path(roadmap_path).parent_path() / info.scenario).string();
   const std::vector<std::string> candidates =
       override ? std::vector{*override} : std::vector{info.scenario, info.scenario_path, beside};
   std::string tried, mismatch;
   for (const auto& c : candidates) {
     if (c.empty() || !std::filesystem::is_regular_file(resolveScenarioPath(c))) continue;
-    Scenario s = loadScenario(c);
+    Sc s = loadAs(c, static_cast<const Sc*>(nullptr));
     if (s.hash == info.scenario_hash) return s;
     mismatch = s.source;
   }
@@ -38,6 +42,9 @@ Scenario scenarioOfRoadmap(const StoredRoadmap& stored, const std::string& roadm
   for (const auto& c : candidates) tried += (tried.empty() ? "" : ", ") + c;
   throw InputError(roadmap_path, "attribute scenario", "scenario not found (tried " + tried + ")");
 }
+
+template Scenario scenarioOfRoadmap(const RoadmapInfo&, const std::string&, const std::optional<std::string>&);
+template RobotScenario scenarioOfRoadmap(const RoadmapInfo&, const std::string&, const std::optional<std::string>&);
 
 RoadmapSummary summarize(const RoadmapGraph& g) {
   const double n = static_cast<double>(g.vertexCount());

@@ -29,8 +29,14 @@ RoadmapInfo roadmapInfo(const std::string& scenario_as_given, const Sc& scenario
 // user gave it, else its recorded absolute path, else the given path taken
 // relative to the roadmap's directory; the first whose files hash as the
 // roadmap records. InputError naming what was tried otherwise.
-Scenario scenarioOfRoadmap(const StoredRoadmap& stored, const std::string& roadmap_path,
-                    const std::optional<std::string>& override = std::nullopt);
+// Sc: Scenario or RobotScenario.
+template <class Sc>
+Sc scenarioOfRoadmap(const RoadmapInfo& info, const std::string& roadmap_path,
+                     const std::optional<std::string>& override = std::nullopt);
+inline Scenario scenarioOfRoadmap(const StoredRoadmap& stored, const std::string& roadmap_path,
+                                  const std::optional<std::string>& override = std::nullopt) {
+  return scenarioOfRoadmap<Scenario>(stored.info, roadmap_path, override);
+}
 
 // The number the file's `parameters` attribute records under `key`; nothing
 // when it records none. An InputError naming the file (`path`), the attribute

@@ -109,10 +109,11 @@ std::vector<std::string> methodNames() {
 const Method& rsecMethod() { return methodNamed("rsec"); }
 const Method& spannerMethod() { return methodNamed("spanner"); }
 
+template <class Sc>
 RoadmapInfo sparsifiedInfo(const std::string& input_path, const RoadmapInfo& input, std::size_t input_vertices,
-                           std::size_t input_edges, const Scenario& scenario, const Settings& s, const Sparsified& out) {
+                           std::size_t input_edges, const Sc& scenario, const Settings& s, const nlohmann::json& facts) {
   nlohmann::json params = s.method().toJson(s);
-  params.update(out.facts);
+  params.update(facts);
   params["input"] = input_path;
   params["input_generator"] = input.generator;
   params["input_vertices"] = input_vertices;  // for `rsec roadmap info`'s compression
@@ -120,5 +121,10 @@ RoadmapInfo sparsifiedInfo(const std::string& input_path, const RoadmapInfo& inp
   const std::uint64_t seed = params.value("seed", std::uint64_t{0});
   return roadmapInfo(input.scenario, scenario, s.method().name(), params.dump(), seed);
 }
+
+template RoadmapInfo sparsifiedInfo(const std::string&, const RoadmapInfo&, std::size_t, std::size_t, const Scenario&,
+                                    const Settings&, const nlohmann::json&);
+template RoadmapInfo sparsifiedInfo(const std::string&, const RoadmapInfo&, std::size_t, std::size_t,
+                                    const RobotScenario&, const Settings&, const nlohmann::json&);
 
 }  // namespace rsec::app

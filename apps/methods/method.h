@@ -154,8 +154,10 @@ class Method {
 
 // What the file of a sparsified roadmap records: the method's settings and
 // facts, and where its input came from (`input_path`, its info and size).
+// Sc: Scenario or RobotScenario; `facts`: the run's (Sparsified::facts).
+template <class Sc>
 RoadmapInfo sparsifiedInfo(const std::string& input_path, const RoadmapInfo& input, std::size_t input_vertices,
-                           std::size_t input_edges, const Scenario& scenario, const Settings& s, const Sparsified& out);
+                           std::size_t input_edges, const Sc& scenario, const Settings& s, const nlohmann::json& facts);
 
 // The registry, in its order (the batch's and the help's).
 const std::vector<Method>& methods();

@@ -137,7 +137,7 @@ PyRoadmap sparsify(const PyRoadmap& input, const std::string& method_name, const
   const TbbExecutor executor;
   const app::Sparsified out = method.run(settings, input.g(), {scenario, executor, progressOf(progress)});
   return {{out.roadmap, app::sparsifiedInfo("(python)", input.stored.info, input.g().vertexCount(),
-                                            input.g().edgeCount(), scenario, settings, out)}};
+                                            input.g().edgeCount(), scenario, settings, out.facts)}};
 }
 
 PyRoadmap repair(const PyRoadmap& original, const PyRoadmap& sparse, double stretch, std::size_t queries,

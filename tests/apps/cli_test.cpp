@@ -63,10 +63,27 @@ TEST_F(Cli, ScenarioInfoReportsARobotScenario) {
   EXPECT_TRUE(contains(down.output, "down.cfg: start: start state is in collision")) << down.output;
 }
 
-TEST_F(Cli, GenerateBuildsARobotsRoadmapInItsJointSpace) {
-  const Result generate = rsec("generate -s panda_shelf -n 60 -q -o " + dir.file("p.h5"));
+TEST_F(Cli, ARobotsRoadmapIsGeneratedSparsifiedAndEvaluatedInItsJointSpace) {
+  const std::string prm = dir.file("p.h5"), rsec_out = dir.file("p-rsec.h5"), spanner = dir.file("p-spanner.h5");
+  const Result generate = rsec("generate -s panda_shelf -n 60 -q -o " + prm);
   ASSERT_EQ(generate.code, 0) << generate.output;
   EXPECT_TRUE(contains(generate.output, "generated panda_shelf: 60 vertices")) << generate.output;
+  const Result contract = rsec("sparsify " + prm + " -o " + rsec_out + " --drift 0.16 -q");
+  ASSERT_EQ(contract.code, 0) << contract.output;
+  EXPECT_TRUE(contains(contract.output, "with rsec (drift 0.16")) << contract.output;
+  ASSERT_EQ(rsec("sparsify " + prm + " -o " + spanner + " -m spanner --k 3 -q").code, 0);
+  const Result hybrid = rsec("sparsify " + prm + " -o " + dir.file("h.h5") + " -m hybrid -q");
+  EXPECT_EQ(hybrid.code, 2);
+  EXPECT_TRUE(contains(hybrid.output, "method: hybrid takes a rigid body's roadmap so far")) << hybrid.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("h.h5")));
+  const Result evaluate = rsec("evaluate --original " + prm + " --sparse " + rsec_out + " --sparse " + spanner +
+                               " --queries 10 --connectivity 10 --json " + dir.file("e.json"));
+  ASSERT_EQ(evaluate.code, 0) << evaluate.output;
+  const auto report = nlohmann::json::parse(rsec::test::readText(dir.file("e.json")));
+  ASSERT_EQ(report["sparse"].size(), 2u);
+  EXPECT_GT(report["sparse"][0]["comparison"]["compression"].get<double>(), 1.0);
+  EXPECT_EQ(report["scenario"], "panda_shelf");
+  EXPECT_EQ(rsec("evaluate --original " + prm + " --sparse " + rsec_out + " --simplify").code, 2);
   // The commands that take rigid bodies refuse it by its state space, and a robot scenario by its key.
   const Result info = rsec("roadmap info " + dir.file("p.h5"));
   EXPECT_EQ(info.code, 2);

@@ -54,6 +54,15 @@ void saveRoadmap(const std::string& path, const BasicRoadmap<Metric>& g, const R
 StoredRoadmap loadRoadmap(const std::string& path);
 // A robot's roadmap: its state space and joint names must be `space`'s.
 StoredJointRoadmap loadJointRoadmap(const std::string& path, const JointSpace& space);
+// What a file says of itself without its datasets: its info and state space
+// (`SE3`, or `R<n>` for a robot), so that a command can find the scenario,
+// and so the joint space, a robot's roadmap loads in.
+struct RoadmapHeader {
+  RoadmapInfo info;
+  std::string state_space;
+  bool isRobot() const { return state_space != "SE3"; }
+};
+RoadmapHeader loadRoadmapHeader(const std::string& path);
 // The same from an HDF5 file image in memory (the fuzzer's entry); `name`
 // stands for the file in errors.
 StoredRoadmap loadRoadmapImage(const std::string& name, std::span<const std::byte> image);
