@@ -331,8 +331,9 @@ RoadmapInfo infoOf(const Reader& r) {
 
 template <class Metric>
 BasicStoredRoadmap<BasicRoadmap<Metric>> readRoadmap(const Reader& r, const Metric& metric) {
+  RoadmapInfo info = infoOf(r);
   checkSpace(r, metric);
-  BasicStoredRoadmap<BasicRoadmap<Metric>> out{BasicRoadmap<Metric>(metric), infoOf(r)};
+  BasicStoredRoadmap<BasicRoadmap<Metric>> out{BasicRoadmap<Metric>(metric), std::move(info)};
   const std::string& generator = out.info.generator;
 
   const std::size_t width = stateWidth(metric);
