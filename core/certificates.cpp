@@ -54,7 +54,7 @@ CertificatePolicy calibrateCertificates(const Sc& scenario, CertificateMode mode
   }
   if (states.empty()) return {};
   constexpr int kCheckRounds = 8;  // checks are fast: repeat them for a steadier time
-  volatile bool valid = false;  // volatile: the timed calls are not optimised away
+  [[maybe_unused]] volatile bool valid = false;  // volatile: the timed calls are not optimised away
   const double check = std::max(secondsOf([&] {
                                   for (int r = 0; r < kCheckRounds; ++r)
                                     for (const auto& s : states) valid = scenario.world->isValid(s);
