@@ -14,7 +14,8 @@ namespace {
 
 constexpr std::size_t kMaxReported = 20;
 
-void structure(const Roadmap& g, std::vector<std::string>& problems) {
+template <class G>
+void structure(const G& g, std::vector<std::string>& problems) {
   std::vector<int> owner_count(g.originalCount(), 0);
   for (VertexId u : g.vertexIds()) {
     const auto adj = g.neighbors(u);
@@ -24,7 +25,7 @@ void structure(const Roadmap& g, std::vector<std::string>& problems) {
       if (n.id == u) problems.push_back(edge + ": self-loop");
       if (i > 0 && adj[i - 1].id >= n.id) problems.push_back(edge + ": duplicate or unsorted");
       if (!g.hasEdge(n.id, u)) problems.push_back(edge + ": missing its reverse");
-      const double d = SE3Space::distance(g.state(u), g.state(n.id));
+      const double d = g.distance(g.state(u), g.state(n.id));
       if (!weightAgrees(n.weight, d))
         problems.push_back(edge + ": weight " + std::to_string(n.weight) + " differs from distance " + std::to_string(d));
     }
@@ -50,15 +51,16 @@ void perVertex(const std::vector<VertexId>& ids, const Executor& ex, std::vector
 
 }  // namespace
 
-RoadmapDefects findDefects(const Scenario& scenario, const Roadmap& g, const Executor& executor) {
+template <class Sc>
+RoadmapDefects findDefects(const Sc& scenario, const typename Sc::Roadmap& g, const Executor& executor) {
   enum Verdict : char { kValid, kOutOfBounds, kInCollision };
   std::vector<char> verdict(g.idBound(), kValid);
   const auto ids = g.vertexIds();
   executor.forEach(ids.size(), [&](std::size_t i) {
-    const State& s = g.state(ids[i]);
+    const auto& s = g.state(ids[i]);
     verdict[ids[i]] = !scenario.space.inBounds(s) ? kOutOfBounds : !scenario.world->isValid(s) ? kInCollision : kValid;
   });
-  const LocalPlanner planner(scenario.space, *scenario.world);
+  const BasicLocalPlanner<Sc> planner(scenario.space, *scenario.world);
   std::vector<std::vector<VertexId>> blocked(ids.size());
   executor.forEach(ids.size(), [&](std::size_t i) {
     const VertexId u = ids[i];
@@ -75,12 +77,13 @@ RoadmapDefects findDefects(const Scenario& scenario, const Roadmap& g, const Exe
   return d;
 }
 
-Roadmap withoutDefects(const Roadmap& g, const RoadmapDefects& defects) {
+template <class G>
+G withoutDefects(const G& g, const RoadmapDefects& defects) {
   std::vector<VertexId> renumbered(g.idBound(), kNoVertex);
   std::vector<bool> drop(g.idBound(), false);
   for (const auto* list : {&defects.out_of_bounds, &defects.in_collision})
     for (VertexId v : *list) drop[v] = true;
-  Roadmap out;
+  G out(g.metric());
   for (VertexId v : g.vertexIds())
     if (!drop[v]) renumbered[v] = out.addVertex(g.state(v));
   g.forEachEdge([&](VertexId u, VertexId v, double) {
@@ -91,7 +94,8 @@ Roadmap withoutDefects(const Roadmap& g, const RoadmapDefects& defects) {
   return out;
 }
 
-std::vector<std::string> checkRoadmap(const Scenario& scenario, const Roadmap& g, const Executor& executor,
+template <class Sc>
+std::vector<std::string> checkRoadmap(const Sc& scenario, const typename Sc::Roadmap& g, const Executor& executor,
                                       const RoadmapCheckOptions& options) {
   std::vector<std::string> problems;
   structure(g, problems);
@@ -106,7 +110,7 @@ std::vector<std::string> checkRoadmap(const Scenario& scenario, const Roadmap& g
   if (options.drift_bound) {
     perVertex(ids, executor, problems, [&](VertexId v) -> std::string {
       for (VertexId a : g.ancestors(v))
-        if (!(SE3Space::distance(g.originalState(a), g.state(v)) <= *options.drift_bound))  // NaN fails
+        if (!(g.distance(g.originalState(a), g.state(v)) <= *options.drift_bound))  // NaN fails
           return "vertex " + std::to_string(v) + ": drifted beyond the bound from ancestor " + std::to_string(a);
       return {};
     });
@@ -122,7 +126,7 @@ std::vector<std::string> checkRoadmap(const Scenario& scenario, const Roadmap& g
 namespace {
 
 // Each live vertex's component representative (union-find over the edges).
-std::vector<VertexId> componentRoots(const Roadmap& g) {
+std::vector<VertexId> componentRoots(const RoadmapGraph& g) {
   std::vector<VertexId> parent(g.idBound());
   std::iota(parent.begin(), parent.end(), 0);
   const auto find = [&](VertexId x) {
@@ -136,22 +140,33 @@ std::vector<VertexId> componentRoots(const Roadmap& g) {
 
 }  // namespace
 
-std::size_t componentCount(const Roadmap& g) {
+std::size_t componentCount(const RoadmapGraph& g) {
   const auto roots = componentRoots(g);
   std::size_t components = 0;
   for (VertexId v : g.vertexIds()) components += roots[v] == v;
   return components;
 }
 
-Roadmap largestComponent(const Roadmap& g) {
+template <class G>
+G largestComponent(const G& g) {
   const auto roots = componentRoots(g);
   std::vector<std::size_t> size(g.idBound(), 0);
   for (VertexId v : g.vertexIds()) ++size[roots[v]];
   const auto largest = static_cast<VertexId>(std::max_element(size.begin(), size.end()) - size.begin());
-  Roadmap out = g;
+  G out = g;
   for (VertexId v : g.vertexIds())
     if (roots[v] != largest) out.removeVertex(v);
   return out;
 }
+
+#define RSEC_ROADMAP_CHECK(Sc)                                                                                   \
+  template RoadmapDefects findDefects(const Sc&, const Sc::Roadmap&, const Executor&);                         \
+  template Sc::Roadmap withoutDefects(const Sc::Roadmap&, const RoadmapDefects&);                              \
+  template std::vector<std::string> checkRoadmap(const Sc&, const Sc::Roadmap&, const Executor&,               \
+                                                 const RoadmapCheckOptions&);                                  \
+  template Sc::Roadmap largestComponent(const Sc::Roadmap&);
+RSEC_ROADMAP_CHECK(Scenario)
+RSEC_ROADMAP_CHECK(RobotScenario)
+#undef RSEC_ROADMAP_CHECK
 
 }  // namespace rsec

@@ -149,8 +149,8 @@ void readHeader(Cursor& in, ClassIds& ids, const ArchiveSpace& space, PlannerDat
   std::vector<int> signature(n);
   for (int& x : signature) x = in.read<std::int32_t>("signature");
   if (signature != space.signature)
-    in.fail(signature_at, "the state space's signature differs from the scenario's (not SE(3): another space, such as "
-                          "SE(2) or a robot's joints)");
+    in.fail(signature_at, "the state space's signature differs from the scenario's (not " + space.description +
+                              ": another space, such as SE(2), SE(3) or a robot's joints of another count)");
   const std::size_t min_vertex = kPointerBytes + 4 + 8 + out.state_size + 4, min_edge = kPointerBytes + 4 + 4 + 8;
   const std::size_t left = in.left();
   if (v > std::numeric_limits<std::uint32_t>::max() || v > left / min_vertex || e > (left - v * min_vertex) / min_edge)

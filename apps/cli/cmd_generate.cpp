@@ -55,24 +55,21 @@ int store(const Options& o, const Sc& scenario, const BasicGenerated<G>& out, st
   return 0;
 }
 
+template <class Sc>
+int generateIn(const Options& o, const Sc& scenario, Generator generator, const PrmSettings& settings) {
+  const TbbExecutor executor;
+  ProgressPrinter progress(o.quiet);
+  const auto out = generateRoadmap(generator, scenario, settings, executor, progress.fn());
+  progress.finish();
+  return store(o, scenario, out, settings.seed, generator == Generator::Rsec ? executor.concurrency() : 1);
+}
+
 int generate(const Options& o) {
   checkOutputs({o.output}, {});
   const Generator generator = parseGenerator(o.planner);
   const PrmSettings settings = settingsOf(o, generator);
-  const TbbExecutor executor;
-  ProgressPrinter progress(o.quiet);
-  if (isRobotScenario(o.scenario)) {
-    if (generator != Generator::Rsec)
-      throw SettingsError("planner: a robot's roadmap is built by rsec's PRM* (OMPL's takes rigid bodies so far)");
-    const RobotScenario scenario = loadRobotScenario(o.scenario);
-    const auto out = rsecPrmStar(scenario, settings, executor, progress.fn());
-    progress.finish();
-    return store(o, scenario, out, settings.seed, executor.concurrency());
-  }
-  const Scenario scenario = loadScenario(o.scenario);
-  const Generated out = generateRoadmap(generator, scenario, settings, executor, progress.fn());
-  progress.finish();
-  return store(o, scenario, out, settings.seed, generator == Generator::Rsec ? executor.concurrency() : 1);
+  if (isRobotScenario(o.scenario)) return generateIn(o, loadRobotScenario(o.scenario), generator, settings);
+  return generateIn(o, loadScenario(o.scenario), generator, settings);
 }
 
 }  // namespace
@@ -107,7 +104,7 @@ void addGenerateCommand(CLI::App& app, Run& run) {
       ->check(CLI::IsMember(prmConnectNames()));
   cmd->add_option("--planner", o->planner,
                   "rsec: rsec's parallel PRM* (--connect decides how vertices are joined); ompl-prmstar: OMPL's own "
-                  "og::PRMstar on the scenario, growing and expanding the roadmap in turn as its solve() does (by "
+                  "og::PRMstar on the scenario (SE3StateSpace, or a robot's RealVectorStateSpace), growing and expanding the roadmap in turn as its solve() does (by "
                   "collision checks instead of time, so that a seed fixes the roadmap), one thread, with about half "
                   "the edges of its growth alone (docs/OMPL.md)")
       ->capture_default_str()

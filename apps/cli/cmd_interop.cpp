@@ -27,7 +27,8 @@ struct ImportOptions {
 
 // Refuses the file for its first defect (naming it and how many there are),
 // or, with --drop-invalid, leaves them out.
-Roadmap screened(const std::string& source, const Roadmap& g, const RoadmapDefects& d, bool drop) {
+template <class G>
+G screened(const std::string& source, const G& g, const RoadmapDefects& d, bool drop) {
   if (d.empty() || drop) return d.empty() ? g : withoutDefects(g, d);
   const auto first = [&](const auto& list, const std::string& what) {
     throw InputError(source, "", what + " (" + std::to_string(list.size()) + " such; --drop-invalid leaves them out)");
@@ -40,19 +41,16 @@ Roadmap screened(const std::string& source, const Roadmap& g, const RoadmapDefec
   return g;
 }
 
-int importRoadmap(const ImportOptions& o) {
-  if (o.ompl.has_value() == o.graphml.has_value()) throw SettingsError("import: give either --ompl FILE or --graphml FILE");
-  const std::string source = o.ompl ? *o.ompl : *o.graphml;
-  checkOutputs({o.output}, {source});
-  const Scenario scenario = loadScenario(o.scenario);
-  const ImportedRoadmap in = o.ompl ? importPlannerData(source, scenario) : importGraphML(source, scenario);
+template <class Sc>
+int importIn(const ImportOptions& o, const std::string& source, const Sc& scenario) {
+  const auto in = o.ompl ? importPlannerData(source, scenario) : importGraphML(source, scenario);
   const RoadmapDefects defects = findDefects(scenario, in.roadmap, TbbExecutor());
-  const Roadmap g = screened(source, in.roadmap, defects, o.drop_invalid);
+  const auto g = screened(source, in.roadmap, defects, o.drop_invalid);
   const nlohmann::json params = {{"source", std::filesystem::absolute(source).string()},
                                  {"source_format", o.ompl ? "ompl-planner-data-storage" : "ompl-graphml"},
                                  {"archive_vertices", in.archive_vertices},
                                  {"archive_edges", in.archive_edges},
-                                 {"weights", "recomputed with rsec's SE(3) metric"},
+                                 {"weights", "recomputed with rsec's metric"},
                                  {"weights_changed", in.weights_changed},
                                  {"dropped_vertices", in.roadmap.vertexCount() - g.vertexCount()},
                                  {"dropped_edges", in.roadmap.edgeCount() - g.edgeCount()}};
@@ -71,22 +69,24 @@ int importRoadmap(const ImportOptions& o) {
   return 0;
 }
 
+int importRoadmap(const ImportOptions& o) {
+  if (o.ompl.has_value() == o.graphml.has_value()) throw SettingsError("import: give either --ompl FILE or --graphml FILE");
+  const std::string source = o.ompl ? *o.ompl : *o.graphml;
+  checkOutputs({o.output}, {source});
+  if (isRobotScenario(o.scenario)) return importIn(o, source, loadRobotScenario(o.scenario));
+  return importIn(o, source, loadScenario(o.scenario));
+}
+
 struct ExportOptions {
   std::string input;
   std::optional<std::string> scenario, ompl, graphml;
   bool largest_component = false;
 };
 
-int exportRoadmap(const ExportOptions& o) {
-  if (!o.ompl && !o.graphml) throw SettingsError("export: give --ompl OUT, --graphml OUT or both");
-  std::vector<std::string> outputs;
-  for (const auto& out : {o.ompl, o.graphml})
-    if (out) outputs.push_back(*out);
-  checkOutputs(outputs, {o.input});
-  const StoredRoadmap stored = loadRoadmap(o.input);
-  const Scenario scenario = scenarioOfRoadmap(stored, o.input, o.scenario);
+template <class Sc>
+int exportIn(const ExportOptions& o, const Sc& scenario, const BasicStoredRoadmap<typename Sc::Roadmap>& stored) {
   const std::size_t components = componentCount(stored.roadmap);
-  const Roadmap g = o.largest_component ? largestComponent(stored.roadmap) : stored.roadmap;
+  const auto g = o.largest_component ? largestComponent(stored.roadmap) : stored.roadmap;
   if (o.ompl) exportPlannerData(*o.ompl, g, scenario);
   if (o.graphml) exportGraphML(*o.graphml, g, scenario);
   std::printf("exported %s: %zu vertices, %zu edges (each as both directions, as OMPL's PRM stores them)%s -> %s\n",
@@ -99,13 +99,24 @@ int exportRoadmap(const ExportOptions& o) {
   return 0;
 }
 
+int exportRoadmap(const ExportOptions& o) {
+  if (!o.ompl && !o.graphml) throw SettingsError("export: give --ompl OUT, --graphml OUT or both");
+  std::vector<std::string> outputs;
+  for (const auto& out : {o.ompl, o.graphml})
+    if (out) outputs.push_back(*out);
+  checkOutputs(outputs, {o.input});
+  return withStoredRoadmap(o.input, o.scenario, [&](const auto& scenario, const auto& stored) {
+    return exportIn(o, scenario, stored);
+  });
+}
+
 }  // namespace
 
 void addInteropCommands(CLI::App& app, Run& run) {
   auto in = std::make_shared<ImportOptions>();
   auto* imp = app.add_subcommand(
       "import", "Read a roadmap that OMPL saved (PlannerDataStorage: OMPL's PRM family, MoveIt; or printGraphML) for "
-                "an SE(3) problem into rsec's HDF5 format. The file is read by a strict parser (every count and length "
+                "an SE(3) problem, or a robot's in its joint space (a RealVectorStateSpace), into rsec's HDF5 format. The file is read by a strict parser (every count and length "
                 "checked against the file before use); weights are recomputed with rsec's metric; every vertex and "
                 "motion is re-validated in the scenario");
   auto* ompl = imp->add_option("--ompl", in->ompl, "PlannerDataStorage archive written by OMPL 1.5");

@@ -24,21 +24,20 @@ struct Options {
 };
 
 // The drift bound a sparsified roadmap promises, from its recorded parameters.
-std::optional<double> recordedDrift(const StoredRoadmap& stored, const std::string& path, const Scenario& s) {
+std::optional<double> recordedDrift(const RoadmapInfo& info, const std::string& path, double diagonal) {
   const auto names = methodNames();
-  if (std::ranges::find(names, stored.info.generator) == names.end() ||
-      methodNamed(stored.info.generator).vertices() != VertexKind::Contracts)
+  if (std::ranges::find(names, info.generator) == names.end() ||
+      methodNamed(info.generator).vertices() != VertexKind::Contracts)
     return std::nullopt;
-  const auto drift = recordedNumber(stored, path, "drift");
-  return drift ? std::optional(*drift * s.diagonal()) : std::nullopt;
+  const auto drift = recordedNumber(info, path, "drift");
+  return drift ? std::optional(*drift * diagonal) : std::nullopt;
 }
 
-int check(const Options& o) {
-  const StoredRoadmap stored = loadRoadmap(o.file);
-  const Scenario scenario = scenarioOfRoadmap(stored, o.file, o.scenario);
+template <class Sc>
+int checkIn(const Options& o, const Sc& scenario, const BasicStoredRoadmap<typename Sc::Roadmap>& stored) {
   const TbbExecutor executor;
   const auto problems = checkRoadmap(scenario, stored.roadmap, executor,
-                                     {!o.structure_only, recordedDrift(stored, o.file, scenario)});
+                                     {!o.structure_only, recordedDrift(stored.info, o.file, scenario.diagonal())});
   for (const auto& p : problems) std::printf("%s: %s\n", o.file.c_str(), p.c_str());
   const auto sum = summarize(stored.roadmap);
   std::printf("%s %s: %zu vertices, %zu edges, %zu components, generator %s, %zu problems\n",
@@ -47,22 +46,30 @@ int check(const Options& o) {
   return problems.empty() ? 0 : 1;
 }
 
+int check(const Options& o) {
+  return withStoredRoadmap(o.file, o.scenario, [&](const auto& scenario, const auto& stored) {
+    return checkIn(o, scenario, stored);
+  });
+}
+
 // Compression against the roadmap it was made from, when the file records that one's size.
-std::string compressionText(const StoredRoadmap& stored, const std::string& path) {
+template <class G>
+std::string compressionText(const BasicStoredRoadmap<G>& stored, const std::string& path) {
   const auto c = recordedCompression(stored, path);
   if (!c) return "unknown (the file does not record its input's size)";
-  const auto vertices = recordedNumber(stored, path, "input_vertices"), edges = recordedNumber(stored, path, "input_edges");
+  const auto vertices = recordedNumber(stored.info, path, "input_vertices");
+  const auto edges = recordedNumber(stored.info, path, "input_edges");
   if (!vertices || !edges) return "1 (an original roadmap)";
-  const auto params = nlohmann::json::parse(stored.info.parameters, nullptr, false);
-  const auto input = params.value("input", nlohmann::json("?"));
+  const nlohmann::json params = nlohmann::json::parse(stored.info.parameters, nullptr, false);
+  const nlohmann::json input = params.value("input", nlohmann::json("?"));
   char text[256];
   std::snprintf(text, sizeof text, "%.2f against its input (%s: %.0f vertices, %.0f edges)", *c,
                 input.is_string() ? input.get<std::string>().c_str() : "?", *vertices, *edges);
   return text;
 }
 
-int info(const Options& o) {
-  const StoredRoadmap stored = loadRoadmap(o.file);
+template <class G>
+int infoOf(const Options& o, const BasicStoredRoadmap<G>& stored, const std::string& state_space) {
   const auto sum = summarize(stored.roadmap);
   const auto bytes = std::filesystem::file_size(o.file);
   std::printf("%s\n", o.file.c_str());
@@ -71,6 +78,7 @@ int info(const Options& o) {
   std::printf("  edges        %zu, average degree %.1f, %zu connected components\n", sum.edges, sum.average_degree,
               componentCount(stored.roadmap));
   std::printf("  compression  %s\n", compressionText(stored, o.file).c_str());
+  std::printf("  state space  %s\n", state_space.c_str());
   std::printf("  generator    %s (rsec %s), seed %llu\n", stored.info.generator.c_str(), stored.info.rsec_version.c_str(),
               static_cast<unsigned long long>(stored.info.seed));
   std::printf("  parameters   %s\n", stored.info.parameters.c_str());
@@ -79,6 +87,16 @@ int info(const Options& o) {
               stored.info.scenario_path.c_str());
   std::printf("  on disk      %.2f MB (%ju bytes)\n", static_cast<double>(bytes) / 1e6, static_cast<std::uintmax_t>(bytes));
   return 0;
+}
+
+// A rigid body's file is read alone; a robot's needs its scenario's joints.
+int info(const Options& o) {
+  const RoadmapHeader header = loadRoadmapHeader(o.file);
+  if (!header.isRobot()) return infoOf(o, loadRoadmap(o.file), header.state_space);
+  const auto scenario = scenarioOfRoadmap<RobotScenario>(header.info, o.file, o.scenario);
+  std::string joints;
+  for (const JointLimits& j : scenario.space.joints()) joints += (joints.empty() ? "" : " ") + j.name;
+  return infoOf(o, loadJointRoadmap(o.file, scenario.space), header.state_space + " (" + joints + ")");
 }
 
 }  // namespace
@@ -98,6 +116,8 @@ void addRoadmapCommand(CLI::App& app, Run& run) {
       "info", "What a roadmap file holds: counts, average degree, components, compression against its input, "
               "generator and parameters, scenario and hash, size on disk");
   info_cmd->add_option("file", o->file, "Roadmap file (.h5)")->required();
+  info_cmd->add_option("--scenario,-s", o->scenario,
+                       "A robot's scenario, whose joints its roadmap loads in (default: the one the file names)");
   info_cmd->callback([&run, o] { run = [o] { return info(*o); }; });
 }
 

@@ -45,11 +45,13 @@ template BasicGenerated<JointRoadmap> rsecPrmStar(const RobotScenario&, const Pr
 
 namespace {
 
-Generated omplPrmStar(const Scenario& scenario, const PrmSettings& prm) {
+template <class Sc>
+BasicGenerated<typename Sc::Roadmap> omplPrmStar(const Sc& scenario, const PrmSettings& prm) {
   OmplPrmStarStats st;
   const auto settings = omplSettingsOf(prm);
-  Generated out{omplPrmStarRoadmap(scenario, settings, &st), generatorAttribute(Generator::OmplPrmStar),
-                generatorParameters(Generator::OmplPrmStar, prm), 0, 0, 0, {}};
+  BasicGenerated<typename Sc::Roadmap> out{omplPrmStarRoadmap(scenario, settings, &st),
+                                           generatorAttribute(Generator::OmplPrmStar),
+                                           generatorParameters(Generator::OmplPrmStar, prm), 0, 0, 0, {}};
   out.seconds = st.seconds, out.collision_checks = st.collision_checks;
   out.summary = std::string(settings.k ? "OMPL's og::PRM, k " + std::to_string(*settings.k) : "OMPL's og::PRMstar") +
                 ", " + std::to_string(st.expanded_vertices) + " vertices from its expansion phases";
@@ -76,10 +78,15 @@ nlohmann::json generatorParameters(Generator generator, const PrmSettings& prm, 
 
 std::string generatorAttribute(Generator generator) { return generator == Generator::Rsec ? "prm_star" : "ompl_prmstar"; }
 
-Generated generateRoadmap(Generator generator, const Scenario& scenario, const PrmSettings& prm,
-                          const Executor& executor, const ProgressFn& progress) {
+template <class Sc>
+BasicGenerated<typename Sc::Roadmap> generateRoadmap(Generator generator, const Sc& scenario, const PrmSettings& prm,
+                                                     const Executor& executor, const ProgressFn& progress) {
   prm.validate();
   return generator == Generator::Rsec ? rsecPrmStar(scenario, prm, executor, progress) : omplPrmStar(scenario, prm);
 }
+
+template Generated generateRoadmap(Generator, const Scenario&, const PrmSettings&, const Executor&, const ProgressFn&);
+template BasicGenerated<JointRoadmap> generateRoadmap(Generator, const RobotScenario&, const PrmSettings&,
+                                                      const Executor&, const ProgressFn&);
 
 }  // namespace rsec::app

@@ -31,9 +31,11 @@ using Generated = BasicGenerated<Roadmap>;
 
 // `prm`: vertices and seed for both; k, radius, connection and certificates
 // for rsec's own; for OMPL's a k given (not PRM*'s) makes it og::PRM with that k.
-Generated generateRoadmap(Generator generator, const Scenario& scenario, const PrmSettings& prm,
-                          const Executor& executor, const ProgressFn& progress = {});
-// rsec's own PRM* in any scenario kind (a robot's roadmaps are rsec's only, so far).
+// Sc: Scenario or RobotScenario.
+template <class Sc>
+BasicGenerated<typename Sc::Roadmap> generateRoadmap(Generator generator, const Sc& scenario, const PrmSettings& prm,
+                                                     const Executor& executor, const ProgressFn& progress = {});
+// rsec's own PRM* alone.
 template <class Sc>
 BasicGenerated<typename Sc::Roadmap> rsecPrmStar(const Sc& scenario, const PrmSettings& settings,
                                                  const Executor& executor, const ProgressFn& progress = {});

@@ -20,8 +20,8 @@ nlohmann::json repairableParameters(const StoredRoadmap& original, const std::st
   if (params.contains("repair_stretch"))
     throw InputError(sparse_name, "attribute parameters: repair_stretch",
                      "already repaired (" + params["repair_stretch"].dump() + ")");
-  const auto vertices = recordedNumber(sparse, sparse_name, "input_vertices");
-  const auto edges = recordedNumber(sparse, sparse_name, "input_edges");
+  const auto vertices = recordedNumber(sparse.info, sparse_name, "input_vertices");
+  const auto edges = recordedNumber(sparse.info, sparse_name, "input_edges");
   if (vertices != static_cast<double>(original.roadmap.vertexCount()) ||
       edges != static_cast<double>(original.roadmap.edgeCount()))
     throw InputError(sparse_name, "attribute parameters: input_vertices, input_edges",
@@ -39,7 +39,7 @@ RepairedRoadmap repairStored(const StoredRoadmap& original, const std::string& o
   StretchRepairSettings settings{.stretch = stretch, .training_queries = training_queries};
   settings.validate();
   nlohmann::json params = repairableParameters(original, original_name, sparse, sparse_name);
-  settings.seed = static_cast<std::uint64_t>(recordedNumber(sparse, sparse_name, "seed").value_or(1));
+  settings.seed = static_cast<std::uint64_t>(recordedNumber(sparse.info, sparse_name, "seed").value_or(1));
   if (progress) progress(Progress{"repairing stretch", 0, 0, "every pair of remaining vertices"});
   RepairedRoadmap out{{{}, sparse.info}, {}};
   out.stored.roadmap = repairStretch(scenario, original.roadmap, std::move(sparse.roadmap), executor, settings, &out.stats);

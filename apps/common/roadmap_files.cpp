@@ -51,18 +51,23 @@ RoadmapSummary summarize(const RoadmapGraph& g) {
   return {g.vertexCount(), g.edgeCount(), n > 0 ? 2.0 * static_cast<double>(g.edgeCount()) / n : 0.0};
 }
 
-std::optional<double> recordedNumber(const StoredRoadmap& stored, const std::string& path, const std::string& key) {
-  const auto params = nlohmann::json::parse(stored.info.parameters, nullptr, false);
+std::optional<double> recordedNumber(const RoadmapInfo& info, const std::string& path, const std::string& key) {
+  const auto params = nlohmann::json::parse(info.parameters, nullptr, false);
   if (!params.is_object() || !params.contains(key)) return std::nullopt;
   const auto& value = params[key];
   if (!value.is_number()) throw InputError(path, "attribute parameters: " + key, "is " + value.dump() + ", not a number");
   return value.get<double>();
 }
 
-std::optional<double> recordedCompression(const StoredRoadmap& stored, const std::string& path) {
-  const auto vertices = recordedNumber(stored, path, "input_vertices"), edges = recordedNumber(stored, path, "input_edges");
+template <class G>
+std::optional<double> recordedCompression(const BasicStoredRoadmap<G>& stored, const std::string& path) {
+  const auto vertices = recordedNumber(stored.info, path, "input_vertices");
+  const auto edges = recordedNumber(stored.info, path, "input_edges");
   if (!vertices || !edges) return isOriginalRoadmap(stored.roadmap) ? std::optional(1.0) : std::nullopt;
-  return (SE3Space::kDof * *vertices + 3 * *edges) / roadmapSize(stored.roadmap);
+  return (stored.roadmap.metric().dimension() * *vertices + 3 * *edges) / roadmapSize(stored.roadmap);
 }
+
+template std::optional<double> recordedCompression(const StoredRoadmap&, const std::string&);
+template std::optional<double> recordedCompression(const StoredJointRoadmap&, const std::string&);
 
 }  // namespace rsec::app

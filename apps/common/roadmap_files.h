@@ -38,15 +38,30 @@ inline Scenario scenarioOfRoadmap(const StoredRoadmap& stored, const std::string
   return scenarioOfRoadmap<Scenario>(stored.info, roadmap_path, override);
 }
 
+// Calls use(scenario, stored) on the file's roadmap, of the kind its state
+// space names (SE3: a Scenario; R<n>: a RobotScenario, in whose joints it
+// loads), with the scenario scenarioOfRoadmap finds.
+template <class Use>
+decltype(auto) withStoredRoadmap(const std::string& path, const std::optional<std::string>& override, Use&& use) {
+  const RoadmapHeader header = loadRoadmapHeader(path);
+  if (header.isRobot()) {
+    const auto scenario = scenarioOfRoadmap<RobotScenario>(header.info, path, override);
+    return use(scenario, loadJointRoadmap(path, scenario.space));
+  }
+  const auto scenario = scenarioOfRoadmap<Scenario>(header.info, path, override);
+  return use(scenario, loadRoadmap(path));
+}
+
 // The number the file's `parameters` attribute records under `key`; nothing
 // when it records none. An InputError naming the file (`path`), the attribute
 // and the key when the value is there but not a number.
-std::optional<double> recordedNumber(const StoredRoadmap& stored, const std::string& path, const std::string& key);
+std::optional<double> recordedNumber(const RoadmapInfo& info, const std::string& path, const std::string& key);
 
 // size(input) / size(this) from the sizes a sparsifier records of its input
 // (SPARS2 too, though it makes its own vertices); else 1 for an original
-// roadmap (isOriginalRoadmap), nothing for any other.
-std::optional<double> recordedCompression(const StoredRoadmap& stored, const std::string& path);
+// roadmap (isOriginalRoadmap), nothing for any other. G: Roadmap or JointRoadmap.
+template <class G>
+std::optional<double> recordedCompression(const BasicStoredRoadmap<G>& stored, const std::string& path);
 
 struct RoadmapSummary {
   std::size_t vertices, edges;

@@ -28,35 +28,37 @@ namespace {
 // drawn before it runs (the samplers OMPL would allocate lazily), under the
 // process-wide seed's lock; its roadmap read from the planner's own graph,
 // since PlannerData leaves out milestones without an edge.
+template <class Space>
 class SeededPrm : public ompl::geometric::PRM {
  public:
-  SeededPrm(const ob::SpaceInformationPtr& si, bool star) : PRM(si, star) {}
+  SeededPrm(const ob::SpaceInformationPtr& si, bool star, const Space& space) : PRM(si, star), space_(space) {}
   void drawSamplers() {
     sampler_ = si_->allocValidStateSampler();
     simpleSampler_ = si_->allocStateSampler();
   }
-  Roadmap roadmap() const {
-    Roadmap g;
-    for (auto v : boost::make_iterator_range(boost::vertices(g_))) {
-      State s = ompl_bridge::fromOmpl(stateProperty_[v]);
-      s.q.normalize();
-      g.addVertex(s);
-    }
+  BasicRoadmap<typename Space::Metric> roadmap() const {
+    BasicRoadmap<typename Space::Metric> g(space_.metric());
+    for (auto v : boost::make_iterator_range(boost::vertices(g_)))
+      g.addVertex(ompl_bridge::normalized(ompl_bridge::fromOmpl(stateProperty_[v], space_)));
     for (auto e : boost::make_iterator_range(boost::edges(g_)))
       g.addEdge(static_cast<VertexId>(boost::source(e, g_)), static_cast<VertexId>(boost::target(e, g_)));
     return g;
   }
+
+ private:
+  const Space& space_;
 };
 
 }  // namespace
 
-Roadmap omplPrmStarRoadmap(const Scenario& scenario, const OmplPrmStarSettings& settings, OmplPrmStarStats* stats) {
+template <class Sc>
+typename Sc::Roadmap omplPrmStarRoadmap(const Sc& scenario, const OmplPrmStarSettings& settings, OmplPrmStarStats* stats) {
   settings.validate();
   const Stopwatch clock;
   std::atomic<std::uint64_t> checks{0};
   auto lock = ompl_bridge::reseedOmpl(settings.seed);
   const auto si = ompl_bridge::omplSpaceFor(scenario, &checks);
-  SeededPrm planner(si, !settings.k);
+  SeededPrm planner(si, !settings.k, scenario.space);
   if (settings.k) planner.setMaxNearestNeighbors(*settings.k);
   planner.setProblemDefinition(std::make_shared<ob::ProblemDefinition>(si));
   planner.setup();
@@ -86,5 +88,8 @@ Roadmap omplPrmStarRoadmap(const Scenario& scenario, const OmplPrmStarSettings& 
   if (stats) *stats = st;
   return planner.roadmap();
 }
+
+template Roadmap omplPrmStarRoadmap(const Scenario&, const OmplPrmStarSettings&, OmplPrmStarStats*);
+template JointRoadmap omplPrmStarRoadmap(const RobotScenario&, const OmplPrmStarSettings&, OmplPrmStarStats*);
 
 }  // namespace rsec

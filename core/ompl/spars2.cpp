@@ -67,7 +67,7 @@ Roadmap spars2Roadmap(const Scenario& scenario, const Spars2Settings& settings, 
     stats->stopped_by_time = settings.max_seconds && ptc();
     stats->seconds = clock.seconds();
   }
-  return ompl_bridge::roadmapOf(data);
+  return ompl_bridge::roadmapOf(data, scenario.space);
 }
 
 }  // namespace rsec

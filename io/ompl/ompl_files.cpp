@@ -24,7 +24,7 @@ namespace ob = ompl::base;
 namespace {
 
 // `tolerance`: how far from 1 the quaternion's norm may be before it is normalised.
-State checkedState(State out, const std::string& path, std::size_t index, double tolerance) {
+State checkedState(State out, const SE3Space&, const std::string& path, std::size_t index, double tolerance) {
   const double n = out.q.norm();
   if (!out.t.allFinite() || !std::isfinite(n) || std::fabs(n - 1) > tolerance)
     throw InputError(path, "vertex " + std::to_string(index), "not a finite SE(3) state with a unit quaternion");
@@ -32,22 +32,49 @@ State checkedState(State out, const std::string& path, std::size_t index, double
   return out;
 }
 
+JointState checkedState(JointState out, const JointSpace&, const std::string& path, std::size_t index, double) {
+  if (!out.allFinite()) throw InputError(path, "vertex " + std::to_string(index), "a joint value is not finite");
+  return out;
+}
+
+std::string spaceDescription(const SE3Space&) { return "SE(3)"; }
+std::string spaceDescription(const JointSpace& j) {
+  return "R" + std::to_string(j.dimension()) + ", the robot's " + std::to_string(j.dimension()) + " joints";
+}
+
+// A state from OMPL's real values (copyToReals' order, as printGraphML writes them).
+std::size_t realCount(const SE3Space&) { return 7; }
+std::size_t realCount(const JointSpace& j) { return static_cast<std::size_t>(j.dimension()); }
+std::string realsLayout(const SE3Space&) { return "x,y,z,qx,qy,qz,qw (an SE(3) state)"; }
+std::string realsLayout(const JointSpace& j) { return std::to_string(j.dimension()) + " comma-separated joint values"; }
+State fromReals(const std::vector<double>& x, const SE3Space&) {
+  State s;
+  s.t = {x[0], x[1], x[2]};
+  s.q = Eigen::Quaterniond(x[6], x[3], x[4], x[5]);
+  return s;
+}
+JointState fromReals(const std::vector<double>& x, const JointSpace&) {
+  return Eigen::Map<const JointState>(x.data(), static_cast<Eigen::Index>(x.size()));
+}
+
 // Adds each edge once (u < v or v < u, either direction) and counts the
 // stored weights that differ from our metric.
-void addImportedEdge(ImportedRoadmap& out, const Scenario& s, VertexId u, VertexId v, double stored, double tolerance) {
+template <class G>
+void addImportedEdge(BasicImportedRoadmap<G>& out, VertexId u, VertexId v, double stored, double tolerance) {
   if (!out.roadmap.addEdge(u, v)) return;  // the reverse direction, or a self-loop
-  const double ours = s.space.distance(out.roadmap.state(u), out.roadmap.state(v));
+  const double ours = out.roadmap.distance(out.roadmap.state(u), out.roadmap.state(v));
   out.weights_changed += std::fabs(stored - ours) > tolerance * std::max(1.0, ours);
 }
 
 }  // namespace
 
-ImportedRoadmap importPlannerDataImage(const std::string& name, std::span<const std::byte> bytes, const Scenario& s) {
-  const auto space = ompl_bridge::omplSpace(s.space.bounds());
-  ArchiveSpace expected{{}, space->getSerializationLength()};
+template <class Sc>
+ImportedRoadmapOf<Sc> importPlannerDataImage(const std::string& name, std::span<const std::byte> bytes, const Sc& s) {
+  const auto space = ompl_bridge::omplSpace(s.space);
+  ArchiveSpace expected{{}, space->getSerializationLength(), spaceDescription(s.space)};
   space->computeSignature(expected.signature);
   const PlannerDataArchive archive = parsePlannerDataArchive(name, bytes, expected);
-  ImportedRoadmap out;
+  ImportedRoadmapOf<Sc> out{typename Sc::Roadmap(s.space.metric())};
   out.archive_vertices = archive.vertexCount();
   out.archive_edges = archive.edges.size();
   const std::unique_ptr<ob::State, std::function<void(ob::State*)>> state(space->allocState(),
@@ -55,13 +82,14 @@ ImportedRoadmap importPlannerDataImage(const std::string& name, std::span<const 
   // OMPL keeps SO(3) states normalised to its own rounding.
   for (std::size_t i = 0; i < archive.vertexCount(); ++i) {
     space->deserialize(state.get(), archive.state(i).data());
-    out.roadmap.addVertex(checkedState(ompl_bridge::fromOmpl(state.get()), name, i, 1e-6));
+    out.roadmap.addVertex(checkedState(ompl_bridge::fromOmpl(state.get(), s.space), s.space, name, i, 1e-6));
   }
-  for (const auto& e : archive.edges) addImportedEdge(out, s, e.from, e.to, e.weight, 1e-9);
+  for (const auto& e : archive.edges) addImportedEdge(out, e.from, e.to, e.weight, 1e-9);
   return out;
 }
 
-ImportedRoadmap importPlannerData(const std::string& path, const Scenario& s) {
+template <class Sc>
+ImportedRoadmapOf<Sc> importPlannerData(const std::string& path, const Sc& s) {
   const std::string bytes = readFile(path);
   return importPlannerDataImage(path, std::as_bytes(std::span(bytes)), s);
 }
@@ -110,27 +138,26 @@ std::size_t xmlNodeElements(const std::string& name, std::string_view text) {
   return nodes;
 }
 
-State parseCoords(const std::string& text, const std::string& path, std::size_t index) {
-  std::array<double, 7> x{};
+template <class Space>
+typename Space::State parseCoords(const std::string& text, const Space& space, const std::string& path, std::size_t index) {
+  std::vector<double> x(realCount(space));
   const char* p = text.data();
   const char* end = text.data() + text.size();
   for (std::size_t i = 0; i < x.size(); ++i) {
     const auto [next, ec] = std::from_chars(p, end, x[i]);
     if (ec != std::errc{} || (i + 1 < x.size() ? next == end || *next != ',' : next != end))
       throw InputError(path, "node " + std::to_string(index) + ": coords",
-                       "expected x,y,z,qx,qy,qz,qw (an SE(3) state), got '" + text.substr(0, 80) + "'");
+                       "expected " + realsLayout(space) + ", got '" + text.substr(0, 80) + "'");
     p = next + 1;
   }
-  State s;
-  s.t = {x[0], x[1], x[2]};
-  s.q = Eigen::Quaterniond(x[6], x[3], x[4], x[5]);
   // 6 significant digits leave up to ~4e-6 of error per component.
-  return checkedState(s, path, index, 1e-4);
+  return checkedState(fromReals(x, space), space, path, index, 1e-4);
 }
 
 }  // namespace
 
-ImportedRoadmap importGraphMLImage(const std::string& name, std::string_view text, const Scenario& s) {
+template <class Sc>
+ImportedRoadmapOf<Sc> importGraphMLImage(const std::string& name, std::string_view text, const Sc& s) {
   const std::size_t declared = xmlNodeElements(name, text);
   std::istringstream in{std::string(text)};
   GraphMLGraph g;
@@ -142,28 +169,30 @@ ImportedRoadmap importGraphMLImage(const std::string& name, std::string_view tex
   } catch (const std::exception& e) {
     throw InputError(name, "", std::string("not GraphML as OMPL's printGraphML writes it: ") + e.what());
   }
-  ImportedRoadmap out;
+  ImportedRoadmapOf<Sc> out{typename Sc::Roadmap(s.space.metric())};
   out.archive_vertices = boost::num_vertices(g);
   out.archive_edges = boost::num_edges(g);
   if (out.archive_vertices != declared)
     throw InputError(name, "", std::to_string(declared) + " <node> elements make " + std::to_string(out.archive_vertices) +
                                    " vertices: repeated node ids, or edges to undeclared nodes");
-  for (std::size_t v = 0; v < out.archive_vertices; ++v) out.roadmap.addVertex(parseCoords(g[v].coords, name, v));
+  for (std::size_t v = 0; v < out.archive_vertices; ++v) out.roadmap.addVertex(parseCoords(g[v].coords, s.space, name, v));
   for (const auto e : boost::make_iterator_range(boost::edges(g)))
-    addImportedEdge(out, s, static_cast<VertexId>(boost::source(e, g)), static_cast<VertexId>(boost::target(e, g)),
+    addImportedEdge(out, static_cast<VertexId>(boost::source(e, g)), static_cast<VertexId>(boost::target(e, g)),
                     g[e].weight, 1e-4);
   return out;
 }
 
-ImportedRoadmap importGraphML(const std::string& path, const Scenario& s) {
+template <class Sc>
+ImportedRoadmapOf<Sc> importGraphML(const std::string& path, const Sc& s) {
   return importGraphMLImage(path, readFile(path), s);
 }
 
 namespace {
 
 // The roadmap as OMPL PlannerData, in compacted id order, weights our distances.
-void toPlannerData(const Roadmap& g, ob::PlannerData& pd) {
-  const Roadmap c = g.compacted();
+template <class G>
+void toPlannerData(const G& g, ob::PlannerData& pd) {
+  const G c = g.compacted();
   const auto& space = pd.getSpaceInformation();
   std::vector<ob::State*> states;
   for (VertexId v = 0; v < c.idBound(); ++v) {
@@ -179,8 +208,8 @@ void toPlannerData(const Roadmap& g, ob::PlannerData& pd) {
   for (ob::State* st : states) space->freeState(st);
 }
 
-template <typename Write>
-void exportWith(const std::string& path, const Roadmap& g, const Scenario& s, Write write) {
+template <class Sc, typename Write>
+void exportWith(const std::string& path, const typename Sc::Roadmap& g, const Sc& s, Write write) {
   ob::PlannerData pd(ompl_bridge::omplSpaceFor(s));
   toPlannerData(g, pd);
   AtomicFile file(path);
@@ -194,12 +223,25 @@ void exportWith(const std::string& path, const Roadmap& g, const Scenario& s, Wr
 
 }  // namespace
 
-void exportPlannerData(const std::string& path, const Roadmap& g, const Scenario& s) {
+template <class Sc>
+void exportPlannerData(const std::string& path, const typename Sc::Roadmap& g, const Sc& s) {
   exportWith(path, g, s, [](const ob::PlannerData& pd, std::ostream& out) { ob::PlannerDataStorage().store(pd, out); });
 }
 
-void exportGraphML(const std::string& path, const Roadmap& g, const Scenario& s) {
+template <class Sc>
+void exportGraphML(const std::string& path, const typename Sc::Roadmap& g, const Sc& s) {
   exportWith(path, g, s, [](const ob::PlannerData& pd, std::ostream& out) { pd.printGraphML(out); });
 }
+
+#define RSEC_OMPL_FILES(Sc)                                                                                      \
+  template ImportedRoadmapOf<Sc> importPlannerData(const std::string&, const Sc&);                              \
+  template ImportedRoadmapOf<Sc> importPlannerDataImage(const std::string&, std::span<const std::byte>, const Sc&); \
+  template ImportedRoadmapOf<Sc> importGraphML(const std::string&, const Sc&);                                  \
+  template ImportedRoadmapOf<Sc> importGraphMLImage(const std::string&, std::string_view, const Sc&);            \
+  template void exportPlannerData(const std::string&, const Sc::Roadmap&, const Sc&);                           \
+  template void exportGraphML(const std::string&, const Sc::Roadmap&, const Sc&);
+RSEC_OMPL_FILES(Scenario)
+RSEC_OMPL_FILES(RobotScenario)
+#undef RSEC_OMPL_FILES
 
 }  // namespace rsec

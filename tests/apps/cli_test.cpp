@@ -84,16 +84,23 @@ TEST_F(Cli, ARobotsRoadmapIsGeneratedSparsifiedAndEvaluatedInItsJointSpace) {
   EXPECT_GT(report["sparse"][0]["comparison"]["compression"].get<double>(), 1.0);
   EXPECT_EQ(report["scenario"], "panda_shelf");
   EXPECT_EQ(rsec("evaluate --original " + prm + " --sparse " + rsec_out + " --simplify").code, 2);
+  const Result info = rsec("roadmap info " + rsec_out);
+  ASSERT_EQ(info.code, 0) << info.output;
+  EXPECT_TRUE(contains(info.output, "state space  R7 (panda_joint1 panda_joint2")) << info.output;
+  EXPECT_TRUE(contains(info.output, "compression  ")) << info.output;
+  const Result check = rsec("roadmap check " + rsec_out);  // the drift bound too, in the joint space's diagonal
+  EXPECT_EQ(check.code, 0) << check.output;
+  const Result ompl = rsec("generate -s panda_shelf -n 60 -q --planner ompl-prmstar -o " + dir.file("o.h5"));
+  ASSERT_EQ(ompl.code, 0) << ompl.output;
+  EXPECT_TRUE(contains(ompl.output, "OMPL's og::PRMstar")) << ompl.output;
+  EXPECT_EQ(rsec("roadmap check " + dir.file("o.h5")).code, 0);
   // The commands that take rigid bodies refuse it by its state space, and a robot scenario by its key.
-  const Result info = rsec("roadmap info " + dir.file("p.h5"));
-  EXPECT_EQ(info.code, 2);
-  EXPECT_TRUE(contains(info.output, "attribute state_space: 'R7', not SE3")) << info.output;
+  const Result plan = rsec("plan " + prm);
+  EXPECT_EQ(plan.code, 2);
+  EXPECT_TRUE(contains(plan.output, "attribute state_space: 'R7', not SE3")) << plan.output;
   const Result batch = rsec("batch --scenarios panda_shelf --setting quick --dry-run --out " + dir.file("b"));
   EXPECT_EQ(batch.code, 2);
   EXPECT_TRUE(contains(batch.output, "urdf: a robot scenario")) << batch.output;
-  const Result ompl = rsec("generate -s panda_shelf -n 60 --planner ompl-prmstar -o " + dir.file("o.h5"));
-  EXPECT_EQ(ompl.code, 2);
-  EXPECT_TRUE(contains(ompl.output, "a robot's roadmap is built by rsec's PRM*")) << ompl.output;
 }
 
 TEST_F(Cli, GenerateSparsifyCheckPipeline) {

@@ -27,8 +27,9 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using rsec::test::runRsec;
 
-// The scenario's start/goal query as an OMPL problem.
-ob::ProblemDefinitionPtr scenarioQuery(const ob::SpaceInformationPtr& si, const rsec::Scenario& s) {
+// The scenario's start/goal query as an OMPL problem (Sc: Scenario or RobotScenario, as below).
+template <class Sc>
+ob::ProblemDefinitionPtr scenarioQuery(const ob::SpaceInformationPtr& si, const Sc& s) {
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<> start(si), goal(si);
   rsec::ompl_bridge::toOmpl(s.start, start.get());
@@ -39,13 +40,14 @@ ob::ProblemDefinitionPtr scenarioQuery(const ob::SpaceInformationPtr& si, const 
 
 // OMPL's PRM on the scenario, seeded with an exported archive; true when it
 // solves the start/goal query. `milestones` is how many vertices it loaded.
-bool prmSolvesWith(const rsec::Scenario& s, const std::string& archive, std::size_t& milestones, double seconds) {
-  const auto si = rsec::ompl_bridge::omplSpaceFor(s);
+template <class Sc>
+bool prmSolvesWith(const Sc& s, const std::string& archive, std::size_t& milestones, double seconds) {
+  const ob::SpaceInformationPtr si = rsec::ompl_bridge::omplSpaceFor(s);
   ob::PlannerData data(si);
   ob::PlannerDataStorage().load(archive.c_str(), data);
   og::PRM prm(data);
   milestones = prm.milestoneCount();
-  const auto pdef = scenarioQuery(si, s);
+  const ob::ProblemDefinitionPtr pdef = scenarioQuery(si, s);
   prm.setProblemDefinition(pdef);
   prm.setup();
   try {
@@ -64,14 +66,19 @@ bool prmSolvesWith(const rsec::Scenario& s, const std::string& archive, std::siz
 
 // OMPL 1.5's PRM merges a loaded roadmap's components (ompl#1112): only a
 // connected one means the same to it as to us, so the tests export the largest.
-std::size_t largestComponentSize(const std::string& h5) {
-  return rsec::largestComponent(rsec::loadRoadmap(h5).roadmap).vertexCount();
+rsec::Roadmap storedRoadmap(const rsec::Scenario&, const std::string& h5) { return rsec::loadRoadmap(h5).roadmap; }
+rsec::JointRoadmap storedRoadmap(const rsec::RobotScenario& s, const std::string& h5) {
+  return rsec::loadJointRoadmap(h5, s.space).roadmap;
+}
+template <class Sc>
+std::size_t largestComponentSize(const Sc& s, const std::string& h5) {
+  return rsec::largestComponent(storedRoadmap(s, h5)).vertexCount();
 }
 
 // Whether rsec's own query answering finds the scenario's start/goal path in
 // a roadmap file's largest component.
 bool rsecAnswers(const rsec::Scenario& s, const std::string& h5) {
-  const rsec::Roadmap g = rsec::largestComponent(rsec::loadRoadmap(h5).roadmap);
+  const rsec::Roadmap g = rsec::largestComponent(storedRoadmap(s, h5));
   return rsec::RoadmapQuerier(s, g, rsec::SerialExecutor()).shortestPath({s.start, s.goal}).has_value();
 }
 
@@ -98,40 +105,96 @@ TEST(OmplInterop, OmplPrmSeededWithOurSparseRoadmapSolvesTheBuiltInsItAnswers) {
     } else {
       prmSolvesWith(s, archive, milestones, 0.1);  // loads, and does not trip over ompl#1112
     }
-    EXPECT_EQ(milestones, largestComponentSize(sparse)) << name;
+    EXPECT_EQ(milestones, largestComponentSize(s, sparse)) << name;
   }
   EXPECT_EQ(answered, (std::vector<std::string>{"easy", "cubicles", "bugtrap"}));
 }
 
-TEST(OmplInterop, PrmStarRoadmapThroughRsecAndBackIntoOmpl) {
-  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  const rsec::test::TempDir dir;
-  const rsec::Scenario s = rsec::loadScenario("easy");
+// og::PRMstar's roadmap of the scenario, solving its query until it has
+// `milestones` vertices, as PlannerDataStorage stores it; returns its PlannerData's edge count (directed).
+template <class Sc>
+unsigned storePrmStarArchive(const Sc& s, unsigned milestones, const std::string& archive, unsigned& vertices) {
   const auto si = rsec::ompl_bridge::omplSpaceFor(s);
   og::PRMstar planner(si);
   planner.setProblemDefinition(scenarioQuery(si, s));
   planner.setup();
-  planner.solve(ob::PlannerTerminationCondition([&] { return planner.milestoneCount() >= 1500; }));
+  planner.solve(ob::PlannerTerminationCondition([&] { return planner.milestoneCount() >= milestones; }));
   ob::PlannerData data(si);
   planner.getPlannerData(data);
-  const std::string archive = dir.file("prmstar.ompl");
   ob::PlannerDataStorage().store(data, archive.c_str());
+  vertices = data.numVertices();
+  return data.numEdges();
+}
 
+// OMPL's PRMstar roadmap through `rsec import`, `roadmap check`, `sparsify`
+// and `export`, and back into OMPL's PRM, which must solve the query from it.
+template <class Sc>
+void throughRsecAndBack(const Sc& s, const std::string& scenario, unsigned milestones, double drift) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const rsec::test::TempDir dir;
+  const std::string archive = dir.file("prmstar.ompl");
+  unsigned vertices = 0;
+  const unsigned directed = storePrmStarArchive(s, milestones, archive, vertices);
   const std::string imported = dir.file("imported.h5"), sparse = dir.file("sparse.h5"), back = dir.file("back.ompl");
-  auto r = runRsec("import --ompl " + archive + " -s easy -o " + imported);
+  auto r = runRsec("import --ompl " + archive + " -s " + scenario + " -o " + imported);
   ASSERT_EQ(r.code, 0) << r.output;
   // PRM's getPlannerData adds its edges without a cost (weight 1): every weight is recomputed.
-  EXPECT_NE(r.output.find(std::to_string(data.numEdges() / 2) + " differed"), std::string::npos) << r.output;
-  const auto stored = rsec::loadRoadmap(imported);
-  EXPECT_EQ(stored.roadmap.vertexCount(), data.numVertices());
-  EXPECT_EQ(2 * stored.roadmap.edgeCount(), data.numEdges());  // OMPL stores each edge both ways
+  EXPECT_NE(r.output.find(std::to_string(directed / 2) + " differed"), std::string::npos) << r.output;
+  const auto stored = storedRoadmap(s, imported);
+  EXPECT_EQ(stored.vertexCount(), vertices);
+  EXPECT_EQ(2 * stored.edgeCount(), directed);  // OMPL stores each edge both ways
   r = runRsec("roadmap check " + imported);
   EXPECT_EQ(r.code, 0) << r.output;  // OMPL's motions pass our local planner
-  ASSERT_EQ(runRsec("sparsify -q " + imported + " -o " + sparse + " --drift 0.04").code, 0);
+  ASSERT_EQ(runRsec("sparsify -q " + imported + " -o " + sparse + " --drift " + std::to_string(drift)).code, 0);
+  EXPECT_LT(storedRoadmap(s, sparse).vertexCount(), vertices / 2);
   ASSERT_EQ(runRsec("export " + sparse + " --ompl " + back + " --largest-component").code, 0);
-  std::size_t milestones = 0;
-  EXPECT_TRUE(prmSolvesWith(s, back, milestones, 10.0));
-  EXPECT_EQ(milestones, largestComponentSize(sparse));
+  std::size_t loaded = 0;
+  EXPECT_TRUE(prmSolvesWith(s, back, loaded, 20.0));
+  EXPECT_EQ(loaded, largestComponentSize(s, sparse));
+}
+
+TEST(OmplInterop, PrmStarRoadmapThroughRsecAndBackIntoOmpl) {
+  throughRsecAndBack(rsec::loadScenario("easy"), "easy", 1500, 0.04);
+}
+
+// The same in a robot's joint space: OMPL's RealVectorStateSpace of the Panda's limits.
+TEST(OmplInterop, ARobotsPrmStarRoadmapThroughRsecAndBackIntoOmpl) {
+  throughRsecAndBack(rsec::loadRobotScenario("panda_shelf"), "panda_shelf", 250, 0.32);
+}
+
+// What rsec writes of a robot's roadmap is OMPL's: PlannerDataStorage loads
+// the states into its RealVectorStateSpace as they were, GraphML gives them
+// to 6 digits; an archive of other joints is refused by its signature.
+TEST(OmplInterop, ARobotsRoadmapFilesAreOmplsRealVectorStates) {
+  const rsec::test::TempDir dir;
+  const rsec::RobotScenario s = rsec::loadRobotScenario("panda_shelf");
+  const std::string h5 = dir.file("panda.h5"), archive = dir.file("panda.ompl"), graphml = dir.file("panda.graphml");
+  ASSERT_EQ(runRsec("generate -q -s panda_shelf -n 60 -o " + h5).code, 0);
+  ASSERT_EQ(runRsec("export " + h5 + " --ompl " + archive + " --graphml " + graphml).code, 0);
+  const rsec::JointRoadmap g = storedRoadmap(s, h5);
+  ob::PlannerData data(rsec::ompl_bridge::omplSpaceFor(s));
+  ob::PlannerDataStorage().load(archive.c_str(), data);
+  ASSERT_EQ(data.numVertices(), g.vertexCount());
+  EXPECT_EQ(data.numEdges(), 2 * g.edgeCount());
+  for (unsigned v = 0; v < data.numVertices(); ++v)
+    EXPECT_EQ(rsec::ompl_bridge::fromOmpl(data.getVertex(v).getState(), s.space), g.state(v)) << v;
+  const auto fromGraphML = rsec::importGraphML(graphml, s).roadmap;
+  ASSERT_EQ(fromGraphML.vertexCount(), g.vertexCount());
+  for (rsec::VertexId v = 0; v < g.idBound(); ++v)
+    EXPECT_LT((fromGraphML.state(v) - g.state(v)).cwiseAbs().maxCoeff(), 1e-5 * s.diagonal()) << v;
+  g.forEachEdge([&](rsec::VertexId u, rsec::VertexId v, double) { EXPECT_TRUE(fromGraphML.hasEdge(u, v)); });
+  // The same robot without its last joint: OMPL's signature names 6 dimensions.
+  auto joints = s.space.joints();
+  joints.pop_back();
+  rsec::RobotScenario six{s.name, s.source, s.hash, rsec::JointSpace(joints), nullptr, s.start, s.goal};
+  EXPECT_NE(rsec::test::inputErrorOf([&] { rsec::importPlannerData(archive, six); }).find("not R6, the robot's 6 joints"),
+            std::string::npos);
+  EXPECT_NE(rsec::test::inputErrorOf([&] { rsec::importPlannerData(archive, rsec::loadScenario("easy")); }).find("not SE(3)"),
+            std::string::npos);
+  auto weighted = s.space.joints();
+  weighted[2].weight = 2;
+  rsec::RobotScenario heavy{s.name, s.source, s.hash, rsec::JointSpace(weighted), nullptr, s.start, s.goal};
+  EXPECT_THROW(rsec::importPlannerData(archive, heavy), rsec::SettingsError);
 }
 
 TEST(OmplInterop, GraphMLRoundTripKeepsTheGraphAndTheStatesToSixDigits) {

@@ -10,6 +10,7 @@
 #include "roadmaps.h"
 #include "threads.h"
 #include "rsec/core/evaluation.h"
+#include "rsec/core/ompl_prm_star.h"
 #include "rsec/core/prm_star.h"
 #include "rsec/core/rsec.h"
 #include "rsec/core/spanner.h"
@@ -79,6 +80,22 @@ TEST_F(ParallelRobot, EveryEdgeOfBothRoadmapsIsAValidMotion) {
   for (VertexId v : original().vertexIds()) EXPECT_TRUE(scenario().world->isValid(original().state(v)));
   expectValidEdges(scenario(), original());
   expectValidEdges(scenario(), sparsify(kTbb));
+}
+
+// OMPL's own PRMstar in the robot's joint space (a RealVectorStateSpace of
+// its limits): the seed fixes the roadmap, and every edge is a valid motion to us.
+TEST_F(ParallelRobot, OmplsPrmStarInJointSpaceIsFixedByItsSeedAndValid) {
+  OmplPrmStarSettings st;
+  st.vertices = 120;
+  st.growth_checks = 5000, st.expansion_checks = 2000;  // phases short enough to take turns below 120 vertices
+  OmplPrmStarStats stats;
+  const JointRoadmap a = omplPrmStarRoadmap(scenario(), st, &stats);
+  EXPECT_GE(a.vertexCount(), 120u);
+  EXPECT_GT(stats.expanded_vertices, 0u);
+  expectIdentical(a, omplPrmStarRoadmap(scenario(), st));
+  expectValidEdges(scenario(), a);
+  st.seed = 2;
+  EXPECT_NE(test::structureDigest(a), test::structureDigest(omplPrmStarRoadmap(scenario(), st)));
 }
 
 TEST_F(ParallelRobot, EveryOriginalStateStaysWithinTheDriftBound) {

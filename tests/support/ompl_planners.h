@@ -30,7 +30,7 @@ inline Roadmap omplsPrmStar(const Scenario& s, const State& start, const State& 
   else planner.growRoadmap(enough);
   ompl::base::PlannerData data(si);
   planner.getPlannerData(data);
-  return ompl_bridge::roadmapOf(data);
+  return ompl_bridge::roadmapOf(data, s.space);
 }
 
 // The share of vertices of each degree, in buckets of 4.

@@ -44,6 +44,8 @@ class JointSpace {
   // to the workspace's diagonal.
   double diagonal() const { return extent_; }
   unsigned validSegmentCount(const JointState& a, const JointState& b) const;
+  // The longest valid segment as a share of the diagonal (OMPL's longest valid segment fraction).
+  double segmentFraction() const { return longest_segment_ / extent_; }
   JointState sampleUniform(Rng& rng) const;
 
  private:

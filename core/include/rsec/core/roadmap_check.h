@@ -24,24 +24,29 @@ struct RoadmapDefects {
   std::vector<std::pair<VertexId, VertexId>> blocked_edges;  // (u, v), u < v
   bool empty() const { return out_of_bounds.empty() && in_collision.empty() && blocked_edges.empty(); }
 };
-RoadmapDefects findDefects(const Scenario& scenario, const Roadmap& g, const Executor& executor);
+// Sc: Scenario or RobotScenario, as below.
+template <class Sc>
+RoadmapDefects findDefects(const Sc& scenario, const typename Sc::Roadmap& g, const Executor& executor);
 
 // An original roadmap (each vertex its own ancestor, as an import makes)
 // without its defects: the defective vertices with their edges, and the
 // blocked edges. The vertices that stay are renumbered in order.
-Roadmap withoutDefects(const Roadmap& g, const RoadmapDefects& defects);
+template <class G>
+G withoutDefects(const G& g, const RoadmapDefects& defects);
 
 // Problems found, one line each (empty: all good): self-loops, duplicate or
 // one-sided edges, weights that differ from distances, ancestors that are not
 // a partition of the originals, vertices out of bounds or invalid, blocked
 // edges, drift.
-std::vector<std::string> checkRoadmap(const Scenario& scenario, const Roadmap& g, const Executor& executor,
+template <class Sc>
+std::vector<std::string> checkRoadmap(const Sc& scenario, const typename Sc::Roadmap& g, const Executor& executor,
                                       const RoadmapCheckOptions& options = {});
 
 // Connected components (union-find over the edges).
-std::size_t componentCount(const Roadmap& g);
+std::size_t componentCount(const RoadmapGraph& g);
 // The roadmap without every vertex outside its largest connected component
 // (the first such, by representative, when several are as large).
-Roadmap largestComponent(const Roadmap& g);
+template <class G>
+G largestComponent(const G& g);
 
 }  // namespace rsec

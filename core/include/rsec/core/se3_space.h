@@ -63,6 +63,8 @@ class SE3Space {
   static State interpolate(const State& from, const State& to, double t);
   // Number of segments a straight motion is split into for checking.
   unsigned validSegmentCount(const State& a, const State& b) const;
+  // The longest valid segment as a share of the space's extent (OMPL's longest valid segment fraction).
+  double segmentFraction() const { return rotation_segment_ / kRotationExtent; }
   State sampleUniform(Rng& rng) const;
 
  private:

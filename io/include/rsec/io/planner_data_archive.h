@@ -36,6 +36,7 @@ struct PlannerDataArchive {
 struct ArchiveSpace {
   std::vector<int> signature;
   std::size_t state_size = 0;
+  std::string description = "SE(3)";  // named when the file's signature differs
 };
 
 // `name` is the file named in errors.

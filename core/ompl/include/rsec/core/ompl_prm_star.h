@@ -22,7 +22,7 @@ namespace rsec {
 
 struct OmplPrmStarSettings {
   std::size_t vertices = 5000;
-  // Each new vertex's neighbours: PRMstar's k(n) = ceil(e(1 + 1/6) ln n), or
+  // Each new vertex's neighbours: PRMstar's k(n) = ceil(e(1 + 1/d) ln n), or
   // this fixed k (og::PRM with setMaxNearestNeighbors, for denser roadmaps).
   std::optional<unsigned> k;
   std::uint64_t seed = 1;                // OMPL's process-wide seed, 1 ... 2^32 - 1
@@ -43,8 +43,11 @@ struct OmplPrmStarStats {
 };
 
 // At least settings.vertices vertices: an expansion's last chain may add a
-// few more. Deterministic for a seed, also when several run at once.
-Roadmap omplPrmStarRoadmap(const Scenario& scenario, const OmplPrmStarSettings& settings,
-                           OmplPrmStarStats* stats = nullptr);
+// few more. Deterministic for a seed, also when several run at once. Sc:
+// Scenario (SE3StateSpace) or RobotScenario (RealVectorStateSpace; PRMstar's
+// k(n) then uses the joint count, as OMPL's does).
+template <class Sc>
+typename Sc::Roadmap omplPrmStarRoadmap(const Sc& scenario, const OmplPrmStarSettings& settings,
+                                        OmplPrmStarStats* stats = nullptr);
 
 }  // namespace rsec
