@@ -139,8 +139,8 @@ TriangleMesh meshOf(const ScenarioFile& f, const char* key, const std::string& m
 ScenarioFile parseScenarioFile(const std::string& path) {
   const Keys keys(path, problemSection(path));
   if (keys.has("urdf"))
-    throw InputError(path, "urdf", "a robot scenario: so far scenario info, generate, and sparsify and evaluate "
-                                   "of its roadmaps take robots; batch, plan, view, import and export take rigid bodies");
+    throw InputError(path, "urdf", "a robot scenario: batch, view and the Python module take rigid bodies so "
+                                   "far (the other commands take robots and their roadmaps)");
   ScenarioFile f;
   f.path = path;
   f.name = keys.text("name", fs::path(path).stem().string());

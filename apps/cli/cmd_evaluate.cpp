@@ -35,13 +35,10 @@ nlohmann::json describe(const std::string& file, const RoadmapInfo& info) {
           {"seed", info.seed}};
 }
 
-// OMPL's PathSimplifier, on a rigid body's paths.
-PathRefiner refinerOf(const Options& o, const Scenario& scenario) {
-  return o.simplify ? simplifyingRefiner(scenario, o.seed) : PathRefiner();
-}
-BasicPathRefiner<JointState> refinerOf(const Options& o, const RobotScenario&) {
-  if (o.simplify) throw SettingsError("simplify: OMPL's PathSimplifier takes a rigid body's paths so far");
-  return {};
+// OMPL's PathSimplifier, in the scenario's space.
+template <class Sc>
+BasicPathRefiner<typename Sc::State> refinerOf(const Options& o, const Sc& scenario) {
+  return o.simplify ? simplifyingRefiner(scenario, o.seed) : BasicPathRefiner<typename Sc::State>();
 }
 
 // Every sparse roadmap against the original, in the scenario's space;

@@ -34,13 +34,27 @@ struct Options {
   bool quiet = false;
 };
 
-// x y z qx qy qz qw, as OMPL's PathGeometric::printAsMatrix prints an SE(3) state.
-State stateOf(const std::vector<double>& v, const std::string& file, const std::string& field) {
+// A state as the numbers OMPL's PathGeometric::printAsMatrix prints of it:
+// x y z qx qy qz qw in SE(3), a robot's joint values in joint space.
+std::size_t valueCount(const SE3Space&) { return 7; }
+std::size_t valueCount(const JointSpace& j) { return static_cast<std::size_t>(j.dimension()); }
+std::string layoutOf(const SE3Space&) { return "x y z qx qy qz qw"; }
+std::string layoutOf(const JointSpace& j) { return "the " + std::to_string(j.dimension()) + " joint values"; }
+
+State stateOf(const std::vector<double>& v, const SE3Space&, const std::string& file, const std::string& field) {
   if (const std::string problem = stateValuesProblem(v); !problem.empty()) throw InputError(file, field, problem);
   return stateFromValues(v);
 }
+JointState stateOf(const std::vector<double>& v, const JointSpace&, const std::string& file, const std::string& field) {
+  const JointState q = Eigen::Map<const JointState>(v.data(), static_cast<Eigen::Index>(v.size()));
+  if (!q.allFinite()) throw InputError(file, field, "a joint value is not finite");
+  return q;
+}
+using app::valuesOf;  // SE(3)'s, beside the joint space's
+std::vector<double> valuesOf(const JointState& q) { return {q.data(), q.data() + q.size()}; }
 
-std::vector<double> numbersOf(const std::string& text, std::size_t count, const std::string& file,
+template <class Space>
+std::vector<double> numbersOf(const std::string& text, std::size_t count, const Space& space, const std::string& file,
                               const std::string& field) {
   std::istringstream in(text);
   std::vector<double> v;
@@ -55,41 +69,47 @@ std::vector<double> numbersOf(const std::string& text, std::size_t count, const 
   }
   if (v.size() != count)
     throw InputError(file, field, std::to_string(v.size()) + " numbers, expected " + std::to_string(count) +
-                                      (count == 7 ? " (x y z qx qy qz qw)" : " (a start and a goal: x y z qx qy qz qw each)"));
+                                      (count == valueCount(space) ? " (" + layoutOf(space) + ")"
+                                                                  : " (a start and a goal: " + layoutOf(space) + " each)"));
   return v;
 }
 
-State stateOption(const std::string& text, const char* option) {
+template <class Space>
+typename Space::State stateOption(const std::string& text, const char* option, const Space& space) {
   std::string spaced = text;
   std::ranges::replace(spaced, ',', ' ');
-  return stateOf(numbersOf(spaced, 7, "command line", option), "command line", option);
+  return stateOf(numbersOf(spaced, valueCount(space), space, "command line", option), space, "command line", option);
 }
 
 // One query per line, start then goal; blank lines and '#' comments skipped.
-std::vector<Query> readQueries(const std::string& file) {
+template <class Space>
+std::vector<BasicQuery<typename Space::State>> readQueries(const std::string& file, const Space& space) {
   std::istringstream in(readFile(file));
-  std::vector<Query> out;
-  std::size_t n = 0;
+  std::vector<BasicQuery<typename Space::State>> out;
+  const std::size_t n = valueCount(space);
+  std::size_t line_number = 0;
   for (std::string line; std::getline(in, line);) {
-    ++n;
+    ++line_number;
     if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
     if (line.find_first_not_of(" \t\r,") == std::string::npos) continue;
     std::ranges::replace(line, ',', ' ');
-    const std::string field = "line " + std::to_string(n);
-    const auto v = numbersOf(line, 14, file, field);
-    out.push_back({stateOf({v.begin(), v.begin() + 7}, file, field + " (start)"),
-                   stateOf({v.begin() + 7, v.end()}, file, field + " (goal)")});
+    const std::string field = "line " + std::to_string(line_number);
+    const auto v = numbersOf(line, 2 * n, space, file, field);
+    out.push_back({stateOf({v.begin(), v.begin() + n}, space, file, field + " (start)"),
+                   stateOf({v.begin() + n, v.end()}, space, file, field + " (goal)")});
   }
-  if (out.empty()) throw InputError(file, "", "no queries (one a line: the start's 7 numbers, then the goal's)");
+  if (out.empty()) throw InputError(file, "", "no queries (one a line: the start's " + layoutOf(space) + ", then the goal's)");
   return out;
 }
 
-std::vector<Query> queriesOf(const Options& o, const Scenario& scenario) {
-  if (o.queries) return readQueries(*o.queries);
-  return {{o.start ? stateOption(*o.start, "--start") : scenario.start,
-           o.goal ? stateOption(*o.goal, "--goal") : scenario.goal}};
+template <class Sc>
+std::vector<BasicQuery<typename Sc::State>> queriesOf(const Options& o, const Sc& scenario) {
+  if (o.queries) return readQueries(*o.queries, scenario.space);
+  return {{o.start ? stateOption(*o.start, "--start", scenario.space) : scenario.start,
+           o.goal ? stateOption(*o.goal, "--goal", scenario.space) : scenario.goal}};
 }
 
+template <class State>
 struct Planned {
   std::optional<std::vector<State>> path;
   std::string failure;  // why there is no path
@@ -97,15 +117,18 @@ struct Planned {
   double seconds = 0;
 };
 
-std::string invalidEnd(const Scenario& s, const State& q, const char* end) {
+template <class Sc>
+std::string invalidEnd(const Sc& s, const typename Sc::State& q, const char* end) {
   if (!s.space.inBounds(q)) return std::string(end) + " is outside the scenario's bounds";
   if (!s.world->isValid(q)) return std::string(end) + " is in collision";
   return {};
 }
 
-Planned plan(const Scenario& s, const RoadmapQuerier& querier, const Query& q, const Options& o, std::size_t index) {
+template <class Sc>
+Planned<typename Sc::State> plan(const Sc& s, const BasicRoadmapQuerier<Sc>& querier,
+                                 const BasicQuery<typename Sc::State>& q, const Options& o, std::size_t index) {
   const Stopwatch clock;
-  Planned p;
+  Planned<typename Sc::State> p;
   p.failure = invalidEnd(s, q.start, "the start");
   if (p.failure.empty()) p.failure = invalidEnd(s, q.goal, "the goal");
   if (p.failure.empty()) {
@@ -120,41 +143,39 @@ Planned plan(const Scenario& s, const RoadmapQuerier& querier, const Query& q, c
   return p;
 }
 
+template <class State>
 std::string matrixOf(const std::vector<State>& path) {
   std::string out;
-  char line[256];
+  char number[32];
   for (const State& s : path) {
-    const auto v = valuesOf(s);
-    std::snprintf(line, sizeof line, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", v[0], v[1], v[2], v[3], v[4],
-                  v[5], v[6]);
-    out += line;
+    for (const double x : valuesOf(s)) {
+      std::snprintf(number, sizeof number, "%.17g ", x);
+      out += number;
+    }
+    out.back() = '\n';
   }
   return out;
 }
 
-nlohmann::json jsonOf(const Planned& p, std::size_t index) {
+template <class Metric, class State>
+nlohmann::json jsonOf(const Metric& metric, const Planned<State>& p, std::size_t index) {
   nlohmann::json j{{"query", index}, {"answered", p.path.has_value()}, {"seconds", p.seconds}};
   if (!p.path) return j["failure"] = p.failure, j;
   nlohmann::json states = nlohmann::json::array();
   for (const State& s : *p.path) states.push_back(valuesOf(s));
-  j["length"] = pathLength(*p.path), j["roadmap_vertices"] = p.roadmap_vertices, j["states"] = states;
+  j["length"] = pathLength(metric, *p.path), j["roadmap_vertices"] = p.roadmap_vertices, j["states"] = states;
   return j;
 }
 
-int planCommand(const Options& o) {
-  std::vector<std::string> outputs;
-  for (const auto& f : {o.output, o.json})
-    if (f) outputs.push_back(*f);
-  checkOutputs(outputs, {o.roadmap});
-  const StoredRoadmap stored = loadRoadmap(o.roadmap);
-  const Scenario scenario = scenarioOfRoadmap(stored, o.roadmap, o.scenario);
+template <class Sc>
+int planIn(const Options& o, const Sc& scenario, const BasicStoredRoadmap<typename Sc::Roadmap>& stored) {
   const auto queries = queriesOf(o, scenario);
   const TbbExecutor executor;
   const Stopwatch setup;
-  const RoadmapQuerier querier(scenario, stored.roadmap, executor, o.certificates);
+  const BasicRoadmapQuerier<Sc> querier(scenario, stored.roadmap, executor, o.certificates);
   const double setup_seconds = setup.seconds();
   const Stopwatch clock;
-  std::vector<Planned> planned(queries.size());
+  std::vector<Planned<typename Sc::State>> planned(queries.size());
   executor.forEach(queries.size(), [&](std::size_t i) { planned[i] = plan(scenario, querier, queries[i], o, i); });
   const double seconds = clock.seconds();
 
@@ -164,13 +185,13 @@ int planCommand(const Options& o) {
   std::size_t answered = 0;
   double length = 0;
   for (std::size_t i = 0; i < planned.size(); ++i) {
-    const Planned& p = planned[i];
-    report["queries"].push_back(jsonOf(p, i));
+    const auto& p = planned[i];
+    report["queries"].push_back(jsonOf(stored.roadmap.metric(), p, i));
     if (!p.path) {
       std::fprintf(stderr, "rsec plan: query %zu: %s\n", i, p.failure.c_str());
       continue;
     }
-    ++answered, length += pathLength(*p.path);
+    ++answered, length += pathLength(stored.roadmap.metric(), *p.path);
     matrix += (matrix.empty() ? "" : "\n") + matrixOf(*p.path);
   }
   if (o.output) writeFileAtomically(*o.output, matrix);
@@ -184,6 +205,16 @@ int planCommand(const Options& o) {
   return answered == queries.size() ? 0 : 1;
 }
 
+int planCommand(const Options& o) {
+  std::vector<std::string> outputs;
+  for (const auto& f : {o.output, o.json})
+    if (f) outputs.push_back(*f);
+  checkOutputs(outputs, {o.roadmap});
+  return withStoredRoadmap(o.roadmap, o.scenario, [&](const auto& scenario, const auto& stored) {
+    return planIn(o, scenario, stored);
+  });
+}
+
 }  // namespace
 
 void addPlanCommand(CLI::App& app, Run& run) {
@@ -194,14 +225,16 @@ void addPlanCommand(CLI::App& app, Run& run) {
       "PRM* for the roadmap's size, as OMPL's PRM does), A* over the roadmap; as in OMPL's PRM, which adds the "
       "start to its roadmap before the goal, the goal also joins the start when the start is among its k nearest "
       "(the path is then the straight motion). Prints the path as OMPL's "
-      "PathGeometric::printAsMatrix does (one state a line: x y z qx qy qz qw), or writes it with -o/--json. Exit 1 "
+      "PathGeometric::printAsMatrix does (one state a line: x y z qx qy qz qw, or a robot's joint values), or writes it with -o/--json. Exit 1 "
       "when a query has no path (its start or goal invalid, or not connected), naming it");
   cmd->add_option("roadmap", o->roadmap, "The roadmap (.h5)")->required();
   cmd->add_option("--scenario,-s", o->scenario, "The scenario (default: the one the roadmap records)");
-  cmd->add_option("--start", o->start, "Start state: x,y,z,qx,qy,qz,qw (default: the scenario's start)");
-  cmd->add_option("--goal", o->goal, "Goal state: x,y,z,qx,qy,qz,qw (default: the scenario's goal)");
+  cmd->add_option("--start", o->start,
+                  "Start state: x,y,z,qx,qy,qz,qw, or a robot's joint values (default: the scenario's start)");
+  cmd->add_option("--goal", o->goal, "Goal state, as --start (default: the scenario's goal)");
   cmd->add_option("--queries", o->queries,
-                  "A file of queries, one a line: the start's 7 numbers, then the goal's ('#' starts a comment); "
+                  "A file of queries, one a line: the start's numbers (7, or the joint count), then the goal's ('#' "
+                  "starts a comment); "
                   "answered in parallel with the roadmap loaded once")
       ->excludes("--start")
       ->excludes("--goal");

@@ -7,7 +7,9 @@
 
 namespace rsec {
 
-std::vector<State> simplifyPath(const Scenario& scenario, const std::vector<State>& path, std::uint64_t seed) {
+template <class Sc>
+std::vector<typename Sc::State> simplifyPath(const Sc& scenario, const std::vector<typename Sc::State>& path,
+                                             std::uint64_t seed) {
   if (path.size() <= 2) return path;
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // not its notes on repaired smoothing
   // Held throughout: besides the simplifier's own generator, a smoothing that
@@ -18,23 +20,29 @@ std::vector<State> simplifyPath(const Scenario& scenario, const std::vector<Stat
   // Its own space information: OMPL's motion validator counts without atomics.
   const auto si = ompl_bridge::omplSpaceFor(scenario);
   ompl::geometric::PathGeometric p(si);
-  for (const State& s : path) {
+  for (const auto& s : path) {
     ompl::base::ScopedState<> o(si);
     ompl_bridge::toOmpl(s, o.get());
     p.append(o.get());
   }
   ompl::geometric::PathSimplifier(si).simplifyMax(p);
-  std::vector<State> out;
-  for (const auto* s : p.getStates()) {
-    State st = ompl_bridge::fromOmpl(s);
-    st.q.normalize();
-    out.push_back(st);
-  }
+  std::vector<typename Sc::State> out;
+  for (const auto* s : p.getStates()) out.push_back(ompl_bridge::normalized(ompl_bridge::fromOmpl(s, scenario.space)));
   return out;
 }
 
-PathRefiner simplifyingRefiner(const Scenario& scenario, std::uint64_t seed) {
-  return [&scenario, seed](const std::vector<State>& path, std::size_t i) { return simplifyPath(scenario, path, seed + i); };
+template <class Sc>
+BasicPathRefiner<typename Sc::State> simplifyingRefiner(const Sc& scenario, std::uint64_t seed) {
+  return [&scenario, seed](const std::vector<typename Sc::State>& path, std::size_t i) {
+    return simplifyPath(scenario, path, seed + i);
+  };
 }
+
+#define RSEC_PATH_SIMPLIFIER(Sc)                                                                                 \
+  template std::vector<Sc::State> simplifyPath(const Sc&, const std::vector<Sc::State>&, std::uint64_t);          \
+  template BasicPathRefiner<Sc::State> simplifyingRefiner(const Sc&, std::uint64_t);
+RSEC_PATH_SIMPLIFIER(Scenario)
+RSEC_PATH_SIMPLIFIER(RobotScenario)
+#undef RSEC_PATH_SIMPLIFIER
 
 }  // namespace rsec

@@ -83,7 +83,10 @@ TEST_F(Cli, ARobotsRoadmapIsGeneratedSparsifiedAndEvaluatedInItsJointSpace) {
   ASSERT_EQ(report["sparse"].size(), 2u);
   EXPECT_GT(report["sparse"][0]["comparison"]["compression"].get<double>(), 1.0);
   EXPECT_EQ(report["scenario"], "panda_shelf");
-  EXPECT_EQ(rsec("evaluate --original " + prm + " --sparse " + rsec_out + " --simplify").code, 2);
+  const Result simplified =
+      rsec("evaluate --original " + prm + " --sparse " + rsec_out + " --simplify --queries 10 --connectivity 10");
+  EXPECT_EQ(simplified.code, 0) << simplified.output;  // OMPL's PathSimplifier in the RealVectorStateSpace
+  EXPECT_TRUE(contains(simplified.output, "simplified")) << simplified.output;
   const Result info = rsec("roadmap info " + rsec_out);
   ASSERT_EQ(info.code, 0) << info.output;
   EXPECT_TRUE(contains(info.output, "state space  R7 (panda_joint1 panda_joint2")) << info.output;
@@ -94,10 +97,20 @@ TEST_F(Cli, ARobotsRoadmapIsGeneratedSparsifiedAndEvaluatedInItsJointSpace) {
   ASSERT_EQ(ompl.code, 0) << ompl.output;
   EXPECT_TRUE(contains(ompl.output, "OMPL's og::PRMstar")) << ompl.output;
   EXPECT_EQ(rsec("roadmap check " + dir.file("o.h5")).code, 0);
+  // Queries in joint space: the start and a pose of the hand turned a little, which joins it directly.
+  dir.write("q.txt", "0 -0.785 0 -2.356 0 1.571 0.785   0 -0.785 0 -2.356 0 1.571 0.9\n");
+  const Result plan = rsec("plan " + rsec_out + " --queries " + dir.file("q.txt") + " --json " + dir.file("p.json"));
+  ASSERT_EQ(plan.code, 0) << plan.output;
+  const auto planned = nlohmann::json::parse(rsec::test::readText(dir.file("p.json")));
+  EXPECT_EQ(planned["queries"][0]["states"][0].size(), 7u);
+  EXPECT_NEAR(planned["queries"][0]["length"].get<double>(), 0.115, 1e-12);
+  const Result short_start = rsec("plan " + rsec_out + " --start 0,0,0");
+  EXPECT_EQ(short_start.code, 2);
+  EXPECT_TRUE(contains(short_start.output, "--start: 3 numbers, expected 7 (the 7 joint values)")) << short_start.output;
   // The commands that take rigid bodies refuse it by its state space, and a robot scenario by its key.
-  const Result plan = rsec("plan " + prm);
-  EXPECT_EQ(plan.code, 2);
-  EXPECT_TRUE(contains(plan.output, "attribute state_space: 'R7', not SE3")) << plan.output;
+  const Result view = rsec("view " + prm + " -s panda_shelf -o " + dir.file("v.html"));
+  EXPECT_EQ(view.code, 2);
+  EXPECT_TRUE(contains(view.output, "urdf: a robot scenario: batch, view and the Python module take rigid bodies")) << view.output;
   const Result batch = rsec("batch --scenarios panda_shelf --setting quick --dry-run --out " + dir.file("b"));
   EXPECT_EQ(batch.code, 2);
   EXPECT_TRUE(contains(batch.output, "urdf: a robot scenario")) << batch.output;

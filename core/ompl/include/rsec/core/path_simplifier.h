@@ -13,11 +13,15 @@
 namespace rsec {
 
 // `path`: states from start to goal, each motion valid. The result keeps
-// the start and the goal.
-std::vector<State> simplifyPath(const Scenario& scenario, const std::vector<State>& path, std::uint64_t seed);
+// the start and the goal. Sc: Scenario, or RobotScenario (in OMPL's
+// RealVectorStateSpace of its joints, ompl_bridge.h).
+template <class Sc>
+std::vector<typename Sc::State> simplifyPath(const Sc& scenario, const std::vector<typename Sc::State>& path,
+                                             std::uint64_t seed);
 
 // The refiner of rsec evaluate --simplify: query i's path simplified with
 // seed + i, so its paths in every roadmap are simplified alike.
-PathRefiner simplifyingRefiner(const Scenario& scenario, std::uint64_t seed);
+template <class Sc>
+BasicPathRefiner<typename Sc::State> simplifyingRefiner(const Sc& scenario, std::uint64_t seed);
 
 }  // namespace rsec
