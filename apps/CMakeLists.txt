@@ -19,7 +19,7 @@ file(READ view/view_template.html RSEC_VIEW_TEMPLATE)
 configure_file(view/view_template.cpp.in view_template.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS view/view_template.html)
 set(RSEC_THREE_JS "/usr/share/javascript/three/three.min.js" CACHE FILEPATH "three.js that rsec view embeds")
-add_library(rsec_view STATIC view/cmd_view.cpp view/view_page.cpp ${CMAKE_CURRENT_BINARY_DIR}/view_template.cpp)
+add_library(rsec_view STATIC view/cmd_view.cpp view/view_page.cpp view/view_scene.cpp ${CMAKE_CURRENT_BINARY_DIR}/view_template.cpp)
 target_compile_definitions(rsec_view PRIVATE RSEC_THREE_JS="${RSEC_THREE_JS}")
 target_link_libraries(rsec_view PUBLIC rsec_app_common)
 

@@ -139,8 +139,8 @@ TriangleMesh meshOf(const ScenarioFile& f, const char* key, const std::string& m
 ScenarioFile parseScenarioFile(const std::string& path) {
   const Keys keys(path, problemSection(path));
   if (keys.has("urdf"))
-    throw InputError(path, "urdf", "a robot scenario: batch, view and the Python module take rigid bodies so "
-                                   "far (the other commands take robots and their roadmaps)");
+    throw InputError(path, "urdf", "a robot scenario: batch and the Python module take rigid bodies so far "
+                                   "(the other commands take robots and their roadmaps)");
   ScenarioFile f;
   f.path = path;
   f.name = keys.text("name", fs::path(path).stem().string());
@@ -217,7 +217,7 @@ bool isRobotScenario(const std::string& name_or_path) {
   return problemSection(resolveScenarioPath(name_or_path)).contains("urdf");
 }
 
-RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck check) {
+RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck check, TriangleMesh* world_mesh) {
   const std::string path = resolveScenarioPath(name_or_path);
   const Keys keys(path, problemSection(path));
   const fs::path dir = fs::path(path).parent_path();
@@ -245,6 +245,7 @@ RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck c
                   std::make_unique<RobotCollisionWorld>(std::move(robot), world, std::move(disabled)),
                   std::move(start),
                   std::move(goal)};
+  if (world_mesh) *world_mesh = std::move(world);
   if (check == EndpointCheck::Require) {
     if (!s.world->isValid(s.start)) throw InputError(path, "start", "start state is in collision or beyond a joint limit");
     if (!s.world->isValid(s.goal)) throw InputError(path, "goal", "goal state is in collision or beyond a joint limit");

@@ -41,15 +41,22 @@ inline Scenario scenarioOfRoadmap(const StoredRoadmap& stored, const std::string
 // Calls use(scenario, stored) on the file's roadmap, of the kind its state
 // space names (SE3: a Scenario; R<n>: a RobotScenario, in whose joints it
 // loads), with the scenario scenarioOfRoadmap finds.
+// A roadmap file of the scenario's kind (a robot's loads in its joints); an
+// InputError naming the file's state space when it is of the other kind.
+inline StoredRoadmap loadStoredRoadmap(const std::string& path, const Scenario&) { return loadRoadmap(path); }
+inline StoredJointRoadmap loadStoredRoadmap(const std::string& path, const RobotScenario& s) {
+  return loadJointRoadmap(path, s.space);
+}
+
 template <class Use>
 decltype(auto) withStoredRoadmap(const std::string& path, const std::optional<std::string>& override, Use&& use) {
   const RoadmapHeader header = loadRoadmapHeader(path);
   if (header.isRobot()) {
     const auto scenario = scenarioOfRoadmap<RobotScenario>(header.info, path, override);
-    return use(scenario, loadJointRoadmap(path, scenario.space));
+    return use(scenario, loadStoredRoadmap(path, scenario));
   }
   const auto scenario = scenarioOfRoadmap<Scenario>(header.info, path, override);
-  return use(scenario, loadRoadmap(path));
+  return use(scenario, loadStoredRoadmap(path, scenario));
 }
 
 // The number the file's `parameters` attribute records under `key`; nothing

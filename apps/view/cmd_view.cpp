@@ -12,6 +12,7 @@
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"
 #include "view/view_page.h"
+#include "view/view_scene.h"
 
 namespace rsec::app {
 
@@ -28,30 +29,46 @@ std::string readThreeJs(const std::string& path) {
   return readFile(path);
 }
 
-int view(const Options& o) {
-  checkOutputs({o.output}, o.roadmaps);
-  const std::string three_js = readThreeJs(o.three_js);
+// Each roadmap, checked to be the scenario's, with its answer to the query.
+template <class Sc>
+void addRoadmaps(const Options& o, const Sc& scenario, ViewScene& scene) {
+  const TbbExecutor executor;
+  for (const auto& path : o.roadmaps) {
+    const auto stored = loadStoredRoadmap(path, scenario);
+    if (stored.info.scenario_hash != scenario.hash)
+      throw InputError(path, "scenario_hash", "made for another scenario than " + o.scenario);
+    const BasicRoadmapQuerier<Sc> querier(scenario, stored.roadmap, executor);
+    scene.roadmaps.push_back(viewRoadmapOf(scenario, std::filesystem::path(path).filename().string(), stored.roadmap,
+                                           recordedCompression(stored, path),
+                                           querier.pathStates({scenario.start, scenario.goal})));
+  }
+}
+
+ViewScene sceneOf(const Options& o) {
+  if (isRobotScenario(o.scenario)) {
+    TriangleMesh world;
+    const RobotScenario scenario = loadRobotScenario(o.scenario, EndpointCheck::Require, &world);
+    ViewScene scene = viewSceneOf(scenario, world);
+    addRoadmaps(o, scenario, scene);
+    return scene;
+  }
   const ScenarioFile file = parseScenarioFile(resolveScenarioPath(o.scenario));
   const auto meshes = loadScenarioMeshes(file);
   const Scenario scenario = scenarioOf(file, meshes);
-  const TbbExecutor executor;
-  std::vector<StoredRoadmap> stored;
-  for (const auto& path : o.roadmaps) {
-    stored.push_back(loadRoadmap(path));
-    if (stored.back().info.scenario_hash != scenario.hash)
-      throw InputError(path, "scenario_hash", "made for another scenario than " + o.scenario);
-  }
-  std::vector<ViewRoadmap> shown;
-  for (std::size_t i = 0; i < stored.size(); ++i) {
-    const RoadmapQuerier querier(scenario, stored[i].roadmap, executor);
-    shown.push_back({std::filesystem::path(o.roadmaps[i]).filename().string(), &stored[i].roadmap,
-                     recordedCompression(stored[i], o.roadmaps[i]), querier.pathStates({scenario.start, scenario.goal})});
-  }
-  writeFileAtomically(o.output, viewPage(scenario, meshes.robot, meshes.world, shown, three_js));
+  ViewScene scene = viewSceneOf(scenario, meshes.robot, meshes.world);
+  addRoadmaps(o, scenario, scene);
+  return scene;
+}
+
+int view(const Options& o) {
+  checkOutputs({o.output}, o.roadmaps);
+  const std::string three_js = readThreeJs(o.three_js);
+  const ViewScene scene = sceneOf(o);
+  writeFileAtomically(o.output, viewPage(scene, three_js));
   std::size_t answered = 0;
-  for (const auto& v : shown) answered += v.path.has_value();
+  for (const auto& v : scene.roadmaps) answered += v.path.has_value();
   std::printf("view of %s: %zu roadmaps (%zu answer the start/goal query) -> %s (%.1f MB, open it in a browser)\n",
-              scenario.name.c_str(), shown.size(), answered, o.output.c_str(),
+              scene.name.c_str(), scene.roadmaps.size(), answered, o.output.c_str(),
               static_cast<double>(std::filesystem::file_size(o.output)) / 1e6);
   return 0;
 }
@@ -62,8 +79,9 @@ void addViewCommand(CLI::App& app, Run& run) {
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
       "view", "Write one self-contained HTML page (three.js inside, no network needed) with the scenario's meshes, "
-              "each roadmap's vertices (hover: position and orientation) and edges in its own colour with a toggle, "
-              "their counts and compression, and the robot moving along each roadmap's start/goal path");
+              "each roadmap's vertices (a rigid body's positions, a robot arm's wrist positions; hover: the state) "
+              "and edges in its own colour with a toggle, their counts and compression, and the robot (every link "
+              "of an arm) moving along each roadmap's start/goal path");
   cmd->add_option("roadmaps", o->roadmaps, "Roadmap files (.h5) of the scenario")->required();
   cmd->add_option("--scenario,-s", o->scenario, "Scenario (built-in name or .cfg)")->required();
   cmd->add_option("--output,-o", o->output, "Page to write (.html)")->required();

@@ -40,43 +40,36 @@ nlohmann::json meshJson(const TriangleMesh& m) {
 // Every stride-th edge is drawn: 1 up to kMaxViewEdges edges.
 std::size_t edgeStride(std::size_t edges) { return std::max<std::size_t>(1, (edges + kMaxViewEdges - 1) / kMaxViewEdges); }
 
-void appendState(std::vector<float>& out, const State& s) {
-  out.insert(out.end(), {float(s.t.x()), float(s.t.y()), float(s.t.z()), float(s.q.x()), float(s.q.y()),
-                         float(s.q.z()), float(s.q.w())});
+std::vector<float> floatsOf(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<float> out;
+  for (const auto& p : points) out.insert(out.end(), {float(p.x()), float(p.y()), float(p.z())});
+  return out;
 }
 
-nlohmann::json roadmapJson(const ViewRoadmap& v, const SE3Space& space) {
-  const Roadmap g = v.roadmap->compacted();
-  std::vector<float> positions, rotations;
-  for (VertexId x = 0; x < g.idBound(); ++x) {
-    const State& s = g.state(x);
-    positions.insert(positions.end(), {float(s.t.x()), float(s.t.y()), float(s.t.z())});
-    rotations.insert(rotations.end(), {float(s.q.x()), float(s.q.y()), float(s.q.z()), float(s.q.w())});
-  }
-  const std::size_t stride = edgeStride(g.edgeCount());
+// Frames × links × (x, y, z, qx, qy, qz, qw).
+std::vector<float> floatsOf(const std::vector<std::vector<ViewPose>>& frames) {
+  std::vector<float> out;
+  for (const auto& frame : frames)
+    for (const ViewPose& p : frame)
+      out.insert(out.end(), {float(p.t.x()), float(p.t.y()), float(p.t.z()), float(p.q.x()), float(p.q.y()),
+                             float(p.q.z()), float(p.q.w())});
+  return out;
+}
+
+nlohmann::json roadmapJson(const ViewRoadmap& v) {
+  const std::size_t stride = edgeStride(v.edges.size());
   std::vector<std::uint32_t> edges;
-  std::size_t i = 0;
-  g.forEachEdge([&](VertexId a, VertexId b, double) {
-    if (i++ % stride == 0) edges.insert(edges.end(), {a, b});
-  });
+  for (std::size_t i = 0; i < v.edges.size(); i += stride) edges.insert(edges.end(), {v.edges[i].first, v.edges[i].second});
+  const std::vector<float> states(v.states.begin(), v.states.end());
   nlohmann::json j = {{"name", v.name},
-                      {"positions", base64(positions)},
-                      {"rotations", base64(rotations)},
+                      {"positions", base64(floatsOf(v.points))},
+                      {"states", base64(states)},
                       {"edges", base64(edges)},
-                      {"vertex_count", g.vertexCount()},
-                      {"edge_count", g.edgeCount()},
+                      {"vertex_count", v.points.size()},
+                      {"edge_count", v.edges.size()},
                       {"edges_shown", edges.size() / 2},
                       {"compression", v.compression.value_or(0.0)}};
-  if (v.path) {
-    std::vector<float> states;
-    double length = 0;
-    for (std::size_t k = 0; k < v.path->size(); ++k) {
-      appendState(states, (*v.path)[k]);
-      if (k) length += space.distance((*v.path)[k - 1], (*v.path)[k]);
-    }
-    j["path"] = base64(states);
-    j["path_length"] = length;
-  }
+  if (v.path) j["path"] = base64(floatsOf(*v.path)), j["path_length"] = v.path_length;
   return j;
 }
 
@@ -86,22 +79,24 @@ void replace(std::string& text, const std::string& marker, const std::string& by
 
 }  // namespace
 
-std::string viewPage(const Scenario& s, const TriangleMesh& robot, const TriangleMesh& world,
-                     const std::vector<ViewRoadmap>& roadmaps, const std::string& three_js) {
-  nlohmann::json data = {{"scenario", s.name},
+std::string viewPage(const ViewScene& scene, const std::string& three_js) {
+  nlohmann::json data = {{"scenario", scene.name},
                          {"bounds",
-                          {{"min", {s.space.bounds().min.x(), s.space.bounds().min.y(), s.space.bounds().min.z()}},
-                           {"max", {s.space.bounds().max.x(), s.space.bounds().max.y(), s.space.bounds().max.z()}}}},
-                         {"robot", meshJson(robot)},
-                         {"world", meshJson(world)},
+                          {{"min", {scene.box.min().x(), scene.box.min().y(), scene.box.min().z()}},
+                           {"max", {scene.box.max().x(), scene.box.max().y(), scene.box.max().z()}}}},
+                         {"links", nlohmann::json::array()},
+                         {"world", meshJson(scene.world)},
+                         {"state_names", scene.state_names},
+                         {"points_are", scene.points_are},
                          {"roadmaps", nlohmann::json::array()},
                          {"notes", nlohmann::json::array()}};
-  for (const auto& r : roadmaps) {
-    data["roadmaps"].push_back(roadmapJson(r, s.space));
+  for (const auto& link : scene.links) data["links"].push_back(meshJson(link));
+  for (const auto& r : scene.roadmaps) {
+    data["roadmaps"].push_back(roadmapJson(r));
     const auto& j = data["roadmaps"].back();
     if (j["edges_shown"] < j["edge_count"])
       data["notes"].push_back(r.name + ": showing " + j["edges_shown"].dump() + " of " + j["edge_count"].dump() +
-                              " edges (one in " + std::to_string(edgeStride(r.roadmap->edgeCount())) +
+                              " edges (one in " + std::to_string(edgeStride(r.edges.size())) +
                               "), to keep the page responsive");
   }
   std::string page = kViewTemplate;

@@ -107,10 +107,10 @@ TEST_F(Cli, ARobotsRoadmapIsGeneratedSparsifiedAndEvaluatedInItsJointSpace) {
   const Result short_start = rsec("plan " + rsec_out + " --start 0,0,0");
   EXPECT_EQ(short_start.code, 2);
   EXPECT_TRUE(contains(short_start.output, "--start: 3 numbers, expected 7 (the 7 joint values)")) << short_start.output;
-  // The commands that take rigid bodies refuse it by its state space, and a robot scenario by its key.
-  const Result view = rsec("view " + prm + " -s panda_shelf -o " + dir.file("v.html"));
-  EXPECT_EQ(view.code, 2);
-  EXPECT_TRUE(contains(view.output, "urdf: a robot scenario: batch, view and the Python module take rigid bodies")) << view.output;
+  const Result view = rsec("view " + prm + " " + rsec_out + " -s panda_shelf -o " + dir.file("v.html"));
+  EXPECT_EQ(view.code, 0) << view.output;
+  EXPECT_TRUE(contains(view.output, "view of panda_shelf: 2 roadmaps")) << view.output;
+  // The commands that take rigid bodies refuse a robot scenario by its key.
   const Result batch = rsec("batch --scenarios panda_shelf --setting quick --dry-run --out " + dir.file("b"));
   EXPECT_EQ(batch.code, 2);
   EXPECT_TRUE(contains(batch.output, "urdf: a robot scenario")) << batch.output;

@@ -49,7 +49,9 @@ Scenario scenarioOf(const ScenarioFile& f, const ScenarioMeshes& meshes, Endpoin
 bool isRobotScenario(const std::string& name_or_path);
 // Loads the robot, its disabled pairs and the world; with Require, a start
 // or goal in collision or beyond a limit is an InputError. Every error names
-// the .cfg and its key.
-RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck check = EndpointCheck::Require);
+// the .cfg and its key. `world_mesh`, when given, receives the world's mesh
+// (for a caller that draws it; empty without a world).
+RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck check = EndpointCheck::Require,
+                                TriangleMesh* world_mesh = nullptr);
 
 }  // namespace rsec
