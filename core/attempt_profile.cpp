@@ -20,8 +20,8 @@ AttemptProfile::Outcome outcomeOf(const AttemptRecord& a) {
 
 }  // namespace
 
-void AttemptProfile::record(const Roadmap& g, const AttemptRecord& a) {
-  if (original_count_ == 0) original_count_ = g.originalCount();
+void AttemptProfile::record(const RoadmapGraph& g, std::size_t original_count, const AttemptRecord& a) {
+  if (original_count_ == 0) original_count_ = original_count;
   const Outcome outcome = outcomeOf(a);
   auto& t = by_try_[a.tries];
   ++t.attempts;
@@ -49,7 +49,7 @@ void AttemptProfile::record(const Roadmap& g, const AttemptRecord& a) {
   }
 }
 
-std::array<std::uint64_t, AttemptProfile::kOutcomes> AttemptProfile::neverContracted(const Roadmap& g) const {
+std::array<std::uint64_t, AttemptProfile::kOutcomes> AttemptProfile::neverContracted(const RoadmapGraph& g) const {
   std::array<std::uint64_t, kOutcomes> out{};
   for (const auto& [key, f] : last_failure_) {
     const auto u = static_cast<VertexId>(key >> 32), v = static_cast<VertexId>(key & 0xffffffffu);

@@ -72,45 +72,42 @@ std::string described(const Settings& s) {
   return s.method().name() + " (" + out + ")";
 }
 
-// The summary line and the method's figures: the same for a rigid body and a robot.
+// The summary line and the method's figures.
+template <class G>
 void report(const Options& o, const Settings& settings, const RoadmapSummary& before, double size_before,
-            const RoadmapSummary& after, double size_after, const Sparsified& out, int threads) {
+            const BasicSparsified<G>& out, int threads) {
+  const auto after = summarize(out.roadmap);
   std::printf("sparsified %s with %s: |V| %zu -> %zu, |E| %zu -> %zu, compression %.2f, %.2f s, threads %d -> %s\n",
               o.input.c_str(), described(settings).c_str(), before.vertices, after.vertices, before.edges, after.edges,
-              size_before / size_after, out.seconds, threads, o.output.c_str());
+              size_before / roadmapSize(out.roadmap), out.seconds, threads, o.output.c_str());
   if (out.facts.contains("spanner_edges"))
-    std::printf("  spanner stage: |E| %zu -> %zu\n", before.edges, out.facts["spanner_edges"].get<std::size_t>());
+    std::printf("  spanner stage: |E| %zu -> %zu\n", before.edges, out.facts["spanner_edges"].template get<std::size_t>());
   if (out.rsec) printRsecStats(*out.rsec);
   for (const auto& [key, value] : out.counters.items())
     if (!out.rsec) std::printf("  %s: %s\n", key.c_str(), value.dump().c_str());
 }
 
-// A robot's roadmap, in its joint space: RSEC and SPANNER so far.
-int sparsifyRobot(const Options& o, const Settings& settings) {
-  const RoadmapInfo info = loadRoadmapHeader(o.input).info;
-  const RobotScenario scenario = scenarioOfRoadmap<RobotScenario>(info, o.input, o.scenario);
-  StoredJointRoadmap stored = loadJointRoadmap(o.input, scenario.space);
+// The method on the file's roadmap, in its scenario's kind.
+template <class Sc>
+int sparsifyIn(const Options& o, const Method& method, const Settings& settings, const Sc& scenario,
+               BasicStoredRoadmap<typename Sc::Roadmap> stored) {
+  if (const std::string note = method.note(settings, stored.roadmap); !note.empty())
+    std::fprintf(stderr, "rsec sparsify: note: %s\n", note.c_str());
   const TbbExecutor executor;
   ProgressPrinter progress(o.quiet);
   const auto before = summarize(stored.roadmap);
   const double size_before = roadmapSize(stored.roadmap);
-  Sparsified figures;  // its roadmap stays empty: the robot's is `sparse`
-  JointRoadmap sparse(scenario.space);
-  const Stopwatch clock;
-  if (const auto* s = settings.as<RsecSettings>(); s && o.method == "rsec") {
-    JointRsec rsec(scenario, *s, executor);
-    sparse = rsec.run(std::move(stored.roadmap), progress.fn());
-    figures.rsec = rsec.stats();
-  } else if (const auto* k = settings.as<SpannerSettings>()) {
-    sparse = baswanaSenSpanner(stored.roadmap, *k);
-  } else {
-    throw SettingsError("method: " + o.method + " takes a rigid body's roadmap so far; a robot's takes rsec or spanner");
-  }
-  figures.seconds = clock.seconds();
+  AttemptProfile profile;
+  const BasicAttemptObserver<typename Sc::Roadmap> observe = [&](const auto& g, const AttemptRecord& a) {
+    profile.record(g, a);
+  };
+  const auto out = method.run(settings, std::move(stored.roadmap),
+                              {scenario, executor, progress.fn(), o.profile ? observe : decltype(observe)()});
   progress.finish();
-  saveRoadmap(o.output, sparse, sparsifiedInfo(o.input, stored.info, before.vertices, before.edges, scenario, settings,
-                                             nlohmann::json::object()));
-  report(o, settings, before, size_before, summarize(sparse), roadmapSize(sparse), figures, executor.concurrency());
+  saveRoadmap(o.output, out.roadmap,
+              sparsifiedInfo(o.input, stored.info, before.vertices, before.edges, scenario, settings, out.facts));
+  if (o.profile) writeFileAtomically(*o.profile, toJson(profile, out.roadmap).dump(2) + "\n");
+  report(o, settings, before, size_before, out, executor.concurrency());
   return 0;
 }
 
@@ -120,29 +117,10 @@ int sparsify(const Options& o) {
   Settings settings = method.defaults();
   for (const auto& [name, text] : o.given) method.set(settings, name, text);
   method.validate(settings);  // before the input is read
-  if (loadRoadmapHeader(o.input).isRobot()) {
-    if (o.profile) throw SettingsError("profile: a robot's roadmap has no attempt profile yet");
-    return sparsifyRobot(o, settings);
-  }
-  StoredRoadmap stored = loadRoadmap(o.input);
-  const Scenario scenario = scenarioOfRoadmap(stored, o.input, o.scenario);
-  if (const std::string note = method.note(settings, stored.roadmap); !note.empty())
-    std::fprintf(stderr, "rsec sparsify: note: %s\n", note.c_str());
-  const TbbExecutor executor;
-  ProgressPrinter progress(o.quiet);
-  const auto before = summarize(stored.roadmap);
-  const double size_before = roadmapSize(stored.roadmap);
-  AttemptProfile profile;
-  const AttemptObserver observe = [&](const Roadmap& g, const AttemptRecord& a) { profile.record(g, a); };
-  const Sparsified out = method.run(settings, std::move(stored.roadmap),
-                                    {scenario, executor, progress.fn(), o.profile ? observe : AttemptObserver()});
-  progress.finish();
-  saveRoadmap(o.output, out.roadmap,
-              sparsifiedInfo(o.input, stored.info, before.vertices, before.edges, scenario, settings, out.facts));
-  if (o.profile) writeFileAtomically(*o.profile, toJson(profile, out.roadmap).dump(2) + "\n");
-  report(o, settings, before, size_before, summarize(out.roadmap), roadmapSize(out.roadmap), out,
-         executor.concurrency());
-  return 0;
+  if (loadRoadmapHeader(o.input).isRobot()) method.requireKind<RobotScenario>();  // before the scenario loads
+  return withStoredRoadmap(o.input, o.scenario, [&](const auto& scenario, auto stored) {
+    return sparsifyIn(o, method, settings, scenario, std::move(stored));
+  });
 }
 
 struct RepairOptions {

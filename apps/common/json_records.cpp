@@ -99,7 +99,7 @@ Comparison comparisonFromJson(const JsonFields& j) {
   return c;
 }
 
-nlohmann::json toJson(const AttemptProfile& p, const Roadmap& g) {
+nlohmann::json toJson(const AttemptProfile& p, const RoadmapGraph& g) {
   nlohmann::json tries = nlohmann::json::array(), kinds = nlohmann::json::object(), changes = nlohmann::json::object();
   for (const auto& [n, t] : p.byTry()) tries.push_back({{"tries_before", n}, {"attempts", t.attempts}, {"contracted", t.contracted}});
   const auto never = p.neverContracted(g);

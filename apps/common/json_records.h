@@ -44,6 +44,6 @@ nlohmann::json toJson(const Comparison& c);
 RoadmapEvaluation evaluationFromJson(const JsonFields& j);
 Comparison comparisonFromJson(const JsonFields& j);
 // `g`: the roadmap the attempts ended with (for the edges never contracted).
-nlohmann::json toJson(const AttemptProfile& p, const Roadmap& g);
+nlohmann::json toJson(const AttemptProfile& p, const RoadmapGraph& g);
 
 }  // namespace rsec::app

@@ -60,15 +60,39 @@ Settings Method::fromJson(const nlohmann::json& j) const {
 
 void Method::validate(const Settings& s) const { erased_->validate(s.value_); }
 
-Sparsified Method::run(const Settings& s, Roadmap input, const RunContext& context) const {
-  validate(s);
+namespace {
+
+template <class Run, class G, class Context>
+auto timedRun(const Run& run, const std::any& settings, G input, const Context& context) {
   const Stopwatch clock;
-  Sparsified out = erased_->run(s.value_, std::move(input), context);
+  auto out = run(settings, std::move(input), context);
   out.seconds = clock.seconds();
   return out;
 }
 
-std::string Method::note(const Settings& s, const Roadmap& input) const { return erased_->note(s.value_, input); }
+}  // namespace
+
+bool Method::takesRobots() const { return erased_->run_joint != nullptr; }
+
+void Method::refuseRobots() const {
+  std::string names;
+  for (const Method& m : methods())
+    if (m.takes<RobotScenario>()) names += (names.empty() ? "" : ", ") + m.name();
+  throw SettingsError("method: " + name_ + " takes a rigid body's roadmap so far; a robot's takes " + names);
+}
+
+Sparsified Method::run(const Settings& s, Roadmap input, const RunContext& context) const {
+  validate(s);
+  return timedRun(erased_->run, s.value_, std::move(input), context);
+}
+
+JointSparsified Method::run(const Settings& s, JointRoadmap input, const JointRunContext& context) const {
+  requireKind<RobotScenario>();
+  validate(s);
+  return timedRun(erased_->run_joint, s.value_, std::move(input), context);
+}
+
+std::string Method::note(const Settings& s, const RoadmapGraph& input) const { return erased_->note(s.value_, input); }
 
 double Method::cost(const Settings& s, const CostInputs& in) const { return erased_->cost(s.value_, in); }
 

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "param.h"
@@ -34,23 +35,29 @@ enum class VertexKind {
   Makes,      // its own originals (it reads no input roadmap)
 };
 
-// What a run gives back.
-struct Sparsified {
-  Roadmap roadmap;
-  std::optional<RsecStats> rsec;                        // the contracting methods' loop figures
+// What a run gives back; G: Roadmap, or a robot's JointRoadmap.
+template <class G>
+struct BasicSparsified {
+  G roadmap;
+  std::optional<RsecStats> rsec = std::nullopt;         // the contracting methods' loop figures
   nlohmann::json facts = nlohmann::json::object();      // recorded with the settings (hybrid: spanner_edges)
   nlohmann::json counters = nlohmann::json::object();   // a job file's counters (attempts, samples, ...)
   std::uint64_t collision_checks = 0, distance_queries = 0;
   double seconds = 0;
 };
+using Sparsified = BasicSparsified<Roadmap>;
+using JointSparsified = BasicSparsified<JointRoadmap>;
 
-// Where a run works, and who watches it.
-struct RunContext {
-  const Scenario& scenario;
+// Where a run works, and who watches it; Sc: Scenario or RobotScenario.
+template <class Sc>
+struct BasicRunContext {
+  const Sc& scenario;
   const Executor& executor;
   ProgressFn progress = {};
-  AttemptObserver observe = {};  // the contracting methods' attempts
+  BasicAttemptObserver<typename Sc::Roadmap> observe = {};  // the contracting methods' attempts
 };
+using RunContext = BasicRunContext<Scenario>;
+using JointRunContext = BasicRunContext<RobotScenario>;
 
 // One axis of a method's batch sweep: a parameter that takes each of a batch
 // option's values in turn (a batch runs every combination of its axes).
@@ -79,10 +86,12 @@ struct MethodSpec {
   S defaults{};
   std::vector<ParamOf<S>> params;
   std::function<Sparsified(const S&, Roadmap, const RunContext&)> run;
+  // The same in a robot's joint space; none: the method takes rigid bodies only.
+  std::function<JointSparsified(const S&, JointRoadmap, const JointRunContext&)> run_joint = {};
   std::vector<Axis> sweep;  // empty: not a batch method
   std::string series;       // the curve's name in tables and plots
   // A note for the user before a run (empty: none), e.g. that a k is clamped.
-  std::function<std::string(const S&, const Roadmap& input)> note = {};
+  std::function<std::string(const S&, const RoadmapGraph& input)> note = {};
   // Its estimated collision checks (the batch's cost model; none: negligible).
   std::function<double(const S&, const CostInputs&)> cost = {};
 };
@@ -134,8 +143,21 @@ class Method {
   // The recorded parameters a record holds, over the defaults (SettingsError naming a bad one).
   Settings fromJson(const nlohmann::json& j) const;
   void validate(const Settings& s) const;  // SettingsError naming the field
-  Sparsified run(const Settings& s, Roadmap input, const RunContext& context) const;  // validates first
-  std::string note(const Settings& s, const Roadmap& input) const;
+  // Validates first. In a robot's joint space a SettingsError names a method that takes rigid bodies only.
+  Sparsified run(const Settings& s, Roadmap input, const RunContext& context) const;
+  JointSparsified run(const Settings& s, JointRoadmap input, const JointRunContext& context) const;
+  // Whether it runs in scenarios of the kind (Scenario or RobotScenario).
+  template <class Sc>
+  bool takes() const {
+    return std::is_same_v<Sc, Scenario> || takesRobots();
+  }
+  bool takesRobots() const;
+  // A SettingsError naming the methods that do, unless it runs in scenarios of the kind.
+  template <class Sc>
+  void requireKind() const {
+    if (!takes<Sc>()) refuseRobots();
+  }
+  std::string note(const Settings& s, const RoadmapGraph& input) const;
   double cost(const Settings& s, const CostInputs& in) const;
   // Its curve in the tables and plots ("hybrid k=2 deg_sum"), and where along it a result lies.
   std::string series(const Settings& s) const;
@@ -143,6 +165,7 @@ class Method {
 
  private:
   struct Erased;
+  [[noreturn]] void refuseRobots() const;
   std::string name_, summary_;
   VertexKind vertices_;
   std::vector<ParamInfo> params_;
@@ -176,7 +199,8 @@ struct Method::Erased {
   std::function<void(std::any&, const std::string&, const nlohmann::json&)> read;
   std::function<void(const std::any&)> validate;
   std::function<Sparsified(const std::any&, Roadmap, const RunContext&)> run;
-  std::function<std::string(const std::any&, const Roadmap&)> note;
+  std::function<JointSparsified(const std::any&, JointRoadmap, const JointRunContext&)> run_joint;  // may be empty
+  std::function<std::string(const std::any&, const RoadmapGraph&)> note;
   std::function<double(const std::any&, const CostInputs&)> cost;
 };
 
@@ -212,7 +236,11 @@ Method::Method(MethodSpec<S> spec)
   e.run = [shared](const std::any& a, Roadmap g, const RunContext& c) {
     return shared->run(std::any_cast<const S&>(a), std::move(g), c);
   };
-  e.note = [shared](const std::any& a, const Roadmap& input) {
+  if (shared->run_joint)
+    e.run_joint = [shared](const std::any& a, JointRoadmap g, const JointRunContext& c) {
+      return shared->run_joint(std::any_cast<const S&>(a), std::move(g), c);
+    };
+  e.note = [shared](const std::any& a, const RoadmapGraph& input) {
     return shared->note ? shared->note(std::any_cast<const S&>(a), input) : std::string();
   };
   e.cost = [shared](const std::any& a, const CostInputs& in) {

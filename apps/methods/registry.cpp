@@ -101,9 +101,9 @@ double contractionCost(const S& s, const CostInputs& in) {
 }
 
 // The loop's figures as a job file counts them.
-Sparsified contracted(Roadmap g, const RsecStats& st) {
-  Sparsified out;
-  out.roadmap = std::move(g);
+template <class G>
+BasicSparsified<G> contracted(G g, const RsecStats& st) {
+  BasicSparsified<G> out{std::move(g)};
   out.rsec = st;
   out.counters = {{"attempts", st.attempts},
                   {"contractions", st.contractions},
@@ -127,15 +127,28 @@ Sparsified contracted(Roadmap g, const RsecStats& st) {
   return out;
 }
 
-template <typename S>
-Sparsified runRsec(const S& s, Roadmap g, const RunContext& c) {
-  Rsec rsec(c.scenario, s, c.executor);
-  Roadmap sparse = rsec.run(std::move(g), c.progress, c.observe);
+// RSEC and relaxed RSEC (its settings decide), in the scenario's kind.
+template <typename S, class Sc>
+BasicSparsified<typename Sc::Roadmap> runRsec(const S& s, typename Sc::Roadmap g, const BasicRunContext<Sc>& c) {
+  BasicRsec<Sc> rsec(c.scenario, s, c.executor);
+  auto sparse = rsec.run(std::move(g), c.progress, c.observe);
   return contracted(std::move(sparse), rsec.stats());
 }
 
+template <class Sc>
+BasicSparsified<typename Sc::Roadmap> runSpanner(const SpannerSettings& s, typename Sc::Roadmap g,
+                                                 const BasicRunContext<Sc>&) {
+  return {baswanaSenSpanner(g, s)};
+}
+
+template <class Sc>
+BasicSparsified<typename Sc::Roadmap> runGreedySpanner(const GreedySpannerSettings& s, typename Sc::Roadmap g,
+                                                       const BasicRunContext<Sc>&) {
+  return {greedySpanner(g, s)};
+}
+
 // Beyond ceil(|V|/2) a larger k promises no more (spanner.h).
-std::string kClampNote(unsigned k, const Roadmap& input) {
+std::string kClampNote(unsigned k, const RoadmapGraph& input) {
   const unsigned used = effectiveSpannerK(k, input.vertexCount());
   if (used >= k) return {};
   return "k " + std::to_string(k) + " is clamped to " + std::to_string(used) +
@@ -149,7 +162,8 @@ std::vector<Method> makeRegistry() {
       .summary = "edge contraction (the paper's Algorithm 3)",
       .vertices = VertexKind::Contracts,
       .params = contractionParams<RsecSettings>(),
-      .run = runRsec<RsecSettings>,
+      .run = runRsec<RsecSettings, Scenario>,
+      .run_joint = runRsec<RsecSettings, RobotScenario>,
       .sweep = contractionSweep(),
       .series = "RSEC",
       .cost = contractionCost<RsecSettings>});
@@ -160,15 +174,12 @@ std::vector<Method> makeRegistry() {
       .params = {param<SpannerSettings, &SpannerSettings::k>(
                      "k", "Stretch parameter k >= 1 (stretch 2k-1; k = 1 keeps every edge)"),
                  param<SpannerSettings, &SpannerSettings::seed>("seed", "Seed of the cluster sampling")},
-      .run = [](const SpannerSettings& s, Roadmap g, const RunContext&) {
-        Sparsified out;
-        out.roadmap = baswanaSenSpanner(g, s);
-        return out;
-      },
+      .run = runSpanner<Scenario>,
+      .run_joint = runSpanner<RobotScenario>,
       .sweep = {{"k", "spanner-k", {"1", "2", "3", "4", "6", "8", "12", "16", "24"}, "SPANNER k values (stretch 2k-1)",
                  "k", std::nullopt, true, false}},
       .series = "SPANNER",
-      .note = [](const SpannerSettings& s, const Roadmap& input) { return kClampNote(s.k, input); }});
+      .note = [](const SpannerSettings& s, const RoadmapGraph& input) { return kClampNote(s.k, input); }});
   all.emplace_back(MethodSpec<HybridSettings>{
       .name = "hybrid",
       .summary = "the spanner with --spanner-k, then rsec on its output (the paper's Section V)",
@@ -190,7 +201,7 @@ std::vector<Method> makeRegistry() {
         return axes;
       }(),
       .series = "hybrid",
-      .note = [](const HybridSettings& s, const Roadmap& input) { return kClampNote(s.spanner_k, input); },
+      .note = [](const HybridSettings& s, const RoadmapGraph& input) { return kClampNote(s.spanner_k, input); },
       .cost = contractionCost<HybridSettings>});
   all.emplace_back(MethodSpec<RelaxedSettings>{
       .name = "relaxed",
@@ -204,7 +215,8 @@ std::vector<Method> makeRegistry() {
                             param<RelaxedSettings, &RsecSettings::relax_stretch>(
                                 "relax_stretch", "How much longer an unjoined neighbour's shortest path to the new "
                                                  "vertex may be than its old one to u or v (>= 1)")},
-      .run = runRsec<RelaxedSettings>,
+      .run = runRsec<RelaxedSettings, Scenario>,
+      .run_joint = runRsec<RelaxedSettings, RobotScenario>,
       .sweep = [] {
         auto axes = contractionSweep();
         axes.insert(axes.begin(), {{"relax", "relax", {"2"}, "relaxed: neighbours a contraction may leave unjoined",
@@ -222,11 +234,8 @@ std::vector<Method> makeRegistry() {
       .summary = "the greedy t-spanner: edges by weight, each kept unless a path within t times it exists",
       .vertices = VertexKind::Keeps,
       .params = {param<GreedySpannerSettings, &GreedySpannerSettings::stretch>("stretch", "Stretch t >= 1")},
-      .run = [](const GreedySpannerSettings& s, Roadmap g, const RunContext&) {
-        Sparsified out;
-        out.roadmap = greedySpanner(g, s);
-        return out;
-      },
+      .run = runGreedySpanner<Scenario>,
+      .run_joint = runGreedySpanner<RobotScenario>,
       .sweep = {{"stretch", "greedy-stretches", {"1.5", "2", "3"}, "greedy_spanner: stretch factors t", "t",
                  std::nullopt, true, false}},
       .series = "greedy spanner"});

@@ -72,6 +72,11 @@ TEST_F(Cli, ARobotsRoadmapIsGeneratedSparsifiedAndEvaluatedInItsJointSpace) {
   ASSERT_EQ(contract.code, 0) << contract.output;
   EXPECT_TRUE(contains(contract.output, "with rsec (drift 0.16")) << contract.output;
   ASSERT_EQ(rsec("sparsify " + prm + " -o " + spanner + " -m spanner --k 3 -q").code, 0);
+  for (const std::string method : {"relaxed --drift 0.16", "greedy_spanner --stretch 2"}) {  // the other joint-space methods
+    const std::string out = dir.file("p-" + method.substr(0, method.find(' ')) + ".h5");
+    ASSERT_EQ(rsec("sparsify " + prm + " -o " + out + " -m " + method + " -q").code, 0) << method;
+    EXPECT_EQ(rsec("roadmap check " + out).code, 0) << method;
+  }
   const Result hybrid = rsec("sparsify " + prm + " -o " + dir.file("h.h5") + " -m hybrid -q");
   EXPECT_EQ(hybrid.code, 2);
   EXPECT_TRUE(contains(hybrid.output, "method: hybrid takes a rigid body's roadmap so far")) << hybrid.output;

@@ -39,8 +39,11 @@ class AttemptProfile {
     std::uint64_t attempts = 0, contracted = 0;
   };
 
-  // `g`: the graph after the commit.
-  void record(const Roadmap& g, const AttemptRecord& a);
+  // `g`: the roadmap after the commit (of either state space).
+  template <class G>
+  void record(const G& g, const AttemptRecord& a) {
+    record(g, g.originalCount(), a);
+  }
 
   static const char* name(Outcome o);
   static const char* name(Change c);
@@ -51,9 +54,10 @@ class AttemptProfile {
   // Motion refusals by a vertex made by a contraction (not an original one).
   std::uint64_t blockedByNewVertex() const { return by_new_vertex_; }
   // Edges that failed at least once and were never contracted, by their last refusal.
-  std::array<std::uint64_t, kOutcomes> neverContracted(const Roadmap& g) const;
+  std::array<std::uint64_t, kOutcomes> neverContracted(const RoadmapGraph& g) const;
 
  private:
+  void record(const RoadmapGraph& g, std::size_t original_count, const AttemptRecord& a);
   struct Failure {
     Outcome outcome;
     VertexId blocker;
