@@ -139,8 +139,8 @@ TriangleMesh meshOf(const ScenarioFile& f, const char* key, const std::string& m
 ScenarioFile parseScenarioFile(const std::string& path) {
   const Keys keys(path, problemSection(path));
   if (keys.has("urdf"))
-    throw InputError(path, "urdf", "a robot scenario: batch and the Python module take rigid bodies so far "
-                                   "(the other commands take robots and their roadmaps)");
+    throw InputError(path, "urdf", "a robot scenario: the Python module takes rigid bodies so far (the rsec "
+                                   "commands take robots and their roadmaps)");
   ScenarioFile f;
   f.path = path;
   f.name = keys.text("name", fs::path(path).stem().string());
@@ -215,6 +215,11 @@ JointState jointsOf(const Keys& keys, const std::string& key, const RobotModel& 
 
 bool isRobotScenario(const std::string& name_or_path) {
   return problemSection(resolveScenarioPath(name_or_path)).contains("urdf");
+}
+
+std::string scenarioName(const std::string& name_or_path) {
+  const std::string path = resolveScenarioPath(name_or_path);
+  return Keys(path, problemSection(path)).text("name", fs::path(path).stem().string());
 }
 
 RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck check, TriangleMesh* world_mesh) {

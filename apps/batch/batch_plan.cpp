@@ -117,7 +117,7 @@ std::vector<std::string> labelsOf(const std::vector<std::string>& scenarios) {
   std::vector<std::string> labels;
   std::map<std::string, int> taken;
   for (const auto& sc : scenarios) {
-    std::string name = parseScenarioFile(resolveScenarioPath(sc)).name;
+    std::string name = scenarioName(sc);
     for (char& c : name)
       if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-') c = '_';
     if (name.empty() || name.front() == '.') name = "scenario" + name;
@@ -171,6 +171,12 @@ void addSweep(const Method& m, const Job& base, const BatchSettings& s, std::vec
 
 std::vector<BatchRun> planBatch(const BatchSettings& s) {
   const auto labels = labelsOf(s.scenarios);
+  for (std::size_t i = 0; i < s.scenarios.size(); ++i)
+    if (isRobotScenario(s.scenarios[i]))
+      for (const Method* m : s.methods)
+        if (!m->takesRobots())
+          throw SettingsError("--methods " + m->name() + ": takes a rigid body's roadmap so far, and " + labels[i] +
+                              " is a robot's scenario");
   std::vector<BatchRun> runs;
   // Run-major, so that an interrupted batch has every scenario's early runs.
   for (unsigned r = 0; r < s.runs; ++r)

@@ -81,21 +81,49 @@ std::string brief(const Progress& p) {
 
 }  // namespace
 
+// What every job of a run shares, whatever the scenario's kind; the rest is
+// LoadedRunOf<Sc>'s, which runs the jobs.
 struct LoadedRun {
-  LoadedRun(const BatchRun* r, Scenario s) : run(r), scenario(std::move(s)) {}
+  explicit LoadedRun(const BatchRun* r) : run(r) {}
+  virtual ~LoadedRun() = default;
   const BatchRun* run;
-  Scenario scenario;
-  Roadmap original;
   struct {
     double seconds = 0;
     std::uint64_t collision_checks = 0, distance_queries = 0;
   } generated;  // zero when the roadmap came from the cache
-  std::vector<Query> queries;
-  std::vector<State> samples;
-  PathRefiner refine;  // --simplify: OMPL's PathSimplifier, else none
   RoadmapEvaluation base;
   OriginalRecord original_record;
 };
+
+namespace {
+
+template <class Sc>
+struct LoadedRunOf final : LoadedRun {
+  LoadedRunOf(const BatchRun* r, Sc s) : LoadedRun(r), scenario(std::move(s)), original(scenario.space.metric()) {}
+  Sc scenario;
+  typename Sc::Roadmap original;
+  QueriesOf<Sc> queries;
+  std::vector<typename Sc::State> samples;
+  BasicPathRefiner<typename Sc::State> refine;  // --simplify: OMPL's PathSimplifier, else none
+};
+
+// f(run) with the run of its scenario's kind.
+template <class F>
+void visit(const LoadedRun& run, F&& f) {
+  if (const auto* robot = dynamic_cast<const LoadedRunOf<RobotScenario>*>(&run)) return f(*robot);
+  f(dynamic_cast<const LoadedRunOf<Scenario>&>(run));
+}
+
+// How many random states this machine checks per second in the scenario, on every core.
+template <class Sc>
+double checksPerSecond(const Sc& s) {
+  Rng rng(1);
+  const Stopwatch clock;
+  for (int i = 0; i < 2000; ++i) s.world->isValid(s.space.sampleUniform(rng));
+  return 2000 / clock.seconds() * kExecutor.concurrency();
+}
+
+}  // namespace
 
 BatchRunner::BatchRunner(BatchSettings settings) : settings_(std::move(settings)), plan_(planBatch(settings_)) {
   settings_.validate();
@@ -138,11 +166,8 @@ void BatchRunner::dryRun() const {
     if (done) continue;
     ++todo;
     if (rated_run != ref.run) {
-      const Scenario s = loadScenario(plan_[ref.run].scenario);
-      Rng rng(1);
-      const Stopwatch clock;
-      for (int i = 0; i < 2000; ++i) s.world->isValid(s.space.sampleUniform(rng));
-      rate = 2000 / clock.seconds() * kExecutor.concurrency();
+      const std::string& name = plan_[ref.run].scenario;
+      rate = isRobotScenario(name) ? checksPerSecond(loadRobotScenario(name)) : checksPerSecond(loadScenario(name));
       rated_run = ref.run;
     }
     estimate += estimatedChecks(j, settings_) / rate;
@@ -292,29 +317,35 @@ void BatchRunner::runJob(JobRef ref, HeldRun& cache) const {
 }
 
 std::unique_ptr<LoadedRun> BatchRunner::loadRun(const BatchRun& run, const ProgressFn& progress) const {
-  auto c = std::make_unique<LoadedRun>(&run, loadScenario(run.scenario));
+  if (isRobotScenario(run.scenario)) return loadRunOf(run, loadRobotScenario(run.scenario), progress);
+  return loadRunOf(run, loadScenario(run.scenario), progress);
+}
+
+template <class Sc>
+std::unique_ptr<LoadedRun> BatchRunner::loadRunOf(const BatchRun& run, Sc scenario, const ProgressFn& progress) const {
+  auto c = std::make_unique<LoadedRunOf<Sc>>(&run, std::move(scenario));
   const PrmSettings prm = prmSettingsOf(settings_, run.seed);
   const std::string roadmap_path = roadmapPath(run);
   checkOutputTarget(roadmap_path);  // before PRM* spends its time
-  const std::string params = generatorParameters(settings_.generator, prm).dump();
+  const std::string params = generatorParameters(settings_.generator, prm, c->scenario.space.dimension()).dump();
   const bool built = buildOnce(
       roadmap_path,
       [&] {
-        Generated g = generateRoadmap(settings_.generator, c->scenario, prm, kExecutor, progress);
+        auto g = generateRoadmap(settings_.generator, c->scenario, prm, kExecutor, progress);
         c->original = std::move(g.roadmap);
         c->generated = {g.seconds, g.collision_checks, g.distance_queries};
         saveRoadmap(roadmap_path, c->original, roadmapInfo(run.scenario, c->scenario, g.generator, params, run.seed));
       },
       settings_.rank_timeout);
   if (!built) {
-    StoredRoadmap stored = loadRoadmap(roadmap_path);
+    auto stored = loadStoredRoadmap(roadmap_path, c->scenario);
     if (stored.info.scenario_hash != c->scenario.hash || stored.info.parameters != params)
       throw InputError(roadmap_path, "attributes", "cached roadmap does not match this batch (delete it to rebuild)");
     c->original = std::move(stored.roadmap);
   }
   c->queries = drawQueries(c->scenario, settings_.queries, run.seed);
   c->samples = drawConnectivitySamples(c->scenario, settings_.connectivity, run.seed);
-  c->refine = settings_.simplify ? simplifyingRefiner(c->scenario, run.seed) : PathRefiner();
+  if (settings_.simplify) c->refine = simplifyingRefiner(c->scenario, run.seed);
   c->base = evaluateRoadmap(c->scenario, c->original, c->queries, c->samples, kExecutor, settings_.certificates, c->refine);
   double mean_length = 0;
   std::size_t answered = 0;
@@ -345,30 +376,36 @@ void BatchRunner::runJob(const LoadedRun& c, const Job& job, const ProgressFn& p
     r.generate_distance_queries = c.generated.distance_queries;
     r.lengths = c.base.lengths;
   } else {
-    const Method& m = *job.method;
-    AttemptProfile profile;
-    const AttemptObserver observe = [&](const Roadmap& g, const AttemptRecord& a) { profile.record(g, a); };
-    const Sparsified sparse = m.run(*job.settings, c.original,
-                                    {c.scenario, kExecutor, progress,
-                                     settings_.profiles ? observe : AttemptObserver()});
-    if (!profile.byTry().empty()) {
-      fs::create_directories(profilesDir());
-      writeFileAtomically(profilesDir() + "/" + r.id + ".json", toJson(profile, sparse.roadmap).dump(1) + "\n");
-    }
-    r.method = &m;
-    r.settings = job.settings;
-    r.parameters = m.toJson(*job.settings);
-    r.parameters.update(sparse.facts);
-    r.counters = sparse.counters;
-    r.collision_checks = sparse.collision_checks, r.distance_queries = sparse.distance_queries;
-    r.sparsify_seconds = sparse.seconds;
-    r.evaluation = evaluateRoadmap(c.scenario, sparse.roadmap, c.queries, c.samples, kExecutor, settings_.certificates,
-                                   c.refine);
+    visit(c, [&](const auto& run) { sparsifyJob(run, job, progress, r); });
     r.comparison = compare(c.base, r.evaluation);
-    if (c.refine) r.simplified = compareRefined(c.base, r.evaluation);
+    if (settings_.simplify) r.simplified = compareRefined(c.base, r.evaluation);
   }
   r.seconds = clock.seconds();
   writeFileAtomically(jobsDir() + "/" + r.id + ".json", toJson(r).dump() + "\n");
+}
+
+// The job's method on the run's roadmap, and the result's evaluation, into r.
+template <class Run>
+void BatchRunner::sparsifyJob(const Run& c, const Job& job, const ProgressFn& progress, JobRecord& r) const {
+  const Method& m = *job.method;
+  AttemptProfile profile;
+  using Observer = decltype(BasicRunContext<decltype(c.scenario)>::observe);
+  const Observer observe = [&](const auto& g, const AttemptRecord& a) { profile.record(g, a); };
+  const auto sparse =
+      m.run(*job.settings, c.original, {c.scenario, kExecutor, progress, settings_.profiles ? observe : Observer()});
+  if (!profile.byTry().empty()) {
+    fs::create_directories(profilesDir());
+    writeFileAtomically(profilesDir() + "/" + r.id + ".json", toJson(profile, sparse.roadmap).dump(1) + "\n");
+  }
+  r.method = &m;
+  r.settings = job.settings;
+  r.parameters = m.toJson(*job.settings);
+  r.parameters.update(sparse.facts);
+  r.counters = sparse.counters;
+  r.collision_checks = sparse.collision_checks, r.distance_queries = sparse.distance_queries;
+  r.sparsify_seconds = sparse.seconds;
+  r.evaluation = evaluateRoadmap(c.scenario, sparse.roadmap, c.queries, c.samples, kExecutor, settings_.certificates,
+                                 c.refine);
 }
 
 }  // namespace rsec::app

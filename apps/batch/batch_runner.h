@@ -15,6 +15,7 @@ namespace rsec::app {
 // What every job of a run needs: the scenario, the original roadmap and its
 // evaluation on the run's queries (built or loaded once per process).
 struct LoadedRun;
+struct JobRecord;
 
 // The run a process holds in memory between its jobs (one at a time).
 class HeldRun {
@@ -67,7 +68,11 @@ class BatchRunner {
                            ProgressPrinter& progress) const;
   // `progress`: the PRM* build's, the job's (none: silent).
   std::unique_ptr<LoadedRun> loadRun(const BatchRun& run, const ProgressFn& progress) const;
+  template <class Sc>  // Scenario or RobotScenario
+  std::unique_ptr<LoadedRun> loadRunOf(const BatchRun& run, Sc scenario, const ProgressFn& progress) const;
   void runJob(const LoadedRun& run, const Job& job, const ProgressFn& progress) const;
+  template <class Run>  // LoadedRunOf<Sc>
+  void sparsifyJob(const Run& run, const Job& job, const ProgressFn& progress, JobRecord& record) const;
 
   BatchSettings settings_;
   std::vector<BatchRun> plan_;

@@ -155,6 +155,36 @@ TEST(Batch, OmplBuiltOriginalsAreNamedEverywhere) {
             std::string::npos);
 }
 
+// A robot's scenario beside a rigid body's in one batch: its PRM* roadmap
+// (OMPL's, in joint space), RSEC and SPANNER jobs, profiles and simplified
+// paths, and its rows in the tables; the same job files with one job at a
+// time as with two.
+TEST(Batch, ARobotsScenarioRunsBesideARigidBodys) {
+  rsec::test::TempDir dir;
+  const std::string args = "batch --quick --vertices 100 --scenarios panda_shelf,easy --runs 1 --queries 10 "
+                           "--connectivity 20 --drifts 0.32 --spanner-k 2 --generator ompl --profiles --simplify --out ";
+  std::string log;
+  ASSERT_EQ(run(args + dir.file("a") + " --jobs 1", &log), 0) << log;
+  EXPECT_NE(log.find("6 jobs run"), std::string::npos) << log;
+  ASSERT_EQ(run(args + dir.file("b") + " --jobs 2", &log), 0) << log;
+  const std::string jobs = "/quick-n100-ompl/jobs/";
+  for (const char* id : {"panda_shelf-run0-original", "panda_shelf-run0-rsec-deg_sum-d0.32", "panda_shelf-run0-spanner-k2"}) {
+    auto a = nlohmann::json::parse(rsec::test::readText(dir.file("a") + jobs + id + ".json"));
+    auto b = nlohmann::json::parse(rsec::test::readText(dir.file("b") + jobs + id + ".json"));
+    EXPECT_EQ(a["original"]["vertices"], b["original"]["vertices"]) << id;
+    EXPECT_EQ(a.value("comparison", nlohmann::json()), b.value("comparison", nlohmann::json())) << id;
+  }
+  const auto rsec_job = nlohmann::json::parse(rsec::test::readText(dir.file("a") + jobs + "panda_shelf-run0-rsec-deg_sum-d0.32.json"));
+  EXPECT_GT(rsec_job["comparison"]["compression"].get<double>(), 2.0) << rsec_job;
+  EXPECT_GT(rsec_job.at("simplified_comparison").at("common_answered").get<double>(), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir.file("a") + "/quick-n100-ompl/profiles/panda_shelf-run0-rsec-deg_sum-d0.32.json"));
+  const std::string tables = rsec::test::readText(dir.file("a") + "/tables.md");
+  EXPECT_NE(tables.find("| panda_shelf | compression factor |"), std::string::npos) << tables;
+  std::string info;
+  ASSERT_EQ(run("roadmap info " + dir.file("a") + "/roadmaps/panda_shelf-quick-n100-ompl-run0.h5", &info), 0) << info;
+  EXPECT_NE(info.find("state space  R7"), std::string::npos) << info;
+}
+
 TEST(Batch, QuickKeepsWhatTheUserGave) {
   rsec::test::TempDir dir;
   const std::string args = "batch --quick --scenarios easy --drifts 0.1 --spanner-k 1 --dry-run --out " + dir.file("q");

@@ -115,10 +115,12 @@ TEST_F(Cli, ARobotsRoadmapIsGeneratedSparsifiedAndEvaluatedInItsJointSpace) {
   const Result view = rsec("view " + prm + " " + rsec_out + " -s panda_shelf -o " + dir.file("v.html"));
   EXPECT_EQ(view.code, 0) << view.output;
   EXPECT_TRUE(contains(view.output, "view of panda_shelf: 2 roadmaps")) << view.output;
-  // The commands that take rigid bodies refuse a robot scenario by its key.
-  const Result batch = rsec("batch --scenarios panda_shelf --setting quick --dry-run --out " + dir.file("b"));
+  // The batch runs the methods of joint space on it, and refuses the others by name.
+  const Result batch = rsec("batch --scenarios panda_shelf --methods rsec,hybrid --setting quick --dry-run --out " +
+                            dir.file("b"));
   EXPECT_EQ(batch.code, 2);
-  EXPECT_TRUE(contains(batch.output, "urdf: a robot scenario")) << batch.output;
+  EXPECT_TRUE(contains(batch.output, "--methods hybrid: takes a rigid body's roadmap so far, and panda_shelf is a "
+                                     "robot's scenario")) << batch.output;
 }
 
 TEST_F(Cli, GenerateSparsifyCheckPipeline) {

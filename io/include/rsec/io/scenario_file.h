@@ -47,6 +47,8 @@ Scenario scenarioOf(const ScenarioFile& f, const ScenarioMeshes& meshes, Endpoin
 
 // Whether the .cfg names a URDF.
 bool isRobotScenario(const std::string& name_or_path);
+// The scenario's name, of either kind: the .cfg's `name`, or its file stem.
+std::string scenarioName(const std::string& name_or_path);
 // Loads the robot, its disabled pairs and the world; with Require, a start
 // or goal in collision or beyond a limit is an InputError. Every error names
 // the .cfg and its key. `world_mesh`, when given, receives the world's mesh
