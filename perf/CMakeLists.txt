@@ -17,7 +17,3 @@ target_link_libraries(plan_bench PRIVATE benchmark::benchmark rsec_core_ompl rse
 # Side by side with OMPL's own PRMstar: its timed phases against rsec's by checks.
 add_executable(ompl_roadmaps ompl_roadmaps.cpp)
 target_link_libraries(ompl_roadmaps PRIVATE rsec_core_ompl rsec_io)
-
-# The paper's Table I on the Panda arm (RSEC and SPANNER in joint space), until the batch takes robots.
-add_executable(arm_table arm_table.cpp)
-target_link_libraries(arm_table PRIVATE rsec_parallel rsec_io)

@@ -127,7 +127,11 @@ void addBatchCommand(CLI::App& app, Run& run) {
       "queries. Resumable: finished jobs are kept and "
       "skipped on a rerun; Ctrl-C loses at most the jobs in progress. Writes tables.md, results.csv/.jsonl and plots. "
       "Under MPI (mpirun -np N rsec batch ...) rank 0 hands out the jobs to every rank; see docs/CLUSTER.md");
-  cmd->add_option("--scenarios", b.scenarios, "Scenarios (built-in names or .cfg paths)")->delimiter(',')->capture_default_str();
+  cmd->add_option("--scenarios", b.scenarios,
+                  "Scenarios (built-in names or .cfg paths; a robot's, such as panda_shelf, runs the methods of joint "
+                  "space: rsec, relaxed, spanner, greedy_spanner)")
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->add_option("--setting", b.setting, "normal (5,000 vertices), dense (20,000 vertices, ~1.2M edges) or quick")
       ->capture_default_str()
       ->check(CLI::IsMember(PrmSettings::presetNames()));

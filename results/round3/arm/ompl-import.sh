@@ -11,7 +11,7 @@ drifts=("${@:-0.16 0.32}"); drifts=(${drifts[@]})
 rsec=${RSEC:-build/apps/rsec}
 out=${OUT:-/tmp/ompl-import}
 mkdir -p "$out"
-for ((r = 1; r <= runs; r++)); do
+for ((r = ${FIRST:-1}; r <= runs; r++)); do
   d="$out/n$n-seed$r"; mkdir -p "$d"
   "$rsec" generate -q -s panda_shelf --planner ompl-prmstar -n "$n" --seed "$r" -o "$d/built.h5"
   "$rsec" export "$d/built.h5" --ompl "$d/prmstar.ompl"
