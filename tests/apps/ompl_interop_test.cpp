@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <ompl/base/PlannerDataStorage.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/planners/prm/PRM.h>
@@ -160,6 +161,34 @@ TEST(OmplInterop, PrmStarRoadmapThroughRsecAndBackIntoOmpl) {
 // The same in a robot's joint space: OMPL's RealVectorStateSpace of the Panda's limits.
 TEST(OmplInterop, ARobotsPrmStarRoadmapThroughRsecAndBackIntoOmpl) {
   throughRsecAndBack(rsec::loadRobotScenario("panda_shelf"), "panda_shelf", 250, 0.32);
+}
+
+// Issue 31's goal on the arm, seeded so that it is the same roadmap each
+// time: OMPL's PRMstar (grown and expanded by collision checks, core/ompl/
+// ompl_prm_star.h) stored by OMPL's PlannerDataStorage, imported,
+// sparsified at least 10x at no more than 102 % average path length,
+// exported, and solved by OMPL's PRM.
+TEST(OmplInterop, AnOmplRoadmapOfTheArmSparsifiedTenfoldIsSolvedByOmplsPrm) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const rsec::test::TempDir dir;
+  const rsec::RobotScenario s = rsec::loadRobotScenario("panda_shelf");
+  const std::string built = dir.file("built.h5"), archive = dir.file("prmstar.ompl"), imported = dir.file("imp.h5"),
+                    sparse = dir.file("sparse.h5"), back = dir.file("back.ompl"), report = dir.file("e.json");
+  ASSERT_EQ(runRsec("generate -q -s panda_shelf --planner ompl-prmstar -n 300 --seed 1 -o " + built).code, 0);
+  ASSERT_EQ(runRsec("export " + built + " --ompl " + archive).code, 0);
+  ASSERT_EQ(runRsec("import --ompl " + archive + " -s panda_shelf -o " + imported).code, 0);
+  ASSERT_EQ(runRsec("sparsify -q " + imported + " -o " + sparse + " --drift 0.32").code, 0);
+  auto r = runRsec("evaluate --original " + imported + " --sparse " + sparse + " --queries 60 --json " + report);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto comparison = nlohmann::json::parse(rsec::test::readText(report))["sparse"][0]["comparison"];
+  std::printf("OMPL's PRMstar roadmap of the arm: compression %.2f at %.1f %% path length\n",
+              comparison["compression"].get<double>(), 100 * comparison["path_degradation"].get<double>());
+  EXPECT_GE(comparison["compression"].get<double>(), 10.0) << comparison;
+  EXPECT_LE(comparison["path_degradation"].get<double>(), 1.02) << comparison;
+  ASSERT_EQ(runRsec("export " + sparse + " --ompl " + back + " --largest-component").code, 0);
+  std::size_t loaded = 0;
+  EXPECT_TRUE(prmSolvesWith(s, back, loaded, 20.0));
+  EXPECT_EQ(loaded, largestComponentSize(s, sparse));
 }
 
 // What rsec writes of a robot's roadmap is OMPL's: PlannerDataStorage loads
