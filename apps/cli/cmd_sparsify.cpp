@@ -131,17 +131,14 @@ struct RepairOptions {
   bool quiet = false;
 };
 
-int repair(const RepairOptions& o) {
-  checkOutputs({o.output}, {o.original, o.sparse});
-  StretchRepairSettings{.stretch = o.stretch}.validate();  // before the inputs are read
-  const StoredRoadmap original = loadRoadmap(o.original);
-  StoredRoadmap sparse = loadRoadmap(o.sparse);
-  const Scenario scenario = scenarioOfRoadmap(sparse, o.sparse, o.scenario);
+template <class Sc>
+int repairIn(const RepairOptions& o, const Sc& scenario, BasicStoredRoadmap<typename Sc::Roadmap> sparse) {
+  const auto original = loadStoredRoadmap(o.original, scenario);
   const TbbExecutor executor;
   ProgressPrinter progress(o.quiet);
   const double size_before = roadmapSize(sparse.roadmap);
-  const RepairedRoadmap out = repairStored(original, o.original, std::move(sparse), o.sparse, scenario, executor,
-                                           o.stretch, o.queries, progress.fn());
+  const auto out = repairStored(original, o.original, std::move(sparse), o.sparse, scenario, executor, o.stretch,
+                                o.queries, progress.fn());
   progress.finish();
   saveRoadmap(o.output, out.stored.roadmap, out.stored.info);
   const double size = roadmapSize(original.roadmap);
@@ -151,6 +148,14 @@ int repair(const RepairOptions& o) {
               out.stats.seconds, o.output.c_str());
   printRepairStats(out.stats);
   return 0;
+}
+
+int repair(const RepairOptions& o) {
+  checkOutputs({o.output}, {o.original, o.sparse});
+  StretchRepairSettings{.stretch = o.stretch}.validate();  // before the inputs are read
+  return withStoredRoadmap(o.sparse, o.scenario, [&](const auto& scenario, auto sparse) {
+    return repairIn(o, scenario, std::move(sparse));
+  });
 }
 
 // One option per parameter name any method declares. Its help says which

@@ -11,43 +11,56 @@ namespace {
 
 // The hybrid's RSEC stage starts from the spanner's output, which its file
 // does not hold, so only rsec's and relaxed's contractions qualify.
-nlohmann::json repairableParameters(const StoredRoadmap& original, const std::string& original_name,
-                                    const StoredRoadmap& sparse, const std::string& sparse_name) {
-  const std::string& made_by = sparse.info.generator;
+nlohmann::json repairableParameters(const RoadmapInfo& original, const RoadmapGraph& original_graph,
+                                    const std::string& original_name, const RoadmapInfo& sparse,
+                                    const std::string& sparse_name) {
+  const std::string& made_by = sparse.generator;
   if (made_by != "rsec" && made_by != "relaxed")
     throw InputError(sparse_name, "attribute generator", "is " + made_by + "; the repair follows rsec or relaxed");
-  nlohmann::json params = nlohmann::json::parse(sparse.info.parameters);
+  nlohmann::json params = nlohmann::json::parse(sparse.parameters);
   if (params.contains("repair_stretch"))
     throw InputError(sparse_name, "attribute parameters: repair_stretch",
                      "already repaired (" + params["repair_stretch"].dump() + ")");
-  const auto vertices = recordedNumber(sparse.info, sparse_name, "input_vertices");
-  const auto edges = recordedNumber(sparse.info, sparse_name, "input_edges");
-  if (vertices != static_cast<double>(original.roadmap.vertexCount()) ||
-      edges != static_cast<double>(original.roadmap.edgeCount()))
+  const auto vertices = recordedNumber(sparse, sparse_name, "input_vertices");
+  const auto edges = recordedNumber(sparse, sparse_name, "input_edges");
+  if (vertices != static_cast<double>(original_graph.vertexCount()) ||
+      edges != static_cast<double>(original_graph.edgeCount()))
     throw InputError(sparse_name, "attribute parameters: input_vertices, input_edges",
                      "it was made from a roadmap of another size than " + original_name);
-  if (sparse.info.scenario_hash != original.info.scenario_hash)
+  if (sparse.scenario_hash != original.scenario_hash)
     throw InputError(sparse_name, "attribute scenario_hash", "another scenario than " + original_name + "'s");
   return params;
 }
 
 }  // namespace
 
-RepairedRoadmap repairStored(const StoredRoadmap& original, const std::string& original_name, StoredRoadmap sparse,
-                             const std::string& sparse_name, const Scenario& scenario, const Executor& executor,
-                             double stretch, std::size_t training_queries, const ProgressFn& progress) {
+template <class Sc>
+BasicRepairedRoadmap<typename Sc::Roadmap> repairStored(const BasicStoredRoadmap<typename Sc::Roadmap>& original,
+                                                        const std::string& original_name,
+                                                        BasicStoredRoadmap<typename Sc::Roadmap> sparse,
+                                                        const std::string& sparse_name, const Sc& scenario,
+                                                        const Executor& executor, double stretch,
+                                                        std::size_t training_queries, const ProgressFn& progress) {
   StretchRepairSettings settings{.stretch = stretch, .training_queries = training_queries};
   settings.validate();
-  nlohmann::json params = repairableParameters(original, original_name, sparse, sparse_name);
+  nlohmann::json params =
+      repairableParameters(original.info, original.roadmap, original_name, sparse.info, sparse_name);
   settings.seed = static_cast<std::uint64_t>(recordedNumber(sparse.info, sparse_name, "seed").value_or(1));
   if (progress) progress(Progress{"repairing stretch", 0, 0, "every pair of remaining vertices"});
-  RepairedRoadmap out{{{}, sparse.info}, {}};
-  out.stored.roadmap = repairStretch(scenario, original.roadmap, std::move(sparse.roadmap), executor, settings, &out.stats);
+  StretchRepairStats stats;
+  auto repaired = repairStretch(scenario, original.roadmap, std::move(sparse.roadmap), executor, settings, &stats);
+  BasicRepairedRoadmap<typename Sc::Roadmap> out{{std::move(repaired), sparse.info}, stats};
   params["repair_stretch"] = stretch;
   if (training_queries) params["repair_queries"] = training_queries;
   out.stored.info.parameters = params.dump();
   out.stored.info.rsec_version = rsecVersion();
   return out;
 }
+
+template RepairedRoadmap repairStored(const StoredRoadmap&, const std::string&, StoredRoadmap, const std::string&,
+                                      const Scenario&, const Executor&, double, std::size_t, const ProgressFn&);
+template BasicRepairedRoadmap<JointRoadmap> repairStored(const StoredJointRoadmap&, const std::string&,
+                                                         StoredJointRoadmap, const std::string&, const RobotScenario&,
+                                                         const Executor&, double, std::size_t, const ProgressFn&);
 
 }  // namespace rsec::app

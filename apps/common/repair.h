@@ -12,17 +12,24 @@
 
 namespace rsec::app {
 
-struct RepairedRoadmap {
-  StoredRoadmap stored;  // the sparse roadmap's provenance, its parameters with repair_stretch (and repair_queries)
+template <class G>
+struct BasicRepairedRoadmap {
+  BasicStoredRoadmap<G> stored;  // the sparse roadmap's provenance, its parameters with repair_stretch (and repair_queries)
   StretchRepairStats stats;
 };
+using RepairedRoadmap = BasicRepairedRoadmap<Roadmap>;
 
 // `sparse` must be rsec's or relaxed's contraction of `original`, not repaired
 // yet (InputError naming the file, by the given name, and the attribute
 // otherwise): then the repair is the one sparsify would have run, with the
-// contraction's seed. SettingsError for a stretch below 1.
-RepairedRoadmap repairStored(const StoredRoadmap& original, const std::string& original_name, StoredRoadmap sparse,
-                             const std::string& sparse_name, const Scenario& scenario, const Executor& executor,
-                             double stretch, std::size_t training_queries = 0, const ProgressFn& progress = {});
+// contraction's seed. SettingsError for a stretch below 1. Sc: Scenario or RobotScenario.
+template <class Sc>
+BasicRepairedRoadmap<typename Sc::Roadmap> repairStored(const BasicStoredRoadmap<typename Sc::Roadmap>& original,
+                                                        const std::string& original_name,
+                                                        BasicStoredRoadmap<typename Sc::Roadmap> sparse,
+                                                        const std::string& sparse_name, const Sc& scenario,
+                                                        const Executor& executor, double stretch,
+                                                        std::size_t training_queries = 0,
+                                                        const ProgressFn& progress = {});
 
 }  // namespace rsec::app

@@ -115,6 +115,12 @@ TEST_F(Cli, ARobotsRoadmapIsGeneratedSparsifiedAndEvaluatedInItsJointSpace) {
   const Result view = rsec("view " + prm + " " + rsec_out + " -s panda_shelf -o " + dir.file("v.html"));
   EXPECT_EQ(view.code, 0) << view.output;
   EXPECT_TRUE(contains(view.output, "view of panda_shelf: 2 roadmaps")) << view.output;
+  // The global repair after the contraction, as sparsify --repair-stretch gives it.
+  const Result repaired = rsec("repair " + prm + " " + rsec_out + " -t 1.2 -q -o " + dir.file("p-repaired.h5"));
+  ASSERT_EQ(repaired.code, 0) << repaired.output;
+  ASSERT_EQ(rsec("sparsify " + prm + " -o " + dir.file("p-both.h5") + " --drift 0.16 --repair-stretch 1.2 -q").code, 0);
+  EXPECT_EQ(rsec::test::readText(dir.file("p-repaired.h5")).size(), rsec::test::readText(dir.file("p-both.h5")).size());
+  EXPECT_EQ(rsec("roadmap check " + dir.file("p-repaired.h5")).code, 0);
   // The batch runs the methods of joint space on it, and refuses the others by name.
   const Result batch = rsec("batch --scenarios panda_shelf --methods rsec,hybrid --setting quick --dry-run --out " +
                             dir.file("b"));
