@@ -139,8 +139,8 @@ TriangleMesh meshOf(const ScenarioFile& f, const char* key, const std::string& m
 ScenarioFile parseScenarioFile(const std::string& path) {
   const Keys keys(path, problemSection(path));
   if (keys.has("urdf"))
-    throw InputError(path, "urdf", "a robot scenario: the Python module takes rigid bodies so far (the rsec "
-                                   "commands take robots and their roadmaps)");
+    throw InputError(path, "urdf", "a robot scenario, where a rigid body's is read (loadRobotScenario reads "
+                                   "it)");
   ScenarioFile f;
   f.path = path;
   f.name = keys.text("name", fs::path(path).stem().string());

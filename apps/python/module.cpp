@@ -8,6 +8,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <type_traits>
+#include <variant>
+
 #include "common/generation.h"
 #include "common/json_records.h"
 #include "common/repair.h"
@@ -29,10 +32,15 @@ namespace {
 
 using app::Generator;
 
-// A roadmap with its provenance, as a file holds it.
+// A roadmap with its provenance, as a file holds it: a rigid body's or a robot's.
 struct PyRoadmap {
-  StoredRoadmap stored;
-  const Roadmap& g() const { return stored.roadmap; }
+  std::variant<StoredRoadmap, StoredJointRoadmap> stored;
+  const RoadmapInfo& info() const {
+    return std::visit([](const auto& s) -> const RoadmapInfo& { return s.info; }, stored);
+  }
+  const RoadmapGraph& graph() const {
+    return std::visit([](const auto& s) -> const RoadmapGraph& { return s.roadmap; }, stored);
+  }
 };
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
@@ -47,61 +55,126 @@ ProgressFn progressOf(const Progress& callback) {
   };
 }
 
-py::array_t<double> statesOf(const std::vector<State>& states) {
-  py::array_t<double> out({static_cast<py::ssize_t>(states.size()), py::ssize_t{7}});
-  auto a = out.mutable_unchecked<2>();
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    const auto row = app::valuesOf(states[i]);
-    for (int c = 0; c < 7; ++c) a(static_cast<py::ssize_t>(i), c) = row[c];
-  }
-  return out;
+// A state's numbers: x y z qx qy qz qw, or the joint values in the scenario's order.
+std::size_t widthOf(const SE3Space&) { return 7; }
+std::size_t widthOf(const SE3Metric&) { return 7; }
+std::size_t widthOf(const JointSpace& j) { return static_cast<std::size_t>(j.dimension()); }
+std::string layoutOf(const SE3Space&) { return "7 numbers, x y z qx qy qz qw"; }
+std::string layoutOf(const JointSpace& j) { return std::to_string(j.dimension()) + " joint values"; }
+std::vector<double> valuesOf(const State& x) {
+  const auto v = app::valuesOf(x);
+  return {v.begin(), v.end()};
 }
+std::vector<double> valuesOf(const JointState& q) { return {q.data(), q.data() + q.size()}; }
 
-State stateOf(std::span<const double> v, const std::string& what) {
+State stateOf(std::span<const double> v, const SE3Space&, const std::string& what) {
   if (const std::string problem = app::stateValuesProblem(v); !problem.empty()) throw SettingsError(what + ": " + problem);
   return app::stateFromValues(v);
 }
-
-State stateOf(const Array& a, const std::string& what) {
-  if (a.ndim() != 1) throw SettingsError(what + ": 7 numbers, x y z qx qy qz qw");
-  return stateOf(std::span<const double>(a.data(), static_cast<std::size_t>(a.shape(0))), what);
+JointState stateOf(std::span<const double> v, const JointSpace& j, const std::string& what) {
+  if (v.size() != widthOf(j)) throw SettingsError(what + ": " + layoutOf(j));
+  const JointState q = Eigen::Map<const JointState>(v.data(), static_cast<Eigen::Index>(v.size()));
+  if (!q.allFinite()) throw SettingsError(what + ": a joint value is not finite");
+  return q;
 }
 
-py::array_t<double> vertexStates(const PyRoadmap& r) {
-  const Roadmap c = r.g().compacted();
-  std::vector<State> states;
-  for (VertexId v = 0; v < c.idBound(); ++v) states.push_back(c.state(v));
-  return statesOf(states);
+template <class Space>
+typename Space::State stateOf(const Array& a, const Space& space, const std::string& what) {
+  if (a.ndim() != 1) throw SettingsError(what + ": " + layoutOf(space));
+  return stateOf(std::span<const double>(a.data(), static_cast<std::size_t>(a.shape(0))), space, what);
 }
 
-py::array_t<std::uint32_t> edgesOf(const PyRoadmap& r) {
-  const Roadmap c = r.g().compacted();
-  py::array_t<std::uint32_t> out({static_cast<py::ssize_t>(c.edgeCount()), py::ssize_t{2}});
+template <class State>
+py::array_t<double> statesOf(const std::vector<State>& states, std::size_t width) {
+  py::array_t<double> out({static_cast<py::ssize_t>(states.size()), static_cast<py::ssize_t>(width)});
   auto a = out.mutable_unchecked<2>();
-  py::ssize_t i = 0;
-  c.forEachEdge([&](VertexId u, VertexId v, double) { a(i, 0) = std::min(u, v), a(i, 1) = std::max(u, v), ++i; });
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const auto row = valuesOf(states[i]);
+    for (std::size_t c = 0; c < width; ++c) a(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(c)) = row[c];
+  }
   return out;
 }
 
-// An original roadmap from arrays: (N, 7) states and (M, 2) vertex indices.
+py::array_t<double> vertexStates(const PyRoadmap& r) {
+  return std::visit(
+      [](const auto& stored) {
+        const auto c = stored.roadmap.compacted();
+        std::vector<std::decay_t<decltype(c.state(0))>> states;
+        for (VertexId v = 0; v < c.idBound(); ++v) states.push_back(c.state(v));
+        return statesOf(states, widthOf(c.metric()));
+      },
+      r.stored);
+}
+
+py::array_t<std::uint32_t> edgesOf(const PyRoadmap& r) {
+  const RoadmapGraph& g = r.graph();
+  std::vector<VertexId> dense(g.idBound(), kNoVertex);  // compacted ids, as states are numbered
+  VertexId next = 0;
+  for (VertexId v : g.vertexIds()) dense[v] = next++;
+  py::array_t<std::uint32_t> out({static_cast<py::ssize_t>(g.edgeCount()), py::ssize_t{2}});
+  auto a = out.mutable_unchecked<2>();
+  py::ssize_t i = 0;
+  g.forEachEdge([&](VertexId u, VertexId v, double) {
+    a(i, 0) = std::min(dense[u], dense[v]), a(i, 1) = std::max(dense[u], dense[v]), ++i;
+  });
+  return out;
+}
+
+// f(scenario, stored): the scenario of the roadmap's kind, found as the command line finds it.
+template <class F>
+auto withScenario(const PyRoadmap& r, F&& f) {
+  return std::visit(
+      [&](const auto& stored) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(stored)>, StoredJointRoadmap>)
+          return f(app::scenarioOfRoadmap<RobotScenario>(stored.info, stored.info.scenario_path), stored);
+        else
+          return f(app::scenarioOfRoadmap<Scenario>(stored.info, stored.info.scenario_path), stored);
+      },
+      r.stored);
+}
+
+// The other roadmap of a pair, of the first one's kind.
+template <class G>
+const BasicStoredRoadmap<G>& sameKind(const PyRoadmap& r, const std::string& what) {
+  if (const auto* s = std::get_if<BasicStoredRoadmap<G>>(&r.stored)) return *s;
+  throw SettingsError(what + ": a roadmap of another state space");
+}
+
+// f(scenario) for a built-in name or .cfg path, of either kind.
+template <class F>
+auto withScenarioNamed(const std::string& name, F&& f) {
+  if (isRobotScenario(name)) return f(loadRobotScenario(name));
+  return f(loadScenario(name));
+}
+
+PyRoadmap load(const std::string& path) {
+  const RoadmapHeader header = loadRoadmapHeader(path);
+  if (!header.isRobot()) return {loadRoadmap(path)};
+  return {loadJointRoadmap(path, app::scenarioOfRoadmap<RobotScenario>(header.info, path).space)};
+}
+
+// An original roadmap from arrays: (N, width) states and (M, 2) vertex indices.
 PyRoadmap fromArrays(const std::string& scenario_name, const Array& states,
                      const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& edges) {
-  if (states.ndim() != 2 || states.shape(1) != 7) throw SettingsError("states: an (N, 7) array, x y z qx qy qz qw");
-  if (edges.ndim() != 2 || edges.shape(1) != 2) throw SettingsError("edges: an (M, 2) array of vertex indices");
-  const Scenario scenario = loadScenario(scenario_name);
-  PyRoadmap r;
-  for (py::ssize_t i = 0; i < states.shape(0); ++i)
-    r.stored.roadmap.addVertex(stateOf(std::span<const double>(states.data(i, 0), 7), "states[" + std::to_string(i) + "]"));
-  const auto e = edges.unchecked<2>();
-  for (py::ssize_t i = 0; i < edges.shape(0); ++i) {
-    const auto u = e(i, 0), v = e(i, 1);
-    if (u < 0 || v < 0 || u >= states.shape(0) || v >= states.shape(0) || u == v)
-      throw SettingsError("edges[" + std::to_string(i) + "]: not two distinct vertex indices below " +
-                          std::to_string(states.shape(0)));
-    r.stored.roadmap.addEdge(static_cast<VertexId>(u), static_cast<VertexId>(v));
-  }
-  r.stored.info = app::roadmapInfo(scenario_name, scenario, "numpy", "{}", 0);
-  return r;
+  return withScenarioNamed(scenario_name, [&](const auto& scenario) {
+    const std::size_t width = widthOf(scenario.space);
+    if (states.ndim() != 2 || states.shape(1) != static_cast<py::ssize_t>(width))
+      throw SettingsError("states: an (N, " + std::to_string(width) + ") array, " + layoutOf(scenario.space));
+    if (edges.ndim() != 2 || edges.shape(1) != 2) throw SettingsError("edges: an (M, 2) array of vertex indices");
+    typename std::decay_t<decltype(scenario)>::Roadmap g(scenario.space.metric());
+    for (py::ssize_t i = 0; i < states.shape(0); ++i)
+      g.addVertex(stateOf(std::span<const double>(states.data(i, 0), width), scenario.space,
+                          "states[" + std::to_string(i) + "]"));
+    const auto e = edges.unchecked<2>();
+    for (py::ssize_t i = 0; i < edges.shape(0); ++i) {
+      const auto u = e(i, 0), v = e(i, 1);
+      if (u < 0 || v < 0 || u >= states.shape(0) || v >= states.shape(0) || u == v)
+        throw SettingsError("edges[" + std::to_string(i) + "]: not two distinct vertex indices below " +
+                            std::to_string(states.shape(0)));
+      g.addEdge(static_cast<VertexId>(u), static_cast<VertexId>(v));
+    }
+    return PyRoadmap{BasicStoredRoadmap<decltype(g)>{std::move(g), app::roadmapInfo(scenario_name, scenario, "numpy", "{}", 0)}};
+  });
 }
 
 PyRoadmap generate(const std::string& scenario_name, std::size_t vertices, std::uint64_t seed,
@@ -109,12 +182,13 @@ PyRoadmap generate(const std::string& scenario_name, std::size_t vertices, std::
   const Generator generator = app::parseGenerator(planner);
   PrmSettings prm = PrmSettings::preset("normal", vertices, k);
   prm.seed = seed;
-  const Scenario scenario = loadScenario(scenario_name);
-  py::gil_scoped_release released;
-  const TbbExecutor executor;
-  app::Generated out = app::generateRoadmap(generator, scenario, prm, executor, progressOf(progress));
-  return {{std::move(out.roadmap),
-           app::roadmapInfo(scenario_name, scenario, out.generator, out.parameters.dump(), seed)}};
+  return withScenarioNamed(scenario_name, [&](const auto& scenario) {
+    py::gil_scoped_release released;
+    const TbbExecutor executor;
+    auto out = app::generateRoadmap(generator, scenario, prm, executor, progressOf(progress));
+    return PyRoadmap{BasicStoredRoadmap<decltype(out.roadmap)>{
+        std::move(out.roadmap), app::roadmapInfo(scenario_name, scenario, out.generator, out.parameters.dump(), seed)}};
+  });
 }
 
 // Settings given as Python keywords: each converted to the text the command line takes.
@@ -132,60 +206,68 @@ PyRoadmap sparsify(const PyRoadmap& input, const std::string& method_name, const
                    const py::kwargs& given) {
   const app::Method& method = app::methodNamed(method_name);
   const app::Settings settings = settingsOf(method, given);
-  const Scenario scenario = app::scenarioOfRoadmap(input.stored, input.stored.info.scenario_path);
-  py::gil_scoped_release released;
-  const TbbExecutor executor;
-  const app::Sparsified out = method.run(settings, input.g(), {scenario, executor, progressOf(progress)});
-  return {{out.roadmap, app::sparsifiedInfo("(python)", input.stored.info, input.g().vertexCount(),
-                                            input.g().edgeCount(), scenario, settings, out.facts)}};
+  return withScenario(input, [&](const auto& scenario, const auto& stored) {
+    py::gil_scoped_release released;
+    const TbbExecutor executor;
+    auto out = method.run(settings, stored.roadmap, {scenario, executor, progressOf(progress)});
+    const auto info = app::sparsifiedInfo("(python)", stored.info, stored.roadmap.vertexCount(),
+                                          stored.roadmap.edgeCount(), scenario, settings, out.facts);
+    return PyRoadmap{BasicStoredRoadmap<decltype(out.roadmap)>{std::move(out.roadmap), info}};
+  });
 }
 
 PyRoadmap repair(const PyRoadmap& original, const PyRoadmap& sparse, double stretch, std::size_t queries,
                  const Progress& progress) {
-  const Scenario scenario = app::scenarioOfRoadmap(sparse.stored, sparse.stored.info.scenario_path);
-  py::gil_scoped_release released;
-  const TbbExecutor executor;
-  return {app::repairStored(original.stored, "original", sparse.stored, "sparse", scenario, executor, stretch, queries,
-                            progressOf(progress))
-              .stored};
+  return withScenario(sparse, [&](const auto& scenario, const auto& stored) {
+    const auto& base = sameKind<std::decay_t<decltype(stored.roadmap)>>(original, "original");
+    py::gil_scoped_release released;
+    const TbbExecutor executor;
+    return PyRoadmap{app::repairStored(base, "original", stored, "sparse", scenario, executor, stretch, queries,
+                                       progressOf(progress))
+                         .stored};
+  });
 }
 
 py::object jsonToPython(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
 py::object evaluate(const PyRoadmap& original, const PyRoadmap& sparse, std::size_t queries, std::size_t connectivity,
                     std::uint64_t seed, bool simplify) {
-  const Scenario scenario = app::scenarioOfRoadmap(original.stored, original.stored.info.scenario_path);
-  nlohmann::json report;
-  {
+  const nlohmann::json report = withScenario(original, [&](const auto& scenario, const auto& stored) {
+    const auto& other = sameKind<std::decay_t<decltype(stored.roadmap)>>(sparse, "sparse");
     py::gil_scoped_release released;
     const TbbExecutor executor;
     const auto qs = drawQueries(scenario, queries, seed);
     const auto samples = drawConnectivitySamples(scenario, connectivity, seed);
-    const PathRefiner refine = simplify ? simplifyingRefiner(scenario, seed) : PathRefiner();
-    const auto one = [&](const Roadmap& g) {
+    const auto refine = simplify ? simplifyingRefiner(scenario, seed) : decltype(simplifyingRefiner(scenario, seed))();
+    const auto one = [&](const auto& g) {
       return evaluateRoadmap(scenario, g, qs, samples, executor, CertificateMode::Auto, refine);
     };
-    const RoadmapEvaluation base = one(original.g()), e = one(sparse.g());
-    report = {{"evaluation", app::toJson(e)}, {"original", app::toJson(base)}, {"comparison", app::toJson(compare(base, e))}};
-    if (simplify) report["simplified_comparison"] = app::toJson(compareRefined(base, e));
-  }
+    const RoadmapEvaluation base = one(stored.roadmap), e = one(other.roadmap);
+    nlohmann::json out = {
+        {"evaluation", app::toJson(e)}, {"original", app::toJson(base)}, {"comparison", app::toJson(compare(base, e))}};
+    if (simplify) out["simplified_comparison"] = app::toJson(compareRefined(base, e));
+    return out;
+  });
   return jsonToPython(report);
 }
 
 py::object plan(const PyRoadmap& r, const std::optional<Array>& start, const std::optional<Array>& goal,
                 bool simplify, std::uint64_t seed) {
-  const Scenario scenario = app::scenarioOfRoadmap(r.stored, r.stored.info.scenario_path);
-  const Query q{start ? stateOf(*start, "start") : scenario.start, goal ? stateOf(*goal, "goal") : scenario.goal};
-  std::optional<std::vector<State>> path;
-  {
-    py::gil_scoped_release released;
-    const TbbExecutor executor;
-    const RoadmapQuerier querier(scenario, r.g(), executor);
-    path = querier.planStates(q);
-    if (path && simplify) path = simplifyPath(scenario, *path, seed);
-  }
-  if (!path) return py::none();
-  return statesOf(*path);
+  return withScenario(r, [&](const auto& scenario, const auto& stored) -> py::object {
+    const BasicQuery<std::decay_t<decltype(scenario.start)>> q{
+        start ? stateOf(*start, scenario.space, "start") : scenario.start,
+        goal ? stateOf(*goal, scenario.space, "goal") : scenario.goal};
+    std::optional<std::vector<std::decay_t<decltype(scenario.start)>>> path;
+    {
+      py::gil_scoped_release released;
+      const TbbExecutor executor;
+      const BasicRoadmapQuerier<std::decay_t<decltype(scenario)>> querier(scenario, stored.roadmap, executor);
+      path = querier.planStates(q);
+      if (path && simplify) path = simplifyPath(scenario, *path, seed);
+    }
+    if (!path) return py::none();
+    return statesOf(*path, widthOf(scenario.space));
+  });
 }
 
 }  // namespace
@@ -198,25 +280,30 @@ PYBIND11_MODULE(rsec, m) {
   py::register_exception<OutputError>(m, "OutputError", PyExc_OSError);
 
   py::class_<PyRoadmap>(m, "Roadmap", "A roadmap with its provenance, as an rsec HDF5 file holds it")
-      .def_property_readonly("states", &vertexStates, "(N, 7) float64: x y z qx qy qz qw per vertex")
+      .def_property_readonly("states", &vertexStates,
+                             "(N, 7) float64: x y z qx qy qz qw per vertex; a robot's (N, n): its joint values")
       .def_property_readonly("edges", &edgesOf, "(M, 2) uint32: row numbers of states, u < v")
-      .def_property_readonly("vertex_count", [](const PyRoadmap& r) { return r.g().vertexCount(); })
-      .def_property_readonly("edge_count", [](const PyRoadmap& r) { return r.g().edgeCount(); })
-      .def_property_readonly("generator", [](const PyRoadmap& r) { return r.stored.info.generator; })
-      .def_property_readonly("scenario", [](const PyRoadmap& r) { return r.stored.info.scenario; })
+      .def_property_readonly("vertex_count", [](const PyRoadmap& r) { return r.graph().vertexCount(); })
+      .def_property_readonly("edge_count", [](const PyRoadmap& r) { return r.graph().edgeCount(); })
+      .def_property_readonly("generator", [](const PyRoadmap& r) { return r.info().generator; })
+      .def_property_readonly("scenario", [](const PyRoadmap& r) { return r.info().scenario; })
       .def_property_readonly("parameters",
-                             [](const PyRoadmap& r) { return jsonToPython(nlohmann::json::parse(r.stored.info.parameters)); })
-      .def("save", [](const PyRoadmap& r, const std::string& path) { saveRoadmap(path, r.g(), r.stored.info); },
+                             [](const PyRoadmap& r) { return jsonToPython(nlohmann::json::parse(r.info().parameters)); })
+      .def("save",
+           [](const PyRoadmap& r, const std::string& path) {
+             std::visit([&](const auto& s) { saveRoadmap(path, s.roadmap, s.info); }, r.stored);
+           },
            py::arg("path"), "Write it as rsec's HDF5 format (docs/FORMAT.md), atomically")
       .def("__repr__", [](const PyRoadmap& r) {
-        return "<rsec.Roadmap " + r.stored.info.generator + " on " + r.stored.info.scenario + ": " +
-               std::to_string(r.g().vertexCount()) + " vertices, " + std::to_string(r.g().edgeCount()) + " edges>";
+        return "<rsec.Roadmap " + r.info().generator + " on " + r.info().scenario + ": " +
+               std::to_string(r.graph().vertexCount()) + " vertices, " + std::to_string(r.graph().edgeCount()) +
+               " edges>";
       });
 
-  m.def("load", [](const std::string& path) { return PyRoadmap{loadRoadmap(path)}; }, py::arg("path"),
-        "Read an rsec HDF5 roadmap (every dataset checked)");
+  m.def("load", &load, py::arg("path"),
+        "Read an rsec HDF5 roadmap (every dataset checked; a robot's in the joints of the scenario it names)");
   m.def("from_arrays", &fromArrays, py::arg("scenario"), py::arg("states"), py::arg("edges"),
-        "An original roadmap of the scenario from (N, 7) states and (M, 2) edges");
+        "An original roadmap of the scenario from (N, 7) states (a robot's: (N, n) joint values) and (M, 2) edges");
   m.def("generate", &generate, py::arg("scenario"), py::arg("vertices") = 5000, py::arg("seed") = 1,
         py::arg("k") = py::none(), py::arg("planner") = "rsec", py::arg("progress") = py::none(),
         "A PRM* roadmap of a scenario (a built-in name or a .cfg path): planner 'rsec' (parallel, k-nearest) or "
@@ -233,7 +320,8 @@ PYBIND11_MODULE(rsec, m) {
         "Compare a sparse roadmap with its original as `rsec evaluate --json` does; a dict");
   m.def("plan", &plan, py::arg("roadmap"), py::arg("start") = py::none(), py::arg("goal") = py::none(),
         py::arg("simplify") = false, py::arg("seed") = 1,
-        "A path from start to goal (default: the scenario's) as a (K, 7) array, or None when there is none");
+        "A path from start to goal (default: the scenario's) as a (K, 7) array (a robot's: (K, n)), or None when "
+        "there is none");
 }
 
 }  // namespace rsec::python

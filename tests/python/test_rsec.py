@@ -85,3 +85,27 @@ def test_errors_carry_the_command_lines_message(prm, tmp_path):
         rsec.load(str(broken))
     with pytest.raises(rsec.SettingsError, match="states"):
         rsec.from_arrays("easy", np.zeros((3, 6)), np.zeros((0, 2)))
+
+
+def test_a_robots_roadmap_in_its_joint_space(tmp_path):
+    arm = rsec.generate("panda_shelf", vertices=100, seed=2)
+    assert arm.states.shape == (100, 7)  # the Panda's seven joint values
+    path = tmp_path / "arm.h5"
+    subprocess.run([RSEC, "generate", "-s", "panda_shelf", "-n", "100", "--seed", "2", "-q", "-o", str(path)], check=True)
+    cli = rsec.load(str(path))
+    assert np.array_equal(cli.states, arm.states) and np.array_equal(cli.edges, arm.edges)
+    sparse = rsec.sparsify(arm, drift=0.16)
+    assert sparse.vertex_count < arm.vertex_count
+    report = rsec.evaluate(arm, sparse, queries=10, connectivity=10)
+    assert report["comparison"]["compression"] > 1
+    start = np.array([0, -0.785, 0, -2.356, 0, 1.571, 0.785])
+    goal = start.copy()
+    goal[6] = 0.9
+    assert rsec.plan(sparse, start=start, goal=goal).shape == (2, 7)  # the goal joins the start directly
+    assert np.array_equal(rsec.from_arrays("panda_shelf", arm.states, arm.edges).edges, arm.edges)
+    with pytest.raises(rsec.SettingsError, match="hybrid takes a rigid body's roadmap"):
+        rsec.sparsify(arm, method="hybrid")
+    with pytest.raises(rsec.SettingsError, match="start: 7 joint values"):
+        rsec.plan(sparse, start=np.zeros(3))
+    with pytest.raises(rsec.SettingsError, match="another state space"):
+        rsec.evaluate(arm, rsec.generate("easy", vertices=50), queries=5, connectivity=5)
