@@ -7,7 +7,7 @@ import glob, json, os, re, sys
 here = os.path.dirname(os.path.abspath(__file__))
 rows = {}
 for f in sorted(glob.glob(os.path.join(here, "n*-seed*.json"))):
-    n, seed = map(int, re.search(r"n(\d+)-seed(\d+)", f).groups())
+    n, seed = map(int, re.search(r"n(\d+)(?:-d[0-9.]+)?-seed(\d+)", f).groups())
     j = json.load(open(f))
     for s in j["sparse"]:
         c = s["comparison"]
