@@ -41,11 +41,9 @@ BasicPathRefiner<typename Sc::State> refinerOf(const Options& o, const Sc& scena
   return o.simplify ? simplifyingRefiner(scenario, o.seed) : BasicPathRefiner<typename Sc::State>();
 }
 
-// Every sparse roadmap against the original, in the scenario's space;
-// `load` reads a roadmap file of that space.
-template <class Sc, class Load>
-int evaluateIn(const Options& o, const Sc& scenario, Load&& load) {
-  const auto original = load(o.original);
+// Every sparse roadmap against the original, in the scenario's space.
+template <class Sc>
+int evaluateIn(const Options& o, const Sc& scenario, const BasicStoredRoadmap<typename Sc::Roadmap>& original) {
   const TbbExecutor executor;
   const auto queries = drawQueries(scenario, o.queries, o.seed);
   const auto samples = drawConnectivitySamples(scenario, o.connectivity, o.seed);
@@ -67,7 +65,7 @@ int evaluateIn(const Options& o, const Sc& scenario, Load&& load) {
   };
   row(o.original, base, compare(base, base));
   for (const std::string& file : o.sparse) {
-    const auto sparse = load(file);
+    const auto sparse = loadStoredRoadmap(file, scenario);
     if (sparse.info.scenario_hash != original.info.scenario_hash)
       throw InputError(file, "attribute scenario_hash",
                        "built for another scenario than " + o.original + " ('" + sparse.info.scenario + "' vs '" +
@@ -97,13 +95,9 @@ int evaluate(const Options& o) {
     inputs.push_back(o.original);
     checkOutputs({*o.json}, inputs);
   }
-  const RoadmapHeader header = loadRoadmapHeader(o.original);
-  if (header.isRobot()) {
-    const RobotScenario scenario = scenarioOfRoadmap<RobotScenario>(header.info, o.original);
-    return evaluateIn(o, scenario, [&](const std::string& f) { return loadJointRoadmap(f, scenario.space); });
-  }
-  const Scenario scenario = scenarioOfRoadmap<Scenario>(header.info, o.original);
-  return evaluateIn(o, scenario, [](const std::string& f) { return loadRoadmap(f); });
+  return withStoredRoadmap(o.original, std::nullopt, [&](const auto& scenario, const auto& original) {
+    return evaluateIn(o, scenario, original);
+  });
 }
 
 }  // namespace

@@ -36,8 +36,6 @@ struct Options {
 
 // A state as the numbers OMPL's PathGeometric::printAsMatrix prints of it:
 // x y z qx qy qz qw in SE(3), a robot's joint values in joint space.
-std::size_t valueCount(const SE3Space&) { return 7; }
-std::size_t valueCount(const JointSpace& j) { return static_cast<std::size_t>(j.dimension()); }
 std::string layoutOf(const SE3Space&) { return "x y z qx qy qz qw"; }
 std::string layoutOf(const JointSpace& j) { return "the " + std::to_string(j.dimension()) + " joint values"; }
 
@@ -45,13 +43,10 @@ State stateOf(const std::vector<double>& v, const SE3Space&, const std::string& 
   if (const std::string problem = stateValuesProblem(v); !problem.empty()) throw InputError(file, field, problem);
   return stateFromValues(v);
 }
-JointState stateOf(const std::vector<double>& v, const JointSpace&, const std::string& file, const std::string& field) {
-  const JointState q = Eigen::Map<const JointState>(v.data(), static_cast<Eigen::Index>(v.size()));
-  if (!q.allFinite()) throw InputError(file, field, "a joint value is not finite");
-  return q;
+JointState stateOf(const std::vector<double>& v, const JointSpace& j, const std::string& file, const std::string& field) {
+  if (const std::string problem = jointValuesProblem(v, j); !problem.empty()) throw InputError(file, field, problem);
+  return jointStateFromValues(v);
 }
-using app::valuesOf;  // SE(3)'s, beside the joint space's
-std::vector<double> valuesOf(const JointState& q) { return {q.data(), q.data() + q.size()}; }
 
 template <class Space>
 std::vector<double> numbersOf(const std::string& text, std::size_t count, const Space& space, const std::string& file,

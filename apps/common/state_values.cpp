@@ -24,4 +24,18 @@ std::array<double, 7> valuesOf(const State& s) {
   return {s.t.x(), s.t.y(), s.t.z(), s.q.x(), s.q.y(), s.q.z(), s.q.w()};
 }
 
+std::string jointValuesProblem(std::span<const double> v, const JointSpace& j) {
+  if (v.size() != valueCount(j))
+    return std::to_string(v.size()) + " numbers, expected " + std::to_string(valueCount(j)) + " joint values";
+  for (double x : v)
+    if (!std::isfinite(x)) return "a joint value is not finite";
+  return {};
+}
+
+JointState jointStateFromValues(std::span<const double> v) {
+  return Eigen::Map<const JointState>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+std::vector<double> valuesOf(const JointState& q) { return {q.data(), q.data() + q.size()}; }
+
 }  // namespace rsec::app

@@ -4,7 +4,9 @@
 #include <array>
 #include <span>
 #include <string>
+#include <vector>
 
+#include "rsec/core/joint_space.h"
 #include "rsec/core/se3_space.h"
 
 namespace rsec::app {
@@ -15,5 +17,14 @@ std::string stateValuesProblem(std::span<const double> v);
 // The state (quaternion normalised) of numbers without a problem.
 State stateFromValues(std::span<const double> v);
 std::array<double, 7> valuesOf(const State& s);
+
+// A robot's state as its joint values, in the order of the space's joints.
+// How many numbers a state of the space is (7 for SE(3)).
+inline std::size_t valueCount(const SE3Space&) { return 7; }
+inline std::size_t valueCount(const JointSpace& j) { return static_cast<std::size_t>(j.dimension()); }
+// Empty when the numbers are the space's joint count and finite; what is wrong otherwise.
+std::string jointValuesProblem(std::span<const double> v, const JointSpace& j);
+JointState jointStateFromValues(std::span<const double> v);
+std::vector<double> valuesOf(const JointState& q);
 
 }  // namespace rsec::app

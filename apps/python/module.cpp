@@ -56,26 +56,20 @@ ProgressFn progressOf(const Progress& callback) {
 }
 
 // A state's numbers: x y z qx qy qz qw, or the joint values in the scenario's order.
-std::size_t widthOf(const SE3Space&) { return 7; }
-std::size_t widthOf(const SE3Metric&) { return 7; }
-std::size_t widthOf(const JointSpace& j) { return static_cast<std::size_t>(j.dimension()); }
+using app::valueCount;
+std::size_t valueCount(const SE3Metric&) { return 7; }  // a stored rigid body's roadmap knows its metric only
 std::string layoutOf(const SE3Space&) { return "7 numbers, x y z qx qy qz qw"; }
 std::string layoutOf(const JointSpace& j) { return std::to_string(j.dimension()) + " joint values"; }
-std::vector<double> valuesOf(const State& x) {
-  const auto v = app::valuesOf(x);
-  return {v.begin(), v.end()};
-}
-std::vector<double> valuesOf(const JointState& q) { return {q.data(), q.data() + q.size()}; }
+using app::valuesOf;
 
 State stateOf(std::span<const double> v, const SE3Space&, const std::string& what) {
   if (const std::string problem = app::stateValuesProblem(v); !problem.empty()) throw SettingsError(what + ": " + problem);
   return app::stateFromValues(v);
 }
 JointState stateOf(std::span<const double> v, const JointSpace& j, const std::string& what) {
-  if (v.size() != widthOf(j)) throw SettingsError(what + ": " + layoutOf(j));
-  const JointState q = Eigen::Map<const JointState>(v.data(), static_cast<Eigen::Index>(v.size()));
-  if (!q.allFinite()) throw SettingsError(what + ": a joint value is not finite");
-  return q;
+  if (v.size() != valueCount(j)) throw SettingsError(what + ": " + layoutOf(j));
+  if (const std::string problem = app::jointValuesProblem(v, j); !problem.empty()) throw SettingsError(what + ": " + problem);
+  return app::jointStateFromValues(v);
 }
 
 template <class Space>
@@ -101,7 +95,7 @@ py::array_t<double> vertexStates(const PyRoadmap& r) {
         const auto c = stored.roadmap.compacted();
         std::vector<std::decay_t<decltype(c.state(0))>> states;
         for (VertexId v = 0; v < c.idBound(); ++v) states.push_back(c.state(v));
-        return statesOf(states, widthOf(c.metric()));
+        return statesOf(states, valueCount(c.metric()));
       },
       r.stored);
 }
@@ -157,7 +151,7 @@ PyRoadmap load(const std::string& path) {
 PyRoadmap fromArrays(const std::string& scenario_name, const Array& states,
                      const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& edges) {
   return withScenarioNamed(scenario_name, [&](const auto& scenario) {
-    const std::size_t width = widthOf(scenario.space);
+    const std::size_t width = valueCount(scenario.space);
     if (states.ndim() != 2 || states.shape(1) != static_cast<py::ssize_t>(width))
       throw SettingsError("states: an (N, " + std::to_string(width) + ") array, " + layoutOf(scenario.space));
     if (edges.ndim() != 2 || edges.shape(1) != 2) throw SettingsError("edges: an (M, 2) array of vertex indices");
@@ -266,7 +260,7 @@ py::object plan(const PyRoadmap& r, const std::optional<Array>& start, const std
       if (path && simplify) path = simplifyPath(scenario, *path, seed);
     }
     if (!path) return py::none();
-    return statesOf(*path, widthOf(scenario.space));
+    return statesOf(*path, valueCount(scenario.space));
   });
 }
 
