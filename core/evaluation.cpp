@@ -181,6 +181,26 @@ auto BasicRoadmapQuerier<Sc>::planStates(const Query& q) const -> std::optional<
 }
 
 template <class Sc>
+std::vector<std::optional<double>> joinedAlikeLengths(const Sc& s, const typename Sc::Roadmap& original,
+                                                      const typename Sc::Roadmap& sparse, const QueriesOf<Sc>& queries,
+                                                      const Executor& executor, CertificateMode certificates,
+                                                      unsigned query_k) {
+  const BasicRoadmapQuerier<Sc> through(s, sparse, executor, certificates, query_k),
+      crossing(s, original, executor, certificates, query_k);
+  std::vector<std::optional<double>> out(queries.size());
+  executor.forEach(queries.size(), [&](std::size_t i) {
+    const auto& q = queries[i];
+    const auto found = through.shortestRoute(q);
+    if (!found) return;
+    const auto& a = sparse.state(found->vertices.front());
+    const auto& b = sparse.state(found->vertices.back());
+    const auto between = found->vertices.size() == 1 ? std::optional(0.0) : crossing.shortestPath({a, b});
+    if (between) out[i] = sparse.distance(q.start, a) + *between + sparse.distance(b, q.goal);
+  });
+  return out;
+}
+
+template <class Sc>
 RoadmapEvaluation evaluateRoadmap(const Sc& s, const typename Sc::Roadmap& g, const QueriesOf<Sc>& queries,
                                   const std::vector<typename Sc::State>& samples, const Executor& executor,
                                   CertificateMode certificates, const BasicPathRefiner<typename Sc::State>& refine,
@@ -237,6 +257,10 @@ void summarizeStretch(Comparison& c) {
   c.mean_query_ratio = sum_ratio / n;
   c.worst_query_ratio = worst->ratio();
   c.worst_query_share = worst->original / (sum_original / n);
+  double joining = 0, excess = 0;
+  for (const auto& s : q)
+    if (s.joined_alike) joining += *s.joined_alike - s.original, excess += s.sparse - s.original;
+  if (excess > 0) c.join_excess_share = joining / excess;
   std::vector<double> ratios, lengths;
   for (const auto& s : q) ratios.push_back(s.ratio()), lengths.push_back(s.original);
   std::ranges::sort(ratios), std::ranges::sort(lengths);
@@ -258,13 +282,16 @@ double pathLength(const Metric& metric, const std::vector<typename Metric::State
 Comparison compareRefined(const RoadmapEvaluation& original, const RoadmapEvaluation& sparse) {
   RoadmapEvaluation a = original, b = sparse;
   a.lengths = original.refined_lengths, b.lengths = sparse.refined_lengths;
+  b.joined_alike_lengths.clear();  // of raw paths only
   return compare(a, b);
 }
 
 Comparison compare(const RoadmapEvaluation& original, const RoadmapEvaluation& sparse) {
   Comparison c;
+  const auto& alike = sparse.joined_alike_lengths;
   for (std::size_t i = 0; i < std::min(original.lengths.size(), sparse.lengths.size()); ++i)
-    if (original.lengths[i] && sparse.lengths[i]) c.queries.push_back({i, *original.lengths[i], *sparse.lengths[i]});
+    if (original.lengths[i] && sparse.lengths[i])
+      c.queries.push_back({i, *original.lengths[i], *sparse.lengths[i], i < alike.size() ? alike[i] : std::nullopt});
   summarizeStretch(c);
   c.compression = sparse.size > 0 ? original.size / sparse.size : 0.0;
   c.vertex_share = original.vertices ? static_cast<double>(sparse.vertices) / original.vertices : 0.0;
@@ -277,6 +304,9 @@ Comparison compare(const RoadmapEvaluation& original, const RoadmapEvaluation& s
   template QueriesOf<Sc> drawTrainingQueries(const Sc&, std::size_t, std::uint64_t);                                \
   template std::vector<Sc::State> drawConnectivitySamples(const Sc&, std::size_t, std::uint64_t);                   \
   template class BasicRoadmapQuerier<Sc>;                                                                           \
+  template std::vector<std::optional<double>> joinedAlikeLengths(const Sc&, const Sc::Roadmap&, const Sc::Roadmap&,  \
+                                                                 const QueriesOf<Sc>&, const Executor&,              \
+                                                                 CertificateMode, unsigned);                          \
   template RoadmapEvaluation evaluateRoadmap(const Sc&, const Sc::Roadmap&, const QueriesOf<Sc>&,                   \
                                              const std::vector<Sc::State>&, const Executor&, CertificateMode,        \
                                              const BasicPathRefiner<Sc::State>&, unsigned);                         \

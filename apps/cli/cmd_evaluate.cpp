@@ -55,12 +55,14 @@ int evaluateIn(const Options& o, const Sc& scenario, const BasicStoredRoadmap<ty
   nlohmann::json report{{"scenario", scenario.name}, {"queries", o.queries}, {"connectivity_samples", o.connectivity},
                         {"seed", o.seed}, {"query_k", o.query_k}, {"original", describe(o.original, original.info)}};
   report["original"]["evaluation"] = toJson(base);
-  std::printf("%-32s %7s %8s %11s %11s %10s %8s %8s %8s %8s %9s %9s\n", "roadmap", "|V|", "|E|", "compression",
-              "degradation", "mean ratio", "p95", "worst", "long", "answered", "connects", "query ms");
+  std::printf("%-32s %7s %8s %11s %11s %10s %8s %8s %8s %8s %8s %9s %9s\n", "roadmap", "|V|", "|E|", "compression",
+              "degradation", "mean ratio", "p95", "worst", "long", "joins", "answered", "connects", "query ms");
   const auto row = [](const std::string& name, const RoadmapEvaluation& e, const Comparison& c) {
-    std::printf("%-32s %7zu %8zu %11.2f %11.4f %10.4f %8.4f %8.4f %8.4f %7.1f%% %8.1f%% %9.3f\n", name.c_str(),
+    char joins[16] = "-";
+    if (c.join_excess_share) std::snprintf(joins, sizeof joins, "%.0f%%", 100 * *c.join_excess_share);
+    std::printf("%-32s %7zu %8zu %11.2f %11.4f %10.4f %8.4f %8.4f %8.4f %8s %7.1f%% %8.1f%% %9.3f\n", name.c_str(),
                 e.vertices, e.edges, c.compression, c.path_degradation, c.mean_query_ratio, c.p95_query_ratio,
-                c.worst_query_ratio, c.worst_long_query_ratio, 100 * e.answered_share, 100 * e.connectivity,
+                c.worst_query_ratio, c.worst_long_query_ratio, joins, 100 * e.answered_share, 100 * e.connectivity,
                 1e3 * e.mean_query_seconds);
   };
   row(o.original, base, compare(base, base));
@@ -70,7 +72,9 @@ int evaluateIn(const Options& o, const Sc& scenario, const BasicStoredRoadmap<ty
       throw InputError(file, "attribute scenario_hash",
                        "built for another scenario than " + o.original + " ('" + sparse.info.scenario + "' vs '" +
                            original.info.scenario + "'): refusing to compare");
-    const RoadmapEvaluation e = evaluateOne(sparse.roadmap);
+    RoadmapEvaluation e = evaluateOne(sparse.roadmap);
+    e.joined_alike_lengths =
+        joinedAlikeLengths(scenario, original.roadmap, sparse.roadmap, queries, executor, o.certificates, o.query_k);
     const Comparison c = compare(base, e);
     row(file, e, c);
     auto entry = describe(file, sparse.info);
@@ -107,7 +111,9 @@ void addEvaluateCommand(CLI::App& app, Run& run) {
   auto* cmd = app.add_subcommand(
       "evaluate",
       "Compare sparse roadmaps with their original: path degradation (ratio of mean shortest-path lengths over the "
-      "queries both answer), mean, 95th percentile and worst per-query ratio (and the worst among queries at least the median length: long; every query's lengths in the JSON), compression factor (6|V|+3|E|), answered share, "
+      "queries both answer), mean, 95th percentile and worst per-query ratio (and the worst among queries at least the median length: long; every query's lengths in the JSON), the share of "
+      "the excess length that joining where the sparse path joins already costs (joins: the rest is the stretch of "
+      "crossing the sparse roadmap), compression factor (6|V|+3|E|), answered share, "
       "connectivity and query time. Queries connect as OMPL's PRM does: to the k nearest vertices (k as PRM* for "
       "the roadmap's size) whose straight motion is valid");
   cmd->add_option("--original", o->original, "The original roadmap (.h5)")->required();

@@ -57,18 +57,24 @@ nlohmann::json toJson(const RoadmapEvaluation& e) {
 
 nlohmann::json toJson(const Comparison& c) {
   nlohmann::json queries = nlohmann::json::array();
-  for (const auto& q : c.queries) queries.push_back({{"query", q.query}, {"original", q.original}, {"sparse", q.sparse}});
-  return {{"path_degradation", c.path_degradation},
-          {"mean_query_ratio", c.mean_query_ratio},
-          {"p95_query_ratio", c.p95_query_ratio},
-          {"worst_query_ratio", c.worst_query_ratio},
-          {"worst_long_query_ratio", c.worst_long_query_ratio},
-          {"worst_query_share", c.worst_query_share},
-          {"common_answered", c.common_answered},
-          {"compression", c.compression},
-          {"vertex_share", c.vertex_share},
-          {"edge_share", c.edge_share},
-          {"queries", queries}};
+  for (const auto& q : c.queries) {
+    nlohmann::json one{{"query", q.query}, {"original", q.original}, {"sparse", q.sparse}};
+    if (q.joined_alike) one["joined_alike"] = *q.joined_alike;
+    queries.push_back(std::move(one));
+  }
+  nlohmann::json out{{"path_degradation", c.path_degradation},
+                     {"mean_query_ratio", c.mean_query_ratio},
+                     {"p95_query_ratio", c.p95_query_ratio},
+                     {"worst_query_ratio", c.worst_query_ratio},
+                     {"worst_long_query_ratio", c.worst_long_query_ratio},
+                     {"worst_query_share", c.worst_query_share},
+                     {"common_answered", c.common_answered},
+                     {"compression", c.compression},
+                     {"vertex_share", c.vertex_share},
+                     {"edge_share", c.edge_share},
+                     {"queries", queries}};
+  if (c.join_excess_share) out["join_excess_share"] = *c.join_excess_share;
+  return out;
 }
 
 RoadmapEvaluation evaluationFromJson(const JsonFields& j) {
@@ -93,9 +99,11 @@ Comparison comparisonFromJson(const JsonFields& j) {
   // Files before rsec 0.3 have no per-query figures.
   if (j.has("p95_query_ratio")) c.p95_query_ratio = j.number("p95_query_ratio");
   if (j.has("worst_long_query_ratio")) c.worst_long_query_ratio = j.number("worst_long_query_ratio");
+  if (j.has("join_excess_share")) c.join_excess_share = j.number("join_excess_share");
   if (j.has("queries"))
     for (const JsonFields& q : j.objects("queries"))
-      c.queries.push_back({q.whole("query"), q.number("original"), q.number("sparse")});
+      c.queries.push_back({q.whole("query"), q.number("original"), q.number("sparse"),
+                           q.has("joined_alike") ? std::optional(q.number("joined_alike")) : std::nullopt});
   return c;
 }
 

@@ -223,7 +223,8 @@ TEST_F(Cli, EvaluateComparesAndRefusesAnotherScenario) {
                         dir.file("e.json"));
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "degradation"));
-  EXPECT_TRUE(std::filesystem::exists(dir.file("e.json")));
+  const auto report = nlohmann::json::parse(rsec::test::readText(dir.file("e.json")));
+  for (const auto& q : report["sparse"][0]["comparison"]["queries"]) EXPECT_TRUE(q.contains("joined_alike")) << q;
   const Result refused = rsec("evaluate --original " + easy + " --sparse " + other + " --json " + dir.file("f.json"));
   EXPECT_EQ(refused.code, 2);
   EXPECT_TRUE(contains(refused.output, "refusing to compare")) << refused.output;
@@ -250,6 +251,7 @@ TEST_F(Cli, EvaluateSimplifiedComparesThePathsAUserRuns) {
   for (std::size_t i = 0; i < queries.size(); ++i) {
     const auto& before = raw["comparison"]["queries"][i];
     EXPECT_EQ(queries[i]["query"], before["query"]);
+    EXPECT_FALSE(queries[i].contains("joined_alike")) << "of raw paths only";
     EXPECT_LE(queries[i]["sparse"].get<double>(), before["sparse"].get<double>() + 1e-9);
     EXPECT_LE(queries[i]["original"].get<double>(), before["original"].get<double>() + 1e-9);
   }

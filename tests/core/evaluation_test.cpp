@@ -63,6 +63,44 @@ TEST(QueryStretch, PercentileWorstAndWorstOfTheLongerHalf) {
   EXPECT_DOUBLE_EQ(c.worst_long_query_ratio, 1.0 + 19 / 100.0);  // lengths >= the median 10: ratios 1.09 ... 1.19
 }
 
+// The same queries joined alike at 0.5 above each original length: 20 x 0.5
+// of the 28.6 the sparse paths add.
+TEST(QueryStretch, TheShareOfTheExcessThatJoiningAlikeCosts) {
+  RoadmapEvaluation original, sparse;
+  for (int i = 0; i < 20; ++i) {
+    const double ratio = i == 0 ? 3.0 : 1.0 + i / 100.0;
+    original.lengths.push_back(i + 1.0), sparse.lengths.push_back((i + 1.0) * ratio);
+    sparse.joined_alike_lengths.push_back(i + 1.5);
+  }
+  const Comparison c = compare(original, sparse);
+  ASSERT_TRUE(c.join_excess_share.has_value());
+  EXPECT_NEAR(*c.join_excess_share, 10.0 / 28.6, 1e-12);
+  EXPECT_DOUBLE_EQ(*c.queries[4].joined_alike, 5.5);
+  EXPECT_FALSE(compare(sparse, sparse).join_excess_share) << "no excess, no share";
+  original.refined_lengths = original.lengths, sparse.refined_lengths = sparse.lengths;
+  const Comparison refined = compareRefined(original, sparse);
+  EXPECT_FALSE(refined.join_excess_share) << "of raw paths only";
+  EXPECT_FALSE(refined.queries[4].joined_alike);
+}
+
+// Against itself a roadmap's path is joined alike: its joins, and between its
+// first and last vertex no longer than the path itself runs there.
+TEST_F(Evaluation, ARoadmapJoinedAlikeIsNoLongerThanItsOwnPaths) {
+  const RoadmapQuerier querier(s, g, kSerial);
+  const auto alike = joinedAlikeLengths(s, g, g, queries, kSerial);
+  ASSERT_EQ(alike.size(), queries.size());
+  int answered = 0;
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    const auto length = querier.shortestPath(queries[i]);
+    ASSERT_EQ(alike[i].has_value(), length.has_value());
+    if (!length) continue;
+    ++answered;
+    EXPECT_LE(*alike[i], *length * (1 + 1e-9));
+    EXPECT_GE(*alike[i], SE3Space::distance(queries[i].start, queries[i].goal) - 1e-9);
+  }
+  EXPECT_GT(answered, 0);
+}
+
 TEST_F(Evaluation, PathsIncludeTheConnectionSegmentsAndNeverBeatTheStraightLine) {
   const RoadmapQuerier querier(s, g, kSerial);
   for (const Query& q : queries) {

@@ -120,6 +120,7 @@ inline double pathLength(const std::vector<State>& path) { return pathLength(SE3
 struct RoadmapEvaluation {
   std::vector<std::optional<double>> lengths;  // per query
   std::vector<std::optional<double>> refined_lengths;  // per query, when evaluated with a PathRefiner
+  std::vector<std::optional<double>> joined_alike_lengths;  // per query, of a sparse roadmap: joinedAlikeLengths
   double answered_share = 0;
   double connectivity = 0;       // share of samples that connect
   double mean_query_seconds = 0;
@@ -134,10 +135,26 @@ RoadmapEvaluation evaluateRoadmap(const Sc& s, const typename Sc::Roadmap& g, co
                                   CertificateMode certificates = CertificateMode::Auto,
                                   const BasicPathRefiner<typename Sc::State>& refine = {}, unsigned query_k = 0);
 
-// One query both roadmaps answer: its index in the query list and both lengths.
+// Where a sparse path's excess lies: for each query the sparse roadmap
+// answers, the length of the path that joins where the sparse path joins
+// (its two joining motions) and crosses between its first and last vertex
+// as the original roadmap does (the original's answer between those two
+// states). The sparse path exceeds it by its crossing's stretch, which a
+// bound on vertex pairs bounds; the rest of its excess over the original's
+// path is in where it joins.
+template <class Sc>
+std::vector<std::optional<double>> joinedAlikeLengths(const Sc& s, const typename Sc::Roadmap& original,
+                                                      const typename Sc::Roadmap& sparse, const QueriesOf<Sc>& queries,
+                                                      const Executor& executor,
+                                                      CertificateMode certificates = CertificateMode::Auto,
+                                                      unsigned query_k = 0);
+
+// One query both roadmaps answer: its index in the query list, both lengths
+// and, where measured, the sparse path's joined-alike length.
 struct QueryStretch {
   std::size_t query = 0;
   double original = 0, sparse = 0;
+  std::optional<double> joined_alike = {};
   double ratio() const { return sparse / original; }
 };
 
@@ -148,6 +165,10 @@ struct Comparison {
   double worst_query_ratio = 0;
   double worst_long_query_ratio = 0;  // the worst among queries whose original length is at least the median
   double worst_query_share = 0;  // the worst query's original length / the mean original length (short queries stretch most)
+  // Of the sparse paths' summed excess over the original's, the share that
+  // joining alike already costs: sum(joined alike - original) / sum(sparse -
+  // original) over the queries with a joined-alike length, when that excess is positive.
+  std::optional<double> join_excess_share;
   std::size_t common_answered = 0;
   double compression = 0;       // size(original) / size(sparse)
   double vertex_share = 0;      // |V'| / |V|
