@@ -45,6 +45,7 @@ class BasicRsec<Sc>::Loop {
       clearance_.assign(g.idBound(), 0.0);
       ex.forEach(ids.size(), [&](std::size_t i) { clearance_[ids[i]] = planner_.clearance(g.state(ids[i])); });
     }
+    queue_.reserve(g.edgeCount());
     g.forEachEdge([&](VertexId u, VertexId v, double) { push(u, v); });
   }
 

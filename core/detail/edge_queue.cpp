@@ -19,14 +19,14 @@ void EdgeQueue::compact() {
   constexpr std::size_t kSlack = 4096;
   if (heap_.size() <= 2 * edges_.size() + kSlack) return;
   std::erase_if(heap_, [&](const QueueEntry& e) {
-    const auto it = edges_.find(edgeKey(e.u, e.v));
-    return it == edges_.end() || it->second.ticket != e.ticket;
+    const EdgeState* edge = edges_.find(edgeKey(e.u, e.v));
+    return !edge || edge->ticket != e.ticket;
   });
   std::make_heap(heap_.begin(), heap_.end(), After{});
 }
 
 void EdgeQueue::push(VertexId u, VertexId v, double key) {
-  renew(edges_.try_emplace(edgeKey(u, v), EdgeState{0, key, 0}).first->second, u, v, key);
+  renew(edges_.insert(edgeKey(u, v)), u, v, key);
 }
 
 // compact() reads edges_ but never changes it, so `edge` stays valid.
@@ -41,8 +41,8 @@ void EdgeQueue::putBack(const QueueEntry& e) { heapPush(e); }
 
 bool EdgeQueue::live(const RoadmapGraph& g, const QueueEntry& e) const {
   if (!g.alive(e.u) || !g.alive(e.v)) return false;
-  const auto it = edges_.find(edgeKey(e.u, e.v));
-  return it != edges_.end() && it->second.ticket == e.ticket;
+  const EdgeState* edge = edges_.find(edgeKey(e.u, e.v));
+  return edge && edge->ticket == e.ticket;
 }
 
 const QueueEntry* EdgeQueue::peek(const RoadmapGraph& g) {
@@ -58,21 +58,15 @@ std::optional<QueueEntry> EdgeQueue::pop(const RoadmapGraph& g) {
 }
 
 EdgeQueue::History EdgeQueue::history(VertexId u, VertexId v) const {
-  const auto it = edges_.find(edgeKey(u, v));
-  if (it == edges_.end()) return {};
-  const EdgeState& e = it->second;
-  return {e.tries, e.blocker == kNoVertex ? std::nullopt : std::optional<VertexId>(e.blocker)};
+  const EdgeState* e = edges_.find(edgeKey(u, v));
+  if (!e) return {};
+  return {e->tries, e->blocker == kNoVertex ? std::nullopt : std::optional<VertexId>(e->blocker)};
 }
 
-void EdgeQueue::countTry(VertexId u, VertexId v) { ++edges_[edgeKey(u, v)].tries; }
-
-bool EdgeQueue::parked(VertexId u, VertexId v) const {
-  const auto it = edges_.find(edgeKey(u, v));
-  return it != edges_.end() && it->second.ticket == kParked;
-}
+void EdgeQueue::countTry(VertexId u, VertexId v) { ++edges_.insert(edgeKey(u, v)).tries; }
 
 void EdgeQueue::park(const RoadmapGraph& g, VertexId u, VertexId v, std::optional<VertexId> blocker) {
-  auto& edge = edges_[edgeKey(u, v)];
+  EdgeState& edge = edges_.insert(edgeKey(u, v));
   edge.ticket = kParked;
   if (blocker) edge.blocker = *blocker;
   if (rule_ == Reinsertion::Off) return;
@@ -99,11 +93,10 @@ std::vector<VertexId> EdgeQueue::takeParked(const RoadmapGraph& g, VertexId x) {
   if (x >= parked_with_.size()) return {};
   std::vector<VertexId> out;
   for (VertexId y : parked_with_[x]) {
-    if (!parked(x, y) || !g.hasEdge(x, y)) continue;
-    EdgeState& edge = edges_[edgeKey(x, y)];
-    if (!redrawLeft(edge)) continue;
-    edge.redraws += rule_ == Reinsertion::Changed;
-    edge.ticket = kUnparked;  // the caller's push gives the real ticket
+    EdgeState* edge = edges_.find(edgeKey(x, y));
+    if (!edge || edge->ticket != kParked || !g.hasEdge(x, y) || !redrawLeft(*edge)) continue;
+    edge->redraws += rule_ == Reinsertion::Changed;
+    edge->ticket = kUnparked;  // the caller's push gives the real ticket
     out.push_back(y);
   }
   parked_with_[x].clear();
@@ -116,10 +109,10 @@ std::vector<std::pair<VertexId, VertexId>> EdgeQueue::takeBlockedBy(const Roadma
   std::vector<std::pair<VertexId, VertexId>> out;
   for (const std::uint64_t key : list->second) {
     const auto u = static_cast<VertexId>(key >> 32), v = static_cast<VertexId>(key);
-    const auto it = edges_.find(key);
+    EdgeState* edge = edges_.find(key);
     // Still parked, with `gone` its last blocker: not retried and blocked by another since.
-    if (it == edges_.end() || it->second.ticket != kParked || it->second.blocker != gone || !g.hasEdge(u, v)) continue;
-    it->second.ticket = kUnparked;
+    if (!edge || edge->ticket != kParked || edge->blocker != gone || !g.hasEdge(u, v)) continue;
+    edge->ticket = kUnparked;
     out.emplace_back(u, v);
   }
   blocked_by_.erase(list);

@@ -2,6 +2,9 @@
 // edges each re-insertion rule brings back.
 #include <gtest/gtest.h>
 
+#include <random>
+#include <unordered_map>
+
 #include "rsec/core/detail/edge_queue.h"
 #include "worlds.h"
 
@@ -83,6 +86,44 @@ TEST(EdgeQueue, AnEdgeComesBackOnlyForItsLastBlocker) {
   q.park(g, 1, 2, VertexId{3});
   EXPECT_TRUE(q.takeBlockedBy(g, 0).empty());
   EXPECT_EQ(q.takeBlockedBy(g, 3).size(), 1u);
+}
+
+// The queue's table of edges holds what std::unordered_map would under any
+// mix of inserts, lookups and erases, through growth and the backward shifts
+// of deletion (keys crowded on few vertices collide often).
+TEST(EdgeTable, HoldsWhatAMapHolds) {
+  detail::EdgeTable<std::uint32_t> table;
+  std::unordered_map<std::uint64_t, std::uint32_t> want;
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<VertexId> vertex(0, 60);
+  for (std::uint32_t step = 0; step < 20000; ++step) {
+    const VertexId u = vertex(rng), v = vertex(rng);
+    if (u == v) continue;
+    const std::uint64_t key = edgeKey(u, v);
+    switch (step % 3) {
+      case 0:
+        table.insert(key, step) += 1;
+        want.try_emplace(key, step).first->second += 1;
+        break;
+      case 1:
+        table.erase(key);
+        want.erase(key);
+        break;
+      default:
+        if (std::uint32_t* found = table.find(key)) *found += 2;
+        if (const auto it = want.find(key); it != want.end()) it->second += 2;
+    }
+    ASSERT_EQ(table.size(), want.size());
+  }
+  for (VertexId u = 0; u <= 60; ++u)
+    for (VertexId v = u + 1; v <= 60; ++v) {
+      const auto it = want.find(edgeKey(u, v));
+      const std::uint32_t* found = table.find(edgeKey(u, v));
+      ASSERT_EQ(found != nullptr, it != want.end()) << u << " " << v;
+      if (found) {
+        EXPECT_EQ(*found, it->second) << u << " " << v;
+      }
+    }
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "rsec/core/detail/edge_table.h"
 #include "rsec/core/roadmap.h"
 #include "rsec/core/rsec_settings.h"
 
@@ -43,6 +44,11 @@ class EdgeQueue {
   // cause of its refusal stands.
   EdgeQueue(Reinsertion rule, unsigned redraws) : rule_(rule), redraws_(redraws) {}
 
+  // Room for n edges: a dense roadmap's edges fill the queue at once.
+  void reserve(std::size_t n) {
+    edges_.reserve(n);
+    heap_.reserve(n);
+  }
   // The ticket the next push gets (FIFO order keys by it).
   std::uint64_t nextTicket() const { return next_ticket_; }
   // A new live entry; any older entry of the edge dies.
@@ -60,11 +66,11 @@ class EdgeQueue {
   // key_of runs only for a queued edge.
   template <typename KeyOf>
   bool rekey(VertexId u, VertexId v, KeyOf&& key_of) {
-    const auto it = edges_.find(edgeKey(u, v));
-    if (it == edges_.end() || it->second.ticket == kParked) return false;
+    EdgeState* edge = edges_.find(edgeKey(u, v));
+    if (!edge || edge->ticket == kParked) return false;
     const double key = key_of();
-    if (key == it->second.key) return false;
-    renew(it->second, u, v, key);
+    if (key == edge->key) return false;
+    renew(*edge, u, v, key);
     return true;
   }
   // What the edge's next attempt needs of its past, in one lookup.
@@ -92,15 +98,14 @@ class EdgeQueue {
 
  private:
   struct EdgeState {
-    std::uint64_t ticket;  // of the live entry, or kParked
-    double key;
-    std::uint32_t tries;
+    std::uint64_t ticket = 0;  // of the live entry, or kParked
+    double key = 0;
+    std::uint32_t tries = 0;
     VertexId blocker = kNoVertex;
     std::uint32_t redraws = 0;  // changed rule: retries taken while the refusal's cause stood
   };
   static constexpr std::uint64_t kParked = ~0ULL;
   static constexpr std::uint64_t kUnparked = ~0ULL - 1;  // taken from the parked lists, about to be pushed
-  bool parked(VertexId u, VertexId v) const;
   void remember(const RoadmapGraph& g, VertexId x, VertexId other);
   bool redrawLeft(const EdgeState& e) const { return rule_ != Reinsertion::Changed || e.redraws < redraws_; }
 
@@ -118,7 +123,7 @@ class EdgeQueue {
     bool operator()(const QueueEntry& a, const QueueEntry& b) const { return b.before(a); }
   };
   std::vector<QueueEntry> heap_;  // a binary heap under After: the first entry on top
-  std::unordered_map<std::uint64_t, EdgeState> edges_;
+  detail::EdgeTable<EdgeState> edges_;
   std::vector<std::vector<VertexId>> parked_with_;  // vertex -> other ends of its parked edges
   std::unordered_map<VertexId, std::vector<std::uint64_t>> blocked_by_;  // changed rule: blocker -> edge keys
   std::uint64_t next_ticket_ = 0;
