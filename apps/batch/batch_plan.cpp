@@ -57,11 +57,19 @@ std::vector<std::string> batchMethodNames() {
   return names;
 }
 
+namespace {
+// Collision checks per candidate motion, of PRM* and of a query's joins:
+// certificates and early failures leave few (fitted on the dense run alone,
+// results/README.md, "Eleventh session").
+constexpr double kChecksPerMotion = 8;
+}  // namespace
+
 double estimatedChecks(const Job& job, const BatchSettings& s) {
   const PrmSettings prm = PrmSettings::preset(s.setting, s.vertices, s.k);
   const double k = prm.effectiveK();
-  const double generate = 0.8 * static_cast<double>(prm.vertices) * k * 40;
-  const double evaluate = (2.0 * static_cast<double>(s.queries) + static_cast<double>(s.connectivity)) * k * 40;
+  const double generate = 0.8 * static_cast<double>(prm.vertices) * k * kChecksPerMotion;
+  const double evaluate =
+      (2.0 * static_cast<double>(s.queries) + static_cast<double>(s.connectivity)) * k * kChecksPerMotion;
   if (job.original()) return generate + evaluate;
   return job.method->cost(*job.settings, {static_cast<double>(prm.vertices), k, generate}) + evaluate;
 }

@@ -80,7 +80,7 @@ struct JobRef {
   bool operator==(const JobRef&) const = default;
 };
 
-// A job's estimated cost in collision checks, the --dry-run model (~40 checks
+// A job's estimated cost in collision checks, the --dry-run model (~8 checks
 // per motion, candidate edges ~0.8·N·k, and the method's own model,
 // Method::cost). It does not depend on the machine, so every process ranks
 // and splits alike.

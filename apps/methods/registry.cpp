@@ -91,13 +91,16 @@ std::vector<Axis> contractionSweep() {
           {"redraws", "redraws", {}, "Re-draws under the changed rule (default 2)", "redraws", "redraws=", false, true}};
 }
 
-// An RSEC job costs about (2 + k/40) PRM* builds at large drift (fitted on
-// cubicles, results/README.md), and less at small drift, where fewer
-// contractions pass: its time rises about linearly to d = 0.05 and then
-// flattens (the job files of the normal and dense batches, round 3).
+// An RSEC job costs about five PRM* builds at large drift, at any k (its
+// time grows as |E| at PRM*'s k and at k = 110, the cost curve; fitted on
+// the dense run alone, results/README.md, "Eleventh session"), and less at
+// small drift, where fewer contractions pass: its time rises about linearly
+// to d = 0.05 and then flattens (the job files of the normal and dense
+// batches, round 3).
 template <typename S>
 double contractionCost(const S& s, const CostInputs& in) {
-  return (2 + in.k / 40) * in.generate_checks * std::clamp(s.drift / 0.05, 0.1, 1.0);
+  constexpr double kBuilds = 5;
+  return kBuilds * in.generate_checks * std::clamp(s.drift / 0.05, 0.1, 1.0);
 }
 
 // The loop's figures as a job file counts them.
