@@ -28,6 +28,10 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using rsec::test::runRsec;
 
+// PRM's own milestones allowed: a seeded PRM that solves "at once" adds the
+// start, the goal and a few more; one that must grow the roadmap, hundreds.
+constexpr std::size_t kAtOnce = 100, kGrowing = 5000;
+
 // The scenario's start/goal query as an OMPL problem (Sc: Scenario or RobotScenario, as below).
 template <class Sc>
 ob::ProblemDefinitionPtr scenarioQuery(const ob::SpaceInformationPtr& si, const Sc& s) {
@@ -40,9 +44,13 @@ ob::ProblemDefinitionPtr scenarioQuery(const ob::SpaceInformationPtr& si, const 
 }
 
 // OMPL's PRM on the scenario, seeded with an exported archive; true when it
-// solves the start/goal query. `milestones` is how many vertices it loaded.
+// solves the start/goal query before it has grown `growth` milestones of its
+// own (a budget of work, not of time: the same answer under a sanitizer or
+// on a busy machine). `milestones` is how many vertices it loaded. OMPL's
+// seed is fixed, so its samples are the same each run.
 template <class Sc>
-bool prmSolvesWith(const Sc& s, const std::string& archive, std::size_t& milestones, double seconds) {
+bool prmSolvesWith(const Sc& s, const std::string& archive, std::size_t& milestones, std::size_t growth) {
+  rsec::ompl_bridge::reseedOmpl(1);
   const ob::SpaceInformationPtr si = rsec::ompl_bridge::omplSpaceFor(s);
   ob::PlannerData data(si);
   ob::PlannerDataStorage().load(archive.c_str(), data);
@@ -51,10 +59,12 @@ bool prmSolvesWith(const Sc& s, const std::string& archive, std::size_t& milesto
   const ob::ProblemDefinitionPtr pdef = scenarioQuery(si, s);
   prm.setProblemDefinition(pdef);
   prm.setup();
+  const std::size_t budget = milestones + growth;
   try {
-    // PRM grows its roadmap until the query is solved; seeded well, it solves at once.
     const auto t0 = std::chrono::steady_clock::now();
-    if (prm.solve(ob::timedPlannerTerminationCondition(seconds)) != ob::PlannerStatus::EXACT_SOLUTION) return false;
+    if (prm.solve(ob::PlannerTerminationCondition([&] { return prm.milestoneCount() >= budget; })) !=
+        ob::PlannerStatus::EXACT_SOLUTION)
+      return false;
     std::printf("PRM solved %s in %.2f s with %u milestones (%zu seeded)\n", s.name.c_str(),
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                 static_cast<unsigned>(prm.milestoneCount()), milestones);
@@ -102,9 +112,9 @@ TEST(OmplInterop, OmplPrmSeededWithOurSparseRoadmapSolvesTheBuiltInsItAnswers) {
     std::size_t milestones = 0;
     if (rsecAnswers(s, sparse)) {
       answered.push_back(name);
-      EXPECT_TRUE(prmSolvesWith(s, archive, milestones, 10.0)) << name;
+      EXPECT_TRUE(prmSolvesWith(s, archive, milestones, kAtOnce)) << name;
     } else {
-      prmSolvesWith(s, archive, milestones, 0.1);  // loads, and does not trip over ompl#1112
+      prmSolvesWith(s, archive, milestones, 1);  // loads, and does not trip over ompl#1112
     }
     EXPECT_EQ(milestones, largestComponentSize(s, sparse)) << name;
   }
@@ -115,6 +125,7 @@ TEST(OmplInterop, OmplPrmSeededWithOurSparseRoadmapSolvesTheBuiltInsItAnswers) {
 // `milestones` vertices, as PlannerDataStorage stores it; returns its PlannerData's edge count (directed).
 template <class Sc>
 unsigned storePrmStarArchive(const Sc& s, unsigned milestones, const std::string& archive, unsigned& vertices) {
+  rsec::ompl_bridge::reseedOmpl(1);
   const auto si = rsec::ompl_bridge::omplSpaceFor(s);
   og::PRMstar planner(si);
   planner.setProblemDefinition(scenarioQuery(si, s));
@@ -150,7 +161,7 @@ void throughRsecAndBack(const Sc& s, const std::string& scenario, unsigned miles
   EXPECT_LT(storedRoadmap(s, sparse).vertexCount(), vertices / 2);
   ASSERT_EQ(runRsec("export " + sparse + " --ompl " + back + " --largest-component").code, 0);
   std::size_t loaded = 0;
-  EXPECT_TRUE(prmSolvesWith(s, back, loaded, 20.0));
+  EXPECT_TRUE(prmSolvesWith(s, back, loaded, kGrowing));
   EXPECT_EQ(loaded, largestComponentSize(s, sparse));
 }
 
@@ -187,7 +198,7 @@ TEST(OmplInterop, AnOmplRoadmapOfTheArmSparsifiedTenfoldIsSolvedByOmplsPrm) {
   EXPECT_LE(comparison["path_degradation"].get<double>(), 1.02) << comparison;
   ASSERT_EQ(runRsec("export " + sparse + " --ompl " + back + " --largest-component").code, 0);
   std::size_t loaded = 0;
-  EXPECT_TRUE(prmSolvesWith(s, back, loaded, 20.0));
+  EXPECT_TRUE(prmSolvesWith(s, back, loaded, kGrowing));
   EXPECT_EQ(loaded, largestComponentSize(s, sparse));
 }
 
