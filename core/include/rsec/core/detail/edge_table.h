@@ -3,7 +3,7 @@
 // open-addressing table with linear probing and backward-shift deletion.
 // The edge queue looks edges up several times per attempt on the serial
 // commit path; std::unordered_map's node per entry and its prime modulo made
-// those lookups 5 % of a dense run's CPU and most of the commit's time
+// those lookups 5 % of a dense run's CPU
 // (results/README.md, "Round 3, eleventh session"). Keys sit apart from the
 // values, so a probe reads one cache line of keys.
 #include <algorithm>
