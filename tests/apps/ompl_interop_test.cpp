@@ -1,11 +1,11 @@
 // Roadmaps to and from OMPL, with OMPL's own classes on the other side:
 // PlannerDataStorage reads what `rsec export` writes and seeds og::PRM, which
-// then solves the scenario's query; a roadmap made by og::PRMstar goes
-// through `rsec import`, `sparsify` and `export` and back into OMPL.
+// then solves queries on it; a roadmap made by og::PRMstar goes through
+// `rsec import`, `sparsify` and `export` and back into OMPL.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <ompl/base/PlannerDataStorage.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -17,6 +17,7 @@
 #include "rsec/core/evaluation.h"
 #include "rsec/core/executor.h"
 #include "rsec/core/ompl_bridge.h"
+#include "rsec/core/path_search.h"
 #include "rsec/core/roadmap_check.h"
 #include "rsec/io/ompl_files.h"
 #include "rsec/io/roadmap_h5.h"
@@ -29,50 +30,50 @@ namespace og = ompl::geometric;
 using rsec::test::runRsec;
 
 // PRM's own milestones allowed: a seeded PRM that solves "at once" adds the
-// start, the goal and a few more; one that must grow the roadmap, hundreds.
-constexpr std::size_t kAtOnce = 100, kGrowing = 5000;
+// start, the goal and a few more; one asked between two of its milestones,
+// fewer (its first look for a path finds one).
+constexpr std::size_t kAtOnce = 100, kBetweenMilestones = 10;
 
-// The scenario's start/goal query as an OMPL problem (Sc: Scenario or RobotScenario, as below).
+// A start/goal query as an OMPL problem (Sc: Scenario or RobotScenario, as below).
 template <class Sc>
-ob::ProblemDefinitionPtr scenarioQuery(const ob::SpaceInformationPtr& si, const Sc& s) {
+ob::ProblemDefinitionPtr omplQuery(const ob::SpaceInformationPtr& si, const typename Sc::State& from,
+                                   const typename Sc::State& to) {
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<> start(si), goal(si);
-  rsec::ompl_bridge::toOmpl(s.start, start.get());
-  rsec::ompl_bridge::toOmpl(s.goal, goal.get());
+  rsec::ompl_bridge::toOmpl(from, start.get());
+  rsec::ompl_bridge::toOmpl(to, goal.get());
   pdef->setStartAndGoalStates(start, goal);
   return pdef;
 }
 
-// OMPL's PRM on the scenario, seeded with an exported archive; true when it
-// solves the start/goal query before it has grown `growth` milestones of its
-// own (a budget of work, not of time: the same answer under a sanitizer or
-// on a busy machine). `milestones` is how many vertices it loaded. OMPL's
-// seed is fixed, so its samples are the same each run.
+// OMPL's PRM on the scenario, seeded with an exported archive, asked from
+// `from` to `to`: the length of its valid path when it solves before it has
+// grown `growth` milestones of its own (a budget of work, not of time), else
+// nothing. `milestones` is how many vertices it loaded.
 template <class Sc>
-bool prmSolvesWith(const Sc& s, const std::string& archive, std::size_t& milestones, std::size_t growth) {
+std::optional<double> prmSolvesWith(const Sc& s, const std::string& archive, const typename Sc::State& from,
+                                    const typename Sc::State& to, std::size_t& milestones, std::size_t growth) {
   rsec::ompl_bridge::reseedOmpl(1);
   const ob::SpaceInformationPtr si = rsec::ompl_bridge::omplSpaceFor(s);
   ob::PlannerData data(si);
   ob::PlannerDataStorage().load(archive.c_str(), data);
   og::PRM prm(data);
   milestones = prm.milestoneCount();
-  const ob::ProblemDefinitionPtr pdef = scenarioQuery(si, s);
+  const ob::ProblemDefinitionPtr pdef = omplQuery<Sc>(si, from, to);
   prm.setProblemDefinition(pdef);
   prm.setup();
   const std::size_t budget = milestones + growth;
   try {
-    const auto t0 = std::chrono::steady_clock::now();
     if (prm.solve(ob::PlannerTerminationCondition([&] { return prm.milestoneCount() >= budget; })) !=
         ob::PlannerStatus::EXACT_SOLUTION)
-      return false;
-    std::printf("PRM solved %s in %.2f s with %u milestones (%zu seeded)\n", s.name.c_str(),
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-                static_cast<unsigned>(prm.milestoneCount()), milestones);
+      return std::nullopt;
   } catch (const ompl::Exception& e) {  // "Could not find solution path": ompl#1112 on a disconnected roadmap
     ADD_FAILURE() << e.what();
-    return false;
+    return std::nullopt;
   }
-  return pdef->getSolutionPath()->as<og::PathGeometric>()->check();
+  auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+  if (!path->check()) return std::nullopt;
+  return path->length();
 }
 
 // OMPL 1.5's PRM merges a loaded roadmap's components (ompl#1112): only a
@@ -91,6 +92,33 @@ std::size_t largestComponentSize(const Sc& s, const std::string& h5) {
 bool rsecAnswers(const rsec::Scenario& s, const std::string& h5) {
   const rsec::Roadmap g = rsec::largestComponent(storedRoadmap(s, h5));
   return rsec::RoadmapQuerier(s, g, rsec::SerialExecutor()).shortestPath({s.start, s.goal}).has_value();
+}
+
+// OMPL's PRM seeded with `archive`, the export of `h5`'s largest component,
+// asked across that component (from its first vertex to the one farthest
+// along the roadmap): it loads every vertex and edge and solves at once, by
+// a path no longer than the roadmap's own. (The scenario's query would have
+// PRM grow the roadmap, and how it grows depends on its threads' timing: it
+// failed under ASan with 5,000 milestones allowed, and solves in Release at 149.)
+template <class Sc>
+void expectPrmSolvesAcross(const Sc& s, const std::string& h5, const std::string& archive) {
+  const typename Sc::Roadmap g = rsec::largestComponent(storedRoadmap(s, h5)).compacted();
+  rsec::BasicPathSearch<typename Sc::Roadmap> search(g);
+  rsec::VertexId far = 0;
+  double across = 0;
+  for (rsec::VertexId v = 1; v < g.idBound(); ++v) {
+    const rsec::PathEnd from{0, 0}, to{v, 0};
+    const double d = search.length({&from, 1}, {&to, 1}, g.state(v)).value();
+    if (d > across) far = v, across = d;
+  }
+  ob::PlannerData data(rsec::ompl_bridge::omplSpaceFor(s));
+  ob::PlannerDataStorage().load(archive.c_str(), data);
+  EXPECT_EQ(data.numEdges(), 2 * g.edgeCount());  // OMPL stores each edge both ways
+  std::size_t loaded = 0;
+  const auto length = prmSolvesWith(s, archive, g.state(0), g.state(far), loaded, kBetweenMilestones);
+  ASSERT_TRUE(length.has_value()) << "from vertex 0 to " << far << " of " << g.vertexCount();
+  EXPECT_LE(*length, across * (1 + 1e-9));
+  EXPECT_EQ(loaded, g.vertexCount());
 }
 
 // On alpha the query is the puzzle itself: no roadmap of a few thousand
@@ -112,9 +140,9 @@ TEST(OmplInterop, OmplPrmSeededWithOurSparseRoadmapSolvesTheBuiltInsItAnswers) {
     std::size_t milestones = 0;
     if (rsecAnswers(s, sparse)) {
       answered.push_back(name);
-      EXPECT_TRUE(prmSolvesWith(s, archive, milestones, kAtOnce)) << name;
+      EXPECT_TRUE(prmSolvesWith(s, archive, s.start, s.goal, milestones, kAtOnce)) << name;
     } else {
-      prmSolvesWith(s, archive, milestones, 1);  // loads, and does not trip over ompl#1112
+      prmSolvesWith(s, archive, s.start, s.goal, milestones, 1);  // loads, and does not trip over ompl#1112
     }
     EXPECT_EQ(milestones, largestComponentSize(s, sparse)) << name;
   }
@@ -128,7 +156,7 @@ unsigned storePrmStarArchive(const Sc& s, unsigned milestones, const std::string
   rsec::ompl_bridge::reseedOmpl(1);
   const auto si = rsec::ompl_bridge::omplSpaceFor(s);
   og::PRMstar planner(si);
-  planner.setProblemDefinition(scenarioQuery(si, s));
+  planner.setProblemDefinition(omplQuery<Sc>(si, s.start, s.goal));
   planner.setup();
   planner.solve(ob::PlannerTerminationCondition([&] { return planner.milestoneCount() >= milestones; }));
   ob::PlannerData data(si);
@@ -139,7 +167,7 @@ unsigned storePrmStarArchive(const Sc& s, unsigned milestones, const std::string
 }
 
 // OMPL's PRMstar roadmap through `rsec import`, `roadmap check`, `sparsify`
-// and `export`, and back into OMPL's PRM, which must solve the query from it.
+// and `export`, and back into OMPL's PRM, which must solve a query across it.
 template <class Sc>
 void throughRsecAndBack(const Sc& s, const std::string& scenario, unsigned milestones, double drift) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
@@ -160,9 +188,7 @@ void throughRsecAndBack(const Sc& s, const std::string& scenario, unsigned miles
   ASSERT_EQ(runRsec("sparsify -q " + imported + " -o " + sparse + " --drift " + std::to_string(drift)).code, 0);
   EXPECT_LT(storedRoadmap(s, sparse).vertexCount(), vertices / 2);
   ASSERT_EQ(runRsec("export " + sparse + " --ompl " + back + " --largest-component").code, 0);
-  std::size_t loaded = 0;
-  EXPECT_TRUE(prmSolvesWith(s, back, loaded, kGrowing));
-  EXPECT_EQ(loaded, largestComponentSize(s, sparse));
+  expectPrmSolvesAcross(s, sparse, back);
 }
 
 TEST(OmplInterop, PrmStarRoadmapThroughRsecAndBackIntoOmpl) {
@@ -178,7 +204,7 @@ TEST(OmplInterop, ARobotsPrmStarRoadmapThroughRsecAndBackIntoOmpl) {
 // time: OMPL's PRMstar (grown and expanded by collision checks, core/ompl/
 // ompl_prm_star.h) stored by OMPL's PlannerDataStorage, imported,
 // sparsified at least 10x at no more than 102 % average path length,
-// exported, and solved by OMPL's PRM.
+// exported, and solved across by OMPL's PRM.
 TEST(OmplInterop, AnOmplRoadmapOfTheArmSparsifiedTenfoldIsSolvedByOmplsPrm) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const rsec::test::TempDir dir;
@@ -197,9 +223,7 @@ TEST(OmplInterop, AnOmplRoadmapOfTheArmSparsifiedTenfoldIsSolvedByOmplsPrm) {
   EXPECT_GE(comparison["compression"].get<double>(), 10.0) << comparison;
   EXPECT_LE(comparison["path_degradation"].get<double>(), 1.02) << comparison;
   ASSERT_EQ(runRsec("export " + sparse + " --ompl " + back + " --largest-component").code, 0);
-  std::size_t loaded = 0;
-  EXPECT_TRUE(prmSolvesWith(s, back, loaded, kGrowing));
-  EXPECT_EQ(loaded, largestComponentSize(s, sparse));
+  expectPrmSolvesAcross(s, sparse, back);
 }
 
 // What rsec writes of a robot's roadmap is OMPL's: PlannerDataStorage loads
