@@ -49,20 +49,23 @@ ob::ProblemDefinitionPtr omplQuery(const ob::SpaceInformationPtr& si, const type
 // OMPL's PRM on the scenario, seeded with an exported archive, asked from
 // `from` to `to`: the length of its valid path when it solves before it has
 // grown `growth` milestones of its own (a budget of work, not of time), else
-// nothing. `milestones` is how many vertices it loaded.
+// nothing. `loaded` is what it read from the archive.
+struct Loaded {
+  std::size_t milestones = 0, edges = 0;  // edges as OMPL stores them, each both ways
+};
 template <class Sc>
 std::optional<double> prmSolvesWith(const Sc& s, const std::string& archive, const typename Sc::State& from,
-                                    const typename Sc::State& to, std::size_t& milestones, std::size_t growth) {
+                                    const typename Sc::State& to, Loaded& loaded, std::size_t growth) {
   rsec::ompl_bridge::reseedOmpl(1);
   const ob::SpaceInformationPtr si = rsec::ompl_bridge::omplSpaceFor(s);
   ob::PlannerData data(si);
   ob::PlannerDataStorage().load(archive.c_str(), data);
   og::PRM prm(data);
-  milestones = prm.milestoneCount();
+  loaded = {prm.milestoneCount(), data.numEdges()};
   const ob::ProblemDefinitionPtr pdef = omplQuery<Sc>(si, from, to);
   prm.setProblemDefinition(pdef);
   prm.setup();
-  const std::size_t budget = milestones + growth;
+  const std::size_t budget = loaded.milestones + growth;
   try {
     if (prm.solve(ob::PlannerTerminationCondition([&] { return prm.milestoneCount() >= budget; })) !=
         ob::PlannerStatus::EXACT_SOLUTION)
@@ -111,14 +114,12 @@ void expectPrmSolvesAcross(const Sc& s, const std::string& h5, const std::string
     const double d = search.length({&from, 1}, {&to, 1}, g.state(v)).value();
     if (d > across) far = v, across = d;
   }
-  ob::PlannerData data(rsec::ompl_bridge::omplSpaceFor(s));
-  ob::PlannerDataStorage().load(archive.c_str(), data);
-  EXPECT_EQ(data.numEdges(), 2 * g.edgeCount());  // OMPL stores each edge both ways
-  std::size_t loaded = 0;
+  Loaded loaded;
   const auto length = prmSolvesWith(s, archive, g.state(0), g.state(far), loaded, kAtOnce);
+  EXPECT_EQ(loaded.milestones, g.vertexCount());
+  EXPECT_EQ(loaded.edges, 2 * g.edgeCount());
   ASSERT_TRUE(length.has_value()) << "from vertex 0 to " << far << " of " << g.vertexCount();
   EXPECT_LE(*length, across * (1 + 1e-9));
-  EXPECT_EQ(loaded, g.vertexCount());
 }
 
 // On alpha the query is the puzzle itself: no roadmap of a few thousand
@@ -137,14 +138,14 @@ TEST(OmplInterop, OmplPrmSeededWithOurSparseRoadmapSolvesTheBuiltInsItAnswers) {
     const auto r = runRsec("export " + sparse + " --ompl " + archive + " --largest-component");
     ASSERT_EQ(r.code, 0) << r.output;
     const rsec::Scenario s = rsec::loadScenario(name);
-    std::size_t milestones = 0;
+    Loaded loaded;
     if (rsecAnswers(s, sparse)) {
       answered.push_back(name);
-      EXPECT_TRUE(prmSolvesWith(s, archive, s.start, s.goal, milestones, kAtOnce)) << name;
+      EXPECT_TRUE(prmSolvesWith(s, archive, s.start, s.goal, loaded, kAtOnce)) << name;
     } else {
-      prmSolvesWith(s, archive, s.start, s.goal, milestones, 1);  // loads, and does not trip over ompl#1112
+      prmSolvesWith(s, archive, s.start, s.goal, loaded, 1);  // loads, and does not trip over ompl#1112
     }
-    EXPECT_EQ(milestones, largestComponentSize(s, sparse)) << name;
+    EXPECT_EQ(loaded.milestones, largestComponentSize(s, sparse)) << name;
   }
   EXPECT_EQ(answered, (std::vector<std::string>{"easy", "cubicles", "bugtrap"}));
 }
