@@ -45,6 +45,11 @@ bool CollisionWorld::isValid(const State& s) const {
          !detail::inContact(models_->robot, poseOf(s), models_->environment, fcl::Transform3d::Identity());
 }
 
+std::string CollisionWorld::whyInvalid(const State& s) const {
+  if (!bounds_.contains(s.t)) return "out of bounds";
+  return isValid(s) ? "" : "robot - world";
+}
+
 double CollisionWorld::clearance(const State& s) const { return clearanceLowerBound(s, 0.0); }
 
 double CollisionWorld::clearanceLowerBound(const State& s, double rel_err) const {

@@ -39,13 +39,12 @@ JointSpace::JointSpace(std::vector<JointLimits> joints, double segment_fraction)
   longest_segment_ = segment_fraction * extent_;
 }
 
-bool JointSpace::inBounds(const JointState& q) const {
-  if (q.size() != dimension()) return false;
+int JointSpace::firstOutOfBounds(const JointState& q) const {
   for (int i = 0; i < dimension(); ++i) {
     const JointLimits& j = joints_[i];
-    if (j.continuous ? !(q[i] >= -kPi && q[i] < kPi) : !(q[i] >= j.lower && q[i] <= j.upper)) return false;
+    if (j.continuous ? !(q[i] >= -kPi && q[i] < kPi) : !(q[i] >= j.lower && q[i] <= j.upper)) return i;
   }
-  return true;
+  return -1;
 }
 
 double JointSpace::difference(int i, double from, double to) const {

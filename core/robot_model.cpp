@@ -27,6 +27,12 @@ void check(const RobotJoint& j, int links) {
 
 }  // namespace
 
+TriangleMesh RobotLink::displayMesh() const {
+  TriangleMesh m = collision;
+  for (const Shape& s : shapes) m.append(s.tessellated());
+  return m;
+}
+
 RobotModel::RobotModel(std::string name, std::vector<RobotLink> links, std::vector<RobotJoint> joints)
     : name_(std::move(name)), links_(std::move(links)), joints_(std::move(joints)) {
   for (RobotJoint& j : joints_) {
@@ -34,13 +40,54 @@ RobotModel::RobotModel(std::string name, std::vector<RobotLink> links, std::vect
     if (moves(j)) j.axis.normalize();
   }
   orderJoints();
+  resolveMimics();
   link_moves_.assign(links_.size(), false);
   for (const RobotJoint& j : joints_) link_moves_[j.child] = moves(j) || link_moves_[j.parent];
-  for (int i = 0; i < static_cast<int>(joints_.size()); ++i) {
-    if (!moves(joints_[i])) continue;
-    active_.push_back(i);
-    reach_.push_back(joints_[i].type == JointType::kPrismatic ? 1.0 : subtreeReach(joints_[i].child));
+  for (int i = 0; i < static_cast<int>(joints_.size()); ++i)
+    if (moves(joints_[i]) && follow_[i].leader < 0) active_.push_back(i);
+  for (const int i : active_) {
+    double reach = jointReach(i);
+    for (int m = 0; m < static_cast<int>(joints_.size()); ++m)
+      if (follow_[m].leader == i) reach += std::fabs(follow_[m].multiplier) * jointReach(m);
+    reach_.push_back(reach);
   }
+}
+
+// Each mimic joint to the active joint it follows in the end: a chain of
+// mimics composes (q = m2 (m1 q0 + o1) + o2).
+void RobotModel::resolveMimics() {
+  const auto index = [&](const std::string& n) {
+    for (int i = 0; i < static_cast<int>(joints_.size()); ++i)
+      if (joints_[i].name == n) return i;
+    return -1;
+  };
+  follow_.assign(joints_.size(), Follow{});
+  for (int i = 0; i < static_cast<int>(joints_.size()); ++i) {
+    const RobotJoint& j = joints_[i];
+    if (j.mimic.empty()) continue;
+    Follow f{index(j.mimic), j.multiplier, j.offset};
+    for (std::size_t hops = 0; f.leader >= 0 && !joints_[f.leader].mimic.empty(); ++hops) {
+      if (hops == joints_.size()) throw std::invalid_argument("joint " + j.name + ": its mimic joints form a cycle");
+      const RobotJoint& via = joints_[f.leader];
+      f = {index(via.mimic), f.multiplier * via.multiplier, f.multiplier * via.offset + f.offset};
+    }
+    if (f.leader < 0 || !moves(joints_[f.leader]) || !moves(j))
+      throw std::invalid_argument("joint " + j.name + ": mimics '" + j.mimic + "', which is not a moving joint");
+    follow_[i] = f;
+  }
+}
+
+// How far a prismatic joint can slide from its origin: over its limits, or a
+// mimic joint's over its leader's.
+double RobotModel::slideReach(std::size_t joint) const {
+  const Follow& f = follow_[joint];
+  const RobotJoint& range = f.leader >= 0 ? joints_[f.leader] : joints_[joint];
+  const auto at = [&](double q) { return std::fabs(f.leader >= 0 ? f.multiplier * q + f.offset : q); };
+  return std::max(at(range.lower), at(range.upper));
+}
+
+double RobotModel::jointReach(int joint) const {
+  return joints_[joint].type == JointType::kPrismatic ? 1.0 : subtreeReach(joints_[joint].child);
 }
 
 // Depth first from the root, a link's joints in the order given: a chain's
@@ -75,9 +122,11 @@ void RobotModel::orderJoints() {
 double RobotModel::subtreeReach(int link) const {
   double reach = 0;
   for (const auto& v : links_[link].collision.vertices) reach = std::max(reach, v.norm());
-  for (const RobotJoint& j : joints_) {
+  for (const Shape& s : links_[link].shapes) reach = std::max(reach, s.reach());
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    const RobotJoint& j = joints_[i];
     if (j.parent != link) continue;
-    const double slide = j.type == JointType::kPrismatic ? std::max(std::fabs(j.lower), std::fabs(j.upper)) : 0.0;
+    const double slide = j.type == JointType::kPrismatic ? slideReach(i) : 0.0;
     reach = std::max(reach, j.origin.translation().norm() + slide + subtreeReach(j.child));
   }
   return reach;
@@ -102,10 +151,15 @@ std::vector<Eigen::Isometry3d> RobotModel::linkPoses(const JointState& q) const 
   if (q.size() != static_cast<Eigen::Index>(active_.size()))
     throw std::invalid_argument("a state of " + std::to_string(q.size()) + " joint values for a robot of " +
                                 std::to_string(active_.size()) + " joints");
+  std::vector<double> value(joints_.size(), 0.0);
+  for (std::size_t k = 0; k < active_.size(); ++k) value[active_[k]] = q[static_cast<Eigen::Index>(k)];
   std::vector<Eigen::Isometry3d> poses(links_.size(), Eigen::Isometry3d::Identity());
-  int k = 0;
-  for (const RobotJoint& j : joints_)
-    poses[j.child] = poses[j.parent] * j.origin * motion(j, moves(j) ? q[k++] : 0.0);
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    const RobotJoint& j = joints_[i];
+    const Follow& f = follow_[i];
+    const double v = f.leader >= 0 ? f.multiplier * value[f.leader] + f.offset : value[i];
+    poses[j.child] = poses[j.parent] * j.origin * motion(j, v);
+  }
   return poses;
 }
 
@@ -123,7 +177,7 @@ std::vector<std::pair<int, int>> RobotModel::adjacentLinks() const {
   for (const RobotJoint& j : joints_) {
     int p = j.parent;
     pairs.emplace_back(std::min(p, j.child), std::max(p, j.child));
-    while (links_[p].collision.triangles.empty() && parent[p] >= 0) {
+    while (!links_[p].hasGeometry() && parent[p] >= 0) {
       p = parent[p];
       pairs.emplace_back(std::min(p, j.child), std::max(p, j.child));
     }

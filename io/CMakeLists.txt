@@ -1,6 +1,6 @@
 # Files: scenarios (.cfg), meshes (assimp), robots (URDF, SRDF), roadmaps (HDF5), reports.
 add_library(rsec_io atomic_file.cpp mesh_loader.cpp planner_data_archive.cpp read_file.cpp roadmap_h5.cpp scenario_file.cpp
-            urdf_robot.cpp)
+            urdf_robot.cpp warnings.cpp)
 add_library(rsec::io ALIAS rsec_io)
 set_target_properties(rsec_io PROPERTIES EXPORT_NAME io)
 target_include_directories(rsec_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

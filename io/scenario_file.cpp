@@ -59,6 +59,16 @@ class Keys {
  public:
   Keys(std::string path, std::map<std::string, std::string> keys) : path_(std::move(path)), keys_(std::move(keys)) {}
 
+  // A misspelt key would silently fall back to a default: refuse it, naming those allowed.
+  void allowOnly(const std::vector<std::string>& allowed) const {
+    for (const auto& [key, value] : keys_) {
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw InputError(path_, key, "unknown key in [problem] (allowed: " + list + ")");
+    }
+  }
+
   std::string text(const std::string& key) const {
     const auto it = keys_.find(key);
     if (it == keys_.end() || it->second.empty()) throw InputError(path_, key, "required key missing");
@@ -136,11 +146,24 @@ TriangleMesh meshOf(const ScenarioFile& f, const char* key, const std::string& m
 
 }  // namespace
 
+// The [problem] keys of a rigid body's .cfg: OMPL.app's (objective and
+// control are its own, read by its planners and ignored here).
+std::vector<std::string> rigidKeys() {
+  std::vector<std::string> keys{"name", "robot", "world", "objective", "objective.threshold", "control"};
+  for (const char* end : {"start", "goal"})
+    for (const char* field : {"x", "y", "z", "theta", "axis.x", "axis.y", "axis.z"})
+      keys.push_back(std::string(end) + "." + field);
+  for (const char* bound : {"min", "max"})
+    for (const char* axis : {"x", "y", "z"}) keys.push_back(std::string("volume.") + bound + "." + axis);
+  return keys;
+}
+
 ScenarioFile parseScenarioFile(const std::string& path) {
   const Keys keys(path, problemSection(path));
   if (keys.has("urdf"))
     throw InputError(path, "urdf", "a robot scenario, where a rigid body's is read (loadRobotScenario reads "
                                    "it)");
+  keys.allowOnly(rigidKeys());
   ScenarioFile f;
   f.path = path;
   f.name = keys.text("name", fs::path(path).stem().string());
@@ -191,10 +214,7 @@ Scenario scenarioOf(const ScenarioFile& f, const ScenarioMeshes& meshes, Endpoin
              std::make_unique<CollisionWorld>(meshes.robot, meshes.world, f.volume),
              f.start,
              f.goal};
-  if (check == EndpointCheck::Require) {
-    if (!s.world->isValid(s.start)) throw InputError(f.path, "start", "start pose is in collision or out of bounds");
-    if (!s.world->isValid(s.goal)) throw InputError(f.path, "goal", "goal pose is in collision or out of bounds");
-  }
+  if (check == EndpointCheck::Require) requireValidEndpoints(s);
   return s;
 }
 
@@ -213,6 +233,16 @@ JointState jointsOf(const Keys& keys, const std::string& key, const RobotModel& 
 
 }  // namespace
 
+template <class Sc>
+void requireValidEndpoints(const Sc& s) {
+  for (const auto& [key, state] : {std::pair{"start", &s.start}, std::pair{"goal", &s.goal}})
+    if (const std::string why = s.world->whyInvalid(*state); !why.empty())
+      throw InputError(s.source, key, std::string(key) + " is invalid: " + why);
+}
+
+template void requireValidEndpoints(const Scenario&);
+template void requireValidEndpoints(const RobotScenario&);
+
 bool isRobotScenario(const std::string& name_or_path) {
   return problemSection(resolveScenarioPath(name_or_path)).contains("urdf");
 }
@@ -225,19 +255,24 @@ std::string scenarioName(const std::string& name_or_path) {
 RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck check, TriangleMesh* world_mesh) {
   const std::string path = resolveScenarioPath(name_or_path);
   const Keys keys(path, problemSection(path));
+  keys.allowOnly({"name", "urdf", "srdf", "world", "start", "goal"});
   const fs::path dir = fs::path(path).parent_path();
   const auto relative = [&](const std::string& key) { return (dir / keys.text(key)).string(); };
-  std::vector<std::string> read{path, relative("urdf")};
-  RobotModel robot = naming(path, "urdf", [&] { return loadUrdf(read[1], &read); });
+  // Each path is copied out before `read` grows: loadUrdf appends every mesh it reads.
+  const std::string urdf = relative("urdf");
+  std::vector<std::string> read{path, urdf};
+  RobotModel robot = naming(path, "urdf", [&] { return loadUrdf(urdf, &read); });
   std::vector<std::pair<int, int>> disabled;
   if (keys.has("srdf")) {
-    read.push_back(relative("srdf"));
-    disabled = naming(path, "srdf", [&] { return loadDisabledPairs(read.back(), robot); });
+    const std::string srdf = relative("srdf");
+    read.push_back(srdf);
+    disabled = naming(path, "srdf", [&] { return loadDisabledPairs(srdf, robot); });
   }
   TriangleMesh world;
   if (keys.has("world")) {
-    read.push_back(relative("world"));
-    world = naming(path, "world", [&] { return loadMesh(read.back()); });
+    const std::string mesh = relative("world");
+    read.push_back(mesh);
+    world = naming(path, "world", [&] { return loadMesh(mesh); });
   }
   std::uint64_t hash = 0xcbf29ce484222325ULL;
   for (const auto& file : read) hash = fnv1a(readFile(file), hash);
@@ -251,10 +286,7 @@ RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck c
                   std::move(start),
                   std::move(goal)};
   if (world_mesh) *world_mesh = std::move(world);
-  if (check == EndpointCheck::Require) {
-    if (!s.world->isValid(s.start)) throw InputError(path, "start", "start state is in collision or beyond a joint limit");
-    if (!s.world->isValid(s.goal)) throw InputError(path, "goal", "goal state is in collision or beyond a joint limit");
-  }
+  if (check == EndpointCheck::Require) requireValidEndpoints(s);
   return s;
 }
 

@@ -5,11 +5,11 @@
 
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 
 #include "rsec/io/errors.h"
 #include "rsec/io/mesh_loader.h"
 #include "rsec/io/read_file.h"
+#include "rsec/io/warnings.h"
 
 namespace rsec {
 namespace {
@@ -44,29 +44,6 @@ fs::path resolveMesh(const fs::path& urdf_dir, const std::string& uri, const std
   throw InputError(urdf, field, "package '" + package + "' of '" + uri + "' is not beside or above the URDF");
 }
 
-// A prism of kSides around the cylinder: its faces touch the cylinder, so
-// it holds all of it (a mesh inside would miss contacts).
-TriangleMesh cylinderMesh(double radius, double length) {
-  constexpr int kSides = 24;
-  const double r = radius / std::cos(std::numbers::pi / kSides);
-  TriangleMesh m;
-  for (int i = 0; i < kSides; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / kSides;
-    for (const double z : {-length / 2, length / 2}) m.vertices.emplace_back(r * std::cos(a), r * std::sin(a), z);
-  }
-  const auto v = [](int i, int top) { return static_cast<std::uint32_t>(2 * (i % kSides) + top); };
-  const auto bottom_centre = static_cast<std::uint32_t>(m.vertices.size());
-  m.vertices.emplace_back(0, 0, -length / 2);
-  m.vertices.emplace_back(0, 0, length / 2);
-  for (int i = 0; i < kSides; ++i) {
-    m.triangles.push_back({v(i, 0), v(i + 1, 0), v(i + 1, 1)});
-    m.triangles.push_back({v(i, 0), v(i + 1, 1), v(i, 1)});
-    m.triangles.push_back({bottom_centre, v(i + 1, 0), v(i, 0)});
-    m.triangles.push_back({bottom_centre + 1, v(i, 1), v(i + 1, 1)});
-  }
-  return m;
-}
-
 // Where a URDF's mesh paths start, and what it has read.
 struct UrdfFile {
   std::string path;
@@ -74,41 +51,56 @@ struct UrdfFile {
   std::vector<std::string>* mesh_files;
 };
 
-TriangleMesh geometryMesh(const urdf::Geometry& g, const UrdfFile& urdf, const std::string& field) {
+Shape shapeOf(Shape::Kind kind, Eigen::Vector3d size, const std::string& urdf, const std::string& field) {
+  if (!size.allFinite() || !(size.minCoeff() > 0))
+    throw InputError(urdf, field, "a box, sphere or cylinder needs positive finite dimensions");
+  return Shape{kind, size};
+}
+
+// A collision element's geometry in the link frame: a mesh is merged into
+// the link's mesh, a primitive kept as FCL's shape.
+void addGeometry(const urdf::Collision& c, const UrdfFile& urdf, const std::string& field, RobotLink& link) {
+  const Eigen::Isometry3d origin = isometryOf(c.origin);
+  const urdf::Geometry& g = *c.geometry;
+  Shape shape;
   switch (g.type) {
     case urdf::Geometry::MESH: {
       const auto& mesh = static_cast<const urdf::Mesh&>(g);
       const std::string file = resolveMesh(urdf.dir, mesh.filename, urdf.path, field).string();
       TriangleMesh m = loadMesh(file);
       if (urdf.mesh_files) urdf.mesh_files->push_back(file);
-      for (auto& p : m.vertices) p = p.cwiseProduct(Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z));
-      return m;
+      const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+      for (auto& p : m.vertices) p = origin * p.cwiseProduct(scale);
+      link.collision.append(m);
+      return;
     }
     case urdf::Geometry::BOX: {
       const auto& d = static_cast<const urdf::Box&>(g).dim;
-      const Eigen::Vector3d half(d.x / 2, d.y / 2, d.z / 2);
-      return makeBox(-half, half);
+      shape = shapeOf(Shape::Kind::kBox, {d.x, d.y, d.z}, urdf.path, field);
+      break;
     }
     case urdf::Geometry::CYLINDER: {
-      const auto& c = static_cast<const urdf::Cylinder&>(g);
-      return cylinderMesh(c.radius, c.length);
+      const auto& cyl = static_cast<const urdf::Cylinder&>(g);
+      shape = shapeOf(Shape::Kind::kCylinder, {cyl.radius, cyl.length, 1}, urdf.path, field);
+      break;
     }
-    default:
-      throw InputError(urdf.path, field, "sphere geometry is not supported; give the link a mesh");
+    case urdf::Geometry::SPHERE:
+      shape = shapeOf(Shape::Kind::kSphere, {static_cast<const urdf::Sphere&>(g).radius, 1, 1}, urdf.path, field);
+      break;
+    default: throw InputError(urdf.path, field, "unknown geometry type");
   }
+  shape.pose = origin;
+  link.shapes.push_back(shape);
 }
 
-TriangleMesh linkMesh(const urdf::Link& link, const UrdfFile& urdf) {
-  TriangleMesh merged;
+RobotLink linkOf(const urdf::Link& link, const UrdfFile& urdf) {
+  RobotLink out{link.name, {}, {}};
   const std::string field = "link " + link.name + " collision";
   for (const auto& c : link.collision_array) {
     if (!c || !c->geometry) throw InputError(urdf.path, field, "a collision element without geometry");
-    TriangleMesh m = geometryMesh(*c->geometry, urdf, field);
-    const Eigen::Isometry3d origin = isometryOf(c->origin);
-    for (auto& p : m.vertices) p = origin * p;
-    merged.append(m);
+    addGeometry(*c, urdf, field, out);
   }
-  return merged;
+  return out;
 }
 
 RobotJoint jointOf(const urdf::Joint& j, const std::vector<std::string>& names,
@@ -121,9 +113,20 @@ RobotJoint jointOf(const urdf::Joint& j, const std::vector<std::string>& names,
     case urdf::Joint::CONTINUOUS: out.type = JointType::kContinuous; break;
     case urdf::Joint::PRISMATIC: out.type = JointType::kPrismatic; break;
     case urdf::Joint::FIXED: out.type = JointType::kFixed; break;
-    default: throw InputError(urdf, field, "floating and planar joints are not supported");
+    case urdf::Joint::FLOATING:
+    case urdf::Joint::PLANAR:
+      // A mobile base: rsec plans in the arm's joints, so the base stays
+      // where its zero pose puts it, as MoveIt's default state does.
+      warn(urdf + ": " + field + ": a floating or planar joint is held at its zero pose");
+      out.type = JointType::kFixed;
+      break;
+    default: throw InputError(urdf, field, "unknown joint type");
   }
-  if (j.mimic) throw InputError(urdf, field, "mimic joints are not supported");
+  if (j.mimic) {
+    out.mimic = j.mimic->joint_name;
+    out.multiplier = j.mimic->multiplier;
+    out.offset = j.mimic->offset;
+  }
   const auto index = [&](const std::string& link) {
     for (std::size_t i = 0; i < names.size(); ++i)
       if (names[i] == link) return static_cast<int>(i);
@@ -151,7 +154,7 @@ RobotModel loadUrdf(const std::string& path, std::vector<std::string>* mesh_file
   std::vector<RobotLink> links;
   std::vector<std::string> names;
   for (const auto& [name, link] : model->links_) {
-    links.push_back({name, linkMesh(*link, file)});
+    links.push_back(linkOf(*link, file));
     names.push_back(name);
   }
   std::vector<RobotJoint> joints;
@@ -173,14 +176,16 @@ std::vector<std::pair<int, int>> loadDisabledPairs(const std::string& srdf_path,
   for (const TiXmlElement* e = doc.RootElement()->FirstChildElement("disable_collisions"); e;
        e = e->NextSiblingElement("disable_collisions")) {
     const std::string field = "disable_collisions line " + std::to_string(e->Row());
+    // As MoveIt's SRDF reader: a pair naming a link the robot lacks is skipped with a warning.
     const auto link = [&](const char* attribute) {
       const char* name = e->Attribute(attribute);
       if (!name) throw InputError(srdf_path, field, std::string("no ") + attribute);
       const int i = robot.linkIndex(name);
-      if (i < 0) throw InputError(srdf_path, field, std::string("robot ") + robot.name() + " has no link '" + name + "'");
+      if (i < 0) warn(srdf_path + ": " + field + ": robot " + robot.name() + " has no link '" + name + "'; pair skipped");
       return i;
     };
-    pairs.emplace_back(link("link1"), link("link2"));
+    const int a = link("link1"), b = link("link2");
+    if (a >= 0 && b >= 0) pairs.emplace_back(a, b);
   }
   return pairs;
 }

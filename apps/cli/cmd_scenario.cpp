@@ -37,6 +37,13 @@ void printCertificates(const CertificatePolicy& p) {
               p.enabled ? "on" : "off", p.cost_ratio, p.coverage, kAutoMaxCostRatio, kAutoMinCoverage);
 }
 
+// "valid", or "INVALID (what collides with what)".
+template <class Sc>
+std::string validity(const Sc& s, const typename Sc::State& q) {
+  const std::string why = s.world->whyInvalid(q);
+  return why.empty() ? "valid" : "INVALID (" + why + ")";
+}
+
 std::string joints(const JointState& q) {
   std::string out;
   char value[32];
@@ -47,11 +54,12 @@ std::string joints(const JointState& q) {
 int robotInfo(const std::string& which) {
   const RobotScenario s = loadRobotScenario(which, EndpointCheck::Skip);
   const RobotModel& robot = s.world->robot();
-  std::size_t triangles = 0, solid = 0;
-  for (const RobotLink& l : robot.links()) triangles += l.collision.triangles.size(), solid += !l.collision.triangles.empty();
+  std::size_t triangles = 0, shapes = 0, solid = 0;
+  for (const RobotLink& l : robot.links())
+    triangles += l.collision.triangles.size(), shapes += l.shapes.size(), solid += l.hasGeometry();
   std::printf("scenario      %s (%s), robot %s\n", s.name.c_str(), s.source.c_str(), robot.name().c_str());
-  std::printf("links         %zu, %zu with %zu triangles; %zu link pairs checked\n", robot.links().size(), solid, triangles,
-              s.world->selfPairs().size());
+  std::printf("links         %zu, %zu with %zu triangles and %zu primitives; %zu link pairs checked\n",
+              robot.links().size(), solid, triangles, shapes, s.world->selfPairs().size());
   for (std::size_t k = 0; k < robot.activeJoints().size(); ++k) {
     const RobotJoint& j = robot.joints()[robot.activeJoints()[k]];
     const JointLimits& l = s.space.joints()[k];
@@ -61,17 +69,15 @@ int robotInfo(const std::string& which) {
       std::printf("joint %-7zu %s [%g, %g], reach %.3f\n", k + 1, j.name.c_str(), l.lower, l.upper, robot.jointReach()[k]);
   }
   std::printf("diagonal      %g (joint space)\n", s.diagonal());
-  const bool start_ok = s.world->isValid(s.start), goal_ok = s.world->isValid(s.goal);
-  std::printf("start         %s %s, clearance %.4g\n", joints(s.start).c_str(), start_ok ? "valid" : "INVALID",
+  std::printf("start         %s %s, clearance %.4g\n", joints(s.start).c_str(), validity(s, s.start).c_str(),
               s.world->clearance(s.start));
-  std::printf("goal          %s %s, clearance %.4g\n", joints(s.goal).c_str(), goal_ok ? "valid" : "INVALID",
+  std::printf("goal          %s %s, clearance %.4g\n", joints(s.goal).c_str(), validity(s, s.goal).c_str(),
               s.world->clearance(s.goal));
   const CheckRate rate = checkRate(s.space, *s.world);
   std::printf("checks/s      %.0f (one thread, uniform random states, %.1f %% of them valid)\n", rate.per_second,
               100.0 * rate.valid_share);
   printCertificates(calibrateCertificates(s, CertificateMode::Auto));
-  if (!start_ok) throw InputError(s.source, "start", "start state is in collision or beyond a joint limit");
-  if (!goal_ok) throw InputError(s.source, "goal", "goal state is in collision or beyond a joint limit");
+  requireValidEndpoints(s);
   return 0;
 }
 
@@ -79,18 +85,16 @@ int info(const std::string& which) {
   if (isRobotScenario(which)) return robotInfo(which);
   const Scenario s = loadScenario(which, EndpointCheck::Skip);
   const auto& b = s.space.bounds();
-  const bool start_ok = s.world->isValid(s.start), goal_ok = s.world->isValid(s.goal);
   std::printf("scenario      %s (%s)\n", s.name.c_str(), s.source.c_str());
   std::printf("triangles     robot %zu, world %zu\n", s.world->robotTriangles(), s.world->environmentTriangles());
   std::printf("bounds        [%g, %g] x [%g, %g] x [%g, %g], diagonal %g\n", b.min.x(), b.max.x(), b.min.y(),
               b.max.y(), b.min.z(), b.max.z(), b.diagonal());
   std::printf("start         (%g, %g, %g) %s\n", s.start.t.x(), s.start.t.y(), s.start.t.z(),
-              start_ok ? "valid" : "INVALID");
-  std::printf("goal          (%g, %g, %g) %s\n", s.goal.t.x(), s.goal.t.y(), s.goal.t.z(), goal_ok ? "valid" : "INVALID");
+              validity(s, s.start).c_str());
+  std::printf("goal          (%g, %g, %g) %s\n", s.goal.t.x(), s.goal.t.y(), s.goal.t.z(), validity(s, s.goal).c_str());
   std::printf("checks/s      %.0f (one thread, uniform random states)\n", checkRate(s.space, *s.world).per_second);
   printCertificates(calibrateCertificates(s, CertificateMode::Auto));
-  if (!start_ok) throw InputError(s.source, "start", "start pose is in collision or out of bounds");
-  if (!goal_ok) throw InputError(s.source, "goal", "goal pose is in collision or out of bounds");
+  requireValidEndpoints(s);
   return 0;
 }
 

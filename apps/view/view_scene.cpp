@@ -12,7 +12,7 @@ ViewPose poseOf(const Eigen::Isometry3d& x) { return {x.translation(), Eigen::Qu
 std::vector<int> drawnLinks(const RobotModel& robot) {
   std::vector<int> out;
   for (int i = 0; i < static_cast<int>(robot.links().size()); ++i)
-    if (!robot.links()[i].collision.vertices.empty()) out.push_back(i);
+    if (robot.links()[i].hasGeometry()) out.push_back(i);
   return out;
 }
 
@@ -68,7 +68,7 @@ ViewScene viewSceneOf(const RobotScenario& s, const TriangleMesh& world) {
   const auto poses = drawnPoses(robot, s.start);
   const auto links = drawnLinks(robot);
   for (std::size_t i = 0; i < links.size(); ++i) {
-    out.links.push_back(robot.links()[links[i]].collision);
+    out.links.push_back(robot.links()[links[i]].displayMesh());
     for (const auto& v : out.links.back().vertices) out.box.extend(poses[i].t + poses[i].q * v);
   }
   for (const JointLimits& j : s.space.joints()) out.state_names.push_back(j.name);

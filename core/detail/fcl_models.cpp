@@ -1,10 +1,15 @@
 #include "rsec/core/detail/fcl_models.h"
 
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cone.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/detail/traversal/collision_node.h>
 #include <fcl/narrowphase/detail/traversal/distance/mesh_distance_traversal_node.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <algorithm>
 #include <limits>
 
 namespace rsec::detail {
@@ -18,11 +23,43 @@ void buildBvh(BvhModel& model, const TriangleMesh& mesh) {
   model.endModel();
 }
 
-bool inContact(const BvhModel& a, const fcl::Transform3d& pose_a, const BvhModel& b, const fcl::Transform3d& pose_b) {
+namespace {
+
+bool collide(const fcl::CollisionGeometryd& a, const fcl::Transform3d& pose_a, const fcl::CollisionGeometryd& b,
+             const fcl::Transform3d& pose_b) {
   const fcl::CollisionRequestd request;  // first contact is enough
   fcl::CollisionResultd result;
   fcl::collide(&a, pose_a, &b, pose_b, request, result);
   return result.isCollision();
+}
+
+// FCL's own distance, for pairs with a shape: no node of ours to drive. In
+// contact FCL 0.7 leaves a shape-triangle distance unset (sphereTriangleDistance
+// returns false), so contact is asked first.
+double distance(const fcl::CollisionGeometryd& a, const fcl::Transform3d& pose_a, const fcl::CollisionGeometryd& b,
+                const fcl::Transform3d& pose_b, double rel_err) {
+  if (collide(a, pose_a, b, pose_b)) return 0.0;
+  fcl::DistanceRequestd request;
+  request.rel_err = rel_err;
+  fcl::DistanceResultd result;
+  fcl::distance(&a, pose_a, &b, pose_b, request, result);
+  return std::max(0.0, result.min_distance) / (1.0 + rel_err);
+}
+
+std::shared_ptr<const fcl::CollisionGeometryd> fclShape(const Shape& s) {
+  switch (s.kind) {
+    case Shape::Kind::kBox: return std::make_shared<fcl::Boxd>(s.size);
+    case Shape::Kind::kSphere: return std::make_shared<fcl::Sphered>(s.size.x());
+    case Shape::Kind::kCylinder: return std::make_shared<fcl::Cylinderd>(s.size.x(), s.size.y());
+    case Shape::Kind::kCone: return std::make_shared<fcl::Coned>(s.size.x(), s.size.y());
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+bool inContact(const BvhModel& a, const fcl::Transform3d& pose_a, const BvhModel& b, const fcl::Transform3d& pose_b) {
+  return collide(a, pose_a, b, pose_b);
 }
 
 double distanceLowerBound(const BvhModel& a, const fcl::Transform3d& pose_a, const BvhModel& b,
@@ -40,6 +77,38 @@ double distanceLowerBound(const BvhModel& a, const fcl::Transform3d& pose_a, con
   node.abs_err = rel_err > 0 ? std::numeric_limits<double>::infinity() : 0.0;
   fcl::detail::distance(&node);
   return std::max(0.0, result.min_distance) / (1.0 + rel_err);
+}
+
+Geometry::Geometry(const TriangleMesh& mesh, const std::vector<Shape>& shapes) {
+  if (!mesh.triangles.empty()) buildBvh(mesh_.emplace(), mesh);
+  for (const Shape& s : shapes) shapes_.push_back({fclShape(s), s.pose});
+}
+
+bool inContact(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b, const fcl::Transform3d& pose_b) {
+  if (a.mesh_ && b.mesh_ && inContact(*a.mesh_, pose_a, *b.mesh_, pose_b)) return true;
+  for (const auto& s : a.shapes_) {
+    const fcl::Transform3d at = pose_a * s.pose;
+    if (b.mesh_ && collide(*s.geometry, at, *b.mesh_, pose_b)) return true;
+    for (const auto& t : b.shapes_)
+      if (collide(*s.geometry, at, *t.geometry, pose_b * t.pose)) return true;
+  }
+  for (const auto& t : b.shapes_)
+    if (a.mesh_ && collide(*a.mesh_, pose_a, *t.geometry, pose_b * t.pose)) return true;
+  return false;
+}
+
+double distanceLowerBound(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b,
+                          const fcl::Transform3d& pose_b, double rel_err) {
+  double d = std::numeric_limits<double>::infinity();
+  if (a.mesh_ && b.mesh_) d = distanceLowerBound(*a.mesh_, pose_a, *b.mesh_, pose_b, rel_err);
+  for (const auto& s : a.shapes_) {
+    const fcl::Transform3d at = pose_a * s.pose;
+    if (b.mesh_) d = std::min(d, distance(*s.geometry, at, *b.mesh_, pose_b, rel_err));
+    for (const auto& t : b.shapes_) d = std::min(d, distance(*s.geometry, at, *t.geometry, pose_b * t.pose, rel_err));
+  }
+  for (const auto& t : b.shapes_)
+    if (a.mesh_) d = std::min(d, distance(*a.mesh_, pose_a, *t.geometry, pose_b * t.pose, rel_err));
+  return d;
 }
 
 }  // namespace rsec::detail

@@ -60,7 +60,8 @@ TEST_F(Cli, ScenarioInfoReportsARobotScenario) {
                             "start=0 1.7 0 -0.1 0 1.5 0\ngoal=0 -0.785 0 -2.356 0 1.571 0.785\n");
   const Result down = rsec("scenario info " + cfg);
   EXPECT_EQ(down.code, 2) << down.output;
-  EXPECT_TRUE(contains(down.output, "down.cfg: start: start state is in collision")) << down.output;
+  EXPECT_TRUE(contains(down.output, "INVALID (panda_hand - world)")) << down.output;
+  EXPECT_TRUE(contains(down.output, "down.cfg: start: start is invalid: panda_hand - world")) << down.output;
 }
 
 TEST_F(Cli, ARobotsRoadmapIsGeneratedSparsifiedAndEvaluatedInItsJointSpace) {

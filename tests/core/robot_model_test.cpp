@@ -14,17 +14,24 @@ constexpr double kPi = std::numbers::pi;
 
 RobotJoint joint(std::string name, JointType type, int parent, int child, Eigen::Vector3d at, Eigen::Vector3d axis,
                  double lower, double upper) {
-  RobotJoint j{std::move(name), type, parent, child, Eigen::Isometry3d::Identity(), axis, lower, upper};
+  RobotJoint j;
+  j.name = std::move(name);
+  j.type = type;
+  j.parent = parent;
+  j.child = child;
+  j.axis = axis;
+  j.lower = lower;
+  j.upper = upper;
   j.origin.translation() = at;
   return j;
 }
 
 // base, two unit arms turning about z, and a slider along the second arm.
 RobotModel planarArm() {
-  std::vector<RobotLink> links{{"base", makeBox({-0.2, -0.2, 0}, {0.2, 0.2, 0.1})},
-                               {"arm1", makeBox({0, -0.02, -0.02}, {1, 0.02, 0.02})},
-                               {"arm2", makeBox({0, -0.02, -0.02}, {1, 0.02, 0.02})},
-                               {"slider", makeBox({0, -0.05, -0.05}, {0.1, 0.05, 0.05})}};
+  std::vector<RobotLink> links{{"base", makeBox({-0.2, -0.2, 0}, {0.2, 0.2, 0.1}), {}},
+                               {"arm1", makeBox({0, -0.02, -0.02}, {1, 0.02, 0.02}), {}},
+                               {"arm2", makeBox({0, -0.02, -0.02}, {1, 0.02, 0.02}), {}},
+                               {"slider", makeBox({0, -0.05, -0.05}, {0.1, 0.05, 0.05}), {}}};
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ(), x = Eigen::Vector3d::UnitX();
   // Given out of order: the model orders them from the root.
   std::vector<RobotJoint> joints{joint("j3", JointType::kPrismatic, 2, 3, {1, 0, 0}, 2 * x, 0, 0.5),
@@ -51,12 +58,12 @@ TEST(RobotModel, PlacesEveryLinkAlongTheTree) {
 TEST(RobotModel, RefusesWhatIsNotOneTree) {
   const auto box = makeBox({0, 0, 0}, {1, 1, 1});
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
-  const std::vector<RobotLink> three{{"a", box}, {"b", box}, {"c", box}};
+  const std::vector<RobotLink> three{{"a", box, {}}, {"b", box, {}}, {"c", box, {}}};
   const auto fixed = [&](int p, int c) { return joint("f", JointType::kFixed, p, c, {0, 0, 0}, z, 0, 0); };
   EXPECT_THROW(RobotModel("two roots", three, {fixed(0, 1)}), std::invalid_argument);
   EXPECT_THROW(RobotModel("two parents", three, {fixed(0, 2), fixed(1, 2), fixed(0, 1)}), std::invalid_argument);
   EXPECT_THROW(RobotModel("cycle", three, {fixed(1, 2), fixed(2, 1)}), std::invalid_argument);
-  EXPECT_THROW(RobotModel("limits", three, {fixed(0, 1), joint("r", JointType::kRevolute, 1, 2, {}, z, 1, 0)}),
+  EXPECT_THROW(RobotModel("limits", three, {fixed(0, 1), joint("r", JointType::kRevolute, 1, 2, {0, 0, 0}, z, 1, 0)}),
                std::invalid_argument);
 }
 

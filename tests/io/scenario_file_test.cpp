@@ -19,7 +19,7 @@ class CfgFiles : public ::testing::Test {
     dir.write("robot.obj", kCube);
     dir.write("world.obj", kCube);
   }
-  // A good file with `change` applied: "key=value" replaces, "-key" removes.
+  // A good file with `change` applied: "key=value" replaces, "-key" removes, "+key=value" adds.
   std::string cfg(const std::string& change = "") {
     std::vector<std::pair<std::string, std::string>> keys{
         {"name", "tiny"},       {"robot", "robot.obj"},   {"world", "world.obj"},  {"start.x", "5"},
@@ -34,6 +34,7 @@ class CfgFiles : public ::testing::Test {
       if (change == "-" + k) continue;
       text += k + "=" + (eq != std::string::npos && change.substr(0, eq) == k ? change.substr(eq + 1) : v) + "\n";
     }
+    if (change.starts_with("+")) text += change.substr(1) + "\n";
     text += "[other]\nanything=goes\n";
     dir.write("s.cfg", text);
     return dir.file("s.cfg");
@@ -61,8 +62,9 @@ TEST_F(CfgFiles, EachBadInputNamesTheFileAndTheField) {
       {"start.x=five", "start.x: not a number: 'five'"},
       {"volume.max.y=-20", "volume.max.y: empty or inverted volume"},
       {"volume.max.z=-10", "volume.max.z: empty or inverted volume"},
-      {"start.x=0", "start: start pose is in collision"},
-      {"goal.x=20", "goal: goal pose is in collision or out of bounds"},
+      {"start.x=0", "start: start is invalid: robot - world"},
+      {"goal.x=20", "goal: goal is invalid: out of bounds"},
+      {"+start.axis.w=1", "start.axis.w: unknown key in [problem] (allowed: name, robot, world"},
       {"world=nowhere.obj", "nowhere.obj: mesh file not found"},
       {"goal.axis.z=0", "goal.axis: zero rotation axis"},
   };

@@ -106,19 +106,20 @@ TEST_F(UrdfErrors, NameTheFileAndTheLinkOrJoint) {
   const std::string missing_mesh = write("m.urdf", R"(<robot name="r"><link name="base"><collision><geometry>
       <mesh filename="nowhere.stl"/></geometry></collision></link></robot>)");
   expectError([&] { loadUrdf(missing_mesh); }, {"nowhere.stl"});
-  const std::string floating = write("f.urdf", R"(<robot name="r"><link name="a"/><link name="b"/>
-      <joint name="free" type="floating"><parent link="a"/><child link="b"/></joint></robot>)");
-  expectError([&] { loadUrdf(floating); }, {"f.urdf", "joint free", "floating"});
+  const std::string mimic = write("mi.urdf", R"(<robot name="r"><link name="a"/><link name="b"/>
+      <joint name="j" type="fixed"><parent link="a"/><child link="b"/><mimic joint="nothing"/></joint></robot>)");
+  expectError([&] { loadUrdf(mimic); }, {"mi.urdf", "joint j: mimics 'nothing', which is not a moving joint"});
+  const std::string sphere = write("sp.urdf", R"(<robot name="r"><link name="a"><collision><geometry>
+      <sphere radius="-1"/></geometry></collision></link></robot>)");
+  expectError([&] { loadUrdf(sphere); }, {"sp.urdf", "link a collision", "positive finite dimensions"});
   const std::string package = write("p.urdf", R"(<robot name="r"><link name="base"><collision><geometry>
       <mesh filename="package://no_such_pkg/meshes/a.stl"/></geometry></collision></link></robot>)");
   expectError([&] { loadUrdf(package); }, {"p.urdf", "link base collision", "no_such_pkg"});
   expectError([&] { loadUrdf(write("x.urdf", "<robot")); }, {"x.urdf", "not a valid URDF"});
   expectError([&] { loadUrdf(dir.file("absent.urdf")); }, {"absent.urdf"});
   const RobotModel robot = loadUrdf(kPanda + "panda.urdf");
-  const std::string srdf = write("s.srdf", "<robot name=\"panda\">\n<disable_collisions link1=\"panda_link0\" "
-                                           "link2=\"panda_link1\"/>\n<disable_collisions link1=\"panda_link0\" "
-                                           "link2=\"elbow\"/>\n</robot>");
-  expectError([&] { loadDisabledPairs(srdf, robot); }, {"s.srdf", "disable_collisions line 3", "elbow"});
+  expectError([&] { loadDisabledPairs(write("n.srdf", "<robot><disable_collisions link1=\"panda_link0\"/></robot>"), robot); },
+              {"n.srdf", "disable_collisions line 1", "no link2"});
   expectError([&] { loadDisabledPairs(write("b.srdf", "<robot><disable"), robot); }, {"b.srdf", "not valid XML"});
 }
 
@@ -160,6 +161,93 @@ TEST_F(UrdfErrors, PackageUrisAreFoundAboveTheUrdf) {
   EXPECT_TRUE(robot.links()[0].collision.vertices[5].isApprox(2 * original[5] + Eigen::Vector3d(0, 0, 1)));
 }
 
+// A robot as they come: a package:// URDF of many meshes, a planar base, a
+// floating camera, mimic fingers, spheres, boxes and cylinders, and an SRDF
+// naming a link it lacks, read through a .cfg (a path into the list of files
+// read, which grows with every mesh, once crashed this).
+class RobotAsItComes : public UrdfErrors {
+ protected:
+  void SetUp() override {
+    std::filesystem::create_directories(dir.file("ws/bot/meshes"));
+    std::filesystem::create_directories(dir.file("ws/bot/urdf"));
+    for (int i = 0; i < 7; ++i)
+      std::filesystem::copy_file(kPanda + "meshes/link" + std::to_string(i) + ".stl",
+                                 dir.file("ws/bot/meshes/m" + std::to_string(i) + ".stl"));
+    std::string meshes;
+    for (int i = 1; i < 7; ++i)
+      meshes += "<collision><origin xyz=\"0 0 " + std::to_string(0.1 * i) +
+                "\"/><geometry><mesh filename=\"package://bot/meshes/m" + std::to_string(i) +
+                ".stl\" scale=\"0.2 0.2 0.2\"/></geometry></collision>";
+    write("ws/bot/urdf/bot.urdf", R"(<robot name="bot">
+  <link name="odom"/>
+  <link name="base"><collision><geometry><mesh filename="package://bot/meshes/m0.stl"/></geometry></collision></link>
+  <link name="arm">)" + meshes + R"(</link>
+  <link name="hand"><collision><geometry><box size="0.1 0.2 0.05"/></geometry></collision>
+    <collision><origin xyz="0 0 0.05"/><geometry><cylinder radius="0.02" length="0.1"/></geometry></collision></link>
+  <link name="left"><collision><geometry><sphere radius="0.01"/></geometry></collision></link>
+  <link name="right"><collision><geometry><sphere radius="0.01"/></geometry></collision></link>
+  <link name="camera"><collision><geometry><sphere radius="0.03"/></geometry></collision></link>
+  <joint name="base_joint" type="planar"><parent link="odom"/><child link="base"/></joint>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/><origin xyz="0 0 0.4"/>
+    <axis xyz="0 0 1"/><limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+  <joint name="wrist" type="continuous"><parent link="arm"/><child link="hand"/><origin xyz="0.5 0 1.4"/>
+    <axis xyz="1 0 0"/></joint>
+  <joint name="left_finger" type="prismatic"><parent link="hand"/><child link="left"/><origin xyz="0 0.05 0.1"/>
+    <axis xyz="0 1 0"/><limit lower="0" upper="0.04" effort="1" velocity="1"/></joint>
+  <joint name="right_finger" type="prismatic"><parent link="hand"/><child link="right"/><origin xyz="0 -0.05 0.1"/>
+    <axis xyz="0 -1 0"/><limit lower="0" upper="0.04" effort="1" velocity="1"/><mimic joint="left_finger" multiplier="2" offset="0.001"/></joint>
+  <joint name="camera_joint" type="floating"><parent link="base"/><child link="camera"/><origin xyz="0 0 2"/></joint>
+</robot>)");
+    write("ws/bot/bot.srdf", R"(<robot name="bot"><disable_collisions link1="base" link2="arm" reason="Adjacent"/>
+  <disable_collisions link1="hand" link2="bellows_link2" reason="Never"/>
+  <disable_collisions link1="left" link2="right" reason="Never"/></robot>)");
+    write("ws/world.obj", "v 5 5 5\nv 6 5 5\nv 5 6 5\nf 1 2 3\n");
+  }
+  std::string cfg(const std::string& keys) {
+    return write("ws/bot.cfg", "[problem]\nurdf=bot/urdf/bot.urdf\n" + keys + "start=0 0 0.02\ngoal=1 3 0\n");
+  }
+};
+
+TEST_F(RobotAsItComes, LoadsWithAndWithoutItsSrdfAndWorld) {
+  const RobotModel panda = loadUrdf(kPanda + "panda.urdf");
+  for (const std::string keys : {"srdf=bot/bot.srdf\nworld=world.obj\n", "world=world.obj\n", "srdf=bot/bot.srdf\n", ""}) {
+    const RobotScenario s = loadRobotScenario(cfg(keys));
+    const RobotModel& robot = s.world->robot();
+    ASSERT_EQ(robot.activeJoints().size(), 3u) << keys;  // no planar, floating or mimic joint among them
+    for (int i = 0; i < 3; ++i)
+      EXPECT_EQ(robot.joints()[robot.activeJoints()[i]].name, std::vector<std::string>({"shoulder", "wrist", "left_finger"})[i]);
+    EXPECT_TRUE(s.space.joints()[1].continuous);
+    std::size_t six_meshes = 0;
+    for (int i = 1; i < 7; ++i) six_meshes += panda.links()[panda.linkIndex("panda_link" + std::to_string(i))].collision.triangles.size();
+    EXPECT_EQ(robot.links()[robot.linkIndex("arm")].collision.triangles.size(), six_meshes);
+    EXPECT_EQ(robot.links()[robot.linkIndex("hand")].shapes.size(), 2u);
+    EXPECT_TRUE(s.world->isValid(s.start)) << keys << s.world->whyInvalid(s.start);
+  }
+}
+
+TEST_F(RobotAsItComes, MimicFingersFollowTheirLeaderAndTheBoundCoversThem) {
+  const RobotModel robot = loadUrdf(dir.file("ws/bot/urdf/bot.urdf"));
+  const JointState q = (JointState(3) << 0.3, 0.5, 0.02).finished();
+  const auto poses = robot.linkPoses(q);
+  const int hand = robot.linkIndex("hand"), right = robot.linkIndex("right");
+  // right = hand * origin * translation(2 * 0.02 + 0.001 along -y)
+  const Eigen::Vector3d in_hand = poses[hand].inverse() * poses[right].translation();
+  EXPECT_TRUE(in_hand.isApprox(Eigen::Vector3d(0, -0.05 - 0.041, 0.1), 1e-12)) << in_hand.transpose();
+  EXPECT_TRUE(poses[robot.linkIndex("camera")].translation().isApprox(Eigen::Vector3d(0, 0, 2), 1e-12));
+  // Moving the leader alone moves the right finger twice as far as the left.
+  const JointSpace space(robot.jointLimits());
+  const JointState open = (JointState(3) << 0.3, 0.5, 0.04).finished();
+  const double moved = (robot.linkPoses(open)[right].translation() - poses[right].translation()).norm();
+  EXPECT_NEAR(moved, 0.04, 1e-12);
+  EXPECT_GE(robot.displacementBound(space, q, open), moved);
+}
+
+TEST_F(RobotAsItComes, AnSrdfPairOfAMissingLinkIsSkipped) {
+  const RobotModel robot = loadUrdf(dir.file("ws/bot/urdf/bot.urdf"));
+  const auto pairs = loadDisabledPairs(dir.file("ws/bot/bot.srdf"), robot);
+  EXPECT_EQ(pairs.size(), 2u);  // the pair with bellows_link2 is left out, with a warning
+}
+
 TEST(RobotScenario, ThePandaShelfIsABuiltIn) {
   ASSERT_TRUE(isRobotScenario("panda_shelf"));
   EXPECT_FALSE(isRobotScenario("easy"));
@@ -186,7 +274,12 @@ TEST_F(UrdfErrors, RobotScenarioErrorsNameTheCfgAndTheKey) {
   expectError([&] { loadRobotScenario(cfg("urdf=" + urdf + "\nstart=" + ready + "\ngoal=0 a 0 0 0 0 0\n")); },
               {"r.cfg: goal: not a number: 'a'"});
   expectError([&] { loadRobotScenario(cfg("urdf=" + urdf + "\nstart=" + ready + "\ngoal=0 0 0 0 0 0 0\n")); },
-              {"r.cfg: goal: goal state is in collision or beyond a joint limit"});  // joint 4 at 0
+              {"r.cfg: goal: goal is invalid: panda_joint4 = 0 beyond [-3.0718, -0.0698]"});
+  const std::string folded = "0 0 0 -0.1 0 0 0.785";  // the hand folded back onto link5
+  expectError([&] { loadRobotScenario(cfg("urdf=" + urdf + "\nstart=" + folded + "\ngoal=" + ready + "\n")); },
+              {"r.cfg: start: start is invalid: panda_link5 - panda_link7"});
+  expectError([&] { loadRobotScenario(cfg("urdf=" + urdf + "\nsrfd=x.srdf\nstart=" + ready + "\ngoal=" + ready + "\n")); },
+              {"r.cfg: srfd: unknown key in [problem] (allowed: name, urdf, srdf, world, start, goal)"});
   expectError([&] { loadRobotScenario(cfg("urdf=missing.urdf\nstart=0\ngoal=0\n")); }, {"r.cfg: urdf:", "missing.urdf"});
   expectError([&] { loadRobotScenario(cfg("urdf=" + kPanda + "panda.urdf\nsrdf=no.srdf\nstart=" + ready + "\ngoal=" + ready)); },
               {"r.cfg: srdf:", "no.srdf"});

@@ -5,6 +5,7 @@
 // LocalPlanner).
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include "rsec/core/mesh.h"
 #include "rsec/core/se3_space.h"
@@ -21,6 +22,8 @@ class CollisionWorld {
 
   // In bounds and no contact between robot and environment. Thread-safe.
   bool isValid(const State& s) const;
+  // Why s is not valid ("out of bounds", "robot - world"); empty when it is.
+  std::string whyInvalid(const State& s) const;
   // Distance from the robot at s to the nearest obstacle (0 in contact). Thread-safe.
   double clearance(const State& s) const;
   // A lower bound on clearance(s) within a factor 1 + rel_err of it, found

@@ -34,7 +34,10 @@ class JointSpace {
   int dimension() const { return static_cast<int>(joints_.size()); }
   const JointSpace& metric() const { return *this; }
   const std::vector<JointLimits>& joints() const { return joints_; }
-  bool inBounds(const JointState& q) const;
+  bool inBounds(const JointState& q) const { return q.size() == dimension() && firstOutOfBounds(q) < 0; }
+  // The first joint whose value lies beyond its limits (a continuous one's
+  // outside [-pi, pi)), or -1. q has dimension() values.
+  int firstOutOfBounds(const JointState& q) const;
   // to - from on joint i: the shorter way round for a continuous joint.
   double difference(int i, double from, double to) const;
   double distance(const JointState& a, const JointState& b) const;

@@ -5,6 +5,7 @@
 // links touch, except the pairs disabled (an SRDF's disable_collisions, and
 // always the links a joint joins).
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -30,6 +31,10 @@ class RobotCollisionWorld {
 
   // Within the limits, and no contact. Thread-safe.
   bool isValid(const JointState& q) const;
+  // Why q is not valid: the first joint beyond its limits ("panda_joint4 =
+  // 0.1 beyond [-3.0718, -0.0698]") or the first pair in contact
+  // ("panda_hand - world", "panda_hand - panda_link2"); empty when it is.
+  std::string whyInvalid(const JointState& q) const;
   // How far every link point may move before a contact is possible: the
   // smallest distance of a moving link to the environment and of a checked
   // pair (halved when both of its links move). Links that no joint moves

@@ -2,7 +2,7 @@
 // OMPL.app-style scenario files: an ini file whose [problem] section names
 // the robot and world meshes (relative to the .cfg), the start and goal poses
 // (position and axis-angle rotation, radians) and the translation bounds.
-// Other sections and keys are ignored.
+// Other sections are ignored; a key [problem] does not know is refused.
 //
 // A robot scenario's [problem] names a URDF instead (`urdf`, and optionally
 // `srdf` for the link pairs never checked and `world` for a mesh; paths
@@ -44,6 +44,12 @@ enum class EndpointCheck { Require, Skip };
 Scenario loadScenario(const std::string& name_or_path, EndpointCheck check = EndpointCheck::Require);
 // The same from a parsed file and its loaded meshes (for a caller that needs the meshes too).
 Scenario scenarioOf(const ScenarioFile& f, const ScenarioMeshes& meshes, EndpointCheck check = EndpointCheck::Require);
+
+// An InputError naming the .cfg, the key (start or goal) and why the state
+// is invalid (what collides with what, the joint beyond its limit).
+// Sc: Scenario or RobotScenario.
+template <class Sc>
+void requireValidEndpoints(const Sc& s);
 
 // Whether the .cfg names a URDF.
 bool isRobotScenario(const std::string& name_or_path);
