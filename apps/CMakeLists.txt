@@ -6,7 +6,7 @@
 #   batch/   `rsec batch`: plan, runner, job records, tables, plots, MPI (optional)
 #   cli/     the other subcommands and main
 #   python/  the Python module rsec (RSEC_PYTHON)
-add_library(rsec_app_common STATIC common/commands.cpp common/console.cpp common/generation.cpp common/json_records.cpp common/state_values.cpp
+add_library(rsec_app_common STATIC common/commands.cpp common/console.cpp common/generation.cpp common/help_formatter.cpp common/json_records.cpp common/state_values.cpp
                                    common/repair.cpp common/roadmap_files.cpp)
 target_include_directories(rsec_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rsec_app_common PUBLIC rsec_core rsec_core_ompl rsec_parallel rsec_io CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -17,7 +17,8 @@ constexpr NameTable<Reinsertion, 3> kReinsertions{
 }  // namespace
 
 void RsecSettings::validate() const {
-  if (!(drift > 0.0) || !std::isfinite(drift)) throw SettingsError("drift: must be a positive number");
+  if (!(drift > 0.0 && drift <= 1.0))
+    throw SettingsError("drift: must lie in (0, 1], a share of the diagonal (the paper's tables: 0.01 to 0.16)");
   if (target_compression && !(*target_compression >= 1.0))
     throw SettingsError("target_compression: must be at least 1");
   if (max_seconds && !(*max_seconds > 0.0)) throw SettingsError("max_seconds: must be positive");

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 #include <span>
+#include <sstream>
 #include <vector>
 
 #include "rsec/io/atomic_file.h"
@@ -423,7 +424,21 @@ RoadmapHeader loadRoadmapHeader(const std::string& path) {
   silenceHdf5();
   const Reader r(path);
   RoadmapInfo info = infoOf(r);
-  return {std::move(info), r.stringAttribute("state_space")};
+  RoadmapHeader header{std::move(info), r.stringAttribute("state_space"), {}};
+  if (header.isRobot()) {
+    std::istringstream names(r.stringAttribute("joint_names"));
+    for (std::string name; names >> name;) header.joint_names.push_back(name);
+    if (header.joint_names.empty() || spaceName(header.namedJoints()) != header.state_space)
+      r.fail("attribute joint_names", "names " + std::to_string(header.joint_names.size()) + " joints, but state_space is '" +
+                                          header.state_space + "'");
+  }
+  return header;
+}
+
+JointSpace RoadmapHeader::namedJoints() const {
+  std::vector<JointLimits> joints;
+  for (const auto& name : joint_names) joints.push_back({0, 0, true, 1.0, name});
+  return JointSpace(joints);
 }
 
 StoredJointRoadmap loadJointRoadmap(const std::string& path, const JointSpace& space) {

@@ -213,7 +213,8 @@ Scenario scenarioOf(const ScenarioFile& f, const ScenarioMeshes& meshes, Endpoin
              SE3Space(f.volume),
              std::make_unique<CollisionWorld>(meshes.robot, meshes.world, f.volume),
              f.start,
-             f.goal};
+             f.goal,
+             {f.path, f.robot_mesh, f.world_mesh}};
   if (check == EndpointCheck::Require) requireValidEndpoints(s);
   return s;
 }
@@ -284,7 +285,8 @@ RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck c
                   std::move(space),
                   std::make_unique<RobotCollisionWorld>(std::move(robot), world, std::move(disabled)),
                   std::move(start),
-                  std::move(goal)};
+                  std::move(goal),
+                  read};
   if (world_mesh) *world_mesh = std::move(world);
   if (check == EndpointCheck::Require) requireValidEndpoints(s);
   return s;

@@ -1,6 +1,6 @@
 // Side by side with OMPL: what og::PRMstar builds on each scenario, with its
 // phases by time as solve() runs them, and with them by collision checks
-// as `rsec generate --planner ompl-prmstar` runs them. Prints a Markdown
+// as `rsec generate --generator ompl` runs them. Prints a Markdown
 // table: edges, average degree, the expansion's vertices, and how the
 // collision checks split between the phases (growth per expansion check).
 //   ompl_roadmaps [--vertices N] [--runs R] scenario...

@@ -1,5 +1,5 @@
 // Query throughput side by side, in one run, on the same roadmaps and
-// queries: rsec's querier (what `rsec plan --queries` runs: each end joined to
+// queries: rsec's querier (what `rsec plan --query-file` runs: each end joined to
 // its k nearest vertices by valid motions, the goal to the start when it is
 // among them, A*) at one thread, and OMPL's
 // og::PRM seeded with the same roadmap through PlannerDataStorage (what

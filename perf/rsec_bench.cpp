@@ -3,7 +3,7 @@
 // sparsifications of a dense and a normal roadmap at 1 and all threads, with
 // safety certificates off and on. Each reports wall time, collision checks,
 // distance queries, peak memory and a per-attempt breakdown.
-//   build/apps/rsec generate -s cubicles --preset dense -o cubicles-dense.h5
+//   build/apps/rsec generate -s cubicles --setting dense -o cubicles-dense.h5
 //   build/apps/rsec generate -s cubicles -o cubicles-normal.h5
 //   RSEC_DENSE_ROADMAP=cubicles-dense.h5 RSEC_NORMAL_ROADMAP=cubicles-normal.h5
 //     build/perf/rsec_bench --benchmark_repetitions=3

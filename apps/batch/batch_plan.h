@@ -28,7 +28,7 @@ struct BatchSettings {
   std::string setting = "normal";  // normal, dense, quick: vertices, k and defaults below
   std::optional<std::size_t> vertices;
   std::optional<unsigned> k;
-  Generator generator = Generator::Rsec;  // who builds the original roadmaps (--generator knn|ompl)
+  Generator generator = Generator::Rsec;  // who builds the original roadmaps (--generator rsec|ompl)
   unsigned runs = 5;
   std::uint64_t seed = 1;  // run r uses seed + r
   // The methods that run (the paper's: rsec and spanner), each over every

@@ -136,13 +136,14 @@ void addBatchCommand(CLI::App& app, Run& run) {
       ->capture_default_str()
       ->check(CLI::IsMember(PrmSettings::presetNames()));
   cmd->add_flag("--quick", o->quick, "Small and fast: 1,000 vertices, 2 runs, 30 queries, 200 connectivity samples");
-  cmd->add_option_function<std::string>(
-         "--generator", [&b](const std::string& v) { b.generator = v == "ompl" ? Generator::OmplPrmStar : Generator::Rsec; },
-         "Who builds the original roadmaps: knn (rsec's parallel k-nearest PRM*, the setting's k) or ompl (OMPL's "
-         "own og::PRMstar, growing and expanding, as the paper's roadmaps were made; with the dense setting's k, "
-         "og::PRM with that k). The setting's name then ends in -ompl, in the output and the tables")
-      ->check(CLI::IsMember({"knn", "ompl"}))
-      ->default_str("knn");
+  auto* generator = cmd->add_option_function<std::string>(
+      "--generator", [&b](const std::string& v) { b.generator = parseGenerator(v); },
+      "Who builds the original roadmaps: rsec (rsec's parallel k-nearest PRM*, the setting's k) or ompl (OMPL's "
+      "own og::PRMstar, growing and expanding, as the paper's roadmaps were made; with the dense setting's k, "
+      "og::PRM with that k), as in rsec generate. The setting's name then ends in -ompl, in the output and the "
+      "tables");
+  refuseRenamedValue(*generator, "knn", "rsec");
+  generator->check(CLI::IsMember(generatorNames()))->default_str("rsec");
   cmd->add_flag("--simplify", b.simplify,
                 "Also compare the paths as a user runs them (as evaluate --simplify): each query's path in the "
                 "original and in every sparse roadmap simplified by OMPL's PathSimplifier with the same seed; job "

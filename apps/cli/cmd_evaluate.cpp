@@ -1,6 +1,7 @@
 // rsec evaluate: path degradation, compression and connectivity of sparse
 // roadmaps against their original, on the same seeded queries.
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "common/commands.h"
@@ -44,6 +45,9 @@ BasicPathRefiner<typename Sc::State> refinerOf(const Options& o, const Sc& scena
 // Every sparse roadmap against the original, in the scenario's space.
 template <class Sc>
 int evaluateIn(const Options& o, const Sc& scenario, const BasicStoredRoadmap<typename Sc::Roadmap>& original) {
+  if (o.json) checkOutputs({*o.json}, scenario.files);
+  std::vector<BasicStoredRoadmap<typename Sc::Roadmap>> sparse;  // all read before any work
+  for (const std::string& file : o.sparse) sparse.push_back(loadStoredRoadmap(file, scenario));
   const TbbExecutor executor;
   const auto queries = drawQueries(scenario, o.queries, o.seed);
   const auto samples = drawConnectivitySamples(scenario, o.connectivity, o.seed);
@@ -66,18 +70,14 @@ int evaluateIn(const Options& o, const Sc& scenario, const BasicStoredRoadmap<ty
                 1e3 * e.mean_query_seconds);
   };
   row(o.original, base, compare(base, base));
-  for (const std::string& file : o.sparse) {
-    const auto sparse = loadStoredRoadmap(file, scenario);
-    if (sparse.info.scenario_hash != original.info.scenario_hash)
-      throw InputError(file, "attribute scenario_hash",
-                       "built for another scenario than " + o.original + " ('" + sparse.info.scenario + "' vs '" +
-                           original.info.scenario + "'): refusing to compare");
-    RoadmapEvaluation e = evaluateOne(sparse.roadmap);
+  for (std::size_t i = 0; i < o.sparse.size(); ++i) {
+    const std::string& file = o.sparse[i];
+    RoadmapEvaluation e = evaluateOne(sparse[i].roadmap);
     e.joined_alike_lengths =
-        joinedAlikeLengths(scenario, original.roadmap, sparse.roadmap, queries, executor, o.certificates, o.query_k);
+        joinedAlikeLengths(scenario, original.roadmap, sparse[i].roadmap, queries, executor, o.certificates, o.query_k);
     const Comparison c = compare(base, e);
     row(file, e, c);
-    auto entry = describe(file, sparse.info);
+    auto entry = describe(file, sparse[i].info);
     entry["evaluation"] = toJson(e);
     entry["comparison"] = toJson(c);
     if (o.simplify) {
@@ -93,12 +93,20 @@ int evaluateIn(const Options& o, const Sc& scenario, const BasicStoredRoadmap<ty
   return 0;
 }
 
+// Every sparse roadmap must be of the original's scenario: refused before
+// any work, from the files' headers.
+void requireOneScenario(const Options& o) {
+  const RoadmapHeader original = loadRoadmapHeader(o.original);
+  for (const std::string& file : o.sparse) requireSameScenario(original.info, o.original, loadRoadmapHeader(file).info, file);
+}
+
 int evaluate(const Options& o) {
   if (o.json) {
     std::vector<std::string> inputs = o.sparse;
     inputs.push_back(o.original);
     checkOutputs({*o.json}, inputs);
   }
+  requireOneScenario(o);
   return withStoredRoadmap(o.original, std::nullopt, [&](const auto& scenario, const auto& original) {
     return evaluateIn(o, scenario, original);
   });
@@ -123,10 +131,10 @@ void addEvaluateCommand(CLI::App& app, Run& run) {
                   "size, as OMPL's PRM; the same k for every roadmap otherwise, e.g. the original's)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--queries", o->queries, "Random query pairs of valid states")
-      ->check(wholeNumber())
+      ->check(wholeNumber() & CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max()))
       ->capture_default_str();
   cmd->add_option("--connectivity", o->connectivity, "Random valid states for the connectivity share")
-      ->check(wholeNumber())
+      ->check(wholeNumber() & CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max()))
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed of queries and samples (the same for every roadmap)")
       ->check(wholeNumber())

@@ -17,18 +17,18 @@ namespace rsec::app {
 namespace {
 
 struct Options {
-  std::string scenario, output, preset = "normal";
+  std::string scenario, output, setting = "normal";
   std::optional<std::size_t> vertices;
   std::optional<unsigned> k;
   std::optional<double> radius;
-  std::string connect = "knearest", planner = "rsec";
+  std::string connect = "knearest", generator = "rsec";
   std::uint64_t seed = 1;
   CertificateMode certificates = CertificateMode::Auto;
   bool quiet = false;
 };
 
 PrmSettings settingsOf(const Options& o, Generator generator) {
-  PrmSettings settings = PrmSettings::preset(o.preset, o.vertices, o.k);
+  PrmSettings settings = PrmSettings::preset(o.setting, o.vertices, o.k);
   if (o.radius) {
     settings.radius = o.radius;
     settings.k.reset();
@@ -36,7 +36,7 @@ PrmSettings settingsOf(const Options& o, Generator generator) {
   settings.connect = parsePrmConnect(o.connect);
   if (settings.connect == PrmConnect::Ompl) settings.k = o.k;  // not the preset's; one given is refused
   if (generator == Generator::OmplPrmStar && (o.k || o.radius || settings.connect != PrmConnect::KNearest))
-    throw SettingsError("planner: ompl-prmstar connects as OMPL's PRMstar does: no --k, --radius or --connect");
+    throw SettingsError("generator: ompl connects as OMPL's PRMstar does: no --k, --radius or --connect");
   settings.seed = o.seed;
   settings.certificates = o.certificates;
   settings.validate();
@@ -57,6 +57,7 @@ int store(const Options& o, const Sc& scenario, const BasicGenerated<G>& out, st
 
 template <class Sc>
 int generateIn(const Options& o, const Sc& scenario, Generator generator, const PrmSettings& settings) {
+  checkOutputs({o.output}, scenario.files);
   const TbbExecutor executor;
   ProgressPrinter progress(o.quiet);
   const auto out = generateRoadmap(generator, scenario, settings, executor, progress.fn());
@@ -66,7 +67,7 @@ int generateIn(const Options& o, const Sc& scenario, Generator generator, const 
 
 int generate(const Options& o) {
   checkOutputs({o.output}, {});
-  const Generator generator = parseGenerator(o.planner);
+  const Generator generator = parseGenerator(o.generator);
   const PrmSettings settings = settingsOf(o, generator);
   if (isRobotScenario(o.scenario)) return generateIn(o, loadRobotScenario(o.scenario), generator, settings);
   return generateIn(o, loadScenario(o.scenario), generator, settings);
@@ -82,7 +83,7 @@ void addGenerateCommand(CLI::App& app, Run& run) {
                   "path to a .cfg")
       ->required();
   cmd->add_option("--output,-o", o->output, "Output roadmap file (.h5)")->required();
-  cmd->add_option("--preset", o->preset,
+  cmd->add_option("--setting", o->setting,
                   "normal: 5,000 vertices, PRM* k; dense: 20,000 vertices, k = 110 (~1.2M edges on cubicles); "
                   "quick: 1,000 vertices")
       ->capture_default_str()
@@ -99,11 +100,11 @@ void addGenerateCommand(CLI::App& app, Run& run) {
   cmd->add_option("--connect", o->connect,
                   "knearest: each vertex with its k nearest (edges from both ends: average degree above k); ompl: "
                   "the edges of OMPL PRMstar's growth phase, vertex i with its ceil(e(1+1/6) ln(i+1)) nearest "
-                  "earlier vertices (no --k or --radius; OMPL's own roadmaps also expand: --planner ompl-prmstar)")
+                  "earlier vertices (no --k or --radius; OMPL's own roadmaps also expand: --generator ompl)")
       ->capture_default_str()
       ->check(CLI::IsMember(prmConnectNames()));
-  cmd->add_option("--planner", o->planner,
-                  "rsec: rsec's parallel PRM* (--connect decides how vertices are joined); ompl-prmstar: OMPL's own "
+  cmd->add_option("--generator", o->generator,
+                  "rsec: rsec's parallel PRM* (--connect decides how vertices are joined); ompl: OMPL's own "
                   "og::PRMstar on the scenario (SE3StateSpace, or a robot's RealVectorStateSpace), growing and expanding the roadmap in turn as its solve() does (by "
                   "collision checks instead of time, so that a seed fixes the roadmap), one thread, with about half "
                   "the edges of its growth alone (docs/OMPL.md)")
@@ -114,6 +115,8 @@ void addGenerateCommand(CLI::App& app, Run& run) {
       ->capture_default_str();
   addCertificatesOption(*cmd, o->certificates);
   cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
+  refuseRenamed(*cmd, "--preset", "now --setting, as in rsec batch");
+  refuseRenamed(*cmd, "--planner", "now --generator (rsec or ompl), as in rsec batch");
   cmd->callback([&run, o] { run = [o] { return generate(*o); }; });
 }
 

@@ -25,27 +25,12 @@ struct ImportOptions {
   bool drop_invalid = false;
 };
 
-// Refuses the file for its first defect (naming it and how many there are),
-// or, with --drop-invalid, leaves them out.
-template <class G>
-G screened(const std::string& source, const G& g, const RoadmapDefects& d, bool drop) {
-  if (d.empty() || drop) return d.empty() ? g : withoutDefects(g, d);
-  const auto first = [&](const auto& list, const std::string& what) {
-    throw InputError(source, "", what + " (" + std::to_string(list.size()) + " such; --drop-invalid leaves them out)");
-  };
-  if (!d.out_of_bounds.empty())
-    first(d.out_of_bounds, "vertex " + std::to_string(d.out_of_bounds[0]) + " lies outside the scenario's bounds");
-  if (!d.in_collision.empty()) first(d.in_collision, "vertex " + std::to_string(d.in_collision[0]) + " is in collision");
-  const auto [u, v] = d.blocked_edges[0];
-  first(d.blocked_edges, "the motion of edge (" + std::to_string(u) + ", " + std::to_string(v) + ") is in collision");
-  return g;
-}
-
 template <class Sc>
 int importIn(const ImportOptions& o, const std::string& source, const Sc& scenario) {
+  checkOutputs({o.output}, scenario.files);
   const auto in = o.ompl ? importPlannerData(source, scenario) : importGraphML(source, scenario);
   const RoadmapDefects defects = findDefects(scenario, in.roadmap, TbbExecutor());
-  const auto g = screened(source, in.roadmap, defects, o.drop_invalid);
+  const auto g = screened(source, in.roadmap, defects, o.drop_invalid, "--drop-invalid");
   const nlohmann::json params = {{"source", std::filesystem::absolute(source).string()},
                                  {"source_format", o.ompl ? "ompl-planner-data-storage" : "ompl-graphml"},
                                  {"archive_vertices", in.archive_vertices},
@@ -106,6 +91,7 @@ int exportRoadmap(const ExportOptions& o) {
     if (out) outputs.push_back(*out);
   checkOutputs(outputs, {o.input});
   return withStoredRoadmap(o.input, o.scenario, [&](const auto& scenario, const auto& stored) {
+    checkOutputs(outputs, scenario.files);
     return exportIn(o, scenario, stored);
   });
 }

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/commands.h"
+#include "common/query_ends.h"
 #include "common/roadmap_files.h"
 #include "common/state_values.h"
 #include "rsec/core/evaluation.h"
@@ -27,7 +28,7 @@ namespace {
 
 struct Options {
   std::string roadmap;
-  std::optional<std::string> scenario, start, goal, queries, output, json;
+  std::optional<std::string> scenario, start, goal, query_file, output, json;
   bool simplify = false;
   std::uint64_t seed = 1;
   CertificateMode certificates = CertificateMode::Auto;
@@ -99,7 +100,7 @@ std::vector<BasicQuery<typename Space::State>> readQueries(const std::string& fi
 
 template <class Sc>
 std::vector<BasicQuery<typename Sc::State>> queriesOf(const Options& o, const Sc& scenario) {
-  if (o.queries) return readQueries(*o.queries, scenario.space);
+  if (o.query_file) return readQueries(*o.query_file, scenario.space);
   return {{o.start ? stateOption(*o.start, "--start", scenario.space) : scenario.start,
            o.goal ? stateOption(*o.goal, "--goal", scenario.space) : scenario.goal}};
 }
@@ -113,22 +114,14 @@ struct Planned {
 };
 
 template <class Sc>
-std::string invalidEnd(const Sc& s, const typename Sc::State& q, const char* end) {
-  if (!s.space.inBounds(q)) return std::string(end) + " is outside the scenario's bounds";
-  if (!s.world->isValid(q)) return std::string(end) + " is in collision";
-  return {};
-}
-
-template <class Sc>
 Planned<typename Sc::State> plan(const Sc& s, const BasicRoadmapQuerier<Sc>& querier,
                                  const BasicQuery<typename Sc::State>& q, const Options& o, std::size_t index) {
   const Stopwatch clock;
   Planned<typename Sc::State> p;
-  p.failure = invalidEnd(s, q.start, "the start");
-  if (p.failure.empty()) p.failure = invalidEnd(s, q.goal, "the goal");
+  p.failure = invalidQuery(s, q);
   if (p.failure.empty()) {
     p.path = querier.planStates(q);
-    if (!p.path) p.failure = "no path: an end joins no vertex, or they join different components";
+    if (!p.path) p.failure = kNoPathReason;
   }
   if (p.path) {
     p.roadmap_vertices = p.path->size() - 2;
@@ -204,8 +197,11 @@ int planCommand(const Options& o) {
   std::vector<std::string> outputs;
   for (const auto& f : {o.output, o.json})
     if (f) outputs.push_back(*f);
-  checkOutputs(outputs, {o.roadmap});
+  std::vector<std::string> inputs{o.roadmap};
+  if (o.query_file) inputs.push_back(*o.query_file);
+  checkOutputs(outputs, inputs);
   return withStoredRoadmap(o.roadmap, o.scenario, [&](const auto& scenario, const auto& stored) {
+    checkOutputs(outputs, scenario.files);
     return planIn(o, scenario, stored);
   });
 }
@@ -227,7 +223,7 @@ void addPlanCommand(CLI::App& app, Run& run) {
   cmd->add_option("--start", o->start,
                   "Start state: x,y,z,qx,qy,qz,qw, or a robot's joint values (default: the scenario's start)");
   cmd->add_option("--goal", o->goal, "Goal state, as --start (default: the scenario's goal)");
-  cmd->add_option("--queries", o->queries,
+  cmd->add_option("--query-file", o->query_file,
                   "A file of queries, one a line: the start's numbers (7, or the joint count), then the goal's ('#' "
                   "starts a comment); "
                   "answered in parallel with the roadmap loaded once")
@@ -239,6 +235,7 @@ void addPlanCommand(CLI::App& app, Run& run) {
   cmd->add_option("--seed", o->seed, "Seed of the simplifier (query i uses seed + i)")
       ->check(wholeNumber())
       ->capture_default_str();
+  refuseRenamed(*cmd, "--queries", "a file of queries is now --query-file (--queries is a count, in evaluate and batch)");
   cmd->add_option("--output,-o", o->output, "Write the paths here as matrices (a blank line between queries)");
   cmd->add_option("--json", o->json,
                   "Write every query's outcome here: answered, length (rsec's metric), roadmap vertices used, "

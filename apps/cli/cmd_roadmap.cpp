@@ -89,14 +89,14 @@ int infoOf(const Options& o, const BasicStoredRoadmap<G>& stored, const std::str
   return 0;
 }
 
-// A rigid body's file is read alone; a robot's needs its scenario's joints.
+// The file is read alone, a robot's in the joints it names: info needs no
+// scenario (one whose files changed would refuse it).
 int info(const Options& o) {
   const RoadmapHeader header = loadRoadmapHeader(o.file);
   if (!header.isRobot()) return infoOf(o, loadRoadmap(o.file), header.state_space);
-  const auto scenario = scenarioOfRoadmap<RobotScenario>(header.info, o.file, o.scenario);
   std::string joints;
-  for (const JointLimits& j : scenario.space.joints()) joints += (joints.empty() ? "" : " ") + j.name;
-  return infoOf(o, loadJointRoadmap(o.file, scenario.space), header.state_space + " (" + joints + ")");
+  for (const auto& name : header.joint_names) joints += (joints.empty() ? "" : " ") + name;
+  return infoOf(o, loadJointRoadmap(o.file, header.namedJoints()), header.state_space + " (" + joints + ")");
 }
 
 }  // namespace
@@ -116,8 +116,6 @@ void addRoadmapCommand(CLI::App& app, Run& run) {
       "info", "What a roadmap file holds: counts, average degree, components, compression against its input, "
               "generator and parameters, scenario and hash, size on disk");
   info_cmd->add_option("file", o->file, "Roadmap file (.h5)")->required();
-  info_cmd->add_option("--scenario,-s", o->scenario,
-                       "A robot's scenario, whose joints its roadmap loads in (default: the one the file names)");
   info_cmd->callback([&run, o] { run = [o] { return info(*o); }; });
 }
 

@@ -28,7 +28,8 @@ namespace {
 struct Options {
   std::string input, output, method = "rsec";
   std::optional<std::string> scenario, profile;
-  std::map<std::string, std::string> given;  // parameter -> its text, as given
+  std::map<std::string, std::string> given;      // parameter -> its text, as given
+  std::map<std::string, std::string> option_of;  // parameter -> its option
   bool quiet = false;
 };
 
@@ -112,13 +113,23 @@ int sparsifyIn(const Options& o, const Method& method, const Settings& settings,
 }
 
 int sparsify(const Options& o) {
-  checkOutputs(o.profile ? std::vector{o.output, *o.profile} : std::vector{o.output}, {o.input});
+  const auto outputs = o.profile ? std::vector{o.output, *o.profile} : std::vector{o.output};
+  checkOutputs(outputs, {o.input});
   const Method& method = methodNamed(o.method);
   Settings settings = method.defaults();
-  for (const auto& [name, text] : o.given) method.set(settings, name, text);
+  for (const auto& [name, text] : o.given) {
+    if (!method.has(name)) {
+      std::string takers;
+      for (const Method& m : methods())
+        if (m.has(name)) takers += (takers.empty() ? "" : ", ") + m.name();
+      throw SettingsError(o.option_of.at(name) + ": taken by " + takers + ", not by the " + method.name() + " method");
+    }
+    method.set(settings, name, text);
+  }
   method.validate(settings);  // before the input is read
   if (loadRoadmapHeader(o.input).isRobot()) method.requireKind<RobotScenario>();  // before the scenario loads
   return withStoredRoadmap(o.input, o.scenario, [&](const auto& scenario, auto stored) {
+    checkOutputs(outputs, scenario.files);
     return sparsifyIn(o, method, settings, scenario, std::move(stored));
   });
 }
@@ -154,6 +165,7 @@ int repair(const RepairOptions& o) {
   checkOutputs({o.output}, {o.original, o.sparse});
   StretchRepairSettings{.stretch = o.stretch}.validate();  // before the inputs are read
   return withStoredRoadmap(o.sparse, o.scenario, [&](const auto& scenario, auto sparse) {
+    checkOutputs({o.output}, scenario.files);
     return repairIn(o, scenario, std::move(sparse));
   });
 }
@@ -184,10 +196,11 @@ void addParameterOptions(CLI::App& cmd, const std::shared_ptr<Options>& o) {
       for (const auto& u : users) who += (who.empty() ? "" : ", ") + u;
       help += (help.empty() ? "" : "; ") + text + " [default: " + who + "]";
     }
-    std::string option = "--" + name;
-    std::replace(option.begin(), option.end(), '_', '-');
+    const std::string& option = by_name[name].front().second->option;
+    o->option_of[name] = option;
     auto* opt = cmd.add_option_function<std::string>(option + short_option,
                                                      [o, name](const std::string& v) { o->given[name] = v; }, help);
+    opt->type_name(by_name[name].front().second->type_name);
     if (choices.size() == 1) opt->check(CLI::IsMember(*choices.begin()));
   }
 }
@@ -206,6 +219,7 @@ void addSparsifyCommand(CLI::App& app, Run& run) {
   cmd->add_option("--scenario,-s", o->scenario, "Scenario (default: the one the input names)");
   cmd->add_option("--method,-m", o->method, methods_help)->capture_default_str()->check(CLI::IsMember(methodNames()));
   addParameterOptions(*cmd, o);
+  refuseRenamed(*cmd, "--k", "the spanner's k is --spanner-k (--k is PRM*'s neighbour count, in generate and batch)");
   cmd->add_option("--profile", o->profile,
                   "Contracting methods: write where the attempts went as JSON here: attempts and contractions by try "
                   "number; attempts, collision checks, distance queries and seconds by outcome (exact at --threads "

@@ -6,12 +6,16 @@
 #include <memory>
 
 #include "common/commands.h"
+#include "common/help_formatter.h"
+#include "rsec/io/roadmap_h5.h"
 #include "rsec/core/settings_error.h"
 #include "rsec/io/errors.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"rsec: roadmap sparsification by edge contraction (RSEC), with PRM* generation, the SPANNER "
                "baseline and evaluation.\nExit codes: 0 success, 1 a check or run failed or an output could not be written, 2 bad input."};
+  app.formatter(std::make_shared<rsec::app::WrappingFormatter>());
+  app.set_version_flag("--version", "rsec " + rsec::rsecVersion());
   app.require_subcommand(1);
   app.fallthrough();  // --threads may follow the subcommand
   int threads = tbb::info::default_concurrency();
@@ -31,8 +35,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::fprintf(stderr, "rsec: error: %s\nRun with --help for more information.\n", e.what());
+    return 2;
   }
   const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   try {

@@ -18,6 +18,16 @@ const CLI::Validator& wholeNumber() {
   return v;
 }
 
+void refuseRenamed(CLI::App& cmd, const std::string& old, const std::string& now) {
+  cmd.add_option_function<std::string>(old, [old, now](const std::string&) { throw CLI::ValidationError(old, now); })
+      ->group("");  // not in --help
+}
+
+void refuseRenamedValue(CLI::Option& option, const std::string& old, const std::string& now) {
+  option.check(CLI::Validator(
+      [old, now](std::string& s) -> std::string { return s == old ? "'" + old + "' is now '" + now + "'" : ""; }, ""));
+}
+
 void addCertificatesOption(CLI::App& cmd, CertificateMode& mode) {
   cmd.add_option_function<std::string>(
          "--certificates", [&mode](const std::string& s) { mode = parseCertificateMode(s); },

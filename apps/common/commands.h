@@ -27,6 +27,12 @@ void addViewCommand(CLI::App& app, Run& run);
 // own conversion would wrap "-1" and saturate larger numbers.
 const CLI::Validator& wholeNumber();
 
+// An option whose name now means something else or nothing: given, it is
+// refused (exit 2) with `now`, which names the new spelling.
+void refuseRenamed(CLI::App& cmd, const std::string& old, const std::string& now);
+// The same for a value of an option: `old` is refused naming `now`.
+void refuseRenamedValue(CLI::Option& option, const std::string& old, const std::string& now);
+
 // --certificates auto|on|off, the same on every command that checks motions.
 void addCertificatesOption(CLI::App& cmd, CertificateMode& mode);
 

@@ -10,7 +10,7 @@ namespace rsec::app {
 
 namespace {
 
-constexpr NameTable<Generator, 2> kGeneratorNames{{{Generator::Rsec, "rsec"}, {Generator::OmplPrmStar, "ompl-prmstar"}}};
+constexpr NameTable<Generator, 2> kGeneratorNames{{{Generator::Rsec, "rsec"}, {Generator::OmplPrmStar, "ompl"}}};
 
 OmplPrmStarSettings omplSettingsOf(const PrmSettings& prm) {
   OmplPrmStarSettings s;
@@ -61,7 +61,7 @@ BasicGenerated<typename Sc::Roadmap> omplPrmStar(const Sc& scenario, const PrmSe
 }  // namespace
 
 std::string toString(Generator g) { return nameOf(kGeneratorNames, g); }
-Generator parseGenerator(const std::string& s) { return parseName(kGeneratorNames, s, "planner"); }
+Generator parseGenerator(const std::string& s) { return parseName(kGeneratorNames, s, "generator"); }
 std::vector<std::string> generatorNames() { return namesOf(kGeneratorNames); }
 
 nlohmann::json generatorParameters(Generator generator, const PrmSettings& prm, int dof) {

@@ -14,7 +14,7 @@
 namespace rsec::app {
 
 enum class Generator { Rsec, OmplPrmStar };
-std::string toString(Generator g);              // "rsec", "ompl-prmstar"
+std::string toString(Generator g);              // "rsec", "ompl" (--generator)
 Generator parseGenerator(const std::string& s);  // SettingsError listing the names
 std::vector<std::string> generatorNames();
 

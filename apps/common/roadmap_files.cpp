@@ -1,5 +1,6 @@
 #include "common/roadmap_files.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -10,12 +11,18 @@
 namespace rsec::app {
 
 void checkOutputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs) {
-  for (const auto& out : outputs) {
-    checkOutputTarget(out);
+  namespace fs = std::filesystem;
+  const auto same = [](const std::string& a, const std::string& b) {
     std::error_code ec;
+    return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec) || fs::equivalent(a, b, ec);
+  };
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const auto& out = outputs[i];
+    checkOutputTarget(out);
+    for (std::size_t k = 0; k < i; ++k)
+      if (same(out, outputs[k])) throw InputError(out, "", "given for two outputs of this command: one would overwrite the other");
     for (const auto& in : inputs)
-      if (std::filesystem::equivalent(out, in, ec))
-        throw InputError(out, "", "is also an input of this command: refusing to overwrite it");
+      if (same(out, in)) throw InputError(out, "", "is also an input of this command (" + in + "): refusing to overwrite it");
   }
 }
 
@@ -27,11 +34,19 @@ RobotScenario loadAs(const std::string& c, const RobotScenario*) { return loadRo
 template <class Sc>
 Sc scenarioOfRoadmap(const RoadmapInfo& info, const std::string& roadmap_path, const std::optional<std::string>& override) {
   const auto beside = (std::filesystem::path(roadmap_path).parent_path() / info.scenario).string();
-  const std::vector<std::string> candidates =
-      override ? std::vector{*override} : std::vector{info.scenario, info.scenario_path, beside};
+  std::vector<std::string> candidates;  // each file once, however it is named
+  std::vector<std::filesystem::path> seen;
+  for (const auto& c : override ? std::vector{*override} : std::vector{info.scenario, info.scenario_path, beside}) {
+    if (c.empty()) continue;
+    std::error_code ec;
+    const auto file = std::filesystem::weakly_canonical(resolveScenarioPath(c), ec);
+    if (std::find(seen.begin(), seen.end(), file) != seen.end()) continue;
+    seen.push_back(file);
+    candidates.push_back(c);
+  }
   std::string tried, mismatch;
   for (const auto& c : candidates) {
-    if (c.empty() || !std::filesystem::is_regular_file(resolveScenarioPath(c))) continue;
+    if (!std::filesystem::is_regular_file(resolveScenarioPath(c))) continue;
     Sc s = loadAs(c, static_cast<const Sc*>(nullptr));
     if (s.hash == info.scenario_hash) return s;
     mismatch = s.source;
@@ -45,6 +60,14 @@ Sc scenarioOfRoadmap(const RoadmapInfo& info, const std::string& roadmap_path, c
 
 template Scenario scenarioOfRoadmap(const RoadmapInfo&, const std::string&, const std::optional<std::string>&);
 template RobotScenario scenarioOfRoadmap(const RoadmapInfo&, const std::string&, const std::optional<std::string>&);
+
+void requireSameScenario(const RoadmapInfo& original, const std::string& original_file, const RoadmapInfo& sparse,
+                         const std::string& sparse_file) {
+  if (sparse.scenario_hash != original.scenario_hash)
+    throw InputError(sparse_file, "attribute scenario_hash",
+                     "built for another scenario than " + original_file + " ('" + sparse.scenario + "' vs '" +
+                         original.scenario + "'): refusing to compare");
+}
 
 RoadmapSummary summarize(const RoadmapGraph& g) {
   const double n = static_cast<double>(g.vertexCount());

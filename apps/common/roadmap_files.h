@@ -7,14 +7,39 @@
 #include <string>
 #include <vector>
 
+#include "rsec/core/roadmap_check.h"
 #include "rsec/core/scenario.h"
+#include "rsec/io/errors.h"
 #include "rsec/io/roadmap_h5.h"
 
 namespace rsec::app {
 
-// Before any work: every output can be written as a file (checkOutputTarget)
-// and none of them is one of the inputs. InputError otherwise.
+// Before any work: every output can be written as a file (checkOutputTarget),
+// no two are the same file and none of them is one of the inputs (roadmaps,
+// and a scenario's files once it is loaded: Scenario::files). InputError otherwise.
 void checkOutputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs);
+
+// The roadmap `source` holds, refused for its first defect (naming it, how
+// many there are and that `drop_option` leaves them out: InputError), or
+// with `drop` left without them.
+template <class G>
+G screened(const std::string& source, const G& g, const RoadmapDefects& d, bool drop, const std::string& drop_option) {
+  if (d.empty() || drop) return d.empty() ? g : withoutDefects(g, d);
+  const auto first = [&](const auto& list, const std::string& what) {
+    throw InputError(source, "", what + " (" + std::to_string(list.size()) + " such; " + drop_option + " leaves them out)");
+  };
+  if (!d.out_of_bounds.empty())
+    first(d.out_of_bounds, "vertex " + std::to_string(d.out_of_bounds[0]) + " lies outside the scenario's bounds");
+  if (!d.in_collision.empty()) first(d.in_collision, "vertex " + std::to_string(d.in_collision[0]) + " is in collision");
+  const auto [u, v] = d.blocked_edges[0];
+  first(d.blocked_edges, "the motion of edge (" + std::to_string(u) + ", " + std::to_string(v) + ") is in collision");
+  return g;
+}
+
+// Before any work: the sparse roadmap was made in the original's scenario
+// (the same files, by the recorded hash). InputError naming the sparse file otherwise.
+void requireSameScenario(const RoadmapInfo& original, const std::string& original_file, const RoadmapInfo& sparse,
+                         const std::string& sparse_file);
 
 // What a roadmap file records of the scenario and the stage that made it.
 // Sc: Scenario or RobotScenario.

@@ -9,6 +9,7 @@
 // (MethodSpec<S>); a Method holds it type-erased, and a Settings value is an
 // S together with its Method. Adding a method is a core file pair (the
 // algorithm and S) and one MethodSpec in registry.cpp.
+#include <algorithm>
 #include <any>
 #include <functional>
 #include <memory>
@@ -122,6 +123,8 @@ class Method {
     std::vector<std::string> choices;
     bool recorded;
     std::string short_option;
+    std::string option;     // --spelling on the command line
+    std::string type_name;  // FLOAT, UINT or NAME
   };
 
   template <typename S>
@@ -212,7 +215,11 @@ Method::Method(MethodSpec<S> spec)
       sweep_(spec.sweep),
       series_(spec.series),
       defaults_(spec.defaults) {
-  for (const auto& p : spec.params) params_.push_back({p.name, p.help, p.choices, p.recorded, p.short_option});
+  for (const auto& p : spec.params) {
+    std::string option = p.option.empty() ? p.name : p.option;
+    std::replace(option.begin(), option.end(), '_', '-');
+    params_.push_back({p.name, p.help, p.choices, p.recorded, p.short_option, "--" + option, p.type_name});
+  }
   auto shared = std::make_shared<const MethodSpec<S>>(std::move(spec));
   const auto find = [shared](const std::string& name) -> const ParamOf<S>* {
     for (const auto& p : shared->params)

@@ -4,7 +4,9 @@
 // and the values it accepts. The name is the JSON key its value is recorded
 // under and, with '-' for '_', the command-line option (--sparse-delta);
 // text and JSON convert through the field's type, so every method parses,
-// prints and records its settings the same way.
+// prints and records its settings the same way. Where a name means another
+// thing elsewhere on the command line (k: PRM*'s neighbours), the option
+// is spelt otherwise (--spanner-k), the same as the batch's sweep of it.
 #include <charconv>
 #include <cmath>
 #include <functional>
@@ -26,6 +28,7 @@ struct ParamOf {
   std::string name;
   std::string help;
   std::vector<std::string> choices;  // the names a choice accepts (empty: a number)
+  std::string type_name;             // as --help shows the value: FLOAT, UINT or NAME
   // False for a setting that cannot change the roadmap (certificates, the
   // speculation window): the output does not record it.
   bool recorded = true;
@@ -34,6 +37,7 @@ struct ParamOf {
   std::function<void(S&, const nlohmann::json&)> read;         // SettingsError when of the wrong type
   std::function<bool(const S&)> recorded_when = [](const S&) { return true; };
   std::string short_option;  // e.g. "-d" besides --drift (empty: none)
+  std::string option;        // the command line's spelling, when not the name's (--spanner-k for the spanner's k)
 
   ParamOf&& recordedWhen(std::function<bool(const S&)> when) && {
     recorded_when = std::move(when);
@@ -41,6 +45,10 @@ struct ParamOf {
   }
   ParamOf&& shortOption(std::string option) && {
     short_option = std::move(option);
+    return std::move(*this);
+  }
+  ParamOf&& spelledOnTheCommandLine(std::string spelling) && {
+    option = std::move(spelling);
     return std::move(*this);
   }
 };
@@ -144,6 +152,7 @@ ParamOf<S> param(std::string name, std::string help, bool recorded = true) {
   ParamOf<S> p;
   p.name = name, p.help = std::move(help), p.recorded = recorded;
   if constexpr (detail::Named<T>) p.choices = V::names();
+  p.type_name = detail::Named<T> ? "NAME" : std::is_floating_point_v<T> ? "FLOAT" : "UINT";
   p.set = [name](S& s, const std::string& text) { s.*Member = V::parse(text, name); };
   p.get = [](const S& s) -> std::optional<nlohmann::json> {
     const Stored& value = s.*Member;

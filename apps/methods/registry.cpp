@@ -175,7 +175,8 @@ std::vector<Method> makeRegistry() {
       .summary = "the SPANNER baseline: Baswana-Sen (2k-1)-spanner, every vertex kept",
       .vertices = VertexKind::Keeps,
       .params = {param<SpannerSettings, &SpannerSettings::k>(
-                     "k", "Stretch parameter k >= 1 (stretch 2k-1; k = 1 keeps every edge)"),
+                     "k", "Stretch parameter k >= 1 (stretch 2k-1; k = 1 keeps every edge)")
+                     .spelledOnTheCommandLine("spanner-k"),
                  param<SpannerSettings, &SpannerSettings::seed>("seed", "Seed of the cluster sampling")},
       .run = runSpanner<Scenario>,
       .run_joint = runSpanner<RobotScenario>,
@@ -185,11 +186,12 @@ std::vector<Method> makeRegistry() {
       .note = [](const SpannerSettings& s, const RoadmapGraph& input) { return kClampNote(s.k, input); }});
   all.emplace_back(MethodSpec<HybridSettings>{
       .name = "hybrid",
-      .summary = "the spanner with --spanner-k, then rsec on its output (the paper's Section V)",
+      .summary = "the spanner with --hybrid-k, then rsec on its output (the paper's Section V)",
       .vertices = VertexKind::Contracts,
       .params = contractionParams<HybridSettings>() +
                 std::vector{param<HybridSettings, &HybridSettings::spanner_k>(
-                    "spanner_k", "The spanner stage's k (stretch 2k-1); its seed is --seed")},
+                    "spanner_k", "The spanner stage's k (stretch 2k-1); its seed is --seed")
+                                .spelledOnTheCommandLine("hybrid-k")},
       .run = [](const HybridSettings& s, Roadmap g, const RunContext& c) {
         Hybrid hybrid(c.scenario, s, c.executor);
         Roadmap sparse = hybrid.run(g, c.progress, c.observe);

@@ -8,17 +8,23 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <tbb/global_control.h>
+
+#include <limits>
+#include <memory>
 #include <type_traits>
 #include <variant>
 
 #include "common/generation.h"
 #include "common/json_records.h"
+#include "common/query_ends.h"
 #include "common/repair.h"
 #include "common/roadmap_files.h"
 #include "common/state_values.h"
 #include "methods/method.h"
 #include "rsec/core/evaluation.h"
 #include "rsec/core/path_simplifier.h"
+#include "rsec/core/roadmap_check.h"
 #include "rsec/core/settings_error.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/scenario_file.h"
@@ -147,9 +153,13 @@ PyRoadmap load(const std::string& path) {
   return {loadJointRoadmap(path, app::scenarioOfRoadmap<RobotScenario>(header.info, path).space)};
 }
 
-// An original roadmap from arrays: (N, width) states and (M, 2) vertex indices.
+// An original roadmap from arrays: (N, width) states and (M, 2) vertex
+// indices, checked in the scenario as `rsec import` checks a file: a state
+// out of bounds or in collision, or a motion in collision, is refused, or
+// with drop_invalid left out.
 PyRoadmap fromArrays(const std::string& scenario_name, const Array& states,
-                     const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& edges) {
+                     const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& edges,
+                     bool drop_invalid) {
   return withScenarioNamed(scenario_name, [&](const auto& scenario) {
     const std::size_t width = valueCount(scenario.space);
     if (states.ndim() != 2 || states.shape(1) != static_cast<py::ssize_t>(width))
@@ -167,21 +177,44 @@ PyRoadmap fromArrays(const std::string& scenario_name, const Array& states,
                             std::to_string(states.shape(0)));
       g.addEdge(static_cast<VertexId>(u), static_cast<VertexId>(v));
     }
-    return PyRoadmap{BasicStoredRoadmap<decltype(g)>{std::move(g), app::roadmapInfo(scenario_name, scenario, "numpy", "{}", 0)}};
+    py::gil_scoped_release released;
+    const auto checked = app::screened("from_arrays", g, findDefects(scenario, g, TbbExecutor()), drop_invalid,
+                                       "drop_invalid=True");
+    return PyRoadmap{BasicStoredRoadmap<decltype(g)>{checked, app::roadmapInfo(scenario_name, scenario, "numpy", "{}", 0)}};
   });
 }
 
-PyRoadmap generate(const std::string& scenario_name, std::size_t vertices, std::uint64_t seed,
-                   std::optional<unsigned> k, const std::string& planner, const Progress& progress) {
-  const Generator generator = app::parseGenerator(planner);
-  PrmSettings prm = PrmSettings::preset("normal", vertices, k);
-  prm.seed = seed;
+// A keyword's whole number, refused as the command line refuses it (a
+// SettingsError, not pybind11's TypeError) when negative or too large.
+template <typename T>
+T whole(const py::int_& value, const std::string& name) {
+  const auto wide = value.cast<long long>();
+  if (wide < 0 || static_cast<unsigned long long>(wide) > std::numeric_limits<T>::max())
+    throw SettingsError(name + ": not a whole number from 0 to " + std::to_string(std::numeric_limits<T>::max()) +
+                        ": " + std::to_string(wide));
+  return static_cast<T>(wide);
+}
+
+// A keyword that is spelt otherwise now, refused naming the new spelling.
+void refuseRenamed(const py::object& given, const std::string& old, const std::string& now) {
+  if (!given.is_none()) throw SettingsError(old + ": renamed " + now);
+}
+
+PyRoadmap generate(const std::string& scenario_name, const py::int_& vertices, const py::int_& seed,
+                   const std::optional<py::int_>& k, const std::string& generator_name, const Progress& progress,
+                   const py::object& planner) {
+  refuseRenamed(planner, "planner", "generator (rsec or ompl), as `rsec generate --generator`");
+  const Generator generator = app::parseGenerator(generator_name);
+  PrmSettings prm = PrmSettings::preset("normal", whole<std::size_t>(vertices, "vertices"),
+                                        k ? std::optional(whole<unsigned>(*k, "k")) : std::nullopt);
+  prm.seed = whole<std::uint64_t>(seed, "seed");
+  prm.validate();
   return withScenarioNamed(scenario_name, [&](const auto& scenario) {
     py::gil_scoped_release released;
     const TbbExecutor executor;
     auto out = app::generateRoadmap(generator, scenario, prm, executor, progressOf(progress));
     return PyRoadmap{BasicStoredRoadmap<decltype(out.roadmap)>{
-        std::move(out.roadmap), app::roadmapInfo(scenario_name, scenario, out.generator, out.parameters.dump(), seed)}};
+        std::move(out.roadmap), app::roadmapInfo(scenario_name, scenario, out.generator, out.parameters.dump(), prm.seed)}};
   });
 }
 
@@ -210,8 +243,12 @@ PyRoadmap sparsify(const PyRoadmap& input, const std::string& method_name, const
   });
 }
 
-PyRoadmap repair(const PyRoadmap& original, const PyRoadmap& sparse, double stretch, std::size_t queries,
-                 const Progress& progress) {
+PyRoadmap repair(const PyRoadmap& original, const PyRoadmap& sparse, double stretch, const py::int_& queries_given,
+                 const Progress& progress, const py::object& old_stretch, const py::object& old_queries) {
+  refuseRenamed(old_stretch, "stretch", "repair_stretch, as sparsify and `rsec repair` take it");
+  refuseRenamed(old_queries, "queries", "repair_queries, as sparsify and `rsec repair` take it");
+  const auto queries = whole<std::size_t>(queries_given, "repair_queries");
+  StretchRepairSettings{.stretch = stretch}.validate();
   return withScenario(sparse, [&](const auto& scenario, const auto& stored) {
     const auto& base = sameKind<std::decay_t<decltype(stored.roadmap)>>(original, "original");
     py::gil_scoped_release released;
@@ -224,8 +261,14 @@ PyRoadmap repair(const PyRoadmap& original, const PyRoadmap& sparse, double stre
 
 py::object jsonToPython(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
-py::object evaluate(const PyRoadmap& original, const PyRoadmap& sparse, std::size_t queries, std::size_t connectivity,
-                    std::uint64_t seed, bool simplify) {
+py::object evaluate(const PyRoadmap& original, const PyRoadmap& sparse, const py::int_& queries_given,
+                    const py::int_& connectivity_given, const py::int_& seed_given, bool simplify) {
+  const auto queries = whole<std::size_t>(queries_given, "queries"),
+             connectivity = whole<std::size_t>(connectivity_given, "connectivity");
+  const auto seed = whole<std::uint64_t>(seed_given, "seed");
+  if (queries == 0) throw SettingsError("queries: at least 1");
+  if (connectivity == 0) throw SettingsError("connectivity: at least 1");
+  app::requireSameScenario(original.info(), "original", sparse.info(), "sparse");
   const nlohmann::json report = withScenario(original, [&](const auto& scenario, const auto& stored) {
     const auto& other = sameKind<std::decay_t<decltype(stored.roadmap)>>(sparse, "sparse");
     py::gil_scoped_release released;
@@ -245,12 +288,19 @@ py::object evaluate(const PyRoadmap& original, const PyRoadmap& sparse, std::siz
   return jsonToPython(report);
 }
 
+// No path is not an error, so it is None; why is said as `rsec plan --json` says it, as a warning.
 py::object plan(const PyRoadmap& r, const std::optional<Array>& start, const std::optional<Array>& goal,
-                bool simplify, std::uint64_t seed) {
+                bool simplify, const py::int_& seed_given) {
+  const auto seed = whole<std::uint64_t>(seed_given, "seed");
   return withScenario(r, [&](const auto& scenario, const auto& stored) -> py::object {
     const BasicQuery<std::decay_t<decltype(scenario.start)>> q{
         start ? stateOf(*start, scenario.space, "start") : scenario.start,
         goal ? stateOf(*goal, scenario.space, "goal") : scenario.goal};
+    const auto noPath = [](const std::string& why) {
+      if (PyErr_WarnEx(PyExc_RuntimeWarning, ("rsec.plan: " + why).c_str(), 2) != 0) throw py::error_already_set();
+      return py::none();
+    };
+    if (const std::string why = app::invalidQuery(scenario, q); !why.empty()) return noPath(why);
     std::optional<std::vector<std::decay_t<decltype(scenario.start)>>> path;
     {
       py::gil_scoped_release released;
@@ -259,9 +309,18 @@ py::object plan(const PyRoadmap& r, const std::optional<Array>& start, const std
       path = querier.planStates(q);
       if (path && simplify) path = simplifyPath(scenario, *path, seed);
     }
-    if (!path) return py::none();
+    if (!path) return noPath(app::kNoPathReason);
     return statesOf(*path, valueCount(scenario.space));
   });
+}
+
+// --threads: TBB's limit, held for the rest of the process or until set again.
+void setThreads(const py::int_& threads) {
+  static std::unique_ptr<tbb::global_control> limit;
+  const auto n = whole<std::size_t>(threads, "threads");
+  if (n == 0) throw SettingsError("threads: at least 1");
+  limit.reset();
+  limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, n);
 }
 
 }  // namespace
@@ -297,25 +356,34 @@ PYBIND11_MODULE(rsec, m) {
   m.def("load", &load, py::arg("path"),
         "Read an rsec HDF5 roadmap (every dataset checked; a robot's in the joints of the scenario it names)");
   m.def("from_arrays", &fromArrays, py::arg("scenario"), py::arg("states"), py::arg("edges"),
-        "An original roadmap of the scenario from (N, 7) states (a robot's: (N, n) joint values) and (M, 2) edges");
+        py::arg("drop_invalid") = false,
+        "An original roadmap of the scenario from (N, 7) states (a robot's: (N, n) joint values) and (M, 2) edges, "
+        "checked as `rsec import` checks a file: a state out of bounds or in collision, or an edge whose motion "
+        "collides, raises InputError, or with drop_invalid=True is left out");
   m.def("generate", &generate, py::arg("scenario"), py::arg("vertices") = 5000, py::arg("seed") = 1,
-        py::arg("k") = py::none(), py::arg("planner") = "rsec", py::arg("progress") = py::none(),
-        "A PRM* roadmap of a scenario (a built-in name or a .cfg path): planner 'rsec' (parallel, k-nearest) or "
-        "'ompl-prmstar' (OMPL's own PRMstar); progress(stage, done, total) is called as it runs");
+        py::arg("k") = py::none(), py::arg("generator") = "rsec", py::arg("progress") = py::none(),
+        py::arg("planner") = py::none(),
+        "A PRM* roadmap of a scenario (a built-in name or a .cfg path): generator 'rsec' (parallel, k-nearest) or "
+        "'ompl' (OMPL's own PRMstar); progress(stage, done, total) is called as it runs");
   m.def("sparsify", &sparsify, py::arg("roadmap"), py::arg("method") = "rsec", py::arg("progress") = py::none(),
         "Sparsify with a registered method (rsec, spanner, hybrid, relaxed, greedy_spanner, spars2); its settings "
         "as keywords, named as `rsec sparsify` takes them (drift=0.04, heuristic='deg_sum', k=3, ...)");
-  m.def("repair", &repair, py::arg("original"), py::arg("sparse"), py::arg("stretch") = 1.5, py::arg("queries") = 0,
-        py::arg("progress") = py::none(),
+  m.def("repair", &repair, py::arg("original"), py::arg("sparse"), py::arg("repair_stretch") = 1.5,
+        py::arg("repair_queries") = 0, py::arg("progress") = py::none(), py::arg("stretch") = py::none(),
+        py::arg("queries") = py::none(),
         "The global stretch repair alone on rsec's (or relaxed's) contraction of `original`, as `rsec repair`: the "
-        "roadmap sparsify(original, repair_stretch=stretch, repair_queries=queries, ...) gives, in seconds");
+        "roadmap sparsify(original, repair_stretch=..., repair_queries=..., ...) gives, in seconds");
   m.def("evaluate", &evaluate, py::arg("original"), py::arg("sparse"), py::arg("queries") = 150,
         py::arg("connectivity") = 1000, py::arg("seed") = 1, py::arg("simplify") = false,
-        "Compare a sparse roadmap with its original as `rsec evaluate --json` does; a dict");
+        "Compare a sparse roadmap with its original as `rsec evaluate --json` does; a dict. Both must be of the "
+        "same scenario");
   m.def("plan", &plan, py::arg("roadmap"), py::arg("start") = py::none(), py::arg("goal") = py::none(),
         py::arg("simplify") = false, py::arg("seed") = 1,
         "A path from start to goal (default: the scenario's) as a (K, 7) array (a robot's: (K, n)), or None when "
-        "there is none");
+        "there is none, with a RuntimeWarning saying why (an end out of bounds or in collision, naming what "
+        "collides, or no connection)");
+  m.def("set_threads", &setThreads, py::arg("threads"),
+        "How many worker threads the parallel stages use from now on (default: all cores), as --threads");
 }
 
 }  // namespace rsec::python

@@ -48,6 +48,7 @@ ViewScene sceneOf(const Options& o) {
   if (isRobotScenario(o.scenario)) {
     TriangleMesh world;
     const RobotScenario scenario = loadRobotScenario(o.scenario, EndpointCheck::Require, &world);
+    checkOutputs({o.output}, scenario.files);
     ViewScene scene = viewSceneOf(scenario, world);
     addRoadmaps(o, scenario, scene);
     return scene;
@@ -55,6 +56,7 @@ ViewScene sceneOf(const Options& o) {
   const ScenarioFile file = parseScenarioFile(resolveScenarioPath(o.scenario));
   const auto meshes = loadScenarioMeshes(file);
   const Scenario scenario = scenarioOf(file, meshes);
+  checkOutputs({o.output}, scenario.files);
   ViewScene scene = viewSceneOf(scenario, meshes.robot, meshes.world);
   addRoadmaps(o, scenario, scene);
   return scene;

@@ -72,7 +72,7 @@ TEST_F(Cli, ARobotsRoadmapIsGeneratedSparsifiedAndEvaluatedInItsJointSpace) {
   const Result contract = rsec("sparsify " + prm + " -o " + rsec_out + " --drift 0.16 -q");
   ASSERT_EQ(contract.code, 0) << contract.output;
   EXPECT_TRUE(contains(contract.output, "with rsec (drift 0.16")) << contract.output;
-  ASSERT_EQ(rsec("sparsify " + prm + " -o " + spanner + " -m spanner --k 3 -q").code, 0);
+  ASSERT_EQ(rsec("sparsify " + prm + " -o " + spanner + " -m spanner --spanner-k 3 -q").code, 0);
   for (const std::string method : {"relaxed --drift 0.16", "greedy_spanner --stretch 2"}) {  // the other joint-space methods
     const std::string out = dir.file("p-" + method.substr(0, method.find(' ')) + ".h5");
     ASSERT_EQ(rsec("sparsify " + prm + " -o " + out + " -m " + method + " -q").code, 0) << method;
@@ -99,13 +99,13 @@ TEST_F(Cli, ARobotsRoadmapIsGeneratedSparsifiedAndEvaluatedInItsJointSpace) {
   EXPECT_TRUE(contains(info.output, "compression  ")) << info.output;
   const Result check = rsec("roadmap check " + rsec_out);  // the drift bound too, in the joint space's diagonal
   EXPECT_EQ(check.code, 0) << check.output;
-  const Result ompl = rsec("generate -s panda_shelf -n 60 -q --planner ompl-prmstar -o " + dir.file("o.h5"));
+  const Result ompl = rsec("generate -s panda_shelf -n 60 -q --generator ompl -o " + dir.file("o.h5"));
   ASSERT_EQ(ompl.code, 0) << ompl.output;
   EXPECT_TRUE(contains(ompl.output, "OMPL's og::PRMstar")) << ompl.output;
   EXPECT_EQ(rsec("roadmap check " + dir.file("o.h5")).code, 0);
   // Queries in joint space: the start and a pose of the hand turned a little, which joins it directly.
   dir.write("q.txt", "0 -0.785 0 -2.356 0 1.571 0.785   0 -0.785 0 -2.356 0 1.571 0.9\n");
-  const Result plan = rsec("plan " + rsec_out + " --queries " + dir.file("q.txt") + " --json " + dir.file("p.json"));
+  const Result plan = rsec("plan " + rsec_out + " --query-file " + dir.file("q.txt") + " --json " + dir.file("p.json"));
   ASSERT_EQ(plan.code, 0) << plan.output;
   const auto planned = nlohmann::json::parse(rsec::test::readText(dir.file("p.json")));
   EXPECT_EQ(planned["queries"][0]["states"][0].size(), 7u);
@@ -150,13 +150,13 @@ TEST_F(Cli, HybridAndOmplConnectedRoadmaps) {
   const std::string prm = dir.file("easy.h5"), sparse = dir.file("easy-hybrid.h5");
   const Result g = rsec("generate -s easy -n 300 --connect ompl -q -o " + prm);
   ASSERT_EQ(g.code, 0) << g.output;
-  const Result s = rsec("sparsify " + prm + " -o " + sparse + " --method hybrid --spanner-k 3 --drift 0.1 -q");
+  const Result s = rsec("sparsify " + prm + " -o " + sparse + " --method hybrid --hybrid-k 3 --drift 0.1 -q");
   ASSERT_EQ(s.code, 0) << s.output;
   EXPECT_TRUE(contains(s.output, "with hybrid (drift 0.1, ")) << s.output;
   EXPECT_TRUE(contains(s.output, ", spanner_k 3)")) << s.output;
-  const Result k = rsec("sparsify " + prm + " -o " + sparse + " --method hybrid --k 3 -q");  // the spanner's option
+  const Result k = rsec("sparsify " + prm + " -o " + sparse + " --method hybrid --spanner-k 3 -q");  // the spanner's option
   EXPECT_EQ(k.code, 2) << k.output;
-  EXPECT_TRUE(contains(k.output, "k: the hybrid method has no such parameter")) << k.output;
+  EXPECT_TRUE(contains(k.output, "rsec: error: --spanner-k: taken by spanner, not by the hybrid method")) << k.output;
   EXPECT_TRUE(contains(s.output, "spanner stage: |E| ")) << s.output;
   const Result c = rsec("roadmap check " + sparse);
   EXPECT_EQ(c.code, 0) << c.output;
@@ -218,7 +218,7 @@ TEST_F(Cli, RepairAloneEqualsTheRepairAfterContracting) {
 TEST_F(Cli, EvaluateComparesAndRefusesAnotherScenario) {
   const std::string easy = dir.file("easy.h5"), sparse = dir.file("sparse.h5"), other = dir.file("bug.h5");
   ASSERT_EQ(rsec("generate -s easy -n 200 -q -o " + easy).code, 0);
-  ASSERT_EQ(rsec("sparsify " + easy + " -o " + sparse + " --method spanner --k 3").code, 0);
+  ASSERT_EQ(rsec("sparsify " + easy + " -o " + sparse + " --method spanner --spanner-k 3").code, 0);
   ASSERT_EQ(rsec("generate -s bugtrap -n 100 -q -o " + other).code, 0);
   const Result r = rsec("evaluate --original " + easy + " --sparse " + sparse + " --queries 10 --connectivity 20 --json " +
                         dir.file("e.json"));
@@ -269,14 +269,14 @@ TEST_F(Cli, NonsenseParametersExitTwoAndWriteNothing) {
                                   "sparsify " + prm + " -o " + out + " --certificates maybe",
                                   "sparsify " + prm + " -o " + out + " --method spars2 --stretch 1",
                                   "sparsify " + prm + " -o " + out + " --method spars2 --sparse-delta 2",
-                                  "sparsify " + prm + " -o " + out + " --method hybrid --k 0",
+                                  "sparsify " + prm + " -o " + out + " --method hybrid --hybrid-k 0",
                                   "sparsify " + prm + " -o " + out + " --relax 2",
                                   "sparsify " + prm + " -o " + out + " --method relaxed --relax-stretch 0.5",
                                   "sparsify " + prm + " -o " + out + " --method spanner --max-stretch 1.5",
                                   "sparsify " + prm + " -o " + out + " --max-stretch 0.9",
                                   "generate -s easy --connect ompl --k 5 -o " + out,
                                   "generate -s easy --seed -1 -o " + out, "generate -s easy -n 1 -o " + out,
-                                  "generate -s easy --preset huge -o " + out}) {
+                                  "generate -s easy --setting huge -o " + out}) {
     const Result r = rsec(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
     EXPECT_FALSE(std::filesystem::exists(out)) << args;
@@ -330,7 +330,7 @@ TEST_F(Cli, OutputsNeverReplaceInputsDirectoriesOrDevices) {
 TEST_F(Cli, ASpannerKBeyondHalfTheVerticesIsClamped) {
   const std::string prm = dir.file("easy.h5"), out = dir.file("sp.h5");
   ASSERT_EQ(rsec("generate -s easy -n 100 -q -o " + prm).code, 0);
-  const Result r = rsec("sparsify " + prm + " -o " + out + " --method spanner --k 100000");
+  const Result r = rsec("sparsify " + prm + " -o " + out + " --method spanner --spanner-k 100000");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "k 100000 is clamped to 50")) << r.output;
 }

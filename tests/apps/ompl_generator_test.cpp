@@ -1,4 +1,4 @@
-// `--planner ompl-prmstar` against OMPL's own timed solve() on the built-in
+// `--generator ompl` against OMPL's own timed solve() on the built-in
 // cubicles, whose mesh makes collision checks most of the time, so that
 // phases by checks (three to one) and by time (two to one) build alike:
 // the edge count within 15 % and the degree histogram close. Where the

@@ -212,7 +212,7 @@ TEST(OmplInterop, AnOmplRoadmapOfTheArmSparsifiedTenfoldIsSolvedByOmplsPrm) {
   const rsec::RobotScenario s = rsec::loadRobotScenario("panda_shelf");
   const std::string built = dir.file("built.h5"), archive = dir.file("prmstar.ompl"), imported = dir.file("imp.h5"),
                     sparse = dir.file("sparse.h5"), back = dir.file("back.ompl"), report = dir.file("e.json");
-  ASSERT_EQ(runRsec("generate -q -s panda_shelf --planner ompl-prmstar -n 300 --seed 1 -o " + built).code, 0);
+  ASSERT_EQ(runRsec("generate -q -s panda_shelf --generator ompl -n 300 --seed 1 -o " + built).code, 0);
   ASSERT_EQ(runRsec("export " + built + " --ompl " + archive).code, 0);
   ASSERT_EQ(runRsec("import --ompl " + archive + " -s panda_shelf -o " + imported).code, 0);
   ASSERT_EQ(runRsec("sparsify -q " + imported + " -o " + sparse + " --drift 0.32").code, 0);

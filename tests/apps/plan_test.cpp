@@ -99,11 +99,11 @@ TEST_F(Plan, AFileOfQueriesInParallelAsAtOneThreadAndAnEndInCollisionNamed) {
                       << line(valid[0]) << ' ' << line(valid[1]) << "\n\n"
                       << line(invalid[0]) << ' ' << line(valid[2]) << '\n'
                       << line(valid[3]) << "  " << line(valid[4]) << '\n';
-  const auto two = runRsec("plan " + roadmap_ + " --queries " + file + " --json " + dir_->file("two.json"));
+  const auto two = runRsec("plan " + roadmap_ + " --query-file " + file + " --json " + dir_->file("two.json"));
   EXPECT_EQ(two.code, 1) << two.output;
   EXPECT_NE(two.output.find("query 1: the start is in collision"), std::string::npos) << two.output;
   EXPECT_NE(two.output.find("planned 2 of 3 queries"), std::string::npos) << two.output;
-  const auto one = runRsec("--threads 1 plan " + roadmap_ + " --queries " + file + " --json " + dir_->file("one.json"));
+  const auto one = runRsec("--threads 1 plan " + roadmap_ + " --query-file " + file + " --json " + dir_->file("one.json"));
   EXPECT_EQ(one.code, 1);
   auto a = nlohmann::json::parse(test::readText(dir_->file("two.json"))),
        b = nlohmann::json::parse(test::readText(dir_->file("one.json")));
@@ -120,10 +120,10 @@ TEST_F(Plan, MalformedInputNamesTheLineAndWritesNothing) {
   const std::string bad = dir_->file("bad.txt"), out = dir_->file("never.json");
   std::ofstream(bad) << "0 0 0 0 0 0 1 1 1 1 0 0 0 1\n0 0 0 0 0 0 1 1 1 x 0 0 0 1\n";
   for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
-           {"--queries " + bad, "line 2: 'x' is not a number"},
+           {"--query-file " + bad, "line 2: 'x' is not a number"},
            {"--start 0,0,0,0,0,1", "--start: 6 numbers, expected 7"},
            {"--start 0,0,0,0,0,0,2", "--start: the quaternion (qx qy qz qw) has norm 2"},
-           {"--queries " + dir_->file("missing.txt"), "missing.txt"}}) {
+           {"--query-file " + dir_->file("missing.txt"), "missing.txt"}}) {
     const auto r = runRsec("plan " + roadmap_ + " " + args + " --json " + out);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find(says), std::string::npos) << args << "\n" << r.output;

@@ -62,14 +62,14 @@ def test_repair_alone_equals_sparsify_with_the_repair(prm):
     both = rsec.sparsify(prm, drift=0.16, seed=2, repair_stretch=1.1)
     assert both.vertex_count > sparse.vertex_count, "the bound must have something to repair"
     stages = []
-    repaired = rsec.repair(prm, sparse, stretch=1.1, progress=lambda s, d, t: stages.append(s))
+    repaired = rsec.repair(prm, sparse, repair_stretch=1.1, progress=lambda s, d, t: stages.append(s))
     assert "repairing stretch" in stages
     assert np.array_equal(repaired.states, both.states) and np.array_equal(repaired.edges, both.edges)
     assert repaired.parameters == both.parameters
     with pytest.raises(rsec.InputError, match="already repaired"):
-        rsec.repair(prm, repaired, stretch=1.05)
+        rsec.repair(prm, repaired, repair_stretch=1.05)
     with pytest.raises(rsec.SettingsError, match="repair_stretch"):
-        rsec.repair(prm, sparse, stretch=0.5)
+        rsec.repair(prm, sparse, repair_stretch=0.5)
 
 
 def test_errors_carry_the_command_lines_message(prm, tmp_path):
@@ -107,5 +107,51 @@ def test_a_robots_roadmap_in_its_joint_space(tmp_path):
         rsec.sparsify(arm, method="hybrid")
     with pytest.raises(rsec.SettingsError, match="start: 7 joint values"):
         rsec.plan(sparse, start=np.zeros(3))
-    with pytest.raises(rsec.SettingsError, match="another state space"):
+    with pytest.raises(rsec.InputError, match="built for another scenario"):
         rsec.evaluate(arm, rsec.generate("easy", vertices=50), queries=5, connectivity=5)
+
+
+def test_the_module_refuses_what_the_command_line_refuses():
+    easy = rsec.generate("easy", vertices=60, seed=1)
+    cubicles = rsec.generate("cubicles", vertices=60, seed=1)
+    with pytest.raises(rsec.InputError, match="built for another scenario"):
+        rsec.evaluate(cubicles, easy)
+    with pytest.raises(rsec.SettingsError, match="queries: at least 1"):
+        rsec.evaluate(easy, easy, queries=0)
+    with pytest.raises(rsec.SettingsError, match="vertices: not a whole number"):
+        rsec.generate("easy", vertices=-1)
+    with pytest.raises(rsec.SettingsError, match="stretch: renamed repair_stretch"):
+        rsec.repair(easy, easy, stretch=1.2)
+    with pytest.raises(rsec.SettingsError, match="planner: renamed generator"):
+        rsec.generate("easy", vertices=10, planner="ompl-prmstar")
+    with pytest.raises(rsec.SettingsError, match="drift: must lie in"):
+        rsec.sparsify(easy, drift=5)
+
+
+def test_from_arrays_checks_every_state_and_motion():
+    ends = np.array([[-200, -150, 50, 0, 0, 0, 1.0], [200, 150, -60, 0, 0, 0, 1.0]])  # cubicles' start and goal
+    inside = np.array([[0, 0, 0, 0, 0, 0, 1.0]])  # in the middle of a wall
+    with pytest.raises(rsec.InputError, match="vertex 0 is in collision"):
+        rsec.from_arrays("cubicles", inside, np.zeros((0, 2)))
+    with pytest.raises(rsec.InputError, match=r"the motion of edge \(0, 1\) is in collision"):
+        rsec.from_arrays("cubicles", ends, np.array([[0, 1]]))
+    kept = rsec.from_arrays("cubicles", np.vstack([ends, inside]), np.array([[0, 1], [1, 2]]), drop_invalid=True)
+    assert (kept.vertex_count, kept.edge_count) == (2, 0)
+
+
+def test_plan_says_why_it_found_no_path():
+    cubicles = rsec.generate("cubicles", vertices=60, seed=1)
+    with pytest.warns(RuntimeWarning, match=r"the start is in collision \(robot - world\)"):
+        assert rsec.plan(cubicles, start=np.array([0, 0, 0, 0, 0, 0, 1.0])) is None
+    with pytest.warns(RuntimeWarning, match="no path"):
+        assert rsec.plan(rsec.from_arrays("cubicles", cubicles.states[:2], np.zeros((0, 2)))) is None
+
+
+def test_the_thread_count_leaves_the_roadmap_as_it_is():
+    rsec.set_threads(1)
+    one = rsec.generate("easy", vertices=80, seed=3)
+    rsec.set_threads(2)
+    two = rsec.generate("easy", vertices=80, seed=3)
+    assert np.array_equal(one.states, two.states) and np.array_equal(one.edges, two.edges)
+    with pytest.raises(rsec.SettingsError, match="threads: at least 1"):
+        rsec.set_threads(0)

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "rsec/core/collision_world.h"
 #include "rsec/core/joint_space.h"
@@ -28,6 +29,7 @@ struct Scenario {
   std::unique_ptr<const CollisionWorld> world;
   State start;
   State goal;
+  std::vector<std::string> files{};  // every file it was read from, the .cfg first: no output may replace one
 
   double diagonal() const { return space.diagonal(); }
 };
@@ -45,6 +47,7 @@ struct RobotScenario {
   std::unique_ptr<const RobotCollisionWorld> world;
   JointState start;
   JointState goal;
+  std::vector<std::string> files{};  // as Scenario's: the .cfg, URDF, SRDF, world and link meshes
 
   double diagonal() const { return space.diagonal(); }
 };

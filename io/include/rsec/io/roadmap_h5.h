@@ -60,7 +60,11 @@ StoredJointRoadmap loadJointRoadmap(const std::string& path, const JointSpace& s
 struct RoadmapHeader {
   RoadmapInfo info;
   std::string state_space;
+  std::vector<std::string> joint_names;  // a robot's, in the order of its states' values
   bool isRobot() const { return state_space != "SE3"; }
+  // The file's joints by name, without limits (each taken as continuous):
+  // enough to read its graph, not to check its states.
+  JointSpace namedJoints() const;
 };
 RoadmapHeader loadRoadmapHeader(const std::string& path);
 // The same from an HDF5 file image in memory (the fuzzer's entry); `name`
