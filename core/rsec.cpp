@@ -249,9 +249,10 @@ auto BasicRsec<Sc>::run(Roadmap g, const ProgressFn& progress, const AttemptObse
     }
     if (progress && stats_.attempts % kProgressEvery == 0) {
       char detail[128];
-      std::snprintf(detail, sizeof detail, "queue %zu, |V| %zu, |E| %zu, compression %.2f", loop.queued(),
-                    g.vertexCount(), g.edgeCount(), compression);
-      progress(Progress{"contracting", stats_.attempts, 0, detail});
+      std::snprintf(detail, sizeof detail, "%llu contractions, |V| %zu, |E| %zu, compression %.2f",
+                    static_cast<unsigned long long>(stats_.contractions), g.vertexCount(), g.edgeCount(), compression);
+      // The attempts made and those queued: a re-inserted edge adds to the queue, so the total is a floor.
+      progress(Progress{"contracting", stats_.attempts, stats_.attempts + loop.queued(), detail, "attempts"});
     }
   }
   stats_.local_planner_calls = loop.planner().callCount();

@@ -302,15 +302,20 @@ std::vector<std::vector<VertexId>> ancestorsFrom(const Reader& r, const std::vec
   return out;
 }
 
+// Whether each stored weight must be the distance of its endpoints (it
+// cannot be re-derived without the scenario's joints, for a file read alone).
+enum class Weights { Checked, AsStored };
+
 template <class G>
-void addEdges(const Reader& r, G& g, const std::vector<std::uint32_t>& edges, const std::vector<double>& weights) {
+void addEdges(const Reader& r, G& g, const std::vector<std::uint32_t>& edges, const std::vector<double>& weights,
+              Weights check) {
   for (std::size_t e = 0; e < weights.size(); ++e) {
     const VertexId u = edges[2 * e], v = edges[2 * e + 1];
     const std::string row = "row " + std::to_string(e);
     if (u >= g.idBound() || v >= g.idBound()) r.fail("dataset edges", row + ": endpoint out of range");
     if (u >= v || (e > 0 && std::pair(edges[2 * e - 2], edges[2 * e - 1]) >= std::pair(u, v)))
       r.fail("dataset edges", row + ": rows must be (u, v) with u < v, sorted and distinct");
-    if (!weightAgrees(weights[e], g.distance(g.state(u), g.state(v))))
+    if (check == Weights::Checked && !weightAgrees(weights[e], g.distance(g.state(u), g.state(v))))
       r.fail("dataset weights", row + ": weight " + std::to_string(weights[e]) + " is not the distance of its endpoints");
     g.addEdge(u, v, weights[e]);
   }
@@ -331,7 +336,8 @@ RoadmapInfo infoOf(const Reader& r) {
 }
 
 template <class Metric>
-BasicStoredRoadmap<BasicRoadmap<Metric>> readRoadmap(const Reader& r, const Metric& metric) {
+BasicStoredRoadmap<BasicRoadmap<Metric>> readRoadmap(const Reader& r, const Metric& metric,
+                                                     Weights check = Weights::Checked) {
   RoadmapInfo info = infoOf(r);
   checkSpace(r, metric);
   BasicStoredRoadmap<BasicRoadmap<Metric>> out{BasicRoadmap<Metric>(metric), std::move(info)};
@@ -356,7 +362,7 @@ BasicStoredRoadmap<BasicRoadmap<Metric>> readRoadmap(const Reader& r, const Metr
   auto& g = out.roadmap;
   for (std::size_t v = 0; v < states.size(); ++v) g.addVertex(states[v], std::move(lists[v]));
   g.setOriginals(std::move(originals));
-  addEdges(r, g, edges, weights);
+  addEdges(r, g, edges, weights, check);
   return out;
 }
 
@@ -420,6 +426,17 @@ StoredRoadmap loadRoadmap(const std::string& path) {
   return readRoadmap(Reader(path), SE3Metric());
 }
 
+namespace {
+
+// A robot file's joints by name, without limits (each taken as continuous).
+JointSpace namedJoints(const RoadmapHeader& header) {
+  std::vector<JointLimits> joints;
+  for (const auto& name : header.joint_names) joints.push_back({0, 0, true, 1.0, name});
+  return JointSpace(joints);
+}
+
+}  // namespace
+
 RoadmapHeader loadRoadmapHeader(const std::string& path) {
   silenceHdf5();
   const Reader r(path);
@@ -428,22 +445,23 @@ RoadmapHeader loadRoadmapHeader(const std::string& path) {
   if (header.isRobot()) {
     std::istringstream names(r.stringAttribute("joint_names"));
     for (std::string name; names >> name;) header.joint_names.push_back(name);
-    if (header.joint_names.empty() || spaceName(header.namedJoints()) != header.state_space)
+    if (header.joint_names.empty() || spaceName(namedJoints(header)) != header.state_space)
       r.fail("attribute joint_names", "names " + std::to_string(header.joint_names.size()) + " joints, but state_space is '" +
                                           header.state_space + "'");
   }
   return header;
 }
 
-JointSpace RoadmapHeader::namedJoints() const {
-  std::vector<JointLimits> joints;
-  for (const auto& name : joint_names) joints.push_back({0, 0, true, 1.0, name});
-  return JointSpace(joints);
-}
 
 StoredJointRoadmap loadJointRoadmap(const std::string& path, const JointSpace& space) {
   silenceHdf5();
   return readRoadmap(Reader(path), space);
+}
+
+StoredJointRoadmap loadJointRoadmapAlone(const std::string& path) {
+  const RoadmapHeader header = loadRoadmapHeader(path);
+  if (!header.isRobot()) throw InputError(path, "attribute state_space", "SE3: not a robot's roadmap");
+  return readRoadmap(Reader(path), namedJoints(header), Weights::AsStored);
 }
 
 StoredRoadmap loadRoadmapImage(const std::string& name, std::span<const std::byte> image) {

@@ -96,7 +96,7 @@ int info(const Options& o) {
   if (!header.isRobot()) return infoOf(o, loadRoadmap(o.file), header.state_space);
   std::string joints;
   for (const auto& name : header.joint_names) joints += (joints.empty() ? "" : " ") + name;
-  return infoOf(o, loadJointRoadmap(o.file, header.namedJoints()), header.state_space + " (" + joints + ")");
+  return infoOf(o, loadJointRoadmapAlone(o.file), header.state_space + " (" + joints + ")");
 }
 
 }  // namespace

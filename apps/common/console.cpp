@@ -22,22 +22,28 @@ void ProgressPrinter::operator()(const Progress& p) {
   if (p.stage != stage_) {
     finish();
     stage_ = p.stage;
-    stage_starts_.try_emplace(p.stage, now);
+    stage_starts_.try_emplace(p.stage, Start{now, p.done});
   } else if (now - last_ < (tty_ ? std::chrono::milliseconds(500) : std::chrono::milliseconds(10000)) &&
              p.done != p.total) {
     return;
   }
   last_ = now;
-  const double elapsed = std::chrono::duration<double>(now - stage_starts_.at(p.stage)).count();
+  // The rate since the stage's first report: the first report comes after
+  // its first piece of work, whose time it cannot know.
+  const Start& start = stage_starts_.at(p.stage);
+  const double elapsed = std::chrono::duration<double>(now - start.time).count();
   std::string line = p.stage + ": " + std::to_string(p.done);
   if (p.total) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "/%zu (%zu%%)", p.total, 100 * p.done / p.total);
     line += buf;
-    if (p.done > 0 && p.done < p.total) {
-      line += ", ETA ";
-      line += formatSeconds(elapsed * static_cast<double>(p.total - p.done) / static_cast<double>(p.done));
-    }
+  }
+  if (!p.unit.empty()) line += " " + p.unit;
+  if (p.total && p.done < p.total) {
+    line += ", ETA ";
+    line += p.done > start.done && elapsed > 0.5
+                ? formatSeconds(elapsed * static_cast<double>(p.total - p.done) / static_cast<double>(p.done - start.done))
+                : std::string("...");
   }
   if (!p.detail.empty()) line += ", " + p.detail;
   std::fprintf(stderr, tty_ ? "\r\033[K%s" : "%s\n", line.c_str());

@@ -29,7 +29,11 @@ class ProgressPrinter {
   std::string stage_;
   // When each stage was first reported: the batch interleaves its job count
   // with each job's own stages, and an ETA needs the job count's real start.
-  std::map<std::string, Clock::time_point> stage_starts_;
+  struct Start {
+    Clock::time_point time;
+    std::size_t done;
+  };
+  std::map<std::string, Start> stage_starts_;
   Clock::time_point last_ = Clock::time_point{};
 };
 

@@ -46,10 +46,10 @@ template BasicGenerated<JointRoadmap> rsecPrmStar(const RobotScenario&, const Pr
 namespace {
 
 template <class Sc>
-BasicGenerated<typename Sc::Roadmap> omplPrmStar(const Sc& scenario, const PrmSettings& prm) {
+BasicGenerated<typename Sc::Roadmap> omplPrmStar(const Sc& scenario, const PrmSettings& prm, const ProgressFn& progress) {
   OmplPrmStarStats st;
   const auto settings = omplSettingsOf(prm);
-  BasicGenerated<typename Sc::Roadmap> out{omplPrmStarRoadmap(scenario, settings, &st),
+  BasicGenerated<typename Sc::Roadmap> out{omplPrmStarRoadmap(scenario, settings, &st, progress),
                                            generatorAttribute(Generator::OmplPrmStar),
                                            generatorParameters(Generator::OmplPrmStar, prm), 0, 0, 0, {}};
   out.seconds = st.seconds, out.collision_checks = st.collision_checks;
@@ -82,7 +82,7 @@ template <class Sc>
 BasicGenerated<typename Sc::Roadmap> generateRoadmap(Generator generator, const Sc& scenario, const PrmSettings& prm,
                                                      const Executor& executor, const ProgressFn& progress) {
   prm.validate();
-  return generator == Generator::Rsec ? rsecPrmStar(scenario, prm, executor, progress) : omplPrmStar(scenario, prm);
+  return generator == Generator::Rsec ? rsecPrmStar(scenario, prm, executor, progress) : omplPrmStar(scenario, prm, progress);
 }
 
 template Generated generateRoadmap(Generator, const Scenario&, const PrmSettings&, const Executor&, const ProgressFn&);

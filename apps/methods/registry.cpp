@@ -261,7 +261,7 @@ std::vector<Method> makeRegistry() {
       .run = [](const Spars2Settings& s, Roadmap, const RunContext& c) {
         Spars2Stats stats;
         Sparsified out;
-        out.roadmap = spars2Roadmap(c.scenario, s, &stats);
+        out.roadmap = spars2Roadmap(c.scenario, s, &stats, c.progress);
         out.counters = {{"spars2_samples", stats.iterations}, {"spars2_stopped_by_time", stats.stopped_by_time}};
         out.collision_checks = stats.collision_checks;
         return out;

@@ -52,7 +52,8 @@ class SeededPrm : public ompl::geometric::PRM {
 }  // namespace
 
 template <class Sc>
-typename Sc::Roadmap omplPrmStarRoadmap(const Sc& scenario, const OmplPrmStarSettings& settings, OmplPrmStarStats* stats) {
+typename Sc::Roadmap omplPrmStarRoadmap(const Sc& scenario, const OmplPrmStarSettings& settings, OmplPrmStarStats* stats,
+                                        const ProgressFn& progress) {
   settings.validate();
   const Stopwatch clock;
   std::atomic<std::uint64_t> checks{0};
@@ -83,13 +84,15 @@ typename Sc::Roadmap omplPrmStarRoadmap(const Sc& scenario, const OmplPrmStarSet
     const std::size_t before = planner.milestoneCount();
     counted(st.expansion_checks, [&] { planner.expandRoadmap(phase(settings.expansion_checks, 0.2)); });
     st.expanded_vertices += planner.milestoneCount() - before;
+    if (progress) progress(Progress{"OMPL's PRMstar", planner.milestoneCount(), settings.vertices, {}, "milestones"});
   }
   st.collision_checks = checks.load(), st.seconds = clock.seconds();
   if (stats) *stats = st;
   return planner.roadmap();
 }
 
-template Roadmap omplPrmStarRoadmap(const Scenario&, const OmplPrmStarSettings&, OmplPrmStarStats*);
-template JointRoadmap omplPrmStarRoadmap(const RobotScenario&, const OmplPrmStarSettings&, OmplPrmStarStats*);
+template Roadmap omplPrmStarRoadmap(const Scenario&, const OmplPrmStarSettings&, OmplPrmStarStats*, const ProgressFn&);
+template JointRoadmap omplPrmStarRoadmap(const RobotScenario&, const OmplPrmStarSettings&, OmplPrmStarStats*,
+                                         const ProgressFn&);
 
 }  // namespace rsec

@@ -37,11 +37,13 @@ class SeededSpars2 : public ompl::geometric::SPARStwo {
  public:
   using SPARStwo::SPARStwo;
   void drawSampler() { sampler_ = si_->allocValidStateSampler(); }
+  unsigned failuresInARow() const { return consecutiveFailures_; }
 };
 
 }  // namespace
 
-Roadmap spars2Roadmap(const Scenario& scenario, const Spars2Settings& settings, Spars2Stats* stats) {
+Roadmap spars2Roadmap(const Scenario& scenario, const Spars2Settings& settings, Spars2Stats* stats,
+                      const ProgressFn& progress) {
   settings.validate();
   const Stopwatch clock;
   std::atomic<std::uint64_t> checks{0};
@@ -58,7 +60,21 @@ Roadmap spars2Roadmap(const Scenario& scenario, const Spars2Settings& settings, 
   lock.unlock();
   const ob::PlannerTerminationCondition ptc =
       settings.max_seconds ? ob::timedPlannerTerminationCondition(*settings.max_seconds) : ob::plannerNonTerminatingCondition();
-  planner.constructRoadmap(ptc, true);
+  // SPARStwo asks its condition once a sample: the place to report from,
+  // at once and then each second.
+  double reported = -1.0;
+  const ob::PlannerTerminationCondition reporting([&] {
+    if (progress && clock.seconds() >= reported + 1.0) {
+      reported = clock.seconds();
+      progress(Progress{"SPARS2 sampling", std::stoull(planner.getIterationCount()), 0,
+                        std::to_string(planner.milestoneCount()) + " milestones; " +
+                            std::to_string(planner.failuresInARow()) + " of " + std::to_string(settings.max_failures) +
+                            " failures in a row end it",
+                        "samples"});
+    }
+    return ptc();
+  });
+  planner.constructRoadmap(reporting, true);
   ob::PlannerData data(si);
   planner.getPlannerData(data);
   if (stats) {

@@ -9,8 +9,9 @@ namespace rsec {
 struct Progress {
   std::string stage;    // e.g. "sampling", "validating edges", "contracting"
   std::size_t done = 0;
-  std::size_t total = 0;  // 0 when unknown
+  std::size_t total = 0;  // 0 when unknown; an estimate where the work is open-ended
   std::string detail;   // a short line of current figures
+  std::string unit{};   // what done counts ("attempts", "vertices"), when not the stage's items
 };
 
 using ProgressFn = std::function<void(const Progress&)>;

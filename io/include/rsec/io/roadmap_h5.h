@@ -54,6 +54,11 @@ void saveRoadmap(const std::string& path, const BasicRoadmap<Metric>& g, const R
 StoredRoadmap loadRoadmap(const std::string& path);
 // A robot's roadmap: its state space and joint names must be `space`'s.
 StoredJointRoadmap loadJointRoadmap(const std::string& path, const JointSpace& space);
+// A robot's file read without its scenario, as `rsec roadmap info` reads it:
+// every dataset checked but the weights, taken as stored (the distance needs
+// the joints' limits, which only the scenario knows); its metric is not the
+// robot's, so it serves for counting, not for planning.
+StoredJointRoadmap loadJointRoadmapAlone(const std::string& path);
 // What a file says of itself without its datasets: its info and state space
 // (`SE3`, or `R<n>` for a robot), so that a command can find the scenario,
 // and so the joint space, a robot's roadmap loads in.
@@ -62,9 +67,6 @@ struct RoadmapHeader {
   std::string state_space;
   std::vector<std::string> joint_names;  // a robot's, in the order of its states' values
   bool isRobot() const { return state_space != "SE3"; }
-  // The file's joints by name, without limits (each taken as continuous):
-  // enough to read its graph, not to check its states.
-  JointSpace namedJoints() const;
 };
 RoadmapHeader loadRoadmapHeader(const std::string& path);
 // The same from an HDF5 file image in memory (the fuzzer's entry); `name`

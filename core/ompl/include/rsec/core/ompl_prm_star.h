@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "rsec/core/progress.h"
 #include "rsec/core/roadmap.h"
 #include "rsec/core/scenario.h"
 
@@ -47,7 +48,8 @@ struct OmplPrmStarStats {
 // Scenario (SE3StateSpace) or RobotScenario (RealVectorStateSpace; PRMstar's
 // k(n) then uses the joint count, as OMPL's does).
 template <class Sc>
+// `progress` hears of the milestones after each growth and expansion phase.
 typename Sc::Roadmap omplPrmStarRoadmap(const Sc& scenario, const OmplPrmStarSettings& settings,
-                                        OmplPrmStarStats* stats = nullptr);
+                                        OmplPrmStarStats* stats = nullptr, const ProgressFn& progress = {});
 
 }  // namespace rsec

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "rsec/core/progress.h"
 #include "rsec/core/roadmap.h"
 #include "rsec/core/scenario.h"
 
@@ -33,6 +34,8 @@ struct Spars2Stats {
 
 // Deterministic for a seed unless max_seconds stops it, also when several
 // run at once: OMPL's seed is process-wide, so their set-ups take turns.
-Roadmap spars2Roadmap(const Scenario& scenario, const Spars2Settings& settings, Spars2Stats* stats = nullptr);
+// `progress` hears of the samples drawn and the failures in a row, about once a second.
+Roadmap spars2Roadmap(const Scenario& scenario, const Spars2Settings& settings, Spars2Stats* stats = nullptr,
+                      const ProgressFn& progress = {});
 
 }  // namespace rsec
