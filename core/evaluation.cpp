@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
-
-
+#include "rsec/core/enum_names.h"
 #include "rsec/core/nearest.h"
 #include "rsec/core/path_search.h"
 #include "rsec/core/prm_star.h"
@@ -13,7 +13,7 @@
 namespace rsec {
 
 namespace {
-constexpr std::uint64_t kQuerySalt = 0x9e1, kSampleSalt = 0xc0, kTrainingSalt = 0x7a1;
+constexpr std::uint64_t kQuerySalt = 0x9e1, kSampleSalt = 0xc0, kTrainingSalt = 0x7a1, kVertexPairSalt = 0x5e7;
 
 template <class Sc>
 QueriesOf<Sc> queriesOf(const Sc& s, std::size_t n, std::uint64_t seed, std::uint64_t salt) {
@@ -200,14 +200,63 @@ std::vector<std::optional<double>> joinedAlikeLengths(const Sc& s, const typenam
   return out;
 }
 
+namespace {
+
+constexpr NameTable<QueryProtocol, 3> kProtocols{
+    {{QueryProtocol::Joined, "joined"}, {QueryProtocol::Graph, "graph"}, {QueryProtocol::Vertices, "vertices"}}};
+
+// Each pair's shortest path between the vertices its two originals were
+// contracted into (0 when it is one vertex).
+template <class G>
+std::vector<std::optional<double>> pairLengths(const G& g, const VertexPairs& pairs, const Executor& executor) {
+  std::vector<std::optional<double>> out(pairs.pairs.size());
+  if (g.originalCount() != pairs.originals) return out;
+  std::vector<VertexId> into(pairs.originals, kNoVertex);
+  for (VertexId v : g.vertexIds())
+    for (VertexId a : g.ancestors(v)) into[a] = v;
+  executor.forEach(pairs.pairs.size(), [&](std::size_t i) {
+    const VertexId a = into[pairs.pairs[i].first], b = into[pairs.pairs[i].second];
+    if (a == kNoVertex || b == kNoVertex) return;
+    if (a == b) {
+      out[i] = 0.0;
+      return;
+    }
+    BasicPathSearch<G> search(g);
+    const PathEnd from{a, 0.0}, to{b, 0.0};
+    out[i] = search.length({&from, 1}, {&to, 1}, g.state(b));
+  });
+  return out;
+}
+
+}  // namespace
+
+std::string toString(QueryProtocol p) { return nameOf(kProtocols, p); }
+QueryProtocol parseQueryProtocol(const std::string& name) { return parseName(kProtocols, name, "protocol"); }
+std::vector<std::string> queryProtocolNames() { return namesOf(kProtocols); }
+
+VertexPairs drawVertexPairs(std::size_t originals, std::size_t n, std::uint64_t seed) {
+  VertexPairs out{originals, {}};
+  if (originals < 2) return out;
+  for (std::size_t i = 0; i < n; ++i) {
+    Rng rng = indexedStream(seed, kVertexPairSalt, i);
+    std::uniform_int_distribution<std::size_t> pick(0, originals - 1);
+    const auto a = static_cast<VertexId>(pick(rng));
+    VertexId b = a;
+    while (b == a) b = static_cast<VertexId>(pick(rng));
+    out.pairs.emplace_back(a, b);
+  }
+  return out;
+}
+
 template <class Sc>
 RoadmapEvaluation evaluateRoadmap(const Sc& s, const typename Sc::Roadmap& g, const QueriesOf<Sc>& queries,
                                   const std::vector<typename Sc::State>& samples, const Executor& executor,
                                   CertificateMode certificates, const BasicPathRefiner<typename Sc::State>& refine,
-                                  unsigned query_k) {
+                                  unsigned query_k, const VertexPairs& pairs) {
   const BasicRoadmapQuerier<Sc> querier(s, g, executor, certificates, query_k);
   RoadmapEvaluation out;
   out.lengths.resize(queries.size());
+  out.graph_lengths.resize(queries.size());
   std::vector<double> seconds(queries.size(), 0.0);
   if (refine) out.refined_lengths.resize(queries.size());
   executor.forEach(queries.size(), [&](std::size_t i) {
@@ -216,8 +265,13 @@ RoadmapEvaluation evaluateRoadmap(const Sc& s, const typename Sc::Roadmap& g, co
     seconds[i] = clock.seconds();  // the query's own time, not its refinement's
     if (!found) return;
     out.lengths[i] = found->length;
+    const auto& q = queries[i];
+    const auto& ends = found->vertices;
+    out.graph_lengths[i] =
+        std::max(0.0, found->length - g.distance(q.start, g.state(ends.front())) - g.distance(g.state(ends.back()), q.goal));
     if (refine) out.refined_lengths[i] = pathLength(g.metric(), refine(querier.statesOf(queries[i], *found), i));
   });
+  out.pair_lengths = pairLengths(g, pairs, executor);
   std::vector<char> connects(samples.size(), 0);
   executor.forEach(samples.size(), [&](std::size_t i) { connects[i] = querier.connects(samples[i]); });
 
@@ -286,12 +340,18 @@ Comparison compareRefined(const RoadmapEvaluation& original, const RoadmapEvalua
   return compare(a, b);
 }
 
-Comparison compare(const RoadmapEvaluation& original, const RoadmapEvaluation& sparse) {
+Comparison compare(const RoadmapEvaluation& original, const RoadmapEvaluation& sparse, QueryProtocol protocol) {
   Comparison c;
-  const auto& alike = sparse.joined_alike_lengths;
-  for (std::size_t i = 0; i < std::min(original.lengths.size(), sparse.lengths.size()); ++i)
-    if (original.lengths[i] && sparse.lengths[i])
-      c.queries.push_back({i, *original.lengths[i], *sparse.lengths[i], i < alike.size() ? alike[i] : std::nullopt});
+  const auto lengthsOf = [protocol](const RoadmapEvaluation& e) -> const std::vector<std::optional<double>>& {
+    return protocol == QueryProtocol::Graph ? e.graph_lengths
+           : protocol == QueryProtocol::Vertices ? e.pair_lengths
+                                                 : e.lengths;
+  };
+  const auto &a = lengthsOf(original), &b = lengthsOf(sparse);
+  static const std::vector<std::optional<double>> kNone;
+  const auto& alike = protocol == QueryProtocol::Joined ? sparse.joined_alike_lengths : kNone;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    if (a[i] && b[i] && *a[i] > 0) c.queries.push_back({i, *a[i], *b[i], i < alike.size() ? alike[i] : std::nullopt});
   summarizeStretch(c);
   c.compression = sparse.size > 0 ? original.size / sparse.size : 0.0;
   c.vertex_share = original.vertices ? static_cast<double>(sparse.vertices) / original.vertices : 0.0;
@@ -309,7 +369,7 @@ Comparison compare(const RoadmapEvaluation& original, const RoadmapEvaluation& s
                                                                  CertificateMode, unsigned);                          \
   template RoadmapEvaluation evaluateRoadmap(const Sc&, const Sc::Roadmap&, const QueriesOf<Sc>&,                   \
                                              const std::vector<Sc::State>&, const Executor&, CertificateMode,        \
-                                             const BasicPathRefiner<Sc::State>&, unsigned);                         \
+                                             const BasicPathRefiner<Sc::State>&, unsigned, const VertexPairs&);     \
   template double pathLength(const Sc::Space::Metric&, const std::vector<Sc::State>&);
 RSEC_EVALUATION(Scenario)
 RSEC_EVALUATION(RobotScenario)

@@ -146,10 +146,11 @@ TriangleMesh meshOf(const ScenarioFile& f, const char* key, const std::string& m
 
 }  // namespace
 
-// The [problem] keys of a rigid body's .cfg: OMPL.app's (objective and
-// control are its own, read by its planners and ignored here).
+// The [problem] keys of a rigid body's .cfg: every one OMPL.app's own 25
+// scenarios use (objective, control and sampler are read by its planners
+// and ignored here).
 std::vector<std::string> rigidKeys() {
-  std::vector<std::string> keys{"name", "robot", "world", "objective", "objective.threshold", "control"};
+  std::vector<std::string> keys{"name", "robot", "world", "objective", "objective.threshold", "control", "sampler"};
   for (const char* end : {"start", "goal"})
     for (const char* field : {"x", "y", "z", "theta", "axis.x", "axis.y", "axis.z"})
       keys.push_back(std::string(end) + "." + field);

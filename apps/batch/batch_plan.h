@@ -13,6 +13,7 @@
 
 #include "common/generation.h"
 #include "methods/method.h"
+#include "rsec/core/evaluation.h"
 #include "rsec/core/certificates.h"
 
 namespace rsec::app {
@@ -43,6 +44,8 @@ struct BatchSettings {
   CertificateMode certificates = CertificateMode::Auto;
   bool profiles = false;  // each contracting job writes its attempt profile (OUT/SETTING/profiles/JOB.json)
   bool simplify = false;  // also compare the paths simplified by OMPL's PathSimplifier (simplified_comparison)
+  // Whose figures the tables and plots show; every job records all three (by_protocol).
+  QueryProtocol protocol = QueryProtocol::Joined;
   Shard shard;
   double rank_timeout = 60;  // seconds of silence after which MPI rank 0 counts a rank as dead
 

@@ -5,6 +5,8 @@
 // in the manner of its Figs. 5-7.
 #include <string>
 
+#include "rsec/core/evaluation.h"
+
 namespace rsec::app {
 
 struct ReportFiles {
@@ -14,6 +16,9 @@ struct ReportFiles {
 };
 
 // `table2_drift`: the RSEC drift bound whose connectivity Table II shows.
-ReportFiles writeBatchReport(const std::string& out_dir, double table2_drift);
+// `protocol`: whose path figures the tables and plots show; the joined
+// protocol's are tables.md and plots/, another's tables-NAME.md and plots-NAME/.
+ReportFiles writeBatchReport(const std::string& out_dir, double table2_drift,
+                             QueryProtocol protocol = QueryProtocol::Joined);
 
 }  // namespace rsec::app

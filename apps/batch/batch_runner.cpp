@@ -92,6 +92,7 @@ struct LoadedRun {
     std::uint64_t collision_checks = 0, distance_queries = 0;
   } generated;  // zero when the roadmap came from the cache
   RoadmapEvaluation base;
+  VertexPairs pairs;  // the Vertices protocol's, drawn from the run's seed
   OriginalRecord original_record;
 };
 
@@ -346,7 +347,9 @@ std::unique_ptr<LoadedRun> BatchRunner::loadRunOf(const BatchRun& run, Sc scenar
   c->queries = drawQueries(c->scenario, settings_.queries, run.seed);
   c->samples = drawConnectivitySamples(c->scenario, settings_.connectivity, run.seed);
   if (settings_.simplify) c->refine = simplifyingRefiner(c->scenario, run.seed);
-  c->base = evaluateRoadmap(c->scenario, c->original, c->queries, c->samples, kExecutor, settings_.certificates, c->refine);
+  c->pairs = drawVertexPairs(c->original.originalCount(), settings_.queries, run.seed);
+  c->base = evaluateRoadmap(c->scenario, c->original, c->queries, c->samples, kExecutor, settings_.certificates, c->refine,
+                            0, c->pairs);
   double mean_length = 0;
   std::size_t answered = 0;
   for (const auto& l : c->base.lengths)
@@ -378,6 +381,8 @@ void BatchRunner::runJob(const LoadedRun& c, const Job& job, const ProgressFn& p
   } else {
     visit(c, [&](const auto& run) { sparsifyJob(run, job, progress, r); });
     r.comparison = compare(c.base, r.evaluation);
+    for (const QueryProtocol p : {QueryProtocol::Joined, QueryProtocol::Graph, QueryProtocol::Vertices})
+      r.by_protocol[p] = compare(c.base, r.evaluation, p);
     if (settings_.simplify) r.simplified = compareRefined(c.base, r.evaluation);
   }
   r.seconds = clock.seconds();
@@ -405,7 +410,7 @@ void BatchRunner::sparsifyJob(const Run& c, const Job& job, const ProgressFn& pr
   r.collision_checks = sparse.collision_checks, r.distance_queries = sparse.distance_queries;
   r.sparsify_seconds = sparse.seconds;
   r.evaluation = evaluateRoadmap(c.scenario, sparse.roadmap, c.queries, c.samples, kExecutor, settings_.certificates,
-                                 c.refine);
+                                 c.refine, 0, c.pairs);
 }
 
 }  // namespace rsec::app

@@ -79,7 +79,7 @@ std::string utilisationText(const BatchRunStats& st) {
 
 int report(const Options& o, const BatchRunStats& ran, const Stopwatch& clock) {
   const double drift = o.table2_drift.value_or(largestDrift(o.batch));
-  const ReportFiles report = writeBatchReport(o.batch.out, drift);
+  const ReportFiles report = writeBatchReport(o.batch.out, drift, o.batch.protocol);
   std::printf("batch %s: %zu jobs run, %zu results in %s (tables.md, */results.csv%s), %zu job files skipped, %s%s\n",
               o.report_only ? "report" : settingName(o.batch).c_str(), ran.jobs, report.rows, o.batch.out.c_str(),
               report.plotted ? ", plots/" : "", report.skipped, formatSeconds(clock.seconds()).c_str(),
@@ -179,6 +179,15 @@ void addBatchCommand(CLI::App& app, Run& run) {
   cmd->add_option("--connectivity", b.connectivity, "Connectivity samples per run")
       ->check(wholeNumber())
       ->capture_default_str();
+  cmd->add_option_function<std::string>(
+         "--protocol", [&b](const std::string& v) { b.protocol = parseQueryProtocol(v); },
+         "Whose path lengths the tables and plots show (every job records all three; --report-only redraws under "
+         "another): joined (random valid states joined as OMPL's PRM joins them, the joins counted: what planning "
+         "with the roadmap gives), graph (the same queries counted inside the graph, first roadmap vertex to last) "
+         "or vertices (pairs of random original vertices, each answered from the vertex it was contracted into, "
+         "counted inside the graph). Another protocol's tables are tables-NAME.md and plots-NAME/")
+      ->check(CLI::IsMember(queryProtocolNames()))
+      ->default_str("joined");
   cmd->add_option("--table2-drift", o->table2_drift, "Drift bound of RSEC in Table II (default: the largest)");
   cmd->add_option("--out,-o", b.out, "Output directory")->capture_default_str();
   cmd->add_option_function<std::string>(

@@ -73,6 +73,14 @@ json toJson(const JobRecord& r) {
   j["sparsify_seconds"] = r.sparsify_seconds;
   j["evaluation"] = toJson(r.evaluation);
   j["comparison"] = toJson(r.comparison);
+  if (!r.by_protocol.empty()) {
+    json by = json::object();
+    for (const auto& [protocol, c] : r.by_protocol) {
+      by[toString(protocol)] = toJson(c);
+      by[toString(protocol)].erase("queries");  // the joined ones are in comparison
+    }
+    j["by_protocol"] = by;
+  }
   if (r.simplified) j["simplified_comparison"] = toJson(*r.simplified);
   return j;
 }
@@ -104,13 +112,27 @@ JobRecord jobRecordFromJson(const json& j, const std::string& file) {
   static const std::set<std::string> kNotCounters{"id",         "original", "seconds",          "kind",
                                                   "parameters", "collision_checks", "distance_queries",
                                                   "sparsify_seconds", "evaluation", "comparison",
-                                                  "simplified_comparison"};
+                                                  "simplified_comparison", "by_protocol"};
   for (const auto& [key, value] : j.items())
     if (!kNotCounters.contains(key)) r.counters[key] = value;
   r.evaluation = evaluationFromJson(f.at("evaluation"));
   r.comparison = comparisonFromJson(f.at("comparison"));
   if (f.has("simplified_comparison")) r.simplified = comparisonFromJson(f.at("simplified_comparison"));
+  if (f.has("by_protocol"))
+    for (const QueryProtocol p : {QueryProtocol::Joined, QueryProtocol::Graph, QueryProtocol::Vertices}) {
+      const std::string name = toString(p);
+      if (f.at("by_protocol").has(name.c_str())) r.by_protocol[p] = comparisonFromJson(f.at("by_protocol").at(name.c_str()));
+    }
   return r;
+}
+
+void showProtocol(JobRecord& r, QueryProtocol protocol, const std::string& file) {
+  if (protocol == QueryProtocol::Joined || r.original_job()) return;
+  const auto it = r.by_protocol.find(protocol);
+  if (it == r.by_protocol.end())
+    throw InputError(file, "by_protocol", "no figures under the " + toString(protocol) +
+                                              " protocol (a job file of an older rsec): rerun its job");
+  r.comparison = it->second;
 }
 
 std::pair<json, JobRecord> readJobFile(const std::string& path) {
@@ -121,7 +143,7 @@ std::pair<json, JobRecord> readJobFile(const std::string& path) {
   return {std::move(j), std::move(r)};
 }
 
-BatchResults readRows(const std::string& out) {
+BatchResults readRows(const std::string& out, QueryProtocol protocol) {
   BatchResults results;
   if (!fs::exists(out)) return results;
   std::vector<fs::path> files;
@@ -130,7 +152,9 @@ BatchResults readRows(const std::string& out) {
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
     try {
-      results.rows.push_back(readJobFile(f.string()));
+      auto row = readJobFile(f.string());
+      showProtocol(row.second, protocol, f.string());
+      results.rows.push_back(std::move(row));
     } catch (const InputError& e) {
       results.skipped.push_back(e.what());
     }

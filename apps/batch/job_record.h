@@ -5,6 +5,7 @@
 // JSON. Reading is strict: a missing or mistyped key is an InputError naming
 // the file and the key.
 #include <nlohmann/json.hpp>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -42,7 +43,8 @@ struct JobRecord {
   std::uint64_t collision_checks = 0, distance_queries = 0;
   double sparsify_seconds = 0;
   RoadmapEvaluation evaluation;  // without per-query lengths
-  Comparison comparison;
+  Comparison comparison;  // under the joined protocol, the paper tables' until told otherwise
+  std::map<QueryProtocol, Comparison> by_protocol;  // every protocol's, without per-query figures
   std::optional<Comparison> simplified;  // batch --simplify: the paths simplified by OMPL's PathSimplifier
 
   bool original_job() const { return method == nullptr; }
@@ -57,6 +59,9 @@ struct JobRecord {
 nlohmann::json toJson(const JobRecord& r);
 // `file` is named in errors.
 JobRecord jobRecordFromJson(const nlohmann::json& j, const std::string& file);
+// The record's comparison under `protocol` in place of the joined one; an
+// InputError naming the file when it has none (written before protocols were recorded).
+void showProtocol(JobRecord& r, QueryProtocol protocol, const std::string& file);
 
 using BatchRows = std::vector<std::pair<nlohmann::json, JobRecord>>;  // a job file's JSON (without lengths), its record
 
@@ -69,7 +74,7 @@ struct BatchResults {
   std::vector<std::string> skipped;  // the job files that could not be read, and why
 };
 // Every job file under `out`, in file-name order.
-BatchResults readRows(const std::string& out);
+BatchResults readRows(const std::string& out, QueryProtocol protocol = QueryProtocol::Joined);
 
 // The settings present, in the paper's order: normal, dense, then the others by name.
 std::vector<std::string> settingsOf(const BatchRows& rows);

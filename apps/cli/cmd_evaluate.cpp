@@ -27,6 +27,7 @@ struct Options {
   CertificateMode certificates = CertificateMode::Auto;
   bool simplify = false;
   unsigned query_k = 0;
+  QueryProtocol protocol = QueryProtocol::Joined;
 };
 
 nlohmann::json describe(const std::string& file, const RoadmapInfo& info) {
@@ -52,13 +53,17 @@ int evaluateIn(const Options& o, const Sc& scenario, const BasicStoredRoadmap<ty
   const auto queries = drawQueries(scenario, o.queries, o.seed);
   const auto samples = drawConnectivitySamples(scenario, o.connectivity, o.seed);
   const auto refine = refinerOf(o, scenario);
+  const VertexPairs pairs = drawVertexPairs(original.roadmap.originalCount(), o.queries, o.seed);
   const auto evaluateOne = [&](const typename Sc::Roadmap& g) {
-    return evaluateRoadmap(scenario, g, queries, samples, executor, o.certificates, refine, o.query_k);
+    return evaluateRoadmap(scenario, g, queries, samples, executor, o.certificates, refine, o.query_k, pairs);
   };
   const RoadmapEvaluation base = evaluateOne(original.roadmap);
-  nlohmann::json report{{"scenario", scenario.name}, {"queries", o.queries}, {"connectivity_samples", o.connectivity},
-                        {"seed", o.seed}, {"query_k", o.query_k}, {"original", describe(o.original, original.info)}};
+  nlohmann::json report{{"scenario", scenario.name},   {"queries", o.queries},
+                        {"protocol", toString(o.protocol)}, {"connectivity_samples", o.connectivity},
+                        {"seed", o.seed},               {"query_k", o.query_k},
+                        {"original", describe(o.original, original.info)}};
   report["original"]["evaluation"] = toJson(base);
+  std::printf("path lengths under the %s protocol\n", toString(o.protocol).c_str());
   std::printf("%-32s %7s %8s %11s %11s %10s %8s %8s %8s %8s %8s %9s %9s\n", "roadmap", "|V|", "|E|", "compression",
               "degradation", "mean ratio", "p95", "worst", "long", "joins", "answered", "connects", "query ms");
   const auto row = [](const std::string& name, const RoadmapEvaluation& e, const Comparison& c) {
@@ -69,17 +74,21 @@ int evaluateIn(const Options& o, const Sc& scenario, const BasicStoredRoadmap<ty
                 c.worst_query_ratio, c.worst_long_query_ratio, joins, 100 * e.answered_share, 100 * e.connectivity,
                 1e3 * e.mean_query_seconds);
   };
-  row(o.original, base, compare(base, base));
+  row(o.original, base, compare(base, base, o.protocol));
   for (std::size_t i = 0; i < o.sparse.size(); ++i) {
     const std::string& file = o.sparse[i];
     RoadmapEvaluation e = evaluateOne(sparse[i].roadmap);
     e.joined_alike_lengths =
         joinedAlikeLengths(scenario, original.roadmap, sparse[i].roadmap, queries, executor, o.certificates, o.query_k);
-    const Comparison c = compare(base, e);
+    const Comparison c = compare(base, e, o.protocol);
     row(file, e, c);
     auto entry = describe(file, sparse[i].info);
     entry["evaluation"] = toJson(e);
     entry["comparison"] = toJson(c);
+    for (const auto& name : queryProtocolNames()) {
+      entry["by_protocol"][name] = toJson(compare(base, e, parseQueryProtocol(name)));
+      entry["by_protocol"][name].erase("queries");
+    }
     if (o.simplify) {
       const Comparison simplified = compareRefined(base, e);
       row(file + " simplified", e, simplified);
@@ -130,7 +139,16 @@ void addEvaluateCommand(CLI::App& app, Run& run) {
                   "How many nearest vertices a query state may join (0, the default: PRM*'s k for each roadmap's "
                   "size, as OMPL's PRM; the same k for every roadmap otherwise, e.g. the original's)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--queries", o->queries, "Random query pairs of valid states")
+  cmd->add_option_function<std::string>(
+         "--protocol", [o](const std::string& v) { o->protocol = parseQueryProtocol(v); },
+         "How a query's length is counted: joined (random valid states joined as OMPL's PRM joins them, the joins "
+         "counted: what a user planning with the roadmap gets), graph (the same queries, counted inside the graph "
+         "from the path's first roadmap vertex to its last) or vertices (pairs of random original vertices, each "
+         "answered from the vertex it was contracted into, counted inside the graph). The JSON has every "
+         "protocol's figures under by_protocol")
+      ->check(CLI::IsMember(queryProtocolNames()))
+      ->default_str("joined");
+  cmd->add_option("--queries", o->queries, "Random query pairs (of valid states, or of original vertices)")
       ->check(wholeNumber() & CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max()))
       ->capture_default_str();
   cmd->add_option("--connectivity", o->connectivity, "Random valid states for the connectivity share")

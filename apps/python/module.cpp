@@ -262,7 +262,9 @@ PyRoadmap repair(const PyRoadmap& original, const PyRoadmap& sparse, double stre
 py::object jsonToPython(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
 py::object evaluate(const PyRoadmap& original, const PyRoadmap& sparse, const py::int_& queries_given,
-                    const py::int_& connectivity_given, const py::int_& seed_given, bool simplify) {
+                    const py::int_& connectivity_given, const py::int_& seed_given, bool simplify,
+                    const std::string& protocol_name) {
+  const QueryProtocol protocol = parseQueryProtocol(protocol_name);
   const auto queries = whole<std::size_t>(queries_given, "queries"),
              connectivity = whole<std::size_t>(connectivity_given, "connectivity");
   const auto seed = whole<std::uint64_t>(seed_given, "seed");
@@ -276,12 +278,15 @@ py::object evaluate(const PyRoadmap& original, const PyRoadmap& sparse, const py
     const auto qs = drawQueries(scenario, queries, seed);
     const auto samples = drawConnectivitySamples(scenario, connectivity, seed);
     const auto refine = simplify ? simplifyingRefiner(scenario, seed) : decltype(simplifyingRefiner(scenario, seed))();
+    const VertexPairs pairs = drawVertexPairs(stored.roadmap.originalCount(), queries, seed);
     const auto one = [&](const auto& g) {
-      return evaluateRoadmap(scenario, g, qs, samples, executor, CertificateMode::Auto, refine);
+      return evaluateRoadmap(scenario, g, qs, samples, executor, CertificateMode::Auto, refine, 0, pairs);
     };
     const RoadmapEvaluation base = one(stored.roadmap), e = one(other.roadmap);
-    nlohmann::json out = {
-        {"evaluation", app::toJson(e)}, {"original", app::toJson(base)}, {"comparison", app::toJson(compare(base, e))}};
+    nlohmann::json out = {{"evaluation", app::toJson(e)},
+                          {"original", app::toJson(base)},
+                          {"protocol", toString(protocol)},
+                          {"comparison", app::toJson(compare(base, e, protocol))}};
     if (simplify) out["simplified_comparison"] = app::toJson(compareRefined(base, e));
     return out;
   });
@@ -375,8 +380,10 @@ PYBIND11_MODULE(rsec, m) {
         "roadmap sparsify(original, repair_stretch=..., repair_queries=..., ...) gives, in seconds");
   m.def("evaluate", &evaluate, py::arg("original"), py::arg("sparse"), py::arg("queries") = 150,
         py::arg("connectivity") = 1000, py::arg("seed") = 1, py::arg("simplify") = false,
+        py::arg("protocol") = "joined",
         "Compare a sparse roadmap with its original as `rsec evaluate --json` does; a dict. Both must be of the "
-        "same scenario");
+        "same scenario. protocol: how a query's length is counted, joined, graph or vertices (rsec evaluate "
+        "--protocol)");
   m.def("plan", &plan, py::arg("roadmap"), py::arg("start") = py::none(), py::arg("goal") = py::none(),
         py::arg("simplify") = false, py::arg("seed") = 1,
         "A path from start to goal (default: the scenario's) as a (K, 7) array (a robot's: (K, n)), or None when "

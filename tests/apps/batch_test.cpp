@@ -32,6 +32,30 @@ std::vector<nlohmann::json> rows(const std::string& file) {
   return out;
 }
 
+// Every job records its figures under each query protocol; --report-only
+// redraws the tables under another, naming it, from the same job files.
+TEST(Batch, TablesUnderEachQueryProtocolFromOneRun) {
+  rsec::test::TempDir dir;
+  const std::string out = dir.file("p");
+  const std::string args = "batch --quick --vertices 300 --scenarios easy --runs 1 --queries 15 --connectivity 40 "
+                           "--drifts 0.1 --spanner-k 1 --out " + out;
+  std::string log;
+  ASSERT_EQ(run(args, &log), 0) << log;
+  for (const auto& r : rows(out + "/quick-n300/results.jsonl")) {
+    if (r["kind"] == "original") continue;
+    for (const char* p : {"joined", "graph", "vertices"}) ASSERT_TRUE(r["by_protocol"].contains(p)) << r;
+    EXPECT_EQ(r["by_protocol"]["joined"]["path_degradation"], r["comparison"]["path_degradation"]);
+    if (r["kind"] == "spanner") {  // k = 1 keeps every edge: the same under every protocol
+      EXPECT_DOUBLE_EQ(r["by_protocol"]["vertices"]["path_degradation"].get<double>(), 1.0);
+    }
+  }
+  ASSERT_EQ(run(args + " --report-only --protocol vertices", &log), 0) << log;
+  const std::string tables = rsec::test::readText(out + "/tables-vertices.md");
+  EXPECT_NE(tables.find("under the vertices query protocol"), std::string::npos) << tables;
+  EXPECT_NE(rsec::test::readText(out + "/tables.md").find("under the joined query protocol"), std::string::npos);
+  EXPECT_NE(run(args + " --report-only --protocol nearest", &log), 0) << log;
+}
+
 TEST(Batch, QuickGridProducesSaneTablesAndResumes) {
   rsec::test::TempDir dir;
   const std::string out = dir.file("b");

@@ -335,4 +335,20 @@ TEST_F(Cli, ASpannerKBeyondHalfTheVerticesIsClamped) {
   EXPECT_TRUE(contains(r.output, "k 100000 is clamped to 50")) << r.output;
 }
 
+// evaluate --protocol: the JSON names it and holds every protocol's figures.
+TEST_F(Cli, EvaluateCountsQueriesUnderTheProtocolItNames) {
+  const std::string prm = dir.file("e.h5"), sparse = dir.file("s.h5"), json = dir.file("v.json");
+  ASSERT_EQ(rsec("generate -q -s easy -n 300 -o " + prm).code, 0);
+  ASSERT_EQ(rsec("sparsify -q " + prm + " -o " + sparse + " --drift 0.1").code, 0);
+  const Result r = rsec("evaluate --original " + prm + " --sparse " + sparse + " --protocol vertices --queries 30 --json " + json);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "path lengths under the vertices protocol")) << r.output;
+  const auto report = nlohmann::json::parse(rsec::test::readText(json));
+  EXPECT_EQ(report["protocol"], "vertices");
+  const auto& entry = report["sparse"][0];
+  EXPECT_EQ(entry["comparison"]["path_degradation"], entry["by_protocol"]["vertices"]["path_degradation"]);
+  EXPECT_NE(entry["by_protocol"]["joined"]["path_degradation"], entry["by_protocol"]["vertices"]["path_degradation"]);
+  EXPECT_EQ(rsec("evaluate --original " + prm + " --protocol random").code, 2);
+}
+
 }  // namespace

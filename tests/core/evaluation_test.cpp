@@ -5,6 +5,7 @@
 
 #include "rsec/core/evaluation.h"
 #include "rsec/core/prm_star.h"
+#include "rsec/core/settings_error.h"
 #include "worlds.h"
 
 namespace rsec {
@@ -226,6 +227,60 @@ TEST_F(Evaluation, QueriesAreSeededAndValid) {
     EXPECT_TRUE(s.world->isValid(queries[i].goal));
   }
   EXPECT_NE(drawQueries(s, 1, 2)[0].start.t, queries[0].start.t);
+}
+
+}  // namespace
+}  // namespace rsec
+
+namespace rsec {
+namespace {
+
+// The three query protocols: every one is 1 against itself; graph lengths
+// are the joined paths less their joins; a vertex pair is answered from the
+// vertices its originals were contracted into.
+TEST_F(Evaluation, EachProtocolCountsAsItSays) {
+  const VertexPairs pairs = drawVertexPairs(g.originalCount(), 40, 3);
+  ASSERT_EQ(pairs.pairs.size(), 40u);
+  EXPECT_EQ(drawVertexPairs(g.originalCount(), 40, 3).pairs, pairs.pairs);  // seeded
+  const auto e = evaluateRoadmap(s, g, queries, samples, kSerial, CertificateMode::Auto, {}, 0, pairs);
+  for (const QueryProtocol p : {QueryProtocol::Joined, QueryProtocol::Graph, QueryProtocol::Vertices}) {
+    const Comparison c = compare(e, e, p);
+    EXPECT_DOUBLE_EQ(c.path_degradation, 1.0) << toString(p);
+    EXPECT_GT(c.common_answered, 30u) << toString(p);
+  }
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    ASSERT_EQ(e.lengths[i].has_value(), e.graph_lengths[i].has_value());
+    if (e.lengths[i]) {
+      EXPECT_LT(*e.graph_lengths[i], *e.lengths[i]);  // the joins are left out
+      EXPECT_GE(*e.graph_lengths[i], 0.0);
+    }
+  }
+  PathSearch search(g);
+  for (std::size_t i = 0; i < pairs.pairs.size(); ++i) {
+    const auto [a, b] = pairs.pairs[i];
+    const PathEnd from{a, 0.0}, to{b, 0.0};
+    EXPECT_EQ(e.pair_lengths[i], search.length({&from, 1}, {&to, 1}, g.state(b)));  // an original is its own originals
+  }
+  EXPECT_EQ(parseQueryProtocol("vertices"), QueryProtocol::Vertices);
+  EXPECT_THROW(parseQueryProtocol("random"), SettingsError);
+}
+
+TEST_F(Evaluation, ContractedVerticesAnswerTheirOriginalsPairs) {
+  Roadmap sparse = g;
+  // Contract the first edge of vertex 0: its two ends become one vertex at the first's state.
+  ASSERT_FALSE(sparse.neighbors(0).empty());
+  const VertexId other = sparse.neighbors(0).front().id;
+  const VertexPairs pairs{g.originalCount(), {{0, other}, {0, other == 5 ? 6u : 5u}}};
+  const VertexId p = sparse.contract(0, other, g.state(0));
+  const auto e = evaluateRoadmap(s, sparse, queries, samples, kSerial, CertificateMode::Auto, {}, 0, pairs);
+  EXPECT_EQ(e.pair_lengths[0], 0.0);  // both were contracted into p
+  PathSearch search(sparse);
+  const PathEnd from{p, 0.0}, to{5, 0.0};
+  EXPECT_EQ(e.pair_lengths[1], search.length({&from, 1}, {&to, 1}, sparse.state(5)));
+  // A roadmap of other originals (SPARS2 makes its own) answers no pair.
+  const auto none = evaluateRoadmap(s, sparse, queries, samples, kSerial, CertificateMode::Auto, {}, 0,
+                                    VertexPairs{g.originalCount() + 1, pairs.pairs});
+  EXPECT_FALSE(none.pair_lengths[0] || none.pair_lengths[1]);
 }
 
 }  // namespace

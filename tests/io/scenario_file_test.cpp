@@ -75,6 +75,12 @@ TEST_F(CfgFiles, EachBadInputNamesTheFileAndTheField) {
   }
 }
 
+// The keys OMPL.app's own scenarios set for its planners are read as theirs, not refused.
+TEST_F(CfgFiles, OmplAppsPlannerKeysAreAccepted) {
+  for (const char* key : {"+sampler=obstacle_based", "+objective=length", "+objective.threshold=10", "+control=kinematic"})
+    EXPECT_EQ(errorOf(cfg(key)), "no error") << key;
+}
+
 TEST_F(CfgFiles, AMeshWithoutTrianglesOrGarbageIsRefused) {
   dir.write("flat.obj", "v 0 0 0\nv 1 0 0\n");
   EXPECT_NE(errorOf(cfg("robot=flat.obj")).find("flat.obj"), std::string::npos);

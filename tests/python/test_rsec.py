@@ -155,3 +155,13 @@ def test_the_thread_count_leaves_the_roadmap_as_it_is():
     assert np.array_equal(one.states, two.states) and np.array_equal(one.edges, two.edges)
     with pytest.raises(rsec.SettingsError, match="threads: at least 1"):
         rsec.set_threads(0)
+
+
+def test_evaluate_under_each_query_protocol():
+    prm = rsec.generate("easy", vertices=200, seed=1)
+    sparse = rsec.sparsify(prm, drift=0.1)
+    for protocol in ("joined", "graph", "vertices"):
+        report = rsec.evaluate(prm, sparse, queries=20, connectivity=20, protocol=protocol)
+        assert report["protocol"] == protocol and report["comparison"]["common_answered"] > 0
+    with pytest.raises(rsec.SettingsError, match="protocol"):
+        rsec.evaluate(prm, sparse, protocol="nearest")

@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "rsec/core/executor.h"
@@ -32,6 +34,27 @@ using Query = BasicQuery<State>;
 // Sc is Scenario or RobotScenario below.
 template <class Sc>
 using QueriesOf = std::vector<BasicQuery<typename Sc::State>>;
+
+// How a query's length is counted (the paper says only "the average
+// shortest path length ... for random queries"):
+//   joined: random valid states, joined as OMPL's PRM joins them, the joins
+//           counted (what a user who plans with the roadmap gets);
+//   graph: the same queries, counted inside the graph only, from the path's
+//          first roadmap vertex to its last;
+//   vertices: pairs of random original vertices, each answered from the
+//             vertex it was contracted into, counted inside the graph.
+enum class QueryProtocol { Joined, Graph, Vertices };
+std::string toString(QueryProtocol p);
+QueryProtocol parseQueryProtocol(const std::string& name);  // SettingsError listing the names
+std::vector<std::string> queryProtocolNames();
+
+// Pairs of original vertex ids, the same for every roadmap descending from
+// one original of `originals` vertices.
+struct VertexPairs {
+  std::size_t originals = 0;
+  std::vector<std::pair<VertexId, VertexId>> pairs;
+};
+VertexPairs drawVertexPairs(std::size_t originals, std::size_t n, std::uint64_t seed);
 
 // Valid query pairs and valid samples from seeded per-index streams: the same
 // for every roadmap of a scenario.
@@ -118,7 +141,9 @@ double pathLength(const Metric& metric, const std::vector<typename Metric::State
 inline double pathLength(const std::vector<State>& path) { return pathLength(SE3Metric(), path); }
 
 struct RoadmapEvaluation {
-  std::vector<std::optional<double>> lengths;  // per query
+  std::vector<std::optional<double>> lengths;  // per query, joined (QueryProtocol::Joined)
+  std::vector<std::optional<double>> graph_lengths;  // per query, inside the graph (Graph)
+  std::vector<std::optional<double>> pair_lengths;   // per vertex pair (Vertices), when pairs were given
   std::vector<std::optional<double>> refined_lengths;  // per query, when evaluated with a PathRefiner
   std::vector<std::optional<double>> joined_alike_lengths;  // per query, of a sparse roadmap: joinedAlikeLengths
   double answered_share = 0;
@@ -129,11 +154,14 @@ struct RoadmapEvaluation {
   CheckCounts checks;            // spent connecting queries and samples
 };
 
+// `pairs`: the vertex pairs of the Vertices protocol; a roadmap with
+// another number of originals (SPARS2's own) answers none of them.
 template <class Sc>
 RoadmapEvaluation evaluateRoadmap(const Sc& s, const typename Sc::Roadmap& g, const QueriesOf<Sc>& queries,
                                   const std::vector<typename Sc::State>& samples, const Executor& executor,
                                   CertificateMode certificates = CertificateMode::Auto,
-                                  const BasicPathRefiner<typename Sc::State>& refine = {}, unsigned query_k = 0);
+                                  const BasicPathRefiner<typename Sc::State>& refine = {}, unsigned query_k = 0,
+                                  const VertexPairs& pairs = {});
 
 // Where a sparse path's excess lies: for each query the sparse roadmap
 // answers, the length of the path that joins where the sparse path joins
@@ -176,7 +204,9 @@ struct Comparison {
   std::vector<QueryStretch> queries;  // the queries both answer, in query order
 };
 
-Comparison compare(const RoadmapEvaluation& original, const RoadmapEvaluation& sparse);
+// The queries both answer under the protocol; joined-alike lengths are of the joined protocol only.
+Comparison compare(const RoadmapEvaluation& original, const RoadmapEvaluation& sparse,
+                   QueryProtocol protocol = QueryProtocol::Joined);
 // The same over the refined lengths (both evaluated with a PathRefiner).
 Comparison compareRefined(const RoadmapEvaluation& original, const RoadmapEvaluation& sparse);
 
