@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# What RSEC costs as the roadmap grows (issue 27): rsec's PRM* on a scenario
+# What RSEC costs as the roadmap grows: rsec's PRM* on a scenario
 # at each size with the normal k (PRM*'s, from the size) and a fixed k, then
 # RSEC at each drift bound; one line per job (wall time, collision checks,
 # attempts, peak RSS), then the fitted exponent of time in |E| per k and drift.

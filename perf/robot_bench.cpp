@@ -1,7 +1,7 @@
 // What a robot state costs, on the built-in Panda before its shelf: forward
 // kinematics, a validity check (every link against the world, the checked
 // link pairs against each other) and a clearance, on uniform random states.
-// The baseline for the joint-space roadmaps (issue 31).
+// The baseline for the joint-space roadmaps.
 //   build/perf/robot_bench --benchmark_repetitions=3   (RSEC_BENCH_SCENARIO: a robot .cfg)
 #include <benchmark/benchmark.h>
 

@@ -59,8 +59,8 @@ std::vector<std::string> batchMethodNames() {
 
 namespace {
 // Collision checks per candidate motion, of PRM* and of a query's joins:
-// certificates and early failures leave few (fitted on the dense run alone,
-// results/README.md, "Eleventh session").
+// certificates and early failures leave few (fitted on the dense batch's
+// job times, run alone).
 constexpr double kChecksPerMotion = 8;
 }  // namespace
 

@@ -92,11 +92,10 @@ std::vector<Axis> contractionSweep() {
 }
 
 // An RSEC job costs about five PRM* builds at large drift, at any k (its
-// time grows as |E| at PRM*'s k and at k = 110, the cost curve; fitted on
-// the dense run alone, results/README.md, "Eleventh session"), and less at
-// small drift, where fewer contractions pass: its time rises about linearly
-// to d = 0.05 and then flattens (the job files of the normal and dense
-// batches, round 3).
+// time grows as |E| at PRM*'s k and at k = 110, perf/cost_curve.sh; fitted
+// on the dense batch's job times, run alone), and less at small drift,
+// where fewer contractions pass: its time rises about linearly to d = 0.05
+// and then flattens (the job files of the normal and dense batches).
 template <typename S>
 double contractionCost(const S& s, const CostInputs& in) {
   constexpr double kBuilds = 5;

@@ -112,7 +112,7 @@ bool BasicContractibilityChecker<Sc>::ancestorsApart(const Roadmap& g, const Ver
 // fails; w's known clearance certifies a stretch at w's end, so the key is
 // w's displacement bound from p less its clearance. The clearance counts
 // twice: of the weights 1, 2 and 4, 2 checked fewest states on bugtrap
-// (results/README.md, "Round 2, eighth session").
+// (the collision checks `rsec sparsify --profile` counts).
 template <class Sc>
 std::vector<VertexId> BasicContractibilityChecker<Sc>::checkOrder(const Roadmap& g, const VertexFacts& facts, const State& p,
                                                          std::span<const VertexId> to_connect,

@@ -201,7 +201,7 @@ TEST(OmplInterop, ARobotsPrmStarRoadmapThroughRsecAndBackIntoOmpl) {
   throughRsecAndBack(rsec::loadRobotScenario("panda_shelf"), "panda_shelf", 250, 0.32);
 }
 
-// Issue 31's goal on the arm, seeded so that it is the same roadmap each
+// An OMPL-built arm roadmap made ten times smaller, seeded so that it is the same roadmap each
 // time: OMPL's PRMstar (grown and expanded by collision checks, core/ompl/
 // ompl_prm_star.h) stored by OMPL's PlannerDataStorage, imported,
 // sparsified at least 10x at no more than 102 % average path length,

@@ -3,8 +3,8 @@
 // open-addressing table with linear probing and backward-shift deletion.
 // The edge queue looks edges up several times per attempt on the serial
 // commit path; std::unordered_map's node per entry and its prime modulo made
-// those lookups 5 % of a dense run's CPU
-// (results/README.md, "Round 3, eleventh session"). Keys sit apart from the
+// those lookups 5 % of a dense run's CPU (perf record of the dense cubicles
+// job at d = 0.16). Keys sit apart from the
 // values, so a probe reads one cache line of keys.
 #include <algorithm>
 #include <cstdint>
