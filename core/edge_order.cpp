@@ -8,31 +8,33 @@ namespace rsec {
 
 namespace {
 
-double degreeSum(const RoadmapGraph& g, VertexId u, VertexId v, std::uint64_t, std::span<const double>) {
-  return static_cast<double>(g.degree(u) + g.degree(v));
-}
+double degreeSum(const EdgeFacts& e) { return static_cast<double>(e.g.degree(e.u) + e.g.degree(e.v)); }
 
-double pushOrder(const RoadmapGraph&, VertexId, VertexId, std::uint64_t ticket, std::span<const double>) {
-  return static_cast<double>(ticket);
-}
+double pushOrder(const EdgeFacts& e) { return static_cast<double>(e.ticket); }
 
 // |N(u) ∩ N(v)| / |N(u) ∪ N(v)|, high first.
-double compressibility(const RoadmapGraph& g, VertexId u, VertexId v, std::uint64_t, std::span<const double>) {
-  const double common = static_cast<double>(g.commonNeighborCount(u, v));
-  return -common / (static_cast<double>(g.degree(u) + g.degree(v)) - common);
+double compressibility(const EdgeFacts& e) {
+  const double common = static_cast<double>(e.g.commonNeighborCount(e.u, e.v));
+  return -common / (static_cast<double>(e.g.degree(e.u) + e.g.degree(e.v)) - common);
 }
 
-// An edge's clearance is the smaller of its ends', high first.
-double edgeClearance(const RoadmapGraph&, VertexId u, VertexId v, std::uint64_t, std::span<const double> clearance) {
-  return -std::min(clearance[u], clearance[v]);
-}
+// The smaller of the ends' clearances, high first.
+double endClearance(const EdgeFacts& e) { return -std::min(e.clearance[e.u], e.clearance[e.v]); }
 
-constexpr std::array<EdgeOrderPolicy, 4> kOrders{{
-    {EdgeOrder::DegSum, "deg_sum", "low degree sum first", degreeSum, Rekey::CommonNeighbours, false},
-    {EdgeOrder::Fifo, "fifo", "first queued first", pushOrder, Rekey::None, false},
+// The paper's "distance of the edge from the closest obstacle": the least
+// clearance along its motion, high first.
+double motionClearance(const EdgeFacts& e) { return -e.motion_clearance; }
+
+constexpr std::array<EdgeOrderPolicy, 5> kOrders{{
+    {EdgeOrder::DegSum, "deg_sum", "low degree sum first", degreeSum, Rekey::CommonNeighbours, Clearances::None},
+    {EdgeOrder::Fifo, "fifo", "first queued first", pushOrder, Rekey::None, Clearances::None},
     {EdgeOrder::Compressibility, "compressibility", "|N∩N|/|N∪N|, high first", compressibility,
-     Rekey::PointNeighbours, false},
-    {EdgeOrder::Clearance, "clearance", "high first", edgeClearance, Rekey::None, true},
+     Rekey::PointNeighbours, Clearances::None},
+    {EdgeOrder::Clearance, "clearance", "the smaller of the ends' clearances, high first", endClearance, Rekey::None,
+     Clearances::Vertices},
+    {EdgeOrder::MotionClearance, "motion_clearance",
+     "the least clearance along the edge's motion, the paper's definition, high first", motionClearance, Rekey::None,
+     Clearances::Motions},
 }};
 
 constexpr std::array<ContractionPointPolicy, 3> kPoints{{

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "rsec/core/detail/edge_table.h"
 #include "rsec/core/detail/local_paths.h"
 #include "rsec/core/detail/speculation_window.h"
 #include "rsec/core/stopwatch.h"
@@ -31,6 +32,7 @@ class BasicRsec<Sc>::Loop {
         stats_(stats),
         g_(g),
         space_(sc.space),
+        world_(*sc.world),
         planner_(sc.space, *sc.world, calibrateCertificates(sc, st.certificates, clearanceSlack(st))),
         executor_(ex),
         checker_(planner_, ex, st.drift * sc.diagonal(), st.relax),
@@ -46,7 +48,10 @@ class BasicRsec<Sc>::Loop {
       ex.forEach(ids.size(), [&](std::size_t i) { clearance_[ids[i]] = planner_.clearance(g.state(ids[i])); });
     }
     queue_.reserve(g.edgeCount());
-    g.forEachEdge([&](VertexId u, VertexId v, double) { push(u, v); });
+    std::vector<std::pair<VertexId, VertexId>> edges;
+    g.forEachEdge([&](VertexId u, VertexId v, double) { edges.emplace_back(u, v); });
+    learnMotionClearances(edges);
+    for (const auto& [u, v] : edges) push(u, v);
   }
 
   // The next attempt in queue order, committed; false when the queue is empty.
@@ -67,13 +72,44 @@ class BasicRsec<Sc>::Loop {
     return ex.concurrency() > 1 ? kWindowPerThread * static_cast<std::size_t>(ex.concurrency()) : 1;
   }
 
-  // The clearance order needs exact clearances; certificates share them.
-  static double clearanceSlack(const RsecSettings& st) {
-    return policyOf(st.order).needs_clearances ? 0.0 : kCertificateSlack;
+  // The least clearance of the motion's interior states and its ends. A
+  // state of clearance c_k leaves the next (c_k - least) / step states
+  // unasked: their clearance cannot be below the least found (a state
+  // moves every robot point at most `step` further).
+  double leastClearanceAlong(VertexId u, VertexId v) const {
+    const State &a = g_.state(u), &b = g_.state(v);
+    double least = std::min(clearance_[u], clearance_[v]);
+    const unsigned n = space_.validSegmentCount(a, b);
+    const double step = world_.displacementBound(a, b) / n;
+    for (unsigned k = 1; k < n;) {
+      const double c = planner_.clearance(space_.interpolate(a, b, static_cast<double>(k) / n));
+      least = std::min(least, c);
+      k += 1 + (step > 0 ? static_cast<unsigned>(std::min<double>(n, (c - least) / step)) : n);
+    }
+    return least;
   }
-  bool keepsClearances() const { return order_.needs_clearances || planner_.certificates().enabled; }
 
-  double keyOf(VertexId u, VertexId v, std::uint64_t ticket) const { return order_.key(g_, u, v, ticket, clearance_); }
+  // The clearance orders need exact clearances; certificates share them.
+  static double clearanceSlack(const RsecSettings& st) {
+    return policyOf(st.order).needsClearances() ? 0.0 : kCertificateSlack;
+  }
+  bool keepsClearances() const { return order_.needsClearances() || planner_.certificates().enabled; }
+
+  double keyOf(VertexId u, VertexId v, std::uint64_t ticket) {
+    const bool motions = order_.clearances == Clearances::Motions;
+    return order_.key({g_, u, v, ticket, clearance_, motions ? *motion_clearance_.find(edgeKey(u, v)) : 0.0});
+  }
+
+  // The least clearance along each edge's motion, at the local planner's
+  // states, in parallel, for the orders that read it: an edge's motion
+  // never changes, so each is computed once, before the edge is first queued.
+  void learnMotionClearances(std::span<const std::pair<VertexId, VertexId>> edges) {
+    if (order_.clearances != Clearances::Motions) return;
+    std::vector<double> found(edges.size());
+    executor_.forEach(edges.size(), [&](std::size_t i) { found[i] = leastClearanceAlong(edges[i].first, edges[i].second); });
+    for (std::size_t i = 0; i < edges.size(); ++i)
+      motion_clearance_.insert(edgeKey(edges[i].first, edges[i].second), found[i]);
+  }
 
   void push(VertexId u, VertexId v) {
     if (unreachable(u, v)) {
@@ -138,6 +174,9 @@ class BasicRsec<Sc>::Loop {
     if (keepsClearances()) clearance_.push_back(a.verdict.clearance_p > 0 ? a.verdict.clearance_p : planner_.clearance(p));
     reinsertAround(id, u, v);
     rekeyAround(id, common);
+    std::vector<std::pair<VertexId, VertexId>> fresh;
+    for (const auto& n : g_.neighbors(id)) fresh.emplace_back(id, n.id);
+    learnMotionClearances(fresh);
     std::vector<VertexId> changed{u, v};
     for (const auto& n : g_.neighbors(id)) {
       push(id, n.id);
@@ -213,6 +252,7 @@ class BasicRsec<Sc>::Loop {
   RsecStats& stats_;
   Roadmap& g_;
   const typename Sc::Space& space_;
+  const typename Sc::World& world_;
   BasicLocalPlanner<Sc> planner_;
   const Executor& executor_;
   BasicContractibilityChecker<Sc> checker_;
@@ -221,7 +261,8 @@ class BasicRsec<Sc>::Loop {
   CheckCounts reported_{};  // the planner's counts at the last report, and the time since
   Stopwatch since_report_;
   std::vector<double> radius_;     // per vertex: its ancestor radius, for the drift pre-tests
-  std::vector<double> clearance_;  // per vertex, for the clearance order and certificates
+  std::vector<double> clearance_;  // per vertex, for the clearance orders and certificates
+  detail::EdgeTable<double> motion_clearance_;  // per edge, for the motion clearance order
 };
 
 template <class Sc>

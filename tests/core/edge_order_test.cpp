@@ -21,13 +21,15 @@ Roadmap graph() {
 TEST(EdgeOrder, EachKeyIsItsHeuristic) {
   const Roadmap g = graph();
   const std::vector<double> clearance{3.0, 1.0, 2.0, 2.0, 2.0};
-  const auto key = [&](EdgeOrder o, std::uint64_t ticket = 0) { return policyOf(o).key(g, 0, 1, ticket, clearance); };
+  const auto key = [&](EdgeOrder o, std::uint64_t ticket = 0) { return policyOf(o).key({g, 0, 1, ticket, clearance, 0.5}); };
   EXPECT_DOUBLE_EQ(key(EdgeOrder::DegSum), 3 + 4);                    // low degree sum first
   EXPECT_DOUBLE_EQ(key(EdgeOrder::Fifo, 17), 17);                     // first queued first
   EXPECT_DOUBLE_EQ(key(EdgeOrder::Compressibility), -2.0 / (7 - 2));  // |N∩N| / |N∪N|, high first
   EXPECT_DOUBLE_EQ(key(EdgeOrder::Clearance), -1.0);                  // the smaller end's, high first
-  EXPECT_TRUE(policyOf(EdgeOrder::Clearance).needs_clearances);
-  EXPECT_FALSE(policyOf(EdgeOrder::DegSum).needs_clearances);
+  EXPECT_DOUBLE_EQ(key(EdgeOrder::MotionClearance), -0.5);            // the least along the motion, high first
+  EXPECT_EQ(policyOf(EdgeOrder::Clearance).clearances, Clearances::Vertices);
+  EXPECT_EQ(policyOf(EdgeOrder::MotionClearance).clearances, Clearances::Motions);
+  EXPECT_FALSE(policyOf(EdgeOrder::DegSum).needsClearances());
   EXPECT_EQ(policyOf(EdgeOrder::DegSum).rekey, Rekey::CommonNeighbours);
 }
 

@@ -23,10 +23,10 @@ TEST(RsecSettings, RejectsNonsenseAndParsesNames) {
 
 TEST(RsecSettings, ThePolicyTablesSayWhatEachChoiceNeeds) {
   EXPECT_EQ(policyOf(EdgeOrder::DegSum).rekey, Rekey::CommonNeighbours);
-  EXPECT_TRUE(policyOf(EdgeOrder::Clearance).needs_clearances);
+  EXPECT_TRUE(policyOf(EdgeOrder::Clearance).needsClearances());
   EXPECT_TRUE(policyOf(ContractionPoint::Random).random);
   EXPECT_EQ(policyOf(ContractionPoint::Endpoint).fractions().size(), 2u);
-  EXPECT_EQ(edgeOrderNames().size(), 4u);
+  EXPECT_EQ(edgeOrderNames().size(), 5u);
   EXPECT_NE(edgeOrderChoices().find("deg_sum (low degree sum first)"), std::string::npos);
   RelaxedSettings relaxed;
   EXPECT_EQ(relaxed.relax, 2u);

@@ -143,9 +143,36 @@ TEST_P(RsecOnPrm, KeepsEveryGuarantee) {
 
 INSTANTIATE_TEST_SUITE_P(AllOrdersAndPoints, RsecOnPrm,
                          ::testing::Combine(::testing::Values(EdgeOrder::DegSum, EdgeOrder::Fifo,
-                                                              EdgeOrder::Compressibility, EdgeOrder::Clearance),
+                                                              EdgeOrder::Compressibility, EdgeOrder::Clearance,
+                                                              EdgeOrder::MotionClearance),
                                             ::testing::Values(ContractionPoint::Random, ContractionPoint::Midpoint,
                                                               ContractionPoint::Endpoint)));
+
+// The paper's clearance order ranks an edge by the least clearance along
+// its motion, the ends' order by theirs: an edge that passes close over a
+// box between two clear ends comes first in the one and last in the other.
+TEST(RsecClearance, TheMotionClearanceOrderRanksTheMotionNotItsEnds) {
+  const Scenario s = test::boxWorld(Bounds{{-10, -10, -10}, {10, 10, 10}}, {{{-1, -1, -1}, {1, 1, 1}}}, 0.3);
+  Roadmap g{SE3Metric()};
+  const auto at = [](double x, double y) { return State{Eigen::Vector3d(x, y, 0), Eigen::Quaterniond::Identity()}; };
+  const VertexId over_a = g.addVertex(at(-5, 1.6)), over_b = g.addVertex(at(5, 1.6));   // clear ends, 0.3 above the box
+  const VertexId beside_a = g.addVertex(at(-2.5, 4)), beside_b = g.addVertex(at(-2.5, 6));  // less clear ends, a clear motion
+  g.addEdge(over_a, over_b);
+  g.addEdge(beside_a, beside_b);
+  const auto firstTried = [&](EdgeOrder order) {
+    RsecSettings st;
+    st.drift = 0.5;  // wide enough that no edge is ruled out untried
+    st.order = order;
+    std::optional<VertexId> first;
+    const BasicAttemptObserver<Roadmap> observe = [&](const auto&, const AttemptRecord& r) {
+      if (!first) first = std::min(r.u, r.v);
+    };
+    Rsec(s, st, kSerial).run(g, {}, observe);
+    return first.value_or(kNoVertex);
+  };
+  EXPECT_EQ(firstTried(EdgeOrder::Clearance), over_a);
+  EXPECT_EQ(firstTried(EdgeOrder::MotionClearance), beside_a);
+}
 
 // With a point that does not depend on the try, a retry whose refusal's
 // cause stands can only fail again: under the paper's rule, every edge

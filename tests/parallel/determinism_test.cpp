@@ -86,6 +86,21 @@ TEST_F(Parallel, RsecIsTheSameAtAnyThreadCountAndWindow) {
   }
 }
 
+// The motion clearance order learns each new edge's clearances in parallel:
+// a smaller roadmap, as each motion costs tens of clearance queries.
+TEST_F(Parallel, RsecInTheMotionClearanceOrderIsTheSameAtAnyThreadCountAndWindow) {
+  const Roadmap original = prm(kSerial, 80);
+  RsecSettings st;
+  st.drift = 0.2;
+  st.order = EdgeOrder::MotionClearance;
+  const Roadmap serial = Rsec(scenario(), st, kSerial).run(original);
+  for (std::size_t window : {1, 32}) {
+    SCOPED_TRACE(window);
+    st.window = window;
+    expectIdentical(serial, withThreads(2, [&] { return Rsec(scenario(), st, kTbb).run(original); }));
+  }
+}
+
 // The relaxed checker's blocked set and the guard's parallel searches.
 TEST_F(Parallel, RelaxedAndGuardedRsecAreTheSameAtAnyThreadCountAndWindow) {
   const Roadmap original = prm(kSerial, 150);

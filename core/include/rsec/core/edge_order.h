@@ -13,7 +13,7 @@
 
 namespace rsec {
 
-enum class EdgeOrder { DegSum, Fifo, Compressibility, Clearance };
+enum class EdgeOrder { DegSum, Fifo, Compressibility, Clearance, MotionClearance };
 enum class ContractionPoint { Random, Midpoint, Endpoint };
 
 // Whose queued edges a contraction to p re-keys, when keys follow the graph.
@@ -23,15 +23,30 @@ enum class Rekey {
   PointNeighbours,   // every neighbour of p changes neighbour set
 };
 
+// Which exact clearances an order's key reads.
+enum class Clearances {
+  None,
+  Vertices,  // each vertex's
+  Motions,   // also the least along each edge's motion
+};
+
+// What an order's key reads of an edge (u, v) when it is queued.
+struct EdgeFacts {
+  const RoadmapGraph& g;
+  VertexId u, v;
+  std::uint64_t ticket;               // the push's sequence number
+  std::span<const double> clearance;  // per vertex; empty unless the order needs clearances
+  double motion_clearance = 0;        // the least clearance along the motion; Clearances::Motions only
+};
+
 struct EdgeOrderPolicy {
   EdgeOrder order;
   const char* name;  // on the command line and in files
   const char* help;
-  // Lower is contracted first. `ticket` is the push's sequence number,
-  // `clearance` the vertices' clearances (empty unless needs_clearances).
-  double (*key)(const RoadmapGraph& g, VertexId u, VertexId v, std::uint64_t ticket, std::span<const double> clearance);
+  double (*key)(const EdgeFacts& edge);  // lower is contracted first
   Rekey rekey;
-  bool needs_clearances;  // exact ones, per vertex
+  Clearances clearances;
+  bool needsClearances() const { return clearances != Clearances::None; }
 };
 
 struct ContractionPointPolicy {
