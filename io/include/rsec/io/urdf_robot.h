@@ -9,17 +9,20 @@
 
 namespace rsec {
 
-// Each link's collision elements (meshes, with their scale, and boxes and
-// cylinders, the cylinder as a prism around it) merged into one mesh in the
-// link frame. Mesh files are found relative to the URDF, or for
-// package://NAME/... in a directory NAME beside the URDF or above it.
-// Throws InputError naming the file and the link or joint: unreadable XML, a
-// floating, planar or mimic joint, a sphere, a missing or empty mesh. The
-// mesh files read are appended to `mesh_files` when it is given.
+// Each link's collision meshes (with their scale) merged into one mesh in
+// the link frame, and its boxes, cylinders and spheres as FCL's shapes.
+// Mesh files are found relative to the URDF, or for package://NAME/... in a
+// directory NAME beside the URDF or above it. Mimic joints follow their
+// leaders; planar and floating joints are held at their zero pose (a
+// warning says so). Throws InputError naming the file and the link or
+// joint: unreadable XML, a primitive without positive dimensions, a missing
+// or empty mesh, a mimic joint of no moving joint. The mesh files read are
+// appended to `mesh_files` when it is given.
 RobotModel loadUrdf(const std::string& path, std::vector<std::string>* mesh_files = nullptr);
 
-// The disable_collisions pairs of an SRDF file as link indices of `robot`.
-// Throws InputError for unreadable XML or a link the robot does not have.
+// The disable_collisions pairs of an SRDF file as link indices of `robot`;
+// a pair naming a link the robot lacks is skipped with a warning, as MoveIt
+// does. Throws InputError for unreadable XML or a pair without both links.
 std::vector<std::pair<int, int>> loadDisabledPairs(const std::string& srdf_path, const RobotModel& robot);
 
 }  // namespace rsec
