@@ -1,6 +1,7 @@
 #pragma once
-// A robot of links and its environment as immutable FCL BVH models, shared
-// by all threads, as CollisionWorld for a rigid body. A state is valid when
+// A robot of links and its environment as immutable FCL models (a link's
+// meshes as one BVH, its primitives as FCL's shapes), shared by all
+// threads, as CollisionWorld for a rigid body. A state is valid when
 // it is within the joint limits, no link touches the environment and no two
 // links touch, except the pairs disabled (an SRDF's disable_collisions, and
 // always the links a joint joins).

@@ -7,7 +7,8 @@
 // A robot scenario's [problem] names a URDF instead (`urdf`, and optionally
 // `srdf` for the link pairs never checked and `world` for a mesh; paths
 // relative to the .cfg) and gives `start` and `goal` as joint values, one
-// per moving joint in the order RobotModel::activeJoints lists them.
+// per moving joint that is not a mimic joint, in the order
+// RobotModel::activeJoints lists them.
 #include <string>
 
 #include "rsec/core/mesh.h"
