@@ -1,6 +1,6 @@
 #!/bin/bash
 # Issue 31, goal 2: a joint-space roadmap built by OMPL's og::PRMstar on the
-# Panda (rsec generate --planner ompl-prmstar), stored by OMPL's
+# Panda (rsec generate --generator ompl), stored by OMPL's
 # PlannerDataStorage (rsec export --ompl), imported (rsec import --ompl),
 # sparsified by RSEC, evaluated against the imported original, and exported
 # again for OMPL (tests/apps/ompl_interop_test.cpp solves with such a file).
@@ -13,7 +13,7 @@ out=${OUT:-/tmp/ompl-import}
 mkdir -p "$out"
 for ((r = ${FIRST:-1}; r <= runs; r++)); do
   d="$out/n$n-seed$r"; mkdir -p "$d"
-  "$rsec" generate -q -s panda_shelf --planner ompl-prmstar -n "$n" --seed "$r" -o "$d/built.h5"
+  "$rsec" generate -q -s panda_shelf --generator ompl -n "$n" --seed "$r" -o "$d/built.h5"
   "$rsec" export "$d/built.h5" --ompl "$d/prmstar.ompl"
   "$rsec" import --ompl "$d/prmstar.ompl" -s panda_shelf -o "$d/imported.h5"
   sparse=()

@@ -3,7 +3,7 @@
 # T = 1.1 and 1.05 (alpha also 1.2 and 1.3), evaluated raw and simplified on 150 queries. Sixth session's build.
 set -e
 for s in easy alpha bugtrap; do
-  rsec generate -s $s --preset dense --seed 1 -q -o $s-dense.h5
+  rsec generate -s $s --setting dense --seed 1 -q -o $s-dense.h5
   rsec sparsify $s-dense.h5 -o $s-d016.h5 --drift 0.16 --seed 1 -q
   for T in 1.1 1.05; do rsec repair $s-dense.h5 $s-d016.h5 -o $s-rep-$T.h5 -t $T -q; done
   rsec evaluate --original $s-dense.h5 --sparse $s-d016.h5 --sparse $s-rep-1.1.h5 --sparse $s-rep-1.05.h5 --seed 1 \

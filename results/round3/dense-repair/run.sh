@@ -2,7 +2,7 @@
 # Issue 29 item 4 on the dense setting: RSEC d = 0.16, then the global repair at several bounds on the same
 # contraction (rsec repair), each evaluated raw and simplified on 150 queries (seed 1). Sixth session's build.
 set -e
-rsec generate -s cubicles --preset dense --seed 1 -o cubicles-dense.h5
+rsec generate -s cubicles --setting dense --seed 1 -o cubicles-dense.h5
 rsec sparsify cubicles-dense.h5 -o cub-d016.h5 --drift 0.16 --seed 1
 # (sparsify ... --repair-stretch 1.2 and 1.05 were also run whole: the same counts as rsec repair gives)
 for T in 1.2 1.1 1.05 1.02; do rsec repair cubicles-dense.h5 cub-d016.h5 -o rep-$T.h5 --repair-stretch $T; done

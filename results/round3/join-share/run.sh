@@ -2,7 +2,7 @@
 # Issue 29, what stands in the way of the raw average: how much of a sparse
 # path's excess length lies in its two joining motions (evaluate's
 # join_excess_share and each query's original_join / sparse_join). Dense
-# roadmaps of the dense batch's run 0 (rsec generate -s S --preset dense --seed 1),
+# roadmaps of the dense batch's run 0 (rsec generate -s S --setting dense --seed 1),
 # RSEC d = 0.16 seed 1, then rsec repair at the bounds of the five-run table.
 # Usage: run.sh ROADMAP_DIR   (ROADMAP_DIR holds S-dense-run0.h5, as the batch writes them)
 set -e

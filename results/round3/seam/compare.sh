@@ -3,7 +3,7 @@
 # roadmap by two builds, alternating, 3 repetitions at two drift bounds.
 # Usage: compare.sh OLD_RSEC NEW_RSEC ROADMAP.h5 OUTDIR
 #   (here: 2c9cb14's build, the seam's, a normal cubicles roadmap:
-#    rsec generate -s cubicles --preset normal --seed 1 -o cub-normal.h5)
+#    rsec generate -s cubicles --setting normal --seed 1 -o cub-normal.h5)
 set -euo pipefail
 old=$1 new=$2 roadmap=$3 out=$4
 for rep in 1 2 3; do
