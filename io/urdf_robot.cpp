@@ -116,7 +116,7 @@ RobotJoint jointOf(const urdf::Joint& j, const std::vector<std::string>& names,
     case urdf::Joint::FLOATING:
     case urdf::Joint::PLANAR:
       // A mobile base: rsec plans in the arm's joints, so the base stays
-      // where its zero pose puts it, as MoveIt's default state does.
+      // where its zero pose puts it.
       warn(urdf + ": " + field + ": a floating or planar joint is held at its zero pose");
       out.type = JointType::kFixed;
       break;
@@ -176,7 +176,7 @@ std::vector<std::pair<int, int>> loadDisabledPairs(const std::string& srdf_path,
   for (const TiXmlElement* e = doc.RootElement()->FirstChildElement("disable_collisions"); e;
        e = e->NextSiblingElement("disable_collisions")) {
     const std::string field = "disable_collisions line " + std::to_string(e->Row());
-    // As MoveIt's SRDF reader: a pair naming a link the robot lacks is skipped with a warning.
+    // A pair naming a link the robot lacks is skipped with a warning: SRDFs are shared between robot variants.
     const auto link = [&](const char* attribute) {
       const char* name = e->Attribute(attribute);
       if (!name) throw InputError(srdf_path, field, std::string("no ") + attribute);

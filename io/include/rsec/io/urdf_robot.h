@@ -21,8 +21,7 @@ namespace rsec {
 RobotModel loadUrdf(const std::string& path, std::vector<std::string>* mesh_files = nullptr);
 
 // The disable_collisions pairs of an SRDF file as link indices of `robot`;
-// a pair naming a link the robot lacks is skipped with a warning, as MoveIt
-// does. Throws InputError for unreadable XML or a pair without both links.
+// a pair naming a link the robot lacks is skipped with a warning. Throws InputError for unreadable XML or a pair without both links.
 std::vector<std::pair<int, int>> loadDisabledPairs(const std::string& srdf_path, const RobotModel& robot);
 
 }  // namespace rsec
