@@ -77,6 +77,7 @@ set(RSEC_DATA_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/data:${CMAKE_INSTALL_FULL_DATADI
 add_subdirectory(core)
 add_subdirectory(parallel)
 add_subdirectory(io)
+add_subdirectory(sparsify)
 add_subdirectory(apps)
 add_subdirectory(data)
 
@@ -91,16 +92,19 @@ if(RSEC_BUILD_PERF AND NOT RSEC_FUZZ)
 endif()
 
 # The library for other projects: find_package(rsec [COMPONENTS ...]) gives
-# rsec::core (Eigen, FCL), rsec::parallel (TBB) and rsec::io (assimp, urdfdom;
-# HDF5 and tinyxml are linked by path), each with only its own dependencies (tests/consumer has a
-# project using core alone and one using all three). What uses OMPL
-# (core/ompl, io/ompl) is not installed.
+# rsec::core (Eigen, FCL), rsec::parallel (TBB), rsec::io (assimp, urdfdom;
+# HDF5 and tinyxml are linked by path) and rsec::sparsify (the methods by
+# name; with core's OMPL part, for SPARS2, linked by path), each with only
+# its own dependencies (tests/consumer has a project using core alone and
+# one using all four). io's OMPL part (the interop) is not installed.
 include(CMakePackageConfigHelpers)
-foreach(layer core parallel io)
+foreach(layer core parallel io sparsify)
   install(TARGETS rsec_${layer} EXPORT rsec-${layer}-targets)
   install(DIRECTORY ${layer}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(EXPORT rsec-${layer}-targets NAMESPACE rsec:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rsec)
 endforeach()
+install(TARGETS rsec_core_ompl ompl_imported EXPORT rsec-sparsify-targets)
+install(DIRECTORY core/ompl/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY data/scenarios data/robots DESTINATION ${CMAKE_INSTALL_DATADIR}/rsec)
 configure_package_config_file(cmake/rsecConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rsecConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rsec)

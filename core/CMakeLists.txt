@@ -13,7 +13,9 @@ target_link_libraries(rsec_core PUBLIC Eigen3::Eigen fcl)
 # What core does with OMPL (ompl/: its SPARS2, PRMstar and PathSimplifier on an rsec
 # scenario, and the state conversion the OMPL interop and the comparisons
 # with OMPL use):
-# for apps, tests and benchmarks only, neither installed nor part of rsec::core.
+# not part of rsec::core; installed for rsec::sparsify (SPARS2).
 add_library(rsec_core_ompl ompl/ompl_prm_star.cpp ompl/path_simplifier.cpp ompl/spars2.cpp)
-target_include_directories(rsec_core_ompl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ompl/include)
+set_target_properties(rsec_core_ompl PROPERTIES EXPORT_NAME core_ompl)
+target_include_directories(rsec_core_ompl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/ompl/include>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rsec_core_ompl PUBLIC rsec_core ompl_imported)

@@ -279,7 +279,6 @@ auto BasicRsec<Sc>::run(Roadmap g, const ProgressFn& progress, const AttemptObse
   const Stopwatch clock;
   stats_ = {};
   const double original_size = roadmapSize(g);
-  const Roadmap original = settings_.repair_stretch ? g : Roadmap(g.metric());
   Loop loop(scenario_, settings_, stats_, g, executor_);
   while (loop.step(observe)) {
     const double compression = original_size / roadmapSize(g);
@@ -301,14 +300,6 @@ auto BasicRsec<Sc>::run(Roadmap g, const ProgressFn& progress, const AttemptObse
   stats_.distance_queries = loop.planner().counts().distance;
   stats_.wasted_evaluations = loop.window().wastedEvaluations();
   stats_.wasted_motion_checks = loop.window().wastedMotionChecks();
-  if (settings_.repair_stretch) {
-    if (progress) progress(Progress{"repairing stretch", 0, 0, "every pair of remaining vertices"});
-    const StretchRepairSettings repair{.stretch = *settings_.repair_stretch,
-                                       .training_queries = settings_.repair_queries,
-                                       .seed = settings_.seed};
-    g = repairStretch(scenario_, original, std::move(g), executor_, repair, &stats_.repair);
-    stats_.collision_checks += stats_.repair.collision_checks;
-  }
   stats_.seconds = clock.seconds();
   return g;
 }

@@ -26,9 +26,6 @@ void RsecSettings::validate() const {
     throw SettingsError("relax_stretch: must be a number of at least 1");
   if (max_stretch && (!(*max_stretch >= 1.0) || !std::isfinite(*max_stretch)))
     throw SettingsError("max_stretch: must be a number of at least 1");
-  if (repair_stretch && (!(*repair_stretch >= 1.0) || !std::isfinite(*repair_stretch)))
-    throw SettingsError("repair_stretch: must be a number of at least 1");
-  if (repair_queries && !repair_stretch) throw SettingsError("repair_queries: needs repair_stretch, the bound they are held to");
   if (window && *window == 0) throw SettingsError("window: must be at least 1");
 }
 

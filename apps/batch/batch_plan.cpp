@@ -40,21 +40,12 @@ void BatchSettings::validate() const {
   PrmSettings::preset(setting);  // throws for an unknown one
   if (runs == 0) throw SettingsError("--runs: must be at least 1");
   if (queries == 0) throw SettingsError("--queries: must be at least 1");
-  for (const Method* m : methods)
-    if (m->sweep().empty()) throw SettingsError("--methods: " + m->name() + " has no batch sweep");
   if (!(rank_timeout > 0)) throw SettingsError("--rank-timeout: must be positive");
 }
 
 const std::vector<std::string>& BatchSettings::valuesOf(const Axis& a) const {
   const auto given = sweeps.find(a.option);
   return given != sweeps.end() ? given->second : a.values;
-}
-
-std::vector<std::string> batchMethodNames() {
-  std::vector<std::string> names;
-  for (const Method& m : methods())
-    if (!m.sweep().empty()) names.push_back(m.name());
-  return names;
 }
 
 namespace {
@@ -71,7 +62,7 @@ double estimatedChecks(const Job& job, const BatchSettings& s) {
   const double evaluate =
       (2.0 * static_cast<double>(s.queries) + static_cast<double>(s.connectivity)) * k * kChecksPerMotion;
   if (job.original()) return generate + evaluate;
-  return job.method->cost(*job.settings, {static_cast<double>(prm.vertices), k, generate}) + evaluate;
+  return costOf(*job.settings, {static_cast<double>(prm.vertices), k, generate}) + evaluate;
 }
 
 std::vector<JobRef> allJobs(const std::vector<BatchRun>& plan) {
@@ -109,7 +100,7 @@ std::string Job::id() const {
   std::string id = scenario + "-run" + std::to_string(run) + "-" + (original() ? "original" : method->name());
   if (original()) return id;
   const Settings defaults = method->defaults();
-  for (const Axis& a : method->sweep()) {
+  for (const Axis& a : batchMethod(*method).sweep) {
     const auto value = method->text(*settings, a.param);
     if (!a.id || !value || (a.omit_default && value == method->text(defaults, a.param))) continue;
     id += "-" + *a.id + *value;
@@ -146,7 +137,7 @@ void addSweep(const Method& m, const Job& base, const BatchSettings& s, std::vec
   if (m.has("seed")) m.set(start, "seed", std::to_string(base.seed));
   if (m.has("certificates")) m.set(start, "certificates", toString(s.certificates));
   std::vector<Settings> points{start};
-  for (const Axis& a : m.sweep()) {
+  for (const Axis& a : batchMethod(m).sweep) {
     const auto& values = s.valuesOf(a);
     if (values.empty()) continue;
     std::vector<Settings> next;

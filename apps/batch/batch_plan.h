@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "common/generation.h"
-#include "methods/method.h"
+#include "batch/batch_methods.h"
 #include "rsec/core/evaluation.h"
 #include "rsec/core/certificates.h"
 
@@ -33,8 +33,8 @@ struct BatchSettings {
   unsigned runs = 5;
   std::uint64_t seed = 1;  // run r uses seed + r
   // The methods that run (the paper's: rsec and spanner), each over every
-  // combination of its sweep's values (methods/method.h, Axis).
-  std::vector<const Method*> methods{&rsecMethod(), &spannerMethod()};
+  // combination of its sweep's values (batch_methods.h, Axis).
+  std::vector<const Method*> methods{&sparsify::methodNamed("rsec"), &sparsify::methodNamed("spanner")};
   // The values given for a sweep option (its name without "--", e.g.
   // "drifts"); an option not given takes its axis's default values.
   std::map<std::string, std::vector<std::string>> sweeps;
@@ -55,9 +55,6 @@ struct BatchSettings {
   bool runsMethod(const Method& m) const { return std::ranges::find(methods, &m) != methods.end(); }
   const std::vector<std::string>& valuesOf(const Axis& a) const;  // given, else the axis's default
 };
-
-// The methods a batch can run: those with a sweep.
-std::vector<std::string> batchMethodNames();
 
 struct Job {
   const Method* method = nullptr;  // nothing: the run's original roadmap, built and evaluated

@@ -105,12 +105,12 @@ void plots(const BatchRows& rows, const std::string& dir, const std::string& set
     if (r.original.setting != setting || r.original_job()) continue;
     const std::string& sc = r.original.scenario;
     const double compression = r.comparison.compression;
-    if (const RsecSettings* p = r.paperRsec(); p && p->order == EdgeOrder::DegSum) {
+    if (const auto p = r.paperRsec(); p && p->heuristic == "deg_sum") {
       auto& point = by_drift[sc][p->drift];
       point.first.add(p->drift), point.second.add(compression);
     }
-    if (r.method == &spannerMethod()) {
-      const double k = r.settings->as<SpannerSettings>()->k;
+    if (const auto spanner_k = r.settings ? paperSpannerK(*r.settings) : std::nullopt) {
+      const double k = *spanner_k;
       auto& point = by_k[sc][k];
       point.first.add(k), point.second.add(compression);
     }

@@ -394,7 +394,7 @@ template <class Run>
 void BatchRunner::sparsifyJob(const Run& c, const Job& job, const ProgressFn& progress, JobRecord& r) const {
   const Method& m = *job.method;
   AttemptProfile profile;
-  using Observer = decltype(BasicRunContext<decltype(c.scenario)>::observe);
+  using Observer = decltype(sparsify::BasicRunContext<decltype(c.scenario)>::observe);
   const Observer observe = [&](const auto& g, const AttemptRecord& a) { profile.record(g, a); };
   const auto sparse =
       m.run(*job.settings, c.original, {c.scenario, kExecutor, progress, settings_.profiles ? observe : Observer()});
@@ -406,7 +406,7 @@ void BatchRunner::sparsifyJob(const Run& c, const Job& job, const ProgressFn& pr
   r.settings = job.settings;
   r.parameters = m.toJson(*job.settings);
   r.parameters.update(sparse.facts);
-  r.counters = sparse.counters;
+  r.counters = nlohmann::json{{"stats", sparse.stats.toJson()}};
   r.collision_checks = sparse.collision_checks, r.distance_queries = sparse.distance_queries;
   r.sparsify_seconds = sparse.seconds;
   r.evaluation = evaluateRoadmap(c.scenario, sparse.roadmap, c.queries, c.samples, kExecutor, settings_.certificates,

@@ -32,7 +32,7 @@ double edgeCount(const JobRecord& r) { return static_cast<double>(r.original_job
 std::vector<std::string> sweptParams() {
   std::vector<std::string> names;
   for (const Method& m : methods())
-    for (const Axis& a : m.sweep())
+    for (const Axis& a : batchMethod(m).sweep)
       if (std::ranges::find(names, a.param) == names.end()) names.push_back(a.param);
   return names;
 }
@@ -86,19 +86,19 @@ std::string csv(const BatchRows& rows) {
 }
 
 // Table I: per scenario, the original's figures and RSEC's per drift bound.
-std::string tableOne(const BatchRows& rows, const std::string& setting, EdgeOrder heuristic) {
+std::string tableOne(const BatchRows& rows, const std::string& setting, const std::string& heuristic) {
   std::set<double> drifts;
   std::set<std::string> scenarios;
   // The paper's RSEC of this setting and order.
-  const auto shown = [&](const JobRecord& r) -> const RsecSettings* {
-    const RsecSettings* p = r.paperRsec();
-    return p && r.original.setting == setting && p->order == heuristic ? p : nullptr;
+  const auto shown = [&](const JobRecord& r) -> std::optional<PaperRsecPoint> {
+    const auto p = r.paperRsec();
+    return p && r.original.setting == setting && p->heuristic == heuristic ? p : std::nullopt;
   };
   for (const auto& [_, r] : rows)
-    if (const auto* p = shown(r)) drifts.insert(p->drift), scenarios.insert(r.original.scenario);
+    if (const auto p = shown(r)) drifts.insert(p->drift), scenarios.insert(r.original.scenario);
   if (drifts.empty()) return {};
   std::ostringstream s;
-  s << "\n### Table I (" << setting << " setting, " << toString(heuristic)
+  s << "\n### Table I (" << setting << " setting, " << heuristic
     << "): RSEC against the original, averaged over runs\n\n";
   s << "| scenario | figure | original |";
   for (double d : drifts) s << " d=" << d << " |";
@@ -111,7 +111,7 @@ std::string tableOne(const BatchRows& rows, const std::string& setting, EdgeOrde
     for (const auto& [_, r] : rows) {
       if (r.original.setting != setting || r.original.scenario != sc) continue;
       if (r.original_job()) length.add(r.original.mean_length), vertices.add(vertexCount(r)), edges.add(edgeCount(r));
-      const RsecSettings* p = shown(r);
+      const auto p = shown(r);
       if (!p) continue;
       deg[p->drift].add(r.comparison.path_degradation), comp[p->drift].add(r.comparison.compression);
       vshare[p->drift].add(vertexCount(r) / static_cast<double>(r.original.vertices));
@@ -138,8 +138,8 @@ std::string tableOne(const BatchRows& rows, const std::string& setting, EdgeOrde
 std::string spannerTable(const BatchRows& rows, const std::string& setting) {
   std::map<std::string, std::map<double, std::pair<Mean, Mean>>> by;
   for (const auto& [_, r] : rows)
-    if (r.original.setting == setting && r.method == &spannerMethod()) {
-      auto& point = by[r.original.scenario][r.settings->as<SpannerSettings>()->k];
+    if (const auto k = r.settings ? paperSpannerK(*r.settings) : std::nullopt; k && r.original.setting == setting) {
+      auto& point = by[r.original.scenario][*k];
       point.first.add(r.comparison.compression), point.second.add(r.comparison.path_degradation);
     }
   if (by.empty()) return {};
@@ -255,8 +255,8 @@ std::string tableTwo(const BatchRows& rows, double drift) {
   for (const auto& [_, r] : rows) {
     const auto key = std::pair{r.original.setting, r.original.scenario};
     if (r.original_job()) m[key].first.add(r.original.connectivity), scenarios.insert(r.original.scenario);
-    const RsecSettings* p = r.paperRsec();
-    if (p && p->order == EdgeOrder::DegSum && std::abs(p->drift - drift) < 1e-12) m[key].second.add(r.evaluation.connectivity);
+    const auto p = r.paperRsec();
+    if (p && p->heuristic == "deg_sum" && std::abs(p->drift - drift) < 1e-12) m[key].second.add(r.evaluation.connectivity);
   }
   if (settings.empty()) return {};
   std::ostringstream s;

@@ -10,7 +10,7 @@
 namespace rsec::app {
 
 std::string csv(const BatchRows& rows);
-std::string tableOne(const BatchRows& rows, const std::string& setting, EdgeOrder heuristic);
+std::string tableOne(const BatchRows& rows, const std::string& setting, const std::string& heuristic);
 std::string spannerTable(const BatchRows& rows, const std::string& setting);
 // Per scenario and method (JobRecord::series), the best compression each
 // reaches at <= 101, 102 and 105 % average path length, and at the goal of

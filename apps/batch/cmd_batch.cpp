@@ -28,19 +28,18 @@ struct Options {
 // The largest RSEC drift bound the batch sweeps.
 double largestDrift(const BatchSettings& b) {
   double largest = 0;
-  for (const Axis& a : rsecMethod().sweep())
+  for (const Axis& a : batchMethod(methodNamed("rsec")).sweep)
     if (a.param == "drift")
       for (const auto& v : b.valuesOf(a)) largest = std::max(largest, std::strtod(v.c_str(), nullptr));
   return largest;
 }
 
 std::string methodsHelp() {
-  std::string help = "Methods to run, each over its sweep:";
-  for (const auto& name : batchMethodNames()) {
-    const Method& m = methodNamed(name);
+  std::string help = "Methods to run, each over its sweep (a method without one runs at its defaults):";
+  for (const Method& m : methods()) {
     std::string axes;
-    for (const Axis& a : m.sweep()) axes += (axes.empty() ? "" : ", ") + ("--" + a.option);
-    help += " " + name + " (" + m.summary() + "; " + axes + ");";
+    for (const Axis& a : batchMethod(m).sweep) axes += (axes.empty() ? "" : ", ") + ("--" + a.option);
+    help += " " + m.name() + " (" + m.summary() + (axes.empty() ? "" : "; " + axes) + ");";
   }
   help.back() = '.';
   return help;
@@ -52,7 +51,7 @@ void addSweepOptions(CLI::App& cmd, BatchSettings& b) {
   std::vector<std::string> order;
   std::map<std::string, std::pair<const Axis*, std::vector<std::string>>> by_option;  // -> axis, methods
   for (const Method& m : methods())
-    for (const Axis& a : m.sweep()) {
+    for (const Axis& a : batchMethod(m).sweep) {
       if (!by_option.contains(a.option)) order.push_back(a.option), by_option[a.option].first = &a;
       by_option[a.option].second.push_back(m.name());
     }
@@ -171,7 +170,7 @@ void addBatchCommand(CLI::App& app, Run& run) {
          methodsHelp())
       ->delimiter(',')
       ->default_str("rsec,spanner")
-      ->check(CLI::IsMember(batchMethodNames()));
+      ->check(CLI::IsMember(methodNames()));
   addSweepOptions(*cmd, b);
   cmd->add_option("--queries", b.queries, "Query pairs per run")
       ->check(wholeNumber())

@@ -44,14 +44,12 @@ OriginalRecord originalFromJson(const JsonFields& o) {
 
 }  // namespace
 
-const RsecSettings* JobRecord::paperRsec() const {
-  if (method != &rsecMethod() || !settings) return nullptr;
-  const RsecSettings* s = settings->as<RsecSettings>();
-  return s && !s->max_stretch && s->reinsert == Reinsertion::Paper ? s : nullptr;
+std::optional<PaperRsecPoint> JobRecord::paperRsec() const {
+  return settings ? paperRsecPoint(*settings) : std::nullopt;
 }
 
-std::string JobRecord::series() const { return method ? method->series(*settings) : "original"; }
-double JobRecord::along() const { return method ? method->along(*settings) : 0.0; }
+std::string JobRecord::series() const { return method ? seriesOf(*settings) : "original"; }
+double JobRecord::along() const { return method ? alongOf(*settings) : 0.0; }
 
 json toJson(const JobRecord& r) {
   json j{{"id", r.id}, {"original", toJson(r.original)}, {"seconds", r.seconds}};

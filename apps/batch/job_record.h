@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "methods/method.h"
+#include "batch/batch_methods.h"
 #include "rsec/core/evaluation.h"
 
 namespace rsec::app {
@@ -39,7 +39,8 @@ struct JobRecord {
   const Method* method = nullptr;
   std::optional<Settings> settings;                       // read back from `parameters`
   nlohmann::json parameters = nlohmann::json::object();   // as the method records them, with its facts
-  nlohmann::json counters = nlohmann::json::object();     // the method's (attempts, contractions, ...)
+  // The method's figures: {"stats": {attempts, contractions, ...}} (files before it: the figures themselves).
+  nlohmann::json counters = nlohmann::json::object();
   std::uint64_t collision_checks = 0, distance_queries = 0;
   double sparsify_seconds = 0;
   RoadmapEvaluation evaluation;  // without per-query lengths
@@ -48,9 +49,8 @@ struct JobRecord {
   std::optional<Comparison> simplified;  // batch --simplify: the paths simplified by OMPL's PathSimplifier
 
   bool original_job() const { return method == nullptr; }
-  // The paper's RSEC, the one Table I and its figures show: rsec, the
-  // paper's re-insertion, no stretch guard. Its settings, else nothing.
-  const RsecSettings* paperRsec() const;
+  // The paper's RSEC point (batch_methods.h), else nothing.
+  std::optional<PaperRsecPoint> paperRsec() const;
   // Its curve and its place along it (tables and plots); "original" and 0 for an original job.
   std::string series() const;
   double along() const;

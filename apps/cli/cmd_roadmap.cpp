@@ -9,7 +9,7 @@
 #include "common/commands.h"
 #include "common/json_records.h"
 #include "common/roadmap_files.h"
-#include "methods/method.h"
+#include "rsec/sparsify/registry.h"
 #include "rsec/core/roadmap_check.h"
 #include "rsec/parallel/tbb_executor.h"
 
@@ -25,9 +25,9 @@ struct Options {
 
 // The drift bound a sparsified roadmap promises, from its recorded parameters.
 std::optional<double> recordedDrift(const RoadmapInfo& info, const std::string& path, double diagonal) {
-  const auto names = methodNames();
+  const auto names = sparsify::methodNames();
   if (std::ranges::find(names, info.generator) == names.end() ||
-      methodNamed(info.generator).vertices() != VertexKind::Contracts)
+      sparsify::methodNamed(info.generator).vertices() != sparsify::VertexKind::Contracts)
     return std::nullopt;
   const auto drift = recordedNumber(info, path, "drift");
   return drift ? std::optional(*drift * diagonal) : std::nullopt;

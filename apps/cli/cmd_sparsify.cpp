@@ -1,4 +1,4 @@
-// rsec sparsify IN -o OUT: any registered method (methods/method.h) on a
+// rsec sparsify IN -o OUT: any registered method (rsec/sparsify/registry.h) on a
 // stored roadmap. Its options are the methods' declared parameters.
 // rsec repair ORIGINAL SPARSE -o OUT: the global stretch repair alone, on a
 // roadmap RSEC already contracted: what `sparsify --repair-stretch` gives,
@@ -6,18 +6,17 @@
 #include <cstdio>
 #include <map>
 #include <memory>
-#include <set>
 
 #include "common/commands.h"
 #include "common/console.h"
 #include "common/json_records.h"
 #include "common/repair.h"
 #include "common/roadmap_files.h"
-#include "methods/method.h"
+#include "rsec/sparsify/registry.h"
 #include "rsec/core/attempt_profile.h"
 #include "rsec/core/settings_error.h"
-#include "rsec/core/spanner.h"
 #include "rsec/core/stopwatch.h"
+#include "rsec/core/stretch_repair.h"
 #include "rsec/io/atomic_file.h"
 #include "rsec/parallel/tbb_executor.h"
 
@@ -25,43 +24,19 @@ namespace rsec::app {
 
 namespace {
 
+using sparsify::Method;
+using sparsify::Settings;
+
 struct Options {
   std::string input, output, method = "rsec";
   std::optional<std::string> scenario, profile;
-  std::map<std::string, std::string> given;      // parameter -> its text, as given
-  std::map<std::string, std::string> option_of;  // parameter -> its option
+  std::map<std::string, std::string> given;  // option spelling -> its text, as given
   bool quiet = false;
 };
 
-void printRepairStats(const StretchRepairStats& r) {
-  if (r.passes)
-    std::printf("  stretch repair: %zu of %zu vertex pairs beyond the bound; %zu direct motions, %zu original vertices "
-                "and %zu edges brought back; %zu pairs left beyond it; %u passes, %.2f s\n",
-                r.violations, r.pairs, r.direct_edges, r.restored_vertices, r.restored_edges, r.unrepaired, r.passes,
-                r.seconds);
-  if (r.query_violations || r.queries_repaired)
-    std::printf("  training queries: %zu beyond the bound after the pairs, %zu mended by their original paths, %zu left "
-                "beyond it\n",
-                r.query_violations, r.queries_repaired, r.queries_unrepaired);
-}
-
-void printRsecStats(const RsecStats& st) {
-  const auto n = [](std::uint64_t x) { return static_cast<unsigned long long>(x); };
-  std::printf("  %llu attempts, %llu contractions, %llu reinsertions, %llu local-planner calls (%llu skipped), "
-              "%llu collision checks, %llu distance queries%s\n",
-              n(st.attempts), n(st.contractions), n(st.reinsertions), n(st.local_planner_calls),
-              n(st.checks.motions_skipped), n(st.collision_checks), n(st.distance_queries),
-              st.stopped_early ? ", stopped early" : "");
-  std::printf("  attempts failed: %llu drift (%llu ancestor scans), %llu point in collision, %llu motion (%llu by the "
-              "screen); %llu point clearances; %llu speculative evaluations thrown away (%llu motions)\n",
-              n(st.checks.drift_failures), n(st.checks.drift_scans), n(st.checks.point_failures),
-              n(st.checks.motion_failures), n(st.checks.screen_refutations), n(st.checks.point_clearances),
-              n(st.wasted_evaluations), n(st.wasted_motion_checks));
-  if (st.relaxed_contractions || st.relax_refusals)
-    std::printf("  relaxed: %llu contractions left %llu neighbours unjoined; %llu refused (a detour too long)\n",
-                n(st.relaxed_contractions), n(st.unjoined_neighbors), n(st.relax_refusals));
-  if (st.stretch_refusals) std::printf("  stretch guard: %llu contractions refused\n", n(st.stretch_refusals));
-  printRepairStats(st.repair);
+// A run's or a stage's figures, a line per group.
+void printFigures(const sparsify::Figures& f) {
+  for (const auto& line : f.lines()) std::printf("  %s\n", line.c_str());
 }
 
 // The method and its recorded settings, for the summary line.
@@ -76,16 +51,14 @@ std::string described(const Settings& s) {
 // The summary line and the method's figures.
 template <class G>
 void report(const Options& o, const Settings& settings, const RoadmapSummary& before, double size_before,
-            const BasicSparsified<G>& out, int threads) {
+            const sparsify::BasicResult<G>& out, int threads) {
   const auto after = summarize(out.roadmap);
   std::printf("sparsified %s with %s: |V| %zu -> %zu, |E| %zu -> %zu, compression %.2f, %.2f s, threads %d -> %s\n",
               o.input.c_str(), described(settings).c_str(), before.vertices, after.vertices, before.edges, after.edges,
               size_before / roadmapSize(out.roadmap), out.seconds, threads, o.output.c_str());
   if (out.facts.contains("spanner_edges"))
     std::printf("  spanner stage: |E| %zu -> %zu\n", before.edges, out.facts["spanner_edges"].template get<std::size_t>());
-  if (out.rsec) printRsecStats(*out.rsec);
-  for (const auto& [key, value] : out.counters.items())
-    if (!out.rsec) std::printf("  %s: %s\n", key.c_str(), value.dump().c_str());
+  printFigures(out.stats);
 }
 
 // The method on the file's roadmap, in its scenario's kind.
@@ -112,20 +85,26 @@ int sparsifyIn(const Options& o, const Method& method, const Settings& settings,
   return 0;
 }
 
+// The parameter `option` spells for the method; SettingsError naming the
+// methods that take it, and the method's own spelling of the name, otherwise.
+const Method::ParamInfo& paramSpelt(const Method& method, const std::string& option) {
+  for (const auto& p : method.params())
+    if (p.option == option) return p;
+  std::string takers, name, own;
+  for (const Method& m : sparsify::methods())
+    for (const auto& p : m.params())
+      if (p.option == option) takers += (takers.empty() ? "" : ", ") + m.name(), name = p.name;
+  for (const auto& p : method.params())
+    if (p.name == name) own = "; its " + name + " is " + p.option;
+  throw SettingsError(option + ": taken by " + takers + ", not by the " + method.name() + " method" + own);
+}
+
 int sparsify(const Options& o) {
   const auto outputs = o.profile ? std::vector{o.output, *o.profile} : std::vector{o.output};
   checkOutputs(outputs, {o.input});
-  const Method& method = methodNamed(o.method);
+  const Method& method = sparsify::methodNamed(o.method);
   Settings settings = method.defaults();
-  for (const auto& [name, text] : o.given) {
-    if (!method.has(name)) {
-      std::string takers;
-      for (const Method& m : methods())
-        if (m.has(name)) takers += (takers.empty() ? "" : ", ") + m.name();
-      throw SettingsError(o.option_of.at(name) + ": taken by " + takers + ", not by the " + method.name() + " method");
-    }
-    method.set(settings, name, text);
-  }
+  for (const auto& [option, text] : o.given) method.set(settings, paramSpelt(method, option).name, text);
   method.validate(settings);  // before the input is read
   if (loadRoadmapHeader(o.input).isRobot()) method.requireKind<RobotScenario>();  // before the scenario loads
   return withStoredRoadmap(o.input, o.scenario, [&](const auto& scenario, auto stored) {
@@ -148,6 +127,7 @@ int repairIn(const RepairOptions& o, const Sc& scenario, BasicStoredRoadmap<type
   const TbbExecutor executor;
   ProgressPrinter progress(o.quiet);
   const double size_before = roadmapSize(sparse.roadmap);
+  const Stopwatch clock;
   const auto out = repairStored(original, o.original, std::move(sparse), o.sparse, scenario, executor, o.stretch,
                                 o.queries, progress.fn());
   progress.finish();
@@ -156,8 +136,8 @@ int repairIn(const RepairOptions& o, const Sc& scenario, BasicStoredRoadmap<type
   std::printf("repaired %s to stretch %g against %s: |V| %zu, |E| %zu, compression %.2f (%.2f before), %.2f s -> %s\n",
               o.sparse.c_str(), o.stretch, o.original.c_str(), out.stored.roadmap.vertexCount(),
               out.stored.roadmap.edgeCount(), size / roadmapSize(out.stored.roadmap), size / size_before,
-              out.stats.seconds, o.output.c_str());
-  printRepairStats(out.stats);
+              clock.seconds(), o.output.c_str());
+  printFigures(out.stats);
   return 0;
 }
 
@@ -170,38 +150,47 @@ int repair(const RepairOptions& o) {
   });
 }
 
-// One option per parameter name any method declares. Its help says which
-// methods take it; where their help texts differ, each is given.
+// One option per spelling any method declares, in a group per set of
+// methods that take it (the contracting methods' drift, the spanner's k):
+// typed, with its range and each taker's default in the help. A spelling
+// means one thing: the methods that share it share its help
+// (tests/sparsify/method_test.cpp holds the registry to that).
 void addParameterOptions(CLI::App& cmd, const std::shared_ptr<Options>& o) {
+  struct Spelling {
+    const Method::ParamInfo* param;
+    std::map<std::string, std::vector<std::string>> defaults;  // default -> its takers
+    std::string group;                                          // the takers' names
+    std::size_t takers = 0;
+  };
   std::vector<std::string> order;
-  std::map<std::string, std::vector<std::pair<const Method*, const Method::ParamInfo*>>> by_name;
-  for (const Method& m : methods())
+  std::map<std::string, Spelling> by_option;
+  for (const Method& m : sparsify::methods())
     for (const auto& p : m.params()) {
-      if (!by_name.contains(p.name)) order.push_back(p.name);
-      by_name[p.name].emplace_back(&m, &p);
+      auto [it, added] = by_option.try_emplace(p.option, Spelling{&p, {}, {}});
+      if (added) order.push_back(p.option);
+      if (const auto value = m.text(m.defaults(), p.name)) it->second.defaults[*value].push_back(m.name());
+      it->second.group += (it->second.group.empty() ? "" : ", ") + m.name();
+      ++it->second.takers;
     }
-  for (const auto& name : order) {
-    std::map<std::string, std::vector<std::string>> help_of;  // help -> methods (with their defaults)
-    std::set<std::vector<std::string>> choices;
-    std::string short_option;
-    for (const auto& [m, p] : by_name[name]) {
-      if (!p->short_option.empty()) short_option = "," + p->short_option;
-      const auto value = m->text(m->defaults(), name);
-      help_of[p->help].push_back(m->name() + (value ? " " + *value : ""));
-      if (!p->choices.empty()) choices.insert(p->choices);
-    }
-    std::string help;
-    for (const auto& [text, users] : help_of) {
+  std::map<std::string, CLI::Option_group*> groups;
+  for (const auto& option : order) {
+    const auto& [p, defaults, group, takers] = by_option[option];
+    auto*& g = groups[group];
+    if (!g) g = cmd.add_option_group("Options of " + group);
+    std::string help = p->help + (p->range.bounded() ? "; " + p->range.text() : "");
+    if (defaults.size() == 1 && defaults.begin()->second.size() == takers)  // one default for all
+      help += " [default: " + defaults.begin()->first + "]";
+    else if (!defaults.empty()) {
       std::string who;
-      for (const auto& u : users) who += (who.empty() ? "" : ", ") + u;
-      help += (help.empty() ? "" : "; ") + text + " [default: " + who + "]";
+      for (const auto& [value, takers] : defaults)
+        for (const auto& t : takers) who += (who.empty() ? "" : ", ") + t + " " + value;
+      help += " [default: " + who + "]";
     }
-    const std::string& option = by_name[name].front().second->option;
-    o->option_of[name] = option;
-    auto* opt = cmd.add_option_function<std::string>(option + short_option,
-                                                     [o, name](const std::string& v) { o->given[name] = v; }, help);
-    opt->type_name(by_name[name].front().second->type_name);
-    if (choices.size() == 1) opt->check(CLI::IsMember(*choices.begin()));
+    auto* opt = g->add_option_function<std::string>(
+        option + (p->short_option.empty() ? "" : "," + p->short_option),
+        [o, option](const std::string& v) { o->given[option] = v; }, help);
+    opt->type_name(p->type_name);
+    if (!p->choices.empty()) opt->check(CLI::IsMember(p->choices));
   }
 }
 
@@ -210,16 +199,17 @@ void addParameterOptions(CLI::App& cmd, const std::shared_ptr<Options>& o) {
 void addSparsifyCommand(CLI::App& app, Run& run) {
   auto o = std::make_shared<Options>();
   std::string methods_help = "The method, and the output's generator attribute:";
-  for (const Method& m : methods()) methods_help += " " + m.name() + " (" + m.summary() + ");";
+  for (const Method& m : sparsify::methods()) methods_help += " " + m.name() + " (" + m.summary() + ");";
   methods_help.back() = '.';
-  methods_help += " Each option below names the methods that take it; another method refuses it";
+  methods_help += " Each group of options below is taken by the methods it names; another method refuses them";
   auto* cmd = app.add_subcommand("sparsify", "Sparsify a stored roadmap with RSEC, a spanner baseline or a variant");
   cmd->add_option("input", o->input, "Input roadmap (.h5)")->required();
   cmd->add_option("--output,-o", o->output, "Output roadmap (.h5), keeping provenance")->required();
   cmd->add_option("--scenario,-s", o->scenario, "Scenario (default: the one the input names)");
-  cmd->add_option("--method,-m", o->method, methods_help)->capture_default_str()->check(CLI::IsMember(methodNames()));
+  cmd->add_option("--method,-m", o->method, methods_help)->capture_default_str()->check(CLI::IsMember(sparsify::methodNames()));
   addParameterOptions(*cmd, o);
   refuseRenamed(*cmd, "--k", "the spanner's k is --spanner-k (--k is PRM*'s neighbour count, in generate and batch)");
+  refuseRenamed(*cmd, "--stretch", "greedy_spanner's stretch is --greedy-stretch, spars2's --spars2-stretch");
   cmd->add_option("--profile", o->profile,
                   "Contracting methods: write where the attempts went as JSON here: attempts and contractions by try "
                   "number; attempts, collision checks, distance queries and seconds by outcome (exact at --threads "

@@ -20,12 +20,14 @@ std::string wrapText(const std::string& text, std::size_t width, std::size_t ind
 namespace {
 
 // "  name" in the left column, the description wrapped in the right one
-// (below the name when the name fills the column).
+// (below the name when the name fills the column), 2 columns short of the
+// width: CLI11 indents an option group's options by 2.
 std::string twoColumns(const std::string& name, const std::string& description, std::size_t column) {
+  constexpr std::size_t kGroupIndent = 2;
   std::string out = "  " + name;
   if (description.empty()) return out + "\n";
   out += out.size() < column ? std::string(column - out.size(), ' ') : "\n" + std::string(column, ' ');
-  return out + wrapText(description, WrappingFormatter::kWidth - column, column) + "\n";
+  return out + wrapText(description, WrappingFormatter::kWidth - kGroupIndent - column, column) + "\n";
 }
 
 }  // namespace

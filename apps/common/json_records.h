@@ -3,7 +3,7 @@
 // that roadmap files (`parameters`), job files and `evaluate --json` record
 // (docs/FORMAT.md), and back. One converter per type, shared by every
 // command; a method's settings convert through its declared parameters
-// (methods/method.h).
+// (rsec/sparsify/method.h).
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>

@@ -4,19 +4,30 @@
 
 #include "common/roadmap_files.h"
 #include "rsec/io/errors.h"
+#include "rsec/sparsify/registry.h"
 
 namespace rsec::app {
 
 namespace {
 
-// The hybrid's RSEC stage starts from the spanner's output, which its file
-// does not hold, so only rsec's and relaxed's contractions qualify.
+// The methods whose stored output the repair may follow: contracting ones
+// whose stages measure against their input (sparsify/stages.h).
+bool repairsLater(const std::string& name) {
+  for (const auto& m : sparsify::methods())
+    if (m.name() == name) return m.vertices() == sparsify::VertexKind::Contracts && m.repairsLater();
+  return false;
+}
+
 nlohmann::json repairableParameters(const RoadmapInfo& original, const RoadmapGraph& original_graph,
                                     const std::string& original_name, const RoadmapInfo& sparse,
                                     const std::string& sparse_name) {
   const std::string& made_by = sparse.generator;
-  if (made_by != "rsec" && made_by != "relaxed")
-    throw InputError(sparse_name, "attribute generator", "is " + made_by + "; the repair follows rsec or relaxed");
+  if (!repairsLater(made_by)) {
+    std::string takers;
+    for (const auto& m : sparsify::methods())
+      if (repairsLater(m.name())) takers += (takers.empty() ? "" : " or ") + m.name();
+    throw InputError(sparse_name, "attribute generator", "is " + made_by + "; the repair follows " + takers);
+  }
   nlohmann::json params = nlohmann::json::parse(sparse.parameters);
   if (params.contains("repair_stretch"))
     throw InputError(sparse_name, "attribute parameters: repair_stretch",
@@ -41,15 +52,15 @@ BasicRepairedRoadmap<typename Sc::Roadmap> repairStored(const BasicStoredRoadmap
                                                         const std::string& sparse_name, const Sc& scenario,
                                                         const Executor& executor, double stretch,
                                                         std::size_t training_queries, const ProgressFn& progress) {
-  StretchRepairSettings settings{.stretch = stretch, .training_queries = training_queries};
+  const sparsify::StageSettings settings{.repair_stretch = stretch, .repair_queries = training_queries};
   settings.validate();
   nlohmann::json params =
       repairableParameters(original.info, original.roadmap, original_name, sparse.info, sparse_name);
-  settings.seed = static_cast<std::uint64_t>(recordedNumber(sparse.info, sparse_name, "seed").value_or(1));
-  if (progress) progress(Progress{"repairing stretch", 0, 0, "every pair of remaining vertices"});
-  StretchRepairStats stats;
-  auto repaired = repairStretch(scenario, original.roadmap, std::move(sparse.roadmap), executor, settings, &stats);
-  BasicRepairedRoadmap<typename Sc::Roadmap> out{{std::move(repaired), sparse.info}, stats};
+  const auto seed = static_cast<std::uint64_t>(recordedNumber(sparse.info, sparse_name, "seed").value_or(1));
+  sparsify::StageOutcome stages;
+  auto repaired = sparsify::runStages(settings, scenario, original.roadmap, std::move(sparse.roadmap), executor,
+                                      progress, seed, stages);
+  BasicRepairedRoadmap<typename Sc::Roadmap> out{{std::move(repaired), sparse.info}, std::move(stages.figures)};
   params["repair_stretch"] = stretch;
   if (training_queries) params["repair_queries"] = training_queries;
   out.stored.info.parameters = params.dump();

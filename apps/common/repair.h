@@ -7,22 +7,24 @@
 #include "rsec/core/executor.h"
 #include "rsec/core/progress.h"
 #include "rsec/core/scenario.h"
-#include "rsec/core/stretch_repair.h"
 #include "rsec/io/roadmap_h5.h"
+#include "rsec/sparsify/stages.h"
 
 namespace rsec::app {
 
 template <class G>
 struct BasicRepairedRoadmap {
   BasicStoredRoadmap<G> stored;  // the sparse roadmap's provenance, its parameters with repair_stretch (and repair_queries)
-  StretchRepairStats stats;
+  sparsify::Figures stats;  // the repair stage's
 };
 using RepairedRoadmap = BasicRepairedRoadmap<Roadmap>;
 
-// `sparse` must be rsec's or relaxed's contraction of `original`, not repaired
+// `sparse` must be a contraction of `original` by a method whose stages
+// measure against its input (rsec or relaxed, sparsify/stages.h), not repaired
 // yet (InputError naming the file, by the given name, and the attribute
 // otherwise): then the repair is the one sparsify would have run, with the
-// contraction's seed. SettingsError for a stretch below 1. Sc: Scenario or RobotScenario.
+// contraction's seed: sparsify's repair stage. SettingsError for a stretch
+// below 1. Sc: Scenario or RobotScenario.
 template <class Sc>
 BasicRepairedRoadmap<typename Sc::Roadmap> repairStored(const BasicStoredRoadmap<typename Sc::Roadmap>& original,
                                                         const std::string& original_name,

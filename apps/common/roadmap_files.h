@@ -3,6 +3,7 @@
 // record where a roadmap came from, find the scenario it was made for, and
 // summarise it.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "rsec/core/scenario.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/roadmap_h5.h"
+#include "rsec/sparsify/method.h"
 
 namespace rsec::app {
 
@@ -48,6 +50,23 @@ RoadmapInfo roadmapInfo(const std::string& scenario_as_given, const Sc& scenario
                         const std::string& parameters, std::uint64_t seed) {
   return {scenario_as_given, scenario.hash, generator, parameters, seed, rsecVersion(),
           std::filesystem::absolute(scenario.source).lexically_normal().string()};
+}
+
+// What the file of a sparsified roadmap records: the method's settings and
+// facts, and where its input came from (`input_path`, its info and size).
+// Sc: Scenario or RobotScenario; `facts`: the run's (sparsify::Result::facts).
+template <class Sc>
+RoadmapInfo sparsifiedInfo(const std::string& input_path, const RoadmapInfo& input, std::size_t input_vertices,
+                           std::size_t input_edges, const Sc& scenario, const sparsify::Settings& s,
+                           const nlohmann::json& facts) {
+  nlohmann::json params = s.method().toJson(s);
+  params.update(facts);
+  params["input"] = input_path;
+  params["input_generator"] = input.generator;
+  params["input_vertices"] = input_vertices;  // for `rsec roadmap info`'s compression
+  params["input_edges"] = input_edges;
+  const std::uint64_t seed = params.value("seed", std::uint64_t{0});
+  return roadmapInfo(input.scenario, scenario, s.method().name(), params.dump(), seed);
 }
 
 // Loads the scenario a stored roadmap was made for (or `override`): as the

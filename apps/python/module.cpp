@@ -21,11 +21,12 @@
 #include "common/repair.h"
 #include "common/roadmap_files.h"
 #include "common/state_values.h"
-#include "methods/method.h"
+#include "rsec/sparsify/registry.h"
 #include "rsec/core/evaluation.h"
 #include "rsec/core/path_simplifier.h"
 #include "rsec/core/roadmap_check.h"
 #include "rsec/core/settings_error.h"
+#include "rsec/core/stretch_repair.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"
@@ -219,8 +220,8 @@ PyRoadmap generate(const std::string& scenario_name, const py::int_& vertices, c
 }
 
 // Settings given as Python keywords: each converted to the text the command line takes.
-app::Settings settingsOf(const app::Method& method, const py::kwargs& given) {
-  app::Settings s = method.defaults();
+sparsify::Settings settingsOf(const sparsify::Method& method, const py::kwargs& given) {
+  sparsify::Settings s = method.defaults();
   for (const auto& [key, value] : given) {
     std::string text = py::isinstance<py::bool_>(value) ? (value.cast<bool>() ? "true" : "false") : py::str(value).cast<std::string>();
     method.set(s, key.cast<std::string>(), text);
@@ -231,8 +232,8 @@ app::Settings settingsOf(const app::Method& method, const py::kwargs& given) {
 
 PyRoadmap sparsify(const PyRoadmap& input, const std::string& method_name, const Progress& progress,
                    const py::kwargs& given) {
-  const app::Method& method = app::methodNamed(method_name);
-  const app::Settings settings = settingsOf(method, given);
+  const sparsify::Method& method = sparsify::methodNamed(method_name);
+  const sparsify::Settings settings = settingsOf(method, given);
   return withScenario(input, [&](const auto& scenario, const auto& stored) {
     py::gil_scoped_release released;
     const TbbExecutor executor;

@@ -43,7 +43,7 @@ TEST(BatchTables, TableOneMarksMissingDriftsAndCountsRuns) {
   JobRecord guarded = sparse("rsec", {{"drift", "0.1"}, {"max_stretch", "1.5"}});  // not the paper's RSEC
   guarded.comparison.compression = 5;
   const std::string text =
-      tableOne({{{}, denseOriginal()}, {{}, rsec}, {{}, other}, {{}, guarded}}, "dense", EdgeOrder::DegSum);
+      tableOne({{{}, denseOriginal()}, {{}, rsec}, {{}, other}, {{}, guarded}}, "dense", "deg_sum");
   EXPECT_NE(text.find("| cubicles | average path length | 377.9 | 107.8% | - |"), std::string::npos) << text;
   EXPECT_NE(text.find("| cubicles | compression factor | 1 | 318.92 | - |"), std::string::npos) << text;
   EXPECT_NE(text.find("| cubicles | vertices | 20000 | 1.5% | - |"), std::string::npos) << text;

@@ -133,7 +133,7 @@ TEST(Batch, MethodsRunSideBySide) {
     }
     if (r["kind"] == "relaxed") {
       EXPECT_EQ(r["parameters"]["relax"], 3);
-      EXPECT_TRUE(r.contains("relaxed_contractions"));
+      EXPECT_TRUE(r["stats"].contains("relaxed_contractions"));
     }
     if (r["kind"] == "spars2") {
       EXPECT_GT(r["collision_checks"].get<double>(), 0);

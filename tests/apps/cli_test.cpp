@@ -73,7 +73,7 @@ TEST_F(Cli, ARobotsRoadmapIsGeneratedSparsifiedAndEvaluatedInItsJointSpace) {
   ASSERT_EQ(contract.code, 0) << contract.output;
   EXPECT_TRUE(contains(contract.output, "with rsec (drift 0.16")) << contract.output;
   ASSERT_EQ(rsec("sparsify " + prm + " -o " + spanner + " -m spanner --spanner-k 3 -q").code, 0);
-  for (const std::string method : {"relaxed --drift 0.16", "greedy_spanner --stretch 2"}) {  // the other joint-space methods
+  for (const std::string method : {"relaxed --drift 0.16", "greedy_spanner --greedy-stretch 2"}) {  // the other joint-space methods
     const std::string out = dir.file("p-" + method.substr(0, method.find(' ')) + ".h5");
     ASSERT_EQ(rsec("sparsify " + prm + " -o " + out + " -m " + method + " -q").code, 0) << method;
     EXPECT_EQ(rsec("roadmap check " + out).code, 0) << method;
@@ -193,8 +193,8 @@ TEST_F(Cli, RepairAloneEqualsTheRepairAfterContracting) {
   ASSERT_EQ(rsec("sparsify " + prm + " -o " + sparse + " --drift 0.16 --seed 2 -q").code, 0);
   const Result s = rsec("sparsify " + prm + " -o " + both + " --drift 0.16 --seed 2 --repair-stretch 1.1 -q");
   ASSERT_EQ(s.code, 0) << s.output;
-  ASSERT_TRUE(contains(s.output, "stretch repair: ")) << s.output;
-  EXPECT_FALSE(contains(s.output, "stretch repair: 0 of")) << "the bound must have something to repair";
+  ASSERT_TRUE(contains(s.output, "repair: pairs ")) << s.output;
+  EXPECT_FALSE(contains(s.output, ", violations 0,")) << "the bound must have something to repair";
   const Result r = rsec("repair " + prm + " " + sparse + " -o " + out + " --repair-stretch 1.1 -q");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "repaired " + sparse + " to stretch 1.1")) << r.output;
@@ -267,7 +267,7 @@ TEST_F(Cli, NonsenseParametersExitTwoAndWriteNothing) {
                                   "sparsify " + prm + " -o " + out + " --seed abc",
                                   "sparsify " + prm + " -o " + out + " --seed 99999999999999999999",
                                   "sparsify " + prm + " -o " + out + " --certificates maybe",
-                                  "sparsify " + prm + " -o " + out + " --method spars2 --stretch 1",
+                                  "sparsify " + prm + " -o " + out + " --method spars2 --spars2-stretch 1",
                                   "sparsify " + prm + " -o " + out + " --method spars2 --sparse-delta 2",
                                   "sparsify " + prm + " -o " + out + " --method hybrid --hybrid-k 0",
                                   "sparsify " + prm + " -o " + out + " --relax 2",

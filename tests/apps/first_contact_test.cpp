@@ -73,7 +73,9 @@ TEST_F(FirstContact, OldSpellingsAreRefusedNamingTheNewOnes) {
       {"generate -s easy -n 50 -o " + out + " --planner ompl-prmstar", "now --generator (rsec or ompl)"},
       {"plan " + e + " --queries " + dir.file("q.txt"), "now --query-file"},
       {"batch --quick --generator knn --dry-run --out " + dir.file("b"), "'knn' is now 'rsec'"},
-      {"sparsify " + e + " -o " + out + " --drift 5", "drift: must lie in (0, 1]"},
+      {"sparsify " + e + " -o " + out + " --drift 5", "drift: 5.0 is outside (0, 1]"},
+      {"sparsify " + e + " -o " + out + " --method spanner --seed 3", "its seed is --spanner-seed"},
+      {"sparsify " + e + " -o " + out + " --method greedy_spanner --stretch 2", "--greedy-stretch"},
   };
   for (const auto& [args, message] : renamed) {
     const Result r = rsec(args);

@@ -1,15 +1,17 @@
 #!/usr/bin/env python3
 """Exit 0 when two batch job directories hold the same jobs with the same
 results; print the differences. Measurements of work are left aside: times
-(keys ending in "seconds") and collision-check and distance-query counts,
+(keys ending in "seconds"), collision-check and distance-query counts,
 which depend on what the process ran before (a scenario's clearance cache is
-warm after the run's first job)."""
+warm after the run's first job), and the local planner's calls, which
+depend on the thread count (speculation, a failure found first)."""
 import json
 import pathlib
 import sys
 
 
-MEASUREMENTS = ("seconds", "collision_checks", "distance_queries")
+MEASUREMENTS = ("seconds", "collision_checks", "distance_queries", "motion_checks", "motions_skipped",
+                "local_planner_calls", "wasted_evaluations")
 
 
 def without_measurements(value):

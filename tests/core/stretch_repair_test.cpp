@@ -5,6 +5,8 @@
 // thread count: tests/parallel/determinism_test).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "roadmaps.h"
 #include "rsec/core/evaluation.h"
 #include "rsec/core/path_search.h"
@@ -101,12 +103,7 @@ TEST_F(StretchRepair, TrainingQueriesAreHeldToTheBound) {
 
 TEST(StretchRepairSettings, RefusesABoundBelowOne) {
   EXPECT_THROW(StretchRepairSettings{0.9}.validate(), SettingsError);
-  RsecSettings st;
-  st.repair_stretch = 0.5;
-  EXPECT_THROW(st.validate(), SettingsError);
-  RsecSettings queries_alone;
-  queries_alone.repair_queries = 10;  // without a bound to hold them to
-  EXPECT_THROW(queries_alone.validate(), SettingsError);
+  EXPECT_THROW(StretchRepairSettings{std::nan("")}.validate(), SettingsError);
 }
 
 }  // namespace

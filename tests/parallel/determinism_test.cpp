@@ -12,6 +12,7 @@
 #include "rsec/core/roadmap_check.h"
 #include "rsec/core/rsec.h"
 #include "rsec/core/spanner.h"
+#include "rsec/core/stretch_repair.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"
 
@@ -121,11 +122,13 @@ TEST_F(Parallel, StretchRepairIsTheSameAtAnyThreadCount) {
   const Roadmap original = prm(kSerial, 400);
   RsecSettings st;
   st.drift = 0.16;
-  st.repair_stretch = 1.1;
-  st.repair_queries = 40;
-  const Roadmap serial = Rsec(scenario(), st, kSerial).run(original);
+  const Roadmap contracted = Rsec(scenario(), st, kSerial).run(original);
+  const StretchRepairSettings repair{.stretch = 1.1, .training_queries = 40, .seed = st.seed};
+  const Roadmap serial = repairStretch(scenario(), original, contracted, kSerial, repair);
   for (int threads : {2, 4})
-    expectIdentical(serial, withThreads(threads, [&] { return Rsec(scenario(), st, kTbb).run(original); }));
+    expectIdentical(serial, withThreads(threads, [&] {
+                      return repairStretch(scenario(), original, contracted, kTbb, repair);
+                    }));
 }
 
 TEST_F(Parallel, SpeculativeAndSerialCheckersAgreeOnEveryQuery) {

@@ -124,7 +124,7 @@ def test_the_module_refuses_what_the_command_line_refuses():
         rsec.repair(easy, easy, stretch=1.2)
     with pytest.raises(rsec.SettingsError, match="planner: renamed generator"):
         rsec.generate("easy", vertices=10, planner="ompl-prmstar")
-    with pytest.raises(rsec.SettingsError, match="drift: must lie in"):
+    with pytest.raises(rsec.SettingsError, match=r"drift: 5.0 is outside \(0, 1\]"):
         rsec.sparsify(easy, drift=5)
 
 

@@ -24,7 +24,6 @@
 #include "rsec/core/progress.h"
 #include "rsec/core/roadmap.h"
 #include "rsec/core/rsec_settings.h"
-#include "rsec/core/stretch_repair.h"
 #include "rsec/core/scenario.h"
 
 namespace rsec {
@@ -46,9 +45,20 @@ struct RsecStats {
   std::uint64_t collision_checks = 0;  // this run's own, whatever else shares the world
   std::uint64_t distance_queries = 0;  // clearances: for certificates and the clearance order
   CheckStats checks;
-  StretchRepairStats repair;           // with repair_stretch
   double seconds = 0;
   bool stopped_early = false;          // by target compression or time limit
+
+  // Each figure by name, for what prints and records them (f(name, value)).
+  template <class F>
+  void forEachFigure(F&& f) const {
+    f("attempts", attempts), f("contractions", contractions), f("relaxed_contractions", relaxed_contractions);
+    f("unjoined_neighbors", unjoined_neighbors), f("relax_refusals", relax_refusals);
+    f("stretch_refusals", stretch_refusals), f("reinsertions", reinsertions), f("rekeys", rekeys);
+    f("wasted_evaluations", wasted_evaluations), f("wasted_motion_checks", wasted_motion_checks);
+    f("queued", queued), f("retired", retired), f("local_planner_calls", local_planner_calls);
+    f("collision_checks", collision_checks), f("distance_queries", distance_queries);
+    f("stopped_early", stopped_early), f("checks", checks);
+  }
 };
 
 // One committed attempt, as the loop decided it. Its checks and seconds are

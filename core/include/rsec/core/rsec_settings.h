@@ -42,12 +42,6 @@ struct RsecSettings {
   // the reference because it does not move: a bound against the previous
   // graph would compound from one contraction to the next.
   std::optional<double> max_stretch;
-  // A global bound as a final stage (stretch_repair.h): every two remaining
-  // vertices within this times their distance through the original roadmap,
-  // by direct motions or original path pieces brought back.
-  std::optional<double> repair_stretch;
-  // With it: training queries (drawTrainingQueries from `seed`) held to the same bound.
-  std::size_t repair_queries = 0;
   std::optional<double> target_compression;  // stop once size(original)/size(current) reaches it
   std::optional<double> max_seconds;         // stop after this much time
 

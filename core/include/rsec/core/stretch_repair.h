@@ -45,6 +45,14 @@ struct StretchRepairStats {
   std::uint64_t collision_checks = 0;
   unsigned passes = 0;
   double seconds = 0;
+
+  template <class F>
+  void forEachFigure(F&& f) const {
+    f("pairs", pairs), f("violations", violations), f("direct_edges", direct_edges);
+    f("restored_vertices", restored_vertices), f("restored_edges", restored_edges), f("unrepaired", unrepaired);
+    f("query_violations", query_violations), f("queries_repaired", queries_repaired);
+    f("queries_unrepaired", queries_unrepaired), f("passes", passes), f("seconds", seconds);
+  }
 };
 
 // Restored vertices are the original's, each its own ancestor (`original`'s

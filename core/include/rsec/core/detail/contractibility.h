@@ -40,6 +40,12 @@ struct CheckStats {
   std::uint64_t screen_refutations = 0;  // blocked motions the screen found
 
   CheckStats& operator+=(const CheckStats& o);
+  template <class F>
+  void forEachFigure(F&& f) const {
+    f("motion_checks", motion_checks), f("motions_skipped", motions_skipped), f("drift_failures", drift_failures);
+    f("drift_scans", drift_scans), f("point_failures", point_failures), f("motion_failures", motion_failures);
+    f("point_clearances", point_clearances), f("screen_refutations", screen_refutations);
+  }
 };
 
 enum class CheckResult { Contractible, DriftViolated, PointInvalid, MotionBlocked };

@@ -30,6 +30,12 @@ struct Spars2Stats {
   std::uint64_t iterations = 0;        // samples drawn
   double seconds = 0;
   bool stopped_by_time = false;        // max_seconds ended it before max_failures did
+
+  // Named as job files have recorded them.
+  template <class F>
+  void forEachFigure(F&& f) const {
+    f("spars2_samples", iterations), f("spars2_stopped_by_time", stopped_by_time);
+  }
 };
 
 // Deterministic for a seed unless max_seconds stops it, also when several

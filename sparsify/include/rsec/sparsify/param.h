@@ -1,12 +1,14 @@
 #pragma once
 // A sparsification method's declared parameter, as OMPL's planners declare
-// theirs: a field of the method's settings struct S with a name, a help text
-// and the values it accepts. The name is the JSON key its value is recorded
-// under and, with '-' for '_', the command-line option (--sparse-delta);
-// text and JSON convert through the field's type, so every method parses,
-// prints and records its settings the same way. Where a name means another
-// thing elsewhere on the command line (k: PRM*'s neighbours), the option
-// is spelt otherwise (--spanner-k), the same as the batch's sweep of it.
+// theirs: a field of the method's settings struct S with a name, a type, the
+// values it accepts (a range or a list of names), a help text; its default
+// is the field's in the method's default settings. The name is the JSON key
+// its value is recorded under and, with '-' for '_', the command-line option
+// (--sparse-delta); text and JSON convert through the field's type, so every
+// method parses, prints and records its settings the same way. Where a name
+// means another thing for another method or command (k: PRM*'s neighbours;
+// seed: the contraction points'), the option is spelt otherwise
+// (--spanner-k, --spanner-seed), the same as the batch's sweep of it.
 #include <charconv>
 #include <cmath>
 #include <functional>
@@ -21,7 +23,21 @@
 #include "rsec/core/rsec_settings.h"
 #include "rsec/core/settings_error.h"
 
-namespace rsec::app {
+namespace rsec::sparsify {
+
+// The values a numeric parameter accepts, as its help shows them and its
+// setter checks them: "(0, 1]", ">= 1", "> 0".
+struct Range {
+  std::optional<double> low, high;
+  bool low_open = false, high_open = false;
+
+  static Range atLeast(double x) { return {x, std::nullopt, false, false}; }
+  static Range above(double x) { return {x, std::nullopt, true, false}; }
+  static Range between(double lo, double hi, bool lo_open, bool hi_open) { return {lo, hi, lo_open, hi_open}; }
+  bool bounded() const { return low || high; }
+  bool holds(double x) const;
+  std::string text() const;  // "" when unbounded
+};
 
 template <typename S>
 struct ParamOf {
@@ -38,6 +54,7 @@ struct ParamOf {
   std::function<bool(const S&)> recorded_when = [](const S&) { return true; };
   std::string short_option;  // e.g. "-d" besides --drift (empty: none)
   std::string option;        // the command line's spelling, when not the name's (--spanner-k for the spanner's k)
+  Range range;               // the values a number accepts (unbounded: any)
 
   ParamOf&& recordedWhen(std::function<bool(const S&)> when) && {
     recorded_when = std::move(when);
@@ -49,6 +66,10 @@ struct ParamOf {
   }
   ParamOf&& spelledOnTheCommandLine(std::string spelling) && {
     option = std::move(spelling);
+    return std::move(*this);
+  }
+  ParamOf&& within(Range r) && {
+    range = r;
     return std::move(*this);
   }
 };
@@ -163,4 +184,4 @@ ParamOf<S> param(std::string name, std::string help, bool recorded = true) {
   return p;
 }
 
-}  // namespace rsec::app
+}  // namespace rsec::sparsify

@@ -1,14 +1,15 @@
 #pragma once
-// One sparsification method: an entry of the registry (registry.cpp) that
-// `rsec sparsify` and `rsec batch` both run, and from which everything
-// method-specific outside core is derived: the command-line options and
-// their help, the batch's methods, sweeps and job ids, the JSON a result
-// records of its settings, the series names of the tables and plots.
+// One sparsification method: an entry of the registry (registry.h), run by
+// name by `rsec sparsify`, `rsec batch`, the Python module and any C++ user
+// of the installed rsec::sparsify. A method is declared over its own
+// settings struct S (MethodSpec<S>: its parameters, param.h, and its run);
+// a Method holds it type-erased, and a Settings value is an S, with the
+// settings of the stages, together with its Method. Adding a method is one
+// folder under sparsify/ and one line in registry.cpp.
 //
-// An entry is declared over the method's own settings struct S
-// (MethodSpec<S>); a Method holds it type-erased, and a Settings value is an
-// S together with its Method. Adding a method is a core file pair (the
-// algorithm and S) and one MethodSpec in registry.cpp.
+// The stages (stages.h) follow any contracting method: a Method whose
+// vertices are contractions takes their parameters too and runs them after
+// the method's own run.
 #include <algorithm>
 #include <any>
 #include <functional>
@@ -19,15 +20,16 @@
 #include <type_traits>
 #include <vector>
 
-#include "param.h"
 #include "rsec/core/executor.h"
 #include "rsec/core/progress.h"
 #include "rsec/core/roadmap.h"
 #include "rsec/core/rsec.h"
 #include "rsec/core/scenario.h"
-#include "rsec/io/roadmap_h5.h"
+#include "rsec/sparsify/figures.h"
+#include "rsec/sparsify/param.h"
+#include "rsec/sparsify/stages.h"
 
-namespace rsec::app {
+namespace rsec::sparsify {
 
 // What a method's output vertices are.
 enum class VertexKind {
@@ -38,16 +40,18 @@ enum class VertexKind {
 
 // What a run gives back; G: Roadmap, or a robot's JointRoadmap.
 template <class G>
-struct BasicSparsified {
+struct BasicResult {
   G roadmap;
-  std::optional<RsecStats> rsec = std::nullopt;         // the contracting methods' loop figures
+  Figures stats = {};                                   // the method's and its stages' figures
   nlohmann::json facts = nlohmann::json::object();      // recorded with the settings (hybrid: spanner_edges)
-  nlohmann::json counters = nlohmann::json::object();   // a job file's counters (attempts, samples, ...)
   std::uint64_t collision_checks = 0, distance_queries = 0;
   double seconds = 0;
+  // What the stages measure against when not the method's input (the hybrid:
+  // the spanner's output, where its contraction starts); set only when asked.
+  std::optional<G> stage_reference = std::nullopt;
 };
-using Sparsified = BasicSparsified<Roadmap>;
-using JointSparsified = BasicSparsified<JointRoadmap>;
+using Result = BasicResult<Roadmap>;
+using JointResult = BasicResult<JointRoadmap>;
 
 // Where a run works, and who watches it; Sc: Scenario or RobotScenario.
 template <class Sc>
@@ -56,28 +60,10 @@ struct BasicRunContext {
   const Executor& executor;
   ProgressFn progress = {};
   BasicAttemptObserver<typename Sc::Roadmap> observe = {};  // the contracting methods' attempts
+  bool wants_stage_reference = false;  // set by Method::run when a stage will run
 };
 using RunContext = BasicRunContext<Scenario>;
 using JointRunContext = BasicRunContext<RobotScenario>;
-
-// One axis of a method's batch sweep: a parameter that takes each of a batch
-// option's values in turn (a batch runs every combination of its axes).
-struct Axis {
-  std::string param;                  // the method's parameter it sets
-  std::string option;                 // the batch option, e.g. "drifts" (--drifts)
-  std::vector<std::string> values;    // the option's default (empty: the parameter keeps its default)
-  std::string help;                   // the option's help
-  std::optional<std::string> id;      // its part of a job id: "-" + prefix + value ("d" -> -d0.04); nothing: none
-  std::optional<std::string> series;  // its part of the series name: " " + prefix + value ("k=" -> " k=2")
-  bool along = false;                 // the curve's variable (drift, k, delta)
-  bool omit_default = false;          // no id or series part while it has the parameter's default
-};
-
-// What a method's cost model knows of the roadmap it will run on.
-struct CostInputs {
-  double vertices = 0, k = 0;
-  double generate_checks = 0;  // the estimated collision checks of building it by PRM*
-};
 
 template <typename S>
 struct MethodSpec {
@@ -86,20 +72,19 @@ struct MethodSpec {
   VertexKind vertices;
   S defaults{};
   std::vector<ParamOf<S>> params;
-  std::function<Sparsified(const S&, Roadmap, const RunContext&)> run;
+  std::function<Result(const S&, Roadmap, const RunContext&)> run;
   // The same in a robot's joint space; none: the method takes rigid bodies only.
-  std::function<JointSparsified(const S&, JointRoadmap, const JointRunContext&)> run_joint = {};
-  std::vector<Axis> sweep;  // empty: not a batch method
-  std::string series;       // the curve's name in tables and plots
+  std::function<JointResult(const S&, JointRoadmap, const JointRunContext&)> run_joint = {};
   // A note for the user before a run (empty: none), e.g. that a k is clamped.
   std::function<std::string(const S&, const RoadmapGraph& input)> note = {};
-  // Its estimated collision checks (the batch's cost model; none: negligible).
-  std::function<double(const S&, const CostInputs&)> cost = {};
+  // Whether `rsec repair` may run the stretch repair on a stored output
+  // later: only where the stages measure against the method's input.
+  bool repairs_later = true;
 };
 
 class Method;
 
-// The settings of one method, of the method's own type.
+// The settings of one method, of the method's own type, and of its stages.
 class Settings {
  public:
   const Method& method() const { return *method_; }
@@ -108,12 +93,14 @@ class Settings {
   const S* as() const {
     return std::any_cast<S>(&value_);
   }
+  const StageSettings& stages() const { return stages_; }
 
  private:
   friend class Method;
   Settings(const Method* m, std::any v) : method_(m), value_(std::move(v)) {}
   const Method* method_;
   std::any value_;
+  StageSettings stages_;
 };
 
 class Method {
@@ -125,6 +112,7 @@ class Method {
     std::string short_option;
     std::string option;     // --spelling on the command line
     std::string type_name;  // FLOAT, UINT or NAME
+    Range range;
   };
 
   template <typename S>
@@ -133,22 +121,25 @@ class Method {
   const std::string& name() const { return name_; }
   const std::string& summary() const { return summary_; }
   VertexKind vertices() const { return vertices_; }
+  // Its own parameters, then its stages'.
   const std::vector<ParamInfo>& params() const { return params_; }
   bool has(const std::string& param) const;
-  const std::vector<Axis>& sweep() const { return sweep_; }
+  bool repairsLater() const { return repairs_later_; }
 
   Settings defaults() const { return {this, defaults_}; }
   // SettingsError for a parameter the method does not have, or a bad value.
   void set(Settings& s, const std::string& param, const std::string& text) const;
-  std::optional<std::string> text(const Settings& s, const std::string& param) const;  // nothing: unset
+  std::optional<nlohmann::json> value(const Settings& s, const std::string& param) const;  // nothing: unset
+  std::optional<std::string> text(const Settings& s, const std::string& param) const;      // as ids print it
   // {"method": name, and each recorded parameter that is set}.
   nlohmann::json toJson(const Settings& s) const;
   // The recorded parameters a record holds, over the defaults (SettingsError naming a bad one).
   Settings fromJson(const nlohmann::json& j) const;
   void validate(const Settings& s) const;  // SettingsError naming the field
-  // Validates first. In a robot's joint space a SettingsError names a method that takes rigid bodies only.
-  Sparsified run(const Settings& s, Roadmap input, const RunContext& context) const;
-  JointSparsified run(const Settings& s, JointRoadmap input, const JointRunContext& context) const;
+  // Validates first, then runs the method and its stages, timed. In a
+  // robot's joint space a SettingsError names a method that takes rigid bodies only.
+  Result run(const Settings& s, Roadmap input, const RunContext& context) const;
+  JointResult run(const Settings& s, JointRoadmap input, const JointRunContext& context) const;
   // Whether it runs in scenarios of the kind (Scenario or RobotScenario).
   template <class Sc>
   bool takes() const {
@@ -161,50 +152,61 @@ class Method {
     if (!takes<Sc>()) refuseRobots();
   }
   std::string note(const Settings& s, const RoadmapGraph& input) const;
-  double cost(const Settings& s, const CostInputs& in) const;
-  // Its curve in the tables and plots ("hybrid k=2 deg_sum"), and where along it a result lies.
-  std::string series(const Settings& s) const;
-  double along(const Settings& s) const;
 
  private:
   struct Erased;
+  template <class G, class Sc>
+  BasicResult<G> runWithStages(const Settings& s, G input, const BasicRunContext<Sc>& context) const;
   [[noreturn]] void refuseRobots() const;
+  bool hasStages() const { return vertices_ == VertexKind::Contracts; }
   std::string name_, summary_;
   VertexKind vertices_;
+  bool repairs_later_;
   std::vector<ParamInfo> params_;
-  std::vector<Axis> sweep_;
-  std::string series_;
   std::any defaults_;
   std::shared_ptr<const Erased> erased_;
 };
 
-// What the file of a sparsified roadmap records: the method's settings and
-// facts, and where its input came from (`input_path`, its info and size).
-// Sc: Scenario or RobotScenario; `facts`: the run's (Sparsified::facts).
-template <class Sc>
-RoadmapInfo sparsifiedInfo(const std::string& input_path, const RoadmapInfo& input, std::size_t input_vertices,
-                           std::size_t input_edges, const Sc& scenario, const Settings& s, const nlohmann::json& facts);
-
-// The registry, in its order (the batch's and the help's).
-const std::vector<Method>& methods();
-// SettingsError listing the names.
-const Method& methodNamed(const std::string& name);
-std::vector<std::string> methodNames();
-// The two the paper's tables are about.
-const Method& rsecMethod();
-const Method& spannerMethod();
-
 // --- implementation of the type erasure ---
 
+namespace detail {
+
+// The declared parameters as ParamInfo, with their command-line spelling.
+template <typename S>
+void describe(const std::vector<ParamOf<S>>& params, std::vector<Method::ParamInfo>& out) {
+  for (const auto& p : params) {
+    std::string option = p.option.empty() ? p.name : p.option;
+    std::replace(option.begin(), option.end(), '_', '-');
+    out.push_back({p.name, p.help, p.choices, p.recorded, p.short_option, "--" + option, p.type_name, p.range});
+  }
+}
+
+template <typename S>
+const ParamOf<S>* find(const std::vector<ParamOf<S>>& params, const std::string& name) {
+  for (const auto& p : params)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+// SettingsError when a number lies outside the parameter's range.
+template <typename S>
+void requireInRange(const ParamOf<S>& p, const S& s) {
+  const auto j = p.get(s);
+  if (j && j->is_number() && !p.range.holds(j->template get<double>()))
+    throw SettingsError(p.name + ": " + j->dump() + " is outside " + p.range.text());
+}
+
+}  // namespace detail
+
 struct Method::Erased {
+  std::function<bool(const std::string&)> has;
   std::function<void(std::any&, const std::string&, const std::string&)> set;
   std::function<std::optional<nlohmann::json>(const std::any&, const std::string&, bool recorded_only)> get;
   std::function<void(std::any&, const std::string&, const nlohmann::json&)> read;
   std::function<void(const std::any&)> validate;
-  std::function<Sparsified(const std::any&, Roadmap, const RunContext&)> run;
-  std::function<JointSparsified(const std::any&, JointRoadmap, const JointRunContext&)> run_joint;  // may be empty
+  std::function<Result(const std::any&, Roadmap, const RunContext&)> run;
+  std::function<JointResult(const std::any&, JointRoadmap, const JointRunContext&)> run_joint;  // may be empty
   std::function<std::string(const std::any&, const RoadmapGraph&)> note;
-  std::function<double(const std::any&, const CostInputs&)> cost;
 };
 
 template <typename S>
@@ -212,32 +214,30 @@ Method::Method(MethodSpec<S> spec)
     : name_(spec.name),
       summary_(spec.summary),
       vertices_(spec.vertices),
-      sweep_(spec.sweep),
-      series_(spec.series),
+      repairs_later_(spec.repairs_later),
       defaults_(spec.defaults) {
-  for (const auto& p : spec.params) {
-    std::string option = p.option.empty() ? p.name : p.option;
-    std::replace(option.begin(), option.end(), '_', '-');
-    params_.push_back({p.name, p.help, p.choices, p.recorded, p.short_option, "--" + option, p.type_name});
-  }
+  detail::describe(spec.params, params_);
+  if (hasStages()) detail::describe(stageParams(), params_);
   auto shared = std::make_shared<const MethodSpec<S>>(std::move(spec));
-  const auto find = [shared](const std::string& name) -> const ParamOf<S>* {
-    for (const auto& p : shared->params)
-      if (p.name == name) return &p;
-    return nullptr;
-  };
   Erased e;
-  e.set = [find](std::any& a, const std::string& name, const std::string& text) {
-    find(name)->set(std::any_cast<S&>(a), text);
+  e.has = [shared](const std::string& name) { return detail::find(shared->params, name) != nullptr; };
+  e.set = [shared](std::any& a, const std::string& name, const std::string& text) {
+    const ParamOf<S>& p = *detail::find(shared->params, name);
+    S& s = std::any_cast<S&>(a);
+    p.set(s, text);
+    detail::requireInRange(p, s);
   };
-  e.get = [find](const std::any& a, const std::string& name, bool recorded_only) -> std::optional<nlohmann::json> {
-    const ParamOf<S>& p = *find(name);
+  e.get = [shared](const std::any& a, const std::string& name, bool recorded_only) -> std::optional<nlohmann::json> {
+    const ParamOf<S>& p = *detail::find(shared->params, name);
     const S& s = std::any_cast<const S&>(a);
     if (recorded_only && (!p.recorded || !p.recorded_when(s))) return std::nullopt;
     return p.get(s);
   };
-  e.read = [find](std::any& a, const std::string& name, const nlohmann::json& j) {
-    find(name)->read(std::any_cast<S&>(a), j);
+  e.read = [shared](std::any& a, const std::string& name, const nlohmann::json& j) {
+    const ParamOf<S>& p = *detail::find(shared->params, name);
+    S& s = std::any_cast<S&>(a);
+    p.read(s, j);
+    detail::requireInRange(p, s);
   };
   e.validate = [](const std::any& a) { std::any_cast<const S&>(a).validate(); };
   e.run = [shared](const std::any& a, Roadmap g, const RunContext& c) {
@@ -250,10 +250,7 @@ Method::Method(MethodSpec<S> spec)
   e.note = [shared](const std::any& a, const RoadmapGraph& input) {
     return shared->note ? shared->note(std::any_cast<const S&>(a), input) : std::string();
   };
-  e.cost = [shared](const std::any& a, const CostInputs& in) {
-    return shared->cost ? shared->cost(std::any_cast<const S&>(a), in) : 0.0;
-  };
   erased_ = std::make_shared<const Erased>(std::move(e));
 }
 
-}  // namespace rsec::app
+}  // namespace rsec::sparsify
