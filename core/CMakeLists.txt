@@ -1,8 +1,16 @@
-# The algorithms and their data. Depends on Eigen and FCL only. detail/
-# holds RSEC's internals: its queue, speculation window, contractibility
-# checker and the local shortest paths of the relaxed method and the stretch
-# guard. A method's core file pair is picked up here without a list to edit.
-file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/detail/*.cpp)
+# The algorithms and their data, a folder per area (base, space, world,
+# robot, motion, graph, prm, contraction, spanner, evaluation), each with
+# its public headers under include/rsec/core/AREA and its internals under
+# AREA/detail (the contraction's queue, speculation window, contractibility
+# checker and local shortest paths; the FCL models; the local planner's
+# cutoff tuner). Depends on Eigen and FCL only. A file is picked up here
+# without a list to edit.
+set(core_areas base space world robot motion graph prm contraction spanner evaluation)
+set(core_globs)
+foreach(area IN LISTS core_areas)
+  list(APPEND core_globs ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/${area}/detail/*.cpp)
+endforeach()
+file(GLOB core_sources CONFIGURE_DEPENDS ${core_globs})
 add_library(rsec_core ${core_sources})
 add_library(rsec::core ALIAS rsec_core)
 set_target_properties(rsec_core PROPERTIES EXPORT_NAME core)

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "rsec/core/ompl_prm_star.h"
+#include "rsec/core/ompl/ompl_prm_star.h"
 #include "rsec/io/scenario_file.h"
 
 namespace {

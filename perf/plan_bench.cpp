@@ -21,9 +21,9 @@
 #include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/util/Console.h>
 
-#include "rsec/core/evaluation.h"
-#include "rsec/core/ompl_bridge.h"
-#include "rsec/core/roadmap_check.h"
+#include "rsec/core/evaluation/evaluation.h"
+#include "rsec/core/ompl/ompl_bridge.h"
+#include "rsec/core/graph/roadmap_check.h"
 #include "rsec/io/ompl_files.h"
 #include "rsec/io/roadmap_h5.h"
 #include "rsec/io/scenario_file.h"

@@ -14,9 +14,9 @@
 #include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/util/Console.h>
 
-#include "rsec/core/ompl_bridge.h"
-#include "rsec/core/prm_star.h"
-#include "rsec/core/stopwatch.h"
+#include "rsec/core/ompl/ompl_bridge.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/base/stopwatch.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"
 

@@ -16,8 +16,8 @@
 #include <fstream>
 #include <string>
 
-#include "rsec/core/prm_star.h"
-#include "rsec/core/rsec.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/contraction/rsec.h"
 #include "rsec/io/roadmap_h5.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "rsec/core/settings_error.h"
-#include "rsec/core/stopwatch.h"
+#include "rsec/core/base/settings_error.h"
+#include "rsec/core/base/stopwatch.h"
 #include "rsec/sparsify/registry.h"
 
 namespace rsec::sparsify {

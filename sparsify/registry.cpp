@@ -2,7 +2,7 @@
 #include "rsec/sparsify/registry.h"
 
 #include "methods.h"
-#include "rsec/core/settings_error.h"
+#include "rsec/core/base/settings_error.h"
 
 namespace rsec::sparsify {
 

@@ -1,7 +1,7 @@
 #include "rsec/sparsify/stages.h"
 
-#include "rsec/core/settings_error.h"
-#include "rsec/core/stretch_repair.h"
+#include "rsec/core/base/settings_error.h"
+#include "rsec/core/contraction/stretch_repair.h"
 
 namespace rsec::sparsify {
 

@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "rsec/core/settings_error.h"
+#include "rsec/core/base/settings_error.h"
 
 #ifdef RSEC_HAVE_MPI
 #include <mpi.h>

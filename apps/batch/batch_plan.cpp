@@ -8,8 +8,8 @@
 #include <map>
 #include <stdexcept>
 
-#include "rsec/core/prm_star.h"
-#include "rsec/core/settings_error.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/base/settings_error.h"
 #include "rsec/io/scenario_file.h"
 
 namespace rsec::app {

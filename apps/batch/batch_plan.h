@@ -13,8 +13,8 @@
 
 #include "common/generation.h"
 #include "batch/batch_methods.h"
-#include "rsec/core/evaluation.h"
-#include "rsec/core/certificates.h"
+#include "rsec/core/evaluation/evaluation.h"
+#include "rsec/core/world/certificates.h"
 
 namespace rsec::app {
 

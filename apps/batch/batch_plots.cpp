@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "batch/job_record.h"
-#include "rsec/core/spanner.h"
+#include "rsec/core/spanner/spanner.h"
 
 namespace rsec::app {
 

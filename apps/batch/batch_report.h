@@ -5,7 +5,7 @@
 // in the manner of its Figs. 5-7.
 #include <string>
 
-#include "rsec/core/evaluation.h"
+#include "rsec/core/evaluation/evaluation.h"
 
 namespace rsec::app {
 

@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "rsec/core/spanner.h"
+#include "rsec/core/spanner/spanner.h"
 
 namespace rsec::app {
 

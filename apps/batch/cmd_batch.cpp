@@ -10,8 +10,8 @@
 #include "batch/batch_runner.h"
 #include "common/commands.h"
 #include "common/console.h"
-#include "rsec/core/prm_star.h"
-#include "rsec/core/stopwatch.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/base/stopwatch.h"
 
 namespace rsec::app {
 

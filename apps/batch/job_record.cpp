@@ -5,7 +5,7 @@
 #include <set>
 
 #include "common/json_records.h"
-#include "rsec/core/settings_error.h"
+#include "rsec/core/base/settings_error.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/read_file.h"
 

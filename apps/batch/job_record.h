@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "batch/batch_methods.h"
-#include "rsec/core/evaluation.h"
+#include "rsec/core/evaluation/evaluation.h"
 
 namespace rsec::app {
 

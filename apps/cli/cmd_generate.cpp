@@ -7,8 +7,8 @@
 #include "common/json_records.h"
 #include "common/generation.h"
 #include "common/roadmap_files.h"
-#include "rsec/core/settings_error.h"
-#include "rsec/core/prm_star.h"
+#include "rsec/core/base/settings_error.h"
+#include "rsec/core/prm/prm_star.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"
 

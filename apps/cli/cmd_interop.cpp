@@ -7,8 +7,8 @@
 
 #include "common/commands.h"
 #include "common/roadmap_files.h"
-#include "rsec/core/roadmap_check.h"
-#include "rsec/core/settings_error.h"
+#include "rsec/core/graph/roadmap_check.h"
+#include "rsec/core/base/settings_error.h"
 #include "rsec/io/roadmap_h5.h"
 #include "rsec/io/ompl_files.h"
 #include "rsec/io/errors.h"

@@ -10,7 +10,7 @@
 #include "common/json_records.h"
 #include "common/roadmap_files.h"
 #include "rsec/sparsify/registry.h"
-#include "rsec/core/roadmap_check.h"
+#include "rsec/core/graph/roadmap_check.h"
 #include "rsec/parallel/tbb_executor.h"
 
 namespace rsec::app {

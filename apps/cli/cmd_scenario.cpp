@@ -3,7 +3,7 @@
 #include <string>
 
 #include "common/commands.h"
-#include "rsec/core/stopwatch.h"
+#include "rsec/core/base/stopwatch.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/scenario_file.h"
 

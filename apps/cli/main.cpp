@@ -8,7 +8,7 @@
 #include "common/commands.h"
 #include "common/help_formatter.h"
 #include "rsec/io/roadmap_h5.h"
-#include "rsec/core/settings_error.h"
+#include "rsec/core/base/settings_error.h"
 #include "rsec/io/errors.h"
 
 int main(int argc, char** argv) {

@@ -6,7 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
-#include "rsec/core/certificates.h"
+#include "rsec/core/world/certificates.h"
 
 namespace rsec::app {
 

@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "rsec/core/progress.h"
+#include "rsec/core/base/progress.h"
 
 namespace rsec::app {
 

@@ -3,8 +3,8 @@
 #include <cstdio>
 
 #include "common/json_records.h"
-#include "rsec/core/enum_names.h"
-#include "rsec/core/ompl_prm_star.h"
+#include "rsec/core/base/enum_names.h"
+#include "rsec/core/ompl/ompl_prm_star.h"
 
 namespace rsec::app {
 

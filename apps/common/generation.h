@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "rsec/core/executor.h"
-#include "rsec/core/prm_star.h"
-#include "rsec/core/progress.h"
+#include "rsec/core/base/executor.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/base/progress.h"
 
 namespace rsec::app {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "rsec/core/attempt_profile.h"
-#include "rsec/core/evaluation.h"
-#include "rsec/core/prm_star.h"
+#include "rsec/core/contraction/attempt_profile.h"
+#include "rsec/core/evaluation/evaluation.h"
+#include "rsec/core/prm/prm_star.h"
 
 namespace rsec::app {
 

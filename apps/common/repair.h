@@ -1,12 +1,12 @@
 #pragma once
-// The global stretch repair (core/stretch_repair.h) on a stored contraction,
+// The global stretch repair (core/contraction/stretch_repair.h) on a stored contraction,
 // for `rsec repair` and Python's rsec.repair: what `sparsify
 // --repair-stretch` gives, without contracting again.
 #include <string>
 
-#include "rsec/core/executor.h"
-#include "rsec/core/progress.h"
-#include "rsec/core/scenario.h"
+#include "rsec/core/base/executor.h"
+#include "rsec/core/base/progress.h"
+#include "rsec/core/world/scenario.h"
 #include "rsec/io/roadmap_h5.h"
 #include "rsec/sparsify/stages.h"
 

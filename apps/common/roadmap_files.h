@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "rsec/core/roadmap_check.h"
-#include "rsec/core/scenario.h"
+#include "rsec/core/graph/roadmap_check.h"
+#include "rsec/core/world/scenario.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/roadmap_h5.h"
 #include "rsec/sparsify/method.h"

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "rsec/core/joint_space.h"
-#include "rsec/core/se3_space.h"
+#include "rsec/core/space/joint_space.h"
+#include "rsec/core/space/se3_space.h"
 
 namespace rsec::app {
 

@@ -5,7 +5,7 @@
 
 #include "common/commands.h"
 #include "common/roadmap_files.h"
-#include "rsec/core/evaluation.h"
+#include "rsec/core/evaluation/evaluation.h"
 #include "rsec/io/atomic_file.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/read_file.h"

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "rsec/core/mesh.h"
-#include "rsec/core/roadmap.h"
+#include "rsec/core/world/mesh.h"
+#include "rsec/core/graph/roadmap.h"
 
 namespace rsec::app {
 

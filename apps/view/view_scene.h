@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "rsec/core/scenario.h"
+#include "rsec/core/world/scenario.h"
 #include "view/view_page.h"
 
 namespace rsec::app {

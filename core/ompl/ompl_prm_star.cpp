@@ -1,13 +1,13 @@
-#include "rsec/core/ompl_prm_star.h"
+#include "rsec/core/ompl/ompl_prm_star.h"
 
 #include <atomic>
 #include <limits>
 
 #include <ompl/geometric/planners/prm/PRM.h>
 
-#include "rsec/core/ompl_bridge.h"
-#include "rsec/core/settings_error.h"
-#include "rsec/core/stopwatch.h"
+#include "rsec/core/ompl/ompl_bridge.h"
+#include "rsec/core/base/settings_error.h"
+#include "rsec/core/base/stopwatch.h"
 
 namespace rsec {
 

@@ -1,9 +1,9 @@
-#include "rsec/core/path_simplifier.h"
+#include "rsec/core/ompl/path_simplifier.h"
 
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 
-#include "rsec/core/ompl_bridge.h"
+#include "rsec/core/ompl/ompl_bridge.h"
 
 namespace rsec {
 

@@ -1,4 +1,4 @@
-#include "rsec/core/spars2.h"
+#include "rsec/core/ompl/spars2.h"
 
 #include <atomic>
 #include <cmath>
@@ -7,9 +7,9 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/planners/prm/SPARStwo.h>
 
-#include "rsec/core/ompl_bridge.h"
-#include "rsec/core/settings_error.h"
-#include "rsec/core/stopwatch.h"
+#include "rsec/core/ompl/ompl_bridge.h"
+#include "rsec/core/base/settings_error.h"
+#include "rsec/core/base/stopwatch.h"
 
 namespace rsec {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "rsec/core/mesh.h"
+#include "rsec/core/world/mesh.h"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "rsec/core/ompl_bridge.h"
+#include "rsec/core/ompl/ompl_bridge.h"
 #include "rsec/io/atomic_file.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/planner_data_archive.h"

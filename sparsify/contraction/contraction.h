@@ -5,7 +5,7 @@
 #include <iterator>
 #include <vector>
 
-#include "rsec/core/rsec.h"
+#include "rsec/core/contraction/rsec.h"
 #include "rsec/sparsify/method.h"
 
 namespace rsec::sparsify::contraction {

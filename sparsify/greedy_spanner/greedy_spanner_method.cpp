@@ -1,6 +1,6 @@
-// The greedy t-spanner (core/greedy_spanner.h): every vertex kept.
+// The greedy t-spanner (core/spanner/greedy_spanner.h): every vertex kept.
 #include "methods.h"
-#include "rsec/core/greedy_spanner.h"
+#include "rsec/core/spanner/greedy_spanner.h"
 
 namespace rsec::sparsify {
 

@@ -4,8 +4,8 @@
 // cannot follow it later.
 #include "contraction/contraction.h"
 #include "methods.h"
-#include "rsec/core/settings_error.h"
-#include "rsec/core/spanner.h"
+#include "rsec/core/base/settings_error.h"
+#include "rsec/core/spanner/spanner.h"
 
 namespace rsec::sparsify {
 

@@ -1,4 +1,4 @@
-// The relaxed contraction (core/rsec_settings.h): RSEC whose contractions
+// The relaxed contraction (core/contraction/rsec_settings.h): RSEC whose contractions
 // may leave blocked neighbours unjoined.
 #include "contraction/contraction.h"
 #include "methods.h"

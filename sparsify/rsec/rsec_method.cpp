@@ -1,4 +1,4 @@
-// RSEC, the paper's Algorithm 3 (core/rsec.h).
+// RSEC, the paper's Algorithm 3 (core/contraction/rsec.h).
 #include "contraction/contraction.h"
 #include "methods.h"
 

@@ -1,6 +1,6 @@
-// The paper's SPANNER baseline (core/spanner.h): every vertex kept.
+// The paper's SPANNER baseline (core/spanner/spanner.h): every vertex kept.
 #include "methods.h"
-#include "rsec/core/spanner.h"
+#include "rsec/core/spanner/spanner.h"
 
 namespace rsec::sparsify {
 

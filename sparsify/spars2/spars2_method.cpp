@@ -1,7 +1,7 @@
 // OMPL's SPARStwo (core/ompl/spars2.h): builds its own roadmap of the
 // scenario, reading only the input's scenario and size.
 #include "methods.h"
-#include "rsec/core/spars2.h"
+#include "rsec/core/ompl/spars2.h"
 
 namespace rsec::sparsify {
 

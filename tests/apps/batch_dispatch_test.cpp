@@ -6,7 +6,7 @@
 
 #include <set>
 
-#include "rsec/core/settings_error.h"
+#include "rsec/core/base/settings_error.h"
 
 namespace {
 

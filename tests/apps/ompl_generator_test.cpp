@@ -7,7 +7,7 @@
 
 #include "common/generation.h"
 #include "ompl_planners.h"
-#include "rsec/core/executor.h"
+#include "rsec/core/base/executor.h"
 #include "rsec/io/scenario_file.h"
 
 namespace rsec {

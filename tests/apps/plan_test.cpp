@@ -12,8 +12,8 @@
 
 #include "command.h"
 #include "files.h"
-#include "rsec/core/evaluation.h"
-#include "rsec/core/local_planner.h"
+#include "rsec/core/evaluation/evaluation.h"
+#include "rsec/core/motion/local_planner.h"
 #include "rsec/io/scenario_file.h"
 
 namespace rsec {

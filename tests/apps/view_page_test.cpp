@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "rsec/core/random.h"
+#include "rsec/core/base/random.h"
 #include "rsec/io/scenario_file.h"
 
 namespace {

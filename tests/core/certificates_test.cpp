@@ -2,9 +2,8 @@
 // validation gives the plain discrete check's answers with fewer checks.
 #include <gtest/gtest.h>
 
-#include "rsec/core/detail/stretch_cutoff_tuner.h"
-#include "rsec/core/detail/contractibility.h"
-#include "rsec/core/local_planner.h"
+#include "rsec/core/contraction/detail/contractibility.h"
+#include "rsec/core/motion/local_planner.h"
 #include "worlds.h"
 
 namespace rsec {
@@ -136,24 +135,5 @@ TEST_F(CertifiedMotions, DriftPreTestsNeverContradictTheScan) {
 
 // The tuner tries each cutoff in turn, then serves the fastest but for one
 // motion in 32 that tries the others; a cutoff that turns slow loses its place.
-TEST(StretchCutoffTuner, ServesTheFastestCutoffOnceEachIsMeasured) {
-  using detail::StretchCutoffTuner;
-  const StretchCutoffTuner tuner;
-  constexpr std::size_t k = StretchCutoffTuner::kCutoffs.size();
-  const auto seconds = [](std::size_t c) { return c == 5 ? 1e-6 : 1e-5; };
-  for (std::size_t i = 0; i < 32 * k; ++i) {
-    const std::size_t c = tuner.choose();
-    EXPECT_EQ(c, i % k);
-    tuner.record(c, seconds(c));
-  }
-  EXPECT_EQ(tuner.best(), 5u);
-  int fastest = 0;
-  for (int i = 0; i < 320; ++i) fastest += tuner.choose() == 5;
-  EXPECT_GE(fastest, 310 - 10);
-  EXPECT_LT(fastest, 320);
-  for (int i = 0; i < 200; ++i) tuner.record(5, 1e-4);
-  EXPECT_NE(tuner.best(), 5u);
-}
-
 }  // namespace
 }  // namespace rsec

@@ -1,13 +1,13 @@
 // The contractibility checker: which motions it checks first (a suspect, then
 // the least certified), and that the order never changes its verdict.
-#include "rsec/core/detail/contractibility.h"
+#include "rsec/core/contraction/detail/contractibility.h"
 
 #include <gtest/gtest.h>
 
 #include <optional>
 
-#include "rsec/core/prm_star.h"
-#include "rsec/core/rsec.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/contraction/rsec.h"
 
 #include "worlds.h"
 

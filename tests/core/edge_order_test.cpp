@@ -2,9 +2,9 @@
 // paper's heuristic defines it, and the names each table parses and lists.
 #include <gtest/gtest.h>
 
-#include "rsec/core/edge_order.h"
-#include "rsec/core/roadmap.h"
-#include "rsec/core/settings_error.h"
+#include "rsec/core/contraction/edge_order.h"
+#include "rsec/core/graph/roadmap.h"
+#include "rsec/core/base/settings_error.h"
 
 namespace rsec {
 namespace {

@@ -5,7 +5,7 @@
 #include <random>
 #include <unordered_map>
 
-#include "rsec/core/detail/edge_queue.h"
+#include "rsec/core/contraction/detail/edge_queue.h"
 #include "worlds.h"
 
 namespace rsec {

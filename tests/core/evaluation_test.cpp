@@ -3,9 +3,9 @@
 
 #include <algorithm>
 
-#include "rsec/core/evaluation.h"
-#include "rsec/core/prm_star.h"
-#include "rsec/core/settings_error.h"
+#include "rsec/core/evaluation/evaluation.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/base/settings_error.h"
 #include "worlds.h"
 
 namespace rsec {

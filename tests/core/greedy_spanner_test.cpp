@@ -1,12 +1,12 @@
 // The greedy t-spanner: every edge of the input keeps a path within t times
 // its weight, and a larger t keeps fewer edges.
-#include "rsec/core/greedy_spanner.h"
+#include "rsec/core/spanner/greedy_spanner.h"
 
 #include <gtest/gtest.h>
 
-#include "rsec/core/path_search.h"
-#include "rsec/core/random.h"
-#include "rsec/core/settings_error.h"
+#include "rsec/core/graph/path_search.h"
+#include "rsec/core/base/random.h"
+#include "rsec/core/base/settings_error.h"
 #include "worlds.h"
 
 namespace rsec {

@@ -6,7 +6,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 
-#include "rsec/core/joint_space.h"
+#include "rsec/core/space/joint_space.h"
 
 namespace rsec {
 namespace {

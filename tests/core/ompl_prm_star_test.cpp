@@ -3,7 +3,7 @@
 // degree histogram); the OMPL generator's growth is OMPL's, roadmap for
 // roadmap, and with expansion it is fixed by the seed. Its comparison with
 // OMPL's timed solve() is on a built-in mesh (tests/apps/ompl_generator_test).
-#include "rsec/core/ompl_prm_star.h"
+#include "rsec/core/ompl/ompl_prm_star.h"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,8 @@
 
 #include "ompl_planners.h"
 #include "roadmaps.h"
-#include "rsec/core/executor.h"
-#include "rsec/core/prm_star.h"
+#include "rsec/core/base/executor.h"
+#include "rsec/core/prm/prm_star.h"
 #include "worlds.h"
 
 namespace rsec {

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <queue>
 
-#include "rsec/core/path_search.h"
-#include "rsec/core/random.h"
+#include "rsec/core/graph/path_search.h"
+#include "rsec/core/base/random.h"
 
 namespace rsec {
 namespace {

@@ -4,9 +4,9 @@
 #include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/geometric/planners/prm/ConnectionStrategy.h>
 
-#include "rsec/core/prm_star.h"
-#include "rsec/core/roadmap_check.h"
-#include "rsec/core/settings_error.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/graph/roadmap_check.h"
+#include "rsec/core/base/settings_error.h"
 #include "worlds.h"
 
 namespace rsec {

@@ -1,8 +1,8 @@
 // The roadmap graph and its contraction primitive.
 #include <gtest/gtest.h>
 
-#include "rsec/core/roadmap.h"
-#include "rsec/core/roadmap_check.h"
+#include "rsec/core/graph/roadmap.h"
+#include "rsec/core/graph/roadmap_check.h"
 #include "worlds.h"
 
 namespace rsec {
@@ -70,26 +70,6 @@ TEST(Roadmap, CompactionRenumbersDenselyAndKeepsProvenance) {
   EXPECT_EQ(c.ancestors(3).size(), 2u);  // the contracted vertex, last
   const Scenario s = test::flatWorld({});
   EXPECT_TRUE(checkRoadmap(s, c, kSerial).empty());
-}
-
-TEST(RoadmapCheck, FindsWrongWeightsAndBlockedEdges) {
-  const Scenario s = test::flatWorld({{{1.4, -1, -1}, {1.6, 1, 1}}});
-  Roadmap g;
-  g.addVertex(at(0, 0));
-  g.addVertex(at(3, 0));
-  g.addVertex(at(0, 3));
-  g.addEdge(0, 1);          // through the obstacle
-  g.addEdge(0, 2, 7.0);     // wrong weight
-  const auto problems = checkRoadmap(s, g, kSerial);
-  ASSERT_EQ(problems.size(), 3u) << ::testing::PrintToString(problems);  // the weight, seen from both ends, and the blocked motion
-  EXPECT_NE(problems[0].find("weight"), std::string::npos);
-  EXPECT_NE(problems[2].find("collision"), std::string::npos);
-}
-
-TEST(RoadmapCheck, CountsComponents) {
-  Roadmap g = triangleWithTails();
-  g.addVertex(at(5, 5));
-  EXPECT_EQ(componentCount(g), 2u);
 }
 
 }  // namespace

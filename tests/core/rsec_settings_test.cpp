@@ -1,10 +1,10 @@
 // RSEC's settings: nonsense refused naming the field; the policy tables'
 // names parse and print.
-#include "rsec/core/rsec_settings.h"
+#include "rsec/core/contraction/rsec_settings.h"
 
 #include <gtest/gtest.h>
 
-#include "rsec/core/settings_error.h"
+#include "rsec/core/base/settings_error.h"
 
 namespace rsec {
 namespace {
@@ -32,6 +32,17 @@ TEST(RsecSettings, ThePolicyTablesSayWhatEachChoiceNeeds) {
   EXPECT_EQ(relaxed.relax, 2u);
   relaxed.relax = 0;
   EXPECT_THROW(relaxed.validate(), SettingsError);
+}
+
+TEST(RsecSettings, RefusesNonsenseStretches) {
+  RsecSettings s;
+  s.relax_stretch = 0.9;
+  EXPECT_THROW(s.validate(), SettingsError);
+  s.relax_stretch = 1.5;
+  s.max_stretch = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(s.validate(), SettingsError);
+  s.max_stretch = 1.0;
+  EXPECT_NO_THROW(s.validate());
 }
 
 }  // namespace

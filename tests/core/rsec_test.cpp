@@ -4,11 +4,11 @@
 
 #include <algorithm>
 
-#include "rsec/core/attempt_profile.h"
-#include "rsec/core/prm_star.h"
-#include "rsec/core/roadmap_check.h"
-#include "rsec/core/rsec.h"
-#include "rsec/core/settings_error.h"
+#include "rsec/core/contraction/attempt_profile.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/graph/roadmap_check.h"
+#include "rsec/core/contraction/rsec.h"
+#include "rsec/core/base/settings_error.h"
 #include "worlds.h"
 
 namespace rsec {

@@ -4,8 +4,8 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 
-#include "rsec/core/ompl_bridge.h"
-#include "rsec/core/se3_space.h"
+#include "rsec/core/ompl/ompl_bridge.h"
+#include "rsec/core/space/se3_space.h"
 
 namespace rsec {
 namespace {

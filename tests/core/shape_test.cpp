@@ -2,9 +2,9 @@
 // a small box, beside the mesh that encloses the shape, and their reach.
 #include <gtest/gtest.h>
 
-#include "rsec/core/detail/fcl_models.h"
-#include "rsec/core/random.h"
-#include "rsec/core/shape.h"
+#include "rsec/core/world/detail/fcl_models.h"
+#include "rsec/core/base/random.h"
+#include "rsec/core/world/shape.h"
 
 namespace rsec {
 namespace {

@@ -4,9 +4,9 @@
 
 #include <limits>
 
-#include "rsec/core/roadmap_check.h"
-#include "rsec/core/settings_error.h"
-#include "rsec/core/spanner.h"
+#include "rsec/core/graph/roadmap_check.h"
+#include "rsec/core/base/settings_error.h"
+#include "rsec/core/spanner/spanner.h"
 #include "worlds.h"
 
 namespace rsec {

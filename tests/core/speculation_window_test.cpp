@@ -4,8 +4,8 @@
 // window grows while little is thrown away.
 #include <gtest/gtest.h>
 
-#include "rsec/core/detail/speculation_window.h"
-#include "rsec/core/roadmap.h"
+#include "rsec/core/contraction/detail/speculation_window.h"
+#include "rsec/core/graph/roadmap.h"
 
 namespace rsec {
 namespace {

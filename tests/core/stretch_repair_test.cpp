@@ -8,13 +8,13 @@
 #include <cmath>
 
 #include "roadmaps.h"
-#include "rsec/core/evaluation.h"
-#include "rsec/core/path_search.h"
-#include "rsec/core/prm_star.h"
-#include "rsec/core/roadmap_check.h"
-#include "rsec/core/rsec.h"
-#include "rsec/core/settings_error.h"
-#include "rsec/core/stretch_repair.h"
+#include "rsec/core/evaluation/evaluation.h"
+#include "rsec/core/graph/path_search.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/graph/roadmap_check.h"
+#include "rsec/core/contraction/rsec.h"
+#include "rsec/core/base/settings_error.h"
+#include "rsec/core/contraction/stretch_repair.h"
 #include "worlds.h"
 
 namespace rsec {

@@ -14,8 +14,8 @@
 #include <span>
 #include <string>
 
-#include "rsec/core/executor.h"
-#include "rsec/core/roadmap_check.h"
+#include "rsec/core/base/executor.h"
+#include "rsec/core/graph/roadmap_check.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/ompl_files.h"
 #include "rsec/io/roadmap_h5.h"

@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "ompl_archives.h"
-#include "rsec/core/executor.h"
-#include "rsec/core/prm_star.h"
+#include "rsec/core/base/executor.h"
+#include "rsec/core/prm/prm_star.h"
 #include "rsec/io/ompl_files.h"
 #include "rsec/io/scenario_file.h"
 

@@ -8,7 +8,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "rsec/core/ompl_bridge.h"
+#include "rsec/core/ompl/ompl_bridge.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/scenario_file.h"
 

@@ -7,8 +7,8 @@
 
 #include "files.h"
 #include "ompl_archives.h"
-#include "rsec/core/executor.h"
-#include "rsec/core/roadmap_check.h"
+#include "rsec/core/base/executor.h"
+#include "rsec/core/graph/roadmap_check.h"
 #include "rsec/io/ompl_files.h"
 #include "rsec/io/roadmap_h5.h"
 #include "rsec/io/scenario_file.h"

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <numbers>
 
-#include "rsec/core/robot_collision_world.h"
+#include "rsec/core/robot/robot_collision_world.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/io/urdf_robot.h"

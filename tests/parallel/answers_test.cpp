@@ -7,9 +7,9 @@
 #include <map>
 
 #include "roadmaps.h"
-#include "rsec/core/prm_star.h"
-#include "rsec/core/roadmap_check.h"
-#include "rsec/core/rsec.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/graph/roadmap_check.h"
+#include "rsec/core/contraction/rsec.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"
 

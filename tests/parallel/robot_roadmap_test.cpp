@@ -9,11 +9,11 @@
 
 #include "roadmaps.h"
 #include "threads.h"
-#include "rsec/core/evaluation.h"
-#include "rsec/core/ompl_prm_star.h"
-#include "rsec/core/prm_star.h"
-#include "rsec/core/rsec.h"
-#include "rsec/core/spanner.h"
+#include "rsec/core/evaluation/evaluation.h"
+#include "rsec/core/ompl/ompl_prm_star.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/contraction/rsec.h"
+#include "rsec/core/spanner/spanner.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"
 

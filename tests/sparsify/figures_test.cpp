@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "rsec/core/rsec.h"
-#include "rsec/core/stretch_repair.h"
+#include "rsec/core/contraction/rsec.h"
+#include "rsec/core/contraction/stretch_repair.h"
 
 namespace rsec::sparsify {
 namespace {

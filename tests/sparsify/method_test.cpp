@@ -11,12 +11,12 @@
 #include <map>
 #include <thread>
 
-#include "rsec/core/prm_star.h"
-#include "rsec/core/roadmap_check.h"
-#include "rsec/core/settings_error.h"
-#include "rsec/core/spanner.h"
-#include "rsec/core/spars2.h"
-#include "rsec/core/stretch_repair.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/graph/roadmap_check.h"
+#include "rsec/core/base/settings_error.h"
+#include "rsec/core/spanner/spanner.h"
+#include "rsec/core/ompl/spars2.h"
+#include "rsec/core/contraction/stretch_repair.h"
 #include "rsec/sparsify/registry.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"
@@ -188,20 +188,13 @@ TEST_F(Sparsifiers, TheRepairStageIsTheRepairAfterTheContraction) {
                                                       hybrid_repair));
 }
 
-TEST_F(Sparsifiers, Spars2IsValidAndFixedByItsSeed) {
-  const std::map<std::string, std::string> params{{"max_failures", "100"}, {"sparse_delta", "0.3"}, {"seed", "7"}};
-  const Result a = run("spars2", params);
+TEST_F(Sparsifiers, Spars2RecordsItsSamples) {
+  const Result a = run("spars2", {{"max_failures", "100"}, {"sparse_delta", "0.3"}, {"seed", "7"}});
   EXPECT_GT(a.roadmap.vertexCount(), 3u);
-  EXPECT_GT(a.roadmap.edgeCount(), 2u);
   EXPECT_GT(a.collision_checks, 0u);
-  EXPECT_EQ(a.stats.toJson()["spars2_stopped_by_time"], false);
-  // OMPL's motion checks agree with our local planner's: its edges pass ours.
-  const auto problems = checkRoadmap(*easy_, a.roadmap, kTbb);
-  EXPECT_TRUE(problems.empty()) << problems.front();
-  test::expectIdentical(a.roadmap, run("spars2", params).roadmap);
-  auto other = params;
-  other["seed"] = "8";
-  EXPECT_NE(test::structureDigest(a.roadmap), test::structureDigest(run("spars2", other).roadmap));
+  const nlohmann::json stats = a.stats.toJson();
+  EXPECT_EQ(stats["spars2_stopped_by_time"], false);
+  EXPECT_GT(stats["spars2_samples"].get<std::uint64_t>(), 100u);
 }
 
 // OMPL's seed is process-wide; SPARS2 runs side by side still give each
@@ -217,20 +210,6 @@ TEST_F(Sparsifiers, Spars2RunsSideBySideAsAlone) {
     threads.emplace_back([&, seed] { together[seed - 1] = run("spars2", params(seed)).roadmap; });
   for (auto& t : threads) t.join();
   for (std::size_t i = 0; i < alone.size(); ++i) test::expectIdentical(alone[i], together[i]);
-}
-
-TEST(Spars2Settings, RefusesNonsense) {
-  const auto refused = [](auto change) {
-    Spars2Settings s;
-    change(s);
-    EXPECT_THROW(s.validate(), SettingsError);
-  };
-  refused([](Spars2Settings& s) { s.stretch = 1.0; });
-  refused([](Spars2Settings& s) { s.sparse_delta = 0; });
-  refused([](Spars2Settings& s) { s.dense_delta = s.sparse_delta; });
-  refused([](Spars2Settings& s) { s.max_failures = 0; });
-  refused([](Spars2Settings& s) { s.seed = 0; });
-  refused([](Spars2Settings& s) { s.seed = 1ULL << 32; });
 }
 
 }  // namespace

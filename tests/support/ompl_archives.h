@@ -14,8 +14,8 @@
 #include <sstream>
 #include <string>
 
-#include "rsec/core/ompl_bridge.h"
-#include "rsec/core/scenario.h"
+#include "rsec/core/ompl/ompl_bridge.h"
+#include "rsec/core/world/scenario.h"
 #include "rsec/io/scenario_file.h"
 
 namespace rsec::test {

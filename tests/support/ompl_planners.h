@@ -6,8 +6,8 @@
 #include <cmath>
 #include <map>
 
-#include "rsec/core/ompl_bridge.h"
-#include "rsec/core/roadmap.h"
+#include "rsec/core/ompl/ompl_bridge.h"
+#include "rsec/core/graph/roadmap.h"
 
 namespace rsec::test {
 

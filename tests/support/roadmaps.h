@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "rsec/core/roadmap.h"
+#include "rsec/core/graph/roadmap.h"
 
 namespace rsec::test {
 

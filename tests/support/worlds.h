@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "rsec/core/scenario.h"
+#include "rsec/core/world/scenario.h"
 
 namespace rsec::test {
 

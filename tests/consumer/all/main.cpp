@@ -4,8 +4,8 @@
 // baseline), each result checked.
 #include <cstdio>
 
-#include "rsec/core/prm_star.h"
-#include "rsec/core/roadmap_check.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/graph/roadmap_check.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"
 #include "rsec/sparsify/registry.h"

@@ -3,10 +3,10 @@
 #include <cstdio>
 #include <memory>
 
-#include "rsec/core/executor.h"
-#include "rsec/core/prm_star.h"
-#include "rsec/core/roadmap_check.h"
-#include "rsec/core/rsec.h"
+#include "rsec/core/base/executor.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/graph/roadmap_check.h"
+#include "rsec/core/contraction/rsec.h"
 
 int main() {
   const rsec::Bounds bounds{{-10, -10, -10}, {10, 10, 10}};

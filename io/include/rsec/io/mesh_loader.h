@@ -3,7 +3,7 @@
 // so a pose places the robot where OMPL.app would.
 #include <string>
 
-#include "rsec/core/mesh.h"
+#include "rsec/core/world/mesh.h"
 
 namespace rsec {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "rsec/core/roadmap.h"
+#include "rsec/core/graph/roadmap.h"
 
 namespace rsec {
 

@@ -11,8 +11,8 @@
 // RobotModel::activeJoints lists them.
 #include <string>
 
-#include "rsec/core/mesh.h"
-#include "rsec/core/scenario.h"
+#include "rsec/core/world/mesh.h"
+#include "rsec/core/world/scenario.h"
 
 namespace rsec {
 

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "rsec/core/robot_model.h"
+#include "rsec/core/robot/robot_model.h"
 
 namespace rsec {
 

@@ -3,7 +3,7 @@
 // current arena; allOf and firstFailure run them speculatively, workers
 // taking pieces in order from a shared cursor; in allOf the first failure
 // stops the rest, in firstFailure only the pieces after it.
-#include "rsec/core/executor.h"
+#include "rsec/core/base/executor.h"
 
 namespace rsec {
 

@@ -20,11 +20,11 @@
 #include <type_traits>
 #include <vector>
 
-#include "rsec/core/executor.h"
-#include "rsec/core/progress.h"
-#include "rsec/core/roadmap.h"
-#include "rsec/core/rsec.h"
-#include "rsec/core/scenario.h"
+#include "rsec/core/base/executor.h"
+#include "rsec/core/base/progress.h"
+#include "rsec/core/graph/roadmap.h"
+#include "rsec/core/contraction/rsec.h"
+#include "rsec/core/world/scenario.h"
 #include "rsec/sparsify/figures.h"
 #include "rsec/sparsify/param.h"
 #include "rsec/sparsify/stages.h"

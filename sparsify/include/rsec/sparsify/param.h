@@ -19,9 +19,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "rsec/core/certificates.h"
-#include "rsec/core/rsec_settings.h"
-#include "rsec/core/settings_error.h"
+#include "rsec/core/world/certificates.h"
+#include "rsec/core/contraction/rsec_settings.h"
+#include "rsec/core/base/settings_error.h"
 
 namespace rsec::sparsify {
 

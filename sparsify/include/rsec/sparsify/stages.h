@@ -2,7 +2,7 @@
 // The stages that follow any contracting method (method.h), with parameters
 // of their own that every such method takes.
 //
-// The global stretch repair (core/stretch_repair.h): afterwards every two
+// The global stretch repair (core/contraction/stretch_repair.h): afterwards every two
 // remaining vertices are joined within repair_stretch times their distance
 // through the roadmap the contraction started from. The stretch guard acts
 // inside the contraction loop, on each contraction, so it is a parameter of
@@ -12,9 +12,9 @@
 #include <optional>
 #include <vector>
 
-#include "rsec/core/executor.h"
-#include "rsec/core/progress.h"
-#include "rsec/core/scenario.h"
+#include "rsec/core/base/executor.h"
+#include "rsec/core/base/progress.h"
+#include "rsec/core/world/scenario.h"
 #include "rsec/sparsify/figures.h"
 #include "rsec/sparsify/param.h"
 

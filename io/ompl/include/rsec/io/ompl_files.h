@@ -12,8 +12,8 @@
 #include <string>
 #include <string_view>
 
-#include "rsec/core/roadmap.h"
-#include "rsec/core/scenario.h"
+#include "rsec/core/graph/roadmap.h"
+#include "rsec/core/world/scenario.h"
 
 namespace rsec {
 

@@ -1,0 +1,114 @@
+#include "rsec/core/world/detail/fcl_models.h"
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cone.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/detail/traversal/collision_node.h>
+#include <fcl/narrowphase/detail/traversal/distance/mesh_distance_traversal_node.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <limits>
+
+namespace rsec::detail {
+
+void buildBvh(BvhModel& model, const TriangleMesh& mesh) {
+  std::vector<fcl::Triangle> tris;
+  tris.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) tris.emplace_back(t[0], t[1], t[2]);
+  model.beginModel();
+  model.addSubModel(mesh.vertices, tris);
+  model.endModel();
+}
+
+namespace {
+
+bool collide(const fcl::CollisionGeometryd& a, const fcl::Transform3d& pose_a, const fcl::CollisionGeometryd& b,
+             const fcl::Transform3d& pose_b) {
+  const fcl::CollisionRequestd request;  // first contact is enough
+  fcl::CollisionResultd result;
+  fcl::collide(&a, pose_a, &b, pose_b, request, result);
+  return result.isCollision();
+}
+
+// FCL's own distance, for pairs with a shape: no node of ours to drive. In
+// contact FCL 0.7 leaves a shape-triangle distance unset (sphereTriangleDistance
+// returns false), so contact is asked first.
+double distance(const fcl::CollisionGeometryd& a, const fcl::Transform3d& pose_a, const fcl::CollisionGeometryd& b,
+                const fcl::Transform3d& pose_b, double rel_err) {
+  if (collide(a, pose_a, b, pose_b)) return 0.0;
+  fcl::DistanceRequestd request;
+  request.rel_err = rel_err;
+  fcl::DistanceResultd result;
+  fcl::distance(&a, pose_a, &b, pose_b, request, result);
+  return std::max(0.0, result.min_distance) / (1.0 + rel_err);
+}
+
+std::shared_ptr<const fcl::CollisionGeometryd> fclShape(const Shape& s) {
+  switch (s.kind) {
+    case Shape::Kind::kBox: return std::make_shared<fcl::Boxd>(s.size);
+    case Shape::Kind::kSphere: return std::make_shared<fcl::Sphered>(s.size.x());
+    case Shape::Kind::kCylinder: return std::make_shared<fcl::Cylinderd>(s.size.x(), s.size.y());
+    case Shape::Kind::kCone: return std::make_shared<fcl::Coned>(s.size.x(), s.size.y());
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+bool inContact(const BvhModel& a, const fcl::Transform3d& pose_a, const BvhModel& b, const fcl::Transform3d& pose_b) {
+  return collide(a, pose_a, b, pose_b);
+}
+
+double distanceLowerBound(const BvhModel& a, const fcl::Transform3d& pose_a, const BvhModel& b,
+                          const fcl::Transform3d& pose_b, double rel_err) {
+  // fcl::distance copies the request into its traversal node but not the
+  // node's own rel_err/abs_err (FCL 0.7, setupMeshDistanceOrientedNode), so the
+  // node is driven here. It prunes a pair of volumes at distance c once
+  // c >= best - abs_err and c * (1 + rel_err) >= best: with an unbounded
+  // abs_err every pruned pair is at least best / (1 + rel_err) away.
+  const fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  fcl::detail::MeshDistanceTraversalNodeOBBRSS<double> node;
+  fcl::detail::initialize(node, a, pose_a, b, pose_b, request, result);
+  node.rel_err = rel_err;
+  node.abs_err = rel_err > 0 ? std::numeric_limits<double>::infinity() : 0.0;
+  fcl::detail::distance(&node);
+  return std::max(0.0, result.min_distance) / (1.0 + rel_err);
+}
+
+Geometry::Geometry(const TriangleMesh& mesh, const std::vector<Shape>& shapes) {
+  if (!mesh.triangles.empty()) buildBvh(mesh_.emplace(), mesh);
+  for (const Shape& s : shapes) shapes_.push_back({fclShape(s), s.pose});
+}
+
+bool inContact(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b, const fcl::Transform3d& pose_b) {
+  if (a.mesh_ && b.mesh_ && inContact(*a.mesh_, pose_a, *b.mesh_, pose_b)) return true;
+  for (const auto& s : a.shapes_) {
+    const fcl::Transform3d at = pose_a * s.pose;
+    if (b.mesh_ && collide(*s.geometry, at, *b.mesh_, pose_b)) return true;
+    for (const auto& t : b.shapes_)
+      if (collide(*s.geometry, at, *t.geometry, pose_b * t.pose)) return true;
+  }
+  for (const auto& t : b.shapes_)
+    if (a.mesh_ && collide(*a.mesh_, pose_a, *t.geometry, pose_b * t.pose)) return true;
+  return false;
+}
+
+double distanceLowerBound(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b,
+                          const fcl::Transform3d& pose_b, double rel_err) {
+  double d = std::numeric_limits<double>::infinity();
+  if (a.mesh_ && b.mesh_) d = distanceLowerBound(*a.mesh_, pose_a, *b.mesh_, pose_b, rel_err);
+  for (const auto& s : a.shapes_) {
+    const fcl::Transform3d at = pose_a * s.pose;
+    if (b.mesh_) d = std::min(d, distance(*s.geometry, at, *b.mesh_, pose_b, rel_err));
+    for (const auto& t : b.shapes_) d = std::min(d, distance(*s.geometry, at, *t.geometry, pose_b * t.pose, rel_err));
+  }
+  for (const auto& t : b.shapes_)
+    if (a.mesh_) d = std::min(d, distance(*a.mesh_, pose_a, *t.geometry, pose_b * t.pose, rel_err));
+  return d;
+}
+
+}  // namespace rsec::detail
