@@ -17,8 +17,10 @@ namespace fs = std::filesystem;
 ReportFiles writeBatchReport(const std::string& out, double table2_drift, QueryProtocol protocol) {
   const BatchResults results = readRows(out, protocol);
   const bool joined = protocol == QueryProtocol::Joined;
-  const std::string tables_file = joined ? "tables.md" : "tables-" + toString(protocol) + ".md";
-  const std::string plots_dir = out + (joined ? "/plots" : "/plots-" + toString(protocol));
+  // Another protocol's outputs beside the joined one's, never over them.
+  const std::string suffix = joined ? std::string() : std::string("-").append(toString(protocol));
+  const std::string tables_file = "tables" + suffix + ".md";
+  const std::string plots_dir = out + "/plots" + suffix;
   const BatchRows& rows = results.rows;
   for (const auto& why : results.skipped) std::fprintf(stderr, "rsec batch: warning: skipped %s\n", why.c_str());
   const auto settings = settingsOf(rows);
@@ -32,8 +34,8 @@ ReportFiles writeBatchReport(const std::string& out, double table2_drift, QueryP
     std::string jsonl;
     for (const auto& row : rows)
       if (row.second.original.setting == st) mine.push_back(row), jsonl += row.first.dump() + "\n";
-    writeFileAtomically(out + "/" + st + "/results.jsonl", jsonl);
-    writeFileAtomically(out + "/" + st + "/results.csv", csv(mine));
+    writeFileAtomically(out + "/" + st + "/results" + suffix + ".jsonl", jsonl);
+    writeFileAtomically(out + "/" + st + "/results" + suffix + ".csv", csv(mine));
     for (const auto& h : heuristics[st]) tables += tableOne(rows, st, toString(h));
     tables += spannerTable(rows, st);
     tables += methodsTable(rows, st);

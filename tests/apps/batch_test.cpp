@@ -49,7 +49,11 @@ TEST(Batch, TablesUnderEachQueryProtocolFromOneRun) {
       EXPECT_DOUBLE_EQ(r["by_protocol"]["vertices"]["path_degradation"].get<double>(), 1.0);
     }
   }
+  const std::string joined_csv = rsec::test::readText(out + "/quick-n300/results.csv");
   ASSERT_EQ(run(args + " --report-only --protocol vertices", &log), 0) << log;
+  // Another protocol's report goes beside the joined one's, never over it.
+  EXPECT_EQ(rsec::test::readText(out + "/quick-n300/results.csv"), joined_csv);
+  EXPECT_NE(rsec::test::readText(out + "/quick-n300/results-vertices.csv"), joined_csv);
   const std::string tables = rsec::test::readText(out + "/tables-vertices.md");
   EXPECT_NE(tables.find("under the vertices query protocol"), std::string::npos) << tables;
   EXPECT_NE(rsec::test::readText(out + "/tables.md").find("under the joined query protocol"), std::string::npos);
