@@ -7,16 +7,12 @@
 #include <map>
 
 #include "batch/batch_plan.h"
+#include "method_settings.h"
 
 namespace rsec::app {
 namespace {
 
-Settings settingsOf(const std::string& method, const std::map<std::string, std::string>& params) {
-  const Method& m = methodNamed(method);
-  Settings s = m.defaults();
-  for (const auto& [name, text] : params) m.set(s, name, text);
-  return s;
-}
+using test::settingsOf;
 
 TEST(BatchMethods, SeriesAndPlaceAlongTheCurveComeFromTheSweep) {
   const Settings hybrid = settingsOf("hybrid", {{"spanner_k", "3"}, {"drift", "0.04"}, {"max_stretch", "1.5"}});

@@ -20,6 +20,7 @@
 #include "rsec/sparsify/registry.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"
+#include "method_settings.h"
 #include "roadmaps.h"
 
 namespace rsec::sparsify {
@@ -27,13 +28,8 @@ namespace {
 
 const TbbExecutor kTbb;
 
-// `method` with `params` (name -> text) over its defaults.
-Settings settingsOf(const std::string& method, const std::map<std::string, std::string>& params) {
-  const Method& m = methodNamed(method);
-  Settings s = m.defaults();
-  for (const auto& [name, text] : params) m.set(s, name, text);
-  return s;
-}
+using test::refusal;
+using test::settingsOf;
 
 TEST(Methods, EverySettingRoundTripsThroughItsRecord) {
   for (const Method& m : methods()) {
@@ -64,14 +60,6 @@ TEST(Methods, EverySettingRoundTripsThroughItsRecord) {
 }
 
 TEST(Methods, AParameterTheMethodLacksOrABadValueIsNamed) {
-  const auto refusal = [](const std::string& method, const std::string& param, const std::string& text) {
-    try {
-      settingsOf(method, {{param, text}});
-    } catch (const SettingsError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
   EXPECT_NE(refusal("rsec", "k", "3").find("k: the rsec method has no such parameter"), std::string::npos);
   EXPECT_NE(refusal("spanner", "k", "-1").find("k: not a whole number"), std::string::npos);
   EXPECT_NE(refusal("rsec", "drift", "x").find("drift: not a number"), std::string::npos);
@@ -81,14 +69,6 @@ TEST(Methods, AParameterTheMethodLacksOrABadValueIsNamed) {
 }
 
 TEST(Methods, ANumberOutsideItsDeclaredRangeIsNamedWithTheRange) {
-  const auto refusal = [](const std::string& method, const std::string& param, const std::string& text) {
-    try {
-      settingsOf(method, {{param, text}});
-    } catch (const SettingsError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
   EXPECT_EQ(refusal("rsec", "drift", "1.5"), "drift: 1.5 is outside (0, 1]");
   EXPECT_EQ(refusal("rsec", "drift", "0"), "drift: 0.0 is outside (0, 1]");
   EXPECT_EQ(refusal("rsec", "drift", "1"), "accepted");
