@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Issue 31, goal 2: the rows of the OMPL-built Panda roadmaps that
+"""The rows of the OMPL-built Panda roadmaps that
 ompl-import.sh sparsified, from the evaluation JSON of each (copied here as
 nN-seedS.json): compression and path degradation per drift and run."""
 import glob, json, os, re, sys
