@@ -5,7 +5,7 @@ batches' results.csv files.
 
 Usage: side_by_side.py OMPL_BUILT_CSV KNN_CSV  (run from the repository root:
   results/builtins-ompl/side_by_side.py \
-    results/builtins-ompl/normal-ompl/results.csv results/builtins-knearest/results.csv)
+    results/builtins-ompl/normal-ompl/results.csv results/builtins-knearest/normal/results.csv)
 """
 import csv
 import statistics
