@@ -34,6 +34,7 @@ find_package(TBB REQUIRED)
 find_package(assimp REQUIRED)
 find_package(urdfdom REQUIRED)  # robots (io/urdf_robot)
 find_library(TINYXML_LIBRARY tinyxml REQUIRED)  # SRDF files; urdfdom's own XML parser
+find_library(YAML_CPP_LIBRARY yaml-cpp REQUIRED)  # MoveIt's planning scenes and requests (io/moveit_yaml)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)

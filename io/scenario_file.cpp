@@ -5,10 +5,13 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "rsec/io/errors.h"
 #include "rsec/io/mesh_loader.h"
+#include "rsec/io/moveit_yaml.h"
+#include "rsec/io/robot_cell.h"
 #include "rsec/io/read_file.h"
 #include "rsec/io/urdf_robot.h"
 
@@ -254,41 +257,102 @@ std::string scenarioName(const std::string& name_or_path) {
   return Keys(path, problemSection(path)).text("name", fs::path(path).stem().string());
 }
 
-RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck check, TriangleMesh* world_mesh) {
-  const std::string path = resolveScenarioPath(name_or_path);
-  const Keys keys(path, problemSection(path));
-  keys.allowOnly({"name", "urdf", "srdf", "world", "start", "goal"});
+namespace {
+
+// A .cfg's robot, SRDF and MoveIt cell files, read in turn; each path is
+// copied before `read` grows (loadUrdf appends every mesh it reads).
+struct RobotFiles {
+  RobotModel robot;
+  std::vector<std::pair<int, int>> disabled;
+  std::vector<SrdfGroup> groups;
+  std::optional<PlanningSceneFile> scene;
+  std::optional<MotionPlanRequestFile> request;
+  std::vector<WorldObject> objects;
+  std::vector<std::string> read;
+};
+
+RobotFiles readRobotFiles(const std::string& path, const Keys& keys) {
   const fs::path dir = fs::path(path).parent_path();
   const auto relative = [&](const std::string& key) { return (dir / keys.text(key)).string(); };
-  // Each path is copied out before `read` grows: loadUrdf appends every mesh it reads.
   const std::string urdf = relative("urdf");
   std::vector<std::string> read{path, urdf};
   RobotModel robot = naming(path, "urdf", [&] { return loadUrdf(urdf, &read); });
-  std::vector<std::pair<int, int>> disabled;
+  RobotFiles f{std::move(robot), {}, {}, {}, {}, {}, {}};
   if (keys.has("srdf")) {
     const std::string srdf = relative("srdf");
     read.push_back(srdf);
-    disabled = naming(path, "srdf", [&] { return loadDisabledPairs(srdf, robot); });
+    f.disabled = naming(path, "srdf", [&] { return loadDisabledPairs(srdf, f.robot); });
+    f.groups = naming(path, "srdf", [&] { return loadSrdfGroups(srdf, f.robot); });
   }
-  TriangleMesh world;
   if (keys.has("world")) {
     const std::string mesh = relative("world");
     read.push_back(mesh);
-    world = naming(path, "world", [&] { return loadMesh(mesh); });
+    f.objects.push_back({"world", naming(path, "world", [&] { return loadMesh(mesh); }), {}});
   }
+  if (keys.has("scene")) {
+    const std::string scene = relative("scene");
+    read.push_back(scene);
+    f.scene = naming(path, "scene", [&] { return loadPlanningScene(scene); });
+    for (const WorldObject& o : f.scene->objects) f.objects.push_back(o);
+  }
+  if (keys.has("request")) {
+    const std::string request = relative("request");
+    read.push_back(request);
+    f.request = naming(path, "request", [&] { return loadMotionPlanRequest(request); });
+  }
+  f.read = std::move(read);
+  return f;
+}
+
+// The values of the joints outside the group: the scene's robot state, then the request's start.
+std::vector<std::pair<std::string, double>> heldValues(const RobotFiles& f) {
+  std::map<std::string, double> values;
+  if (f.scene) values = f.scene->joint_positions;
+  if (f.request)
+    for (const auto& [name, q] : f.request->start) values[name] = q;
+  return {values.begin(), values.end()};
+}
+
+}  // namespace
+
+RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck check, TriangleMesh* world_mesh) {
+  const std::string path = resolveScenarioPath(name_or_path);
+  const Keys keys(path, problemSection(path));
+  keys.allowOnly({"name", "urdf", "srdf", "world", "scene", "request", "group", "start", "goal"});
+  RobotFiles f = readRobotFiles(path, keys);
+  if (f.request && (keys.has("start") || keys.has("goal")))
+    throw InputError(path, keys.has("start") ? "start" : "goal", "given beside request, which sets both ends");
+  const std::string asked = keys.text("group", f.request ? f.request->group : std::string());
+  const SrdfGroup* group = chooseGroup(f.groups, asked, path, keys.has("group") ? "group" : "request");
+  const auto held = [&] {
+    try {
+      return f.robot.heldExcept(group->joints, heldValues(f));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(path, "group", e.what());
+    }
+  };
+  RobotModel robot = group ? held() : std::move(f.robot);
+  AllowedFromScene allowed = allowedContacts(robot, f.objects, std::move(f.disabled), f.scene ? &*f.scene : nullptr);
   std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (const auto& file : read) hash = fnv1a(readFile(file), hash);
-  JointState start = jointsOf(keys, "start", robot, path), goal = jointsOf(keys, "goal", robot, path);
+  for (const auto& file : f.read) hash = fnv1a(readFile(file), hash);
+  JointState start = f.request ? jointStateOf(robot, f.request->start, path, "request: start_state")
+                               : jointsOf(keys, "start", robot, path);
+  JointState goal = f.request ? goalStateOf(robot, f.request->goal, path) : jointsOf(keys, "goal", robot, path);
+  if (world_mesh) {
+    *world_mesh = {};
+    for (const WorldObject& o : f.objects) world_mesh->append(o.displayMesh());
+  }
   JointSpace space(robot.jointLimits());
   RobotScenario s{keys.text("name", fs::path(path).stem().string()),
                   path,
                   hash,
                   std::move(space),
-                  std::make_unique<RobotCollisionWorld>(std::move(robot), world, std::move(disabled)),
+                  std::make_unique<RobotCollisionWorld>(std::move(robot), std::move(f.objects), std::move(allowed.allowed)),
                   std::move(start),
                   std::move(goal),
-                  read};
-  if (world_mesh) *world_mesh = std::move(world);
+                  f.read,
+                  group ? group->name : std::string(),
+                  allowed.used};
   if (check == EndpointCheck::Require) requireValidEndpoints(s);
   return s;
 }

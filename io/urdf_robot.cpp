@@ -3,6 +3,7 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -166,12 +167,105 @@ RobotModel loadUrdf(const std::string& path, std::vector<std::string>* mesh_file
   }
 }
 
-std::vector<std::pair<int, int>> loadDisabledPairs(const std::string& srdf_path, const RobotModel& robot) {
-  const std::string xml = readFile(srdf_path);
+namespace {
+
+TiXmlDocument parseXml(const std::string& path) {
+  const std::string xml = readFile(path);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
-  if (doc.Error() || !doc.RootElement())
-    throw InputError(srdf_path, "", std::string("not valid XML: ") + doc.ErrorDesc());
+  if (doc.Error() || !doc.RootElement()) throw InputError(path, "", std::string("not valid XML: ") + doc.ErrorDesc());
+  return doc;
+}
+
+// An SRDF group's joints (as joint indices), its subgroups resolved.
+class GroupReader {
+ public:
+  GroupReader(const std::string& path, const TiXmlElement& root, const RobotModel& robot)
+      : path_(path), root_(root), robot_(robot) {}
+
+  std::vector<int> joints(const std::string& group, int depth = 0) {
+    const std::string field = "group " + group;
+    if (depth > 64) throw InputError(path_, field, "its subgroups form a cycle");
+    const TiXmlElement* g = find(group);
+    if (!g) throw InputError(path_, field, "no such group");
+    std::vector<int> out;
+    for (const TiXmlElement* m = g->FirstChildElement(); m; m = m->NextSiblingElement()) {
+      const std::string kind = m->Value();
+      if (kind == "joint") out.push_back(joint(attribute(*m, "name", field), field));
+      else if (kind == "link") out.push_back(jointPlacing(link(attribute(*m, "name", field), field)));
+      else if (kind == "chain") chain(*m, field, out);
+      else if (kind == "group") {
+        const auto sub = joints(attribute(*m, "name", field), depth + 1);
+        out.insert(out.end(), sub.begin(), sub.end());
+      }
+    }
+    return out;
+  }
+
+ private:
+  const TiXmlElement* find(const std::string& group) const {
+    for (const TiXmlElement* g = root_.FirstChildElement("group"); g; g = g->NextSiblingElement("group"))
+      if (const char* n = g->Attribute("name"); n && group == n) return g;
+    return nullptr;
+  }
+  std::string attribute(const TiXmlElement& e, const char* name, const std::string& field) const {
+    const char* v = e.Attribute(name);
+    if (!v) throw InputError(path_, field + " " + e.Value() + " line " + std::to_string(e.Row()), std::string("no ") + name);
+    return v;
+  }
+  int joint(const std::string& name, const std::string& field) const {
+    for (int i = 0; i < static_cast<int>(robot_.joints().size()); ++i)
+      if (robot_.joints()[i].name == name) return i;
+    throw InputError(path_, field, "robot " + robot_.name() + " has no joint '" + name + "'");
+  }
+  int link(const std::string& name, const std::string& field) const {
+    const int l = robot_.linkIndex(name);
+    if (l < 0) throw InputError(path_, field, "robot " + robot_.name() + " has no link '" + name + "'");
+    return l;
+  }
+  int jointPlacing(int link) const {  // -1 for the root
+    for (int i = 0; i < static_cast<int>(robot_.joints().size()); ++i)
+      if (robot_.joints()[i].child == link) return i;
+    return -1;
+  }
+  // The joints from the tip up to the base.
+  void chain(const TiXmlElement& m, const std::string& field, std::vector<int>& out) const {
+    const int base = link(attribute(m, "base_link", field), field), tip = link(attribute(m, "tip_link", field), field);
+    std::vector<int> path;
+    for (int l = tip; l != base;) {
+      const int j = jointPlacing(l);
+      if (j < 0) throw InputError(path_, field + " chain", "base_link is not above tip_link");
+      path.push_back(j);
+      l = robot_.joints()[j].parent;
+    }
+    out.insert(out.end(), path.rbegin(), path.rend());
+  }
+
+  const std::string& path_;
+  const TiXmlElement& root_;
+  const RobotModel& robot_;
+};
+
+}  // namespace
+
+std::vector<SrdfGroup> loadSrdfGroups(const std::string& srdf_path, const RobotModel& robot) {
+  const TiXmlDocument doc = parseXml(srdf_path);
+  GroupReader reader(srdf_path, *doc.RootElement(), robot);
+  std::vector<SrdfGroup> groups;
+  for (const TiXmlElement* g = doc.RootElement()->FirstChildElement("group"); g; g = g->NextSiblingElement("group")) {
+    const char* name = g->Attribute("name");
+    if (!name) throw InputError(srdf_path, "group line " + std::to_string(g->Row()), "no name");
+    const std::vector<int> members = reader.joints(name);
+    SrdfGroup group{name, {}, g->FirstChildElement("chain") != nullptr};
+    for (const int a : robot.activeJoints())
+      if (std::find(members.begin(), members.end(), a) != members.end()) group.joints.push_back(robot.joints()[a].name);
+    groups.push_back(std::move(group));
+  }
+  return groups;
+}
+
+std::vector<std::pair<int, int>> loadDisabledPairs(const std::string& srdf_path, const RobotModel& robot) {
+  const TiXmlDocument doc = parseXml(srdf_path);
   std::vector<std::pair<int, int>> pairs;
   for (const TiXmlElement* e = doc.RootElement()->FirstChildElement("disable_collisions"); e;
        e = e->NextSiblingElement("disable_collisions")) {

@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   # robots: URDF (urdfdom) and SRDF (tinyxml, urdfdom's own parser)
   liburdfdom-dev libtinyxml-dev
+  # MoveIt's planning scenes and motion plan requests (YAML)
+  libyaml-cpp-dev
   # OMPL 1.5's CMake config links these by path; libompl-dev does not pull them in.
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   # rsec import --graphml (boost::read_graphml)

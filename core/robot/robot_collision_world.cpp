@@ -9,8 +9,8 @@
 namespace rsec {
 
 struct RobotCollisionWorld::Models {
-  std::vector<std::unique_ptr<const detail::Geometry>> links;  // none for a link without geometry
-  std::unique_ptr<const detail::Geometry> environment;
+  std::vector<std::unique_ptr<const detail::Geometry>> links;    // none for a link without geometry
+  std::vector<std::unique_ptr<const detail::Geometry>> objects;  // none for an object without geometry
 };
 
 namespace {
@@ -22,38 +22,58 @@ std::unique_ptr<const detail::Geometry> modelOf(const TriangleMesh& mesh, const 
 
 std::pair<int, int> ordered(std::pair<int, int> p) { return {std::min(p.first, p.second), std::max(p.first, p.second)}; }
 
+const fcl::Transform3d kIdentity = fcl::Transform3d::Identity();
+
 }  // namespace
 
-RobotCollisionWorld::RobotCollisionWorld(RobotModel robot, const TriangleMesh& environment,
-                                         std::vector<std::pair<int, int>> disabled)
-    : robot_(std::move(robot)), limits_(robot_.jointLimits()) {
+TriangleMesh WorldObject::displayMesh() const {
+  TriangleMesh out = mesh;
+  for (const Shape& s : shapes) out.append(s.tessellated());
+  return out;
+}
+
+RobotCollisionWorld::RobotCollisionWorld(RobotModel robot, std::vector<WorldObject> environment,
+                                         AllowedContacts allowed)
+    : robot_(std::move(robot)), limits_(robot_.jointLimits()), objects_(std::move(environment)) {
   auto models = std::make_unique<Models>();
   for (const RobotLink& link : robot_.links()) models->links.push_back(modelOf(link.collision, link.shapes));
-  models->environment = modelOf(environment, {});
+  for (const WorldObject& o : objects_) models->objects.push_back(modelOf(o.mesh, o.shapes));
+  auto& disabled = allowed.links;
   for (auto& p : disabled) p = ordered(p);
   for (const auto& p : robot_.adjacentLinks()) disabled.push_back(p);
   std::sort(disabled.begin(), disabled.end());
-  const int n = static_cast<int>(models->links.size());
-  for (int a = 0; a < n; ++a)
+  std::sort(allowed.link_objects.begin(), allowed.link_objects.end());
+  const int n = static_cast<int>(models->links.size()), m = static_cast<int>(models->objects.size());
+  for (int a = 0; a < n; ++a) {
+    if (!models->links[a]) continue;
     for (int b = a + 1; b < n; ++b)
-      if (models->links[a] && models->links[b] && !std::binary_search(disabled.begin(), disabled.end(), std::pair{a, b}))
+      if (models->links[b] && !std::binary_search(disabled.begin(), disabled.end(), std::pair{a, b}))
         self_pairs_.emplace_back(a, b);
+    for (int o = 0; o < m; ++o)
+      if (models->objects[o] &&
+          !std::binary_search(allowed.link_objects.begin(), allowed.link_objects.end(), std::pair{a, o}))
+        object_pairs_.emplace_back(a, o);
+  }
   models_ = std::move(models);
 }
 
+RobotCollisionWorld::RobotCollisionWorld(RobotModel robot, const TriangleMesh& environment,
+                                         std::vector<std::pair<int, int>> disabled)
+    : RobotCollisionWorld(std::move(robot), {WorldObject{"world", environment, {}}}, {std::move(disabled), {}}) {}
+
 RobotCollisionWorld::~RobotCollisionWorld() = default;
 
-bool RobotCollisionWorld::isValid(const JointState& q) const {
-  if (!limits_.inBounds(q)) return false;
-  const auto poses = robot_.linkPoses(q);
+std::optional<std::pair<int, int>> RobotCollisionWorld::firstContact(const std::vector<Eigen::Isometry3d>& poses) const {
   const auto& links = models_->links;
-  if (models_->environment)
-    for (std::size_t l = 0; l < links.size(); ++l)
-      if (links[l] && detail::inContact(*links[l], poses[l], *models_->environment, fcl::Transform3d::Identity()))
-        return false;
+  for (const auto& [l, o] : object_pairs_)
+    if (detail::inContact(*links[l], poses[l], *models_->objects[o], kIdentity)) return std::pair{l, -1 - o};
   for (const auto& [a, b] : self_pairs_)
-    if (detail::inContact(*links[a], poses[a], *links[b], poses[b])) return false;
-  return true;
+    if (detail::inContact(*links[a], poses[a], *links[b], poses[b])) return std::pair{a, b};
+  return std::nullopt;
+}
+
+bool RobotCollisionWorld::isValid(const JointState& q) const {
+  return limits_.inBounds(q) && !firstContact(robot_.linkPoses(q));
 }
 
 std::string RobotCollisionWorld::whyInvalid(const JointState& q) const {
@@ -67,27 +87,19 @@ std::string RobotCollisionWorld::whyInvalid(const JointState& q) const {
     else out << "[" << j.lower << ", " << j.upper << "]";
     return out.str();
   }
-  const auto poses = robot_.linkPoses(q);
-  const auto& links = models_->links;
-  const auto name = [&](std::size_t l) { return robot_.links()[l].name; };
-  if (models_->environment)
-    for (std::size_t l = 0; l < links.size(); ++l)
-      if (links[l] && detail::inContact(*links[l], poses[l], *models_->environment, fcl::Transform3d::Identity()))
-        return name(l) + " - world";
-  for (const auto& [a, b] : self_pairs_)
-    if (detail::inContact(*links[a], poses[a], *links[b], poses[b])) return name(a) + " - " + name(b);
-  return {};
+  const auto contact = firstContact(robot_.linkPoses(q));
+  if (!contact) return {};
+  const auto [a, b] = *contact;
+  return robot_.links()[a].name + " - " + (b < 0 ? objects_[-1 - b].name : robot_.links()[b].name);
 }
 
 double RobotCollisionWorld::clearanceLowerBound(const JointState& q, double rel_err) const {
   const auto poses = robot_.linkPoses(q);
   const auto& links = models_->links;
   double c = std::numeric_limits<double>::infinity();
-  if (models_->environment)
-    for (std::size_t l = 0; l < links.size(); ++l)
-      if (links[l] && robot_.linkMoves(static_cast<int>(l)))
-        c = std::min(c, detail::distanceLowerBound(*links[l], poses[l], *models_->environment,
-                                                   fcl::Transform3d::Identity(), rel_err));
+  for (const auto& [l, o] : object_pairs_)
+    if (robot_.linkMoves(l))
+      c = std::min(c, detail::distanceLowerBound(*links[l], poses[l], *models_->objects[o], kIdentity, rel_err));
   for (const auto& [a, b] : self_pairs_) {
     const int moving = robot_.linkMoves(a) + robot_.linkMoves(b);
     if (moving > 0)

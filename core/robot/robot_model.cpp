@@ -185,4 +185,40 @@ std::vector<std::pair<int, int>> RobotModel::adjacentLinks() const {
   return pairs;
 }
 
+double RobotModel::defaultPosition(const RobotJoint& j) {
+  if (j.type == JointType::kRevolute || j.type == JointType::kPrismatic) return std::clamp(0.0, j.lower, j.upper);
+  return 0.0;
+}
+
+RobotModel RobotModel::heldExcept(const std::vector<std::string>& group,
+                                  const std::vector<std::pair<std::string, double>>& values) const {
+  const auto in = [](const std::vector<std::string>& names, const std::string& n) {
+    return std::find(names.begin(), names.end(), n) != names.end();
+  };
+  for (const std::string& n : group) {
+    const auto it = std::find_if(active_.begin(), active_.end(), [&](int i) { return joints_[i].name == n; });
+    if (it == active_.end()) throw std::invalid_argument("group joint '" + n + "' is no moving joint of " + name_);
+  }
+  std::vector<double> q(joints_.size(), 0.0);
+  std::vector<bool> held(joints_.size(), false);
+  for (const int i : active_) {
+    if (in(group, joints_[i].name)) continue;
+    held[i] = true;
+    q[i] = defaultPosition(joints_[i]);
+    for (const auto& [name, value] : values)
+      if (name == joints_[i].name) q[i] = value;
+  }
+  std::vector<RobotJoint> joints = joints_;
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const Follow& f = follow_[i];
+    const bool follows_held = f.leader >= 0 && held[f.leader];
+    if (!held[i] && !follows_held) continue;
+    const double value = follows_held ? f.multiplier * q[f.leader] + f.offset : q[i];
+    joints[i].origin = joints[i].origin * motion(joints[i], value);
+    joints[i].type = JointType::kFixed;
+    joints[i].mimic.clear();
+  }
+  return RobotModel(name_, links_, std::move(joints));
+}
+
 }  // namespace rsec

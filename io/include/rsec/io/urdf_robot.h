@@ -20,6 +20,20 @@ namespace rsec {
 // appended to `mesh_files` when it is given.
 RobotModel loadUrdf(const std::string& path, std::vector<std::string>* mesh_files = nullptr);
 
+// A planning group of an SRDF: its active joints (moving, not mimic) in the
+// robot's coordinate order, from its chain, joint, link and group members
+// (a link member stands for the joint that places it).
+struct SrdfGroup {
+  std::string name;
+  std::vector<std::string> joints;
+  bool chain = false;  // it has a chain member
+};
+
+// Every group of an SRDF, in file order. Throws InputError naming the file
+// and the group for a member the robot lacks or a subgroup that is not
+// defined, or a cycle of subgroups.
+std::vector<SrdfGroup> loadSrdfGroups(const std::string& srdf_path, const RobotModel& robot);
+
 // The disable_collisions pairs of an SRDF file as link indices of `robot`;
 // a pair naming a link the robot lacks is skipped with a warning. Throws InputError for unreadable XML or a pair without both links.
 std::vector<std::pair<int, int>> loadDisabledPairs(const std::string& srdf_path, const RobotModel& robot);

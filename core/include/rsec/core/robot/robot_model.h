@@ -81,6 +81,16 @@ class RobotModel {
   // without geometry (as MoveIt's "Adjacent"); smaller index first.
   std::vector<std::pair<int, int>> adjacentLinks() const;
 
+  // The robot of a planning group: every active joint outside `group` (by
+  // name) held at its value in `values`, else at 0 within its limits, as a
+  // fixed joint whose origin takes the motion; a mimic joint of a held one
+  // is held where it follows it to. The links stay as they are. Throws
+  // std::invalid_argument naming a group joint the robot has no active
+  // joint of.
+  RobotModel heldExcept(const std::vector<std::string>& group, const std::vector<std::pair<std::string, double>>& values) const;
+  // The value a held joint takes by default: 0, within its limits.
+  static double defaultPosition(const RobotJoint& j);
+
  private:
   void orderJoints();
   void resolveMimics();

@@ -47,7 +47,9 @@ struct RobotScenario {
   std::unique_ptr<const RobotCollisionWorld> world;
   JointState start;
   JointState goal;
-  std::vector<std::string> files{};  // as Scenario's: the .cfg, URDF, SRDF, world and link meshes
+  std::vector<std::string> files{};  // as Scenario's: the .cfg, URDF, SRDF, world, scene, request and link meshes
+  std::string group{};               // the SRDF planning group its states move (empty: every moving joint)
+  std::size_t allowed_entries = 0;   // a planning scene's allowed-collision entries that applied
 
   double diagonal() const { return space.diagonal(); }
 };
