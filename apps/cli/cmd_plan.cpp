@@ -20,6 +20,7 @@
 #include "rsec/io/atomic_file.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/read_file.h"
+#include "rsec/io/robot_cell.h"
 #include "rsec/parallel/tbb_executor.h"
 
 namespace rsec::app {
@@ -28,7 +29,7 @@ namespace {
 
 struct Options {
   std::string roadmap;
-  std::optional<std::string> scenario, start, goal, query_file, output, json;
+  std::optional<std::string> scenario, start, goal, query_file, request, output, json;
   bool simplify = false;
   std::uint64_t seed = 1;
   CertificateMode certificates = CertificateMode::Auto;
@@ -98,9 +99,22 @@ std::vector<BasicQuery<typename Space::State>> readQueries(const std::string& fi
   return out;
 }
 
+// A MotionPlanRequest's ends in the robot's coordinates, by joint name.
+std::vector<BasicQuery<JointState>> requestQueries(const std::string& file, const RobotScenario& scenario) {
+  const MotionPlanRequestFile r = loadMotionPlanRequest(file);
+  if (!scenario.group.empty() && !r.group.empty() && r.group != scenario.group)
+    throw InputError(file, "group_name", "is " + r.group + "; the roadmap's group is " + scenario.group);
+  const RobotModel& robot = scenario.world->robot();
+  return {{jointStateOf(robot, r.start, file, "start_state.joint_state"), goalStateOf(robot, r.goal, file)}};
+}
+std::vector<Query> requestQueries(const std::string& file, const Scenario&) {
+  throw SettingsError("--request: " + file + ": a MotionPlanRequest is a robot's; this roadmap is a rigid body's");
+}
+
 template <class Sc>
 std::vector<BasicQuery<typename Sc::State>> queriesOf(const Options& o, const Sc& scenario) {
   if (o.query_file) return readQueries(*o.query_file, scenario.space);
+  if (o.request) return requestQueries(*o.request, scenario);
   return {{o.start ? stateOption(*o.start, "--start", scenario.space) : scenario.start,
            o.goal ? stateOption(*o.goal, "--goal", scenario.space) : scenario.goal}};
 }
@@ -198,7 +212,8 @@ int planCommand(const Options& o) {
   for (const auto& f : {o.output, o.json})
     if (f) outputs.push_back(*f);
   std::vector<std::string> inputs{o.roadmap};
-  if (o.query_file) inputs.push_back(*o.query_file);
+  for (const auto& f : {o.query_file, o.request})
+    if (f) inputs.push_back(*f);
   checkOutputs(outputs, inputs);
   return withStoredRoadmap(o.roadmap, o.scenario, [&](const auto& scenario, const auto& stored) {
     checkOutputs(outputs, scenario.files);
@@ -229,6 +244,12 @@ void addPlanCommand(CLI::App& app, Run& run) {
                   "answered in parallel with the roadmap loaded once")
       ->excludes("--start")
       ->excludes("--goal");
+  cmd->add_option("--request", o->request,
+                  "A MoveIt MotionPlanRequest (YAML): its start_state and joint goal, by joint name, in a robot's "
+                  "roadmap (its group must be the roadmap's; a goal tolerance may bring the goal within the limits)")
+      ->excludes("--start")
+      ->excludes("--goal")
+      ->excludes("--query-file");
   cmd->add_flag("--simplify", o->simplify,
                 "Simplify each path with OMPL's own PathSimplifier::simplifyMax (shortcuts, vertex reduction, "
                 "smoothing), checked by the scenario's collision world");

@@ -51,6 +51,23 @@ std::string joints(const JointState& q) {
   return out;
 }
 
+// The environment's objects by kind: "4 objects: 6 boxes, 1 sphere, 1 mesh of 12 triangles".
+std::string objectsLine(const RobotCollisionWorld& world) {
+  std::size_t counts[4] = {0, 0, 0, 0}, meshes = 0, triangles = 0;
+  for (const WorldObject& o : world.objects()) {
+    for (const Shape& s : o.shapes) ++counts[static_cast<int>(s.kind)];
+    meshes += !o.mesh.triangles.empty(), triangles += o.mesh.triangles.size();
+  }
+  std::string out = std::to_string(world.objects().size()) + " object(s)";
+  const char* kinds[] = {"box(es)", "sphere(s)", "cylinder(s)", "cone(s)"};
+  std::string parts;
+  for (int k = 0; k < 4; ++k)
+    if (counts[k]) parts += (parts.empty() ? "" : ", ") + std::to_string(counts[k]) + " " + kinds[k];
+  if (meshes) parts += (parts.empty() ? "" : ", ") + std::to_string(meshes) + " mesh(es) of " + std::to_string(triangles) + " triangles";
+  return out + (parts.empty() ? "" : ": " + parts) + "; " + std::to_string(world.objectPairs().size()) +
+         " link-object pairs checked";
+}
+
 int robotInfo(const std::string& which) {
   const RobotScenario s = loadRobotScenario(which, EndpointCheck::Skip);
   const RobotModel& robot = s.world->robot();
@@ -60,6 +77,9 @@ int robotInfo(const std::string& which) {
   std::printf("scenario      %s (%s), robot %s\n", s.name.c_str(), s.source.c_str(), robot.name().c_str());
   std::printf("links         %zu, %zu with %zu triangles and %zu primitives; %zu link pairs checked\n",
               robot.links().size(), solid, triangles, shapes, s.world->selfPairs().size());
+  std::printf("group         %s\n", s.group.empty() ? "(none: every moving joint)" : s.group.c_str());
+  std::printf("world         %s\n", objectsLine(*s.world).c_str());
+  if (s.allowed_entries) std::printf("allowed       %zu entries of the scene's allowed collision matrix\n", s.allowed_entries);
   for (std::size_t k = 0; k < robot.activeJoints().size(); ++k) {
     const RobotJoint& j = robot.joints()[robot.activeJoints()[k]];
     const JointLimits& l = s.space.joints()[k];
@@ -105,7 +125,8 @@ void addScenarioCommand(CLI::App& app, Run& run) {
   cmd->require_subcommand(1);
   auto* info_cmd = cmd->add_subcommand(
       "info", "Print triangle counts, bounds, start/goal validity and collision checks per second; for a robot "
-              "scenario (urdf=), its joints, limits, links and checked link pairs");
+              "scenario (urdf=), its group, joints, limits, links, checked pairs, the world's objects by kind and "
+              "the allowed collision entries a planning scene adds");
   auto which = std::make_shared<std::string>();
   info_cmd->add_option("scenario", *which, "Built-in name (easy, cubicles, bugtrap, alpha, panda_shelf) or path to a .cfg")
       ->required();
