@@ -13,7 +13,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-targets="scenario roadmap archive graphml"
+targets="scenario roadmap archive graphml scene request"
 usage="usage: scripts/fuzz.sh ${targets// /|} SECONDS [--no-build], or scripts/fuzz.sh build"
 target=${1:?$usage}
 build() {

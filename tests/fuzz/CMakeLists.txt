@@ -6,7 +6,7 @@ target_include_directories(rsec_fuzz_inputs SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rsec_fuzz_inputs PUBLIC rsec_io rsec_io_ompl PRIVATE ${HDF5_C_LIBRARIES})
 
 if(RSEC_FUZZ)
-  foreach(input scenario roadmap archive graphml)
+  foreach(input scenario roadmap archive graphml scene request)
     add_executable(fuzz_${input} fuzz_main.cpp)
     target_compile_definitions(fuzz_${input} PRIVATE FUZZ_INPUT=${input}Input)
     target_link_libraries(fuzz_${input} PRIVATE rsec_fuzz_inputs)

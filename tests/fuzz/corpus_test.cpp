@@ -42,5 +42,13 @@ const std::set<std::string> kImported{"prmstar", "rsec-export", "two-components"
 TEST(FuzzCorpus, ArchivesAllImportOrFailCleanly) { EXPECT_EQ(replay("archive", archiveInput), kImported); }
 TEST(FuzzCorpus, GraphmlAllImportsOrFailsCleanly) { EXPECT_EQ(replay("graphml", graphmlInput), kImported); }
 
+// MoveIt's scenes and requests: the seeds read, the broken ones are refused.
+TEST(FuzzCorpus, ScenesAllReadOrFailCleanly) {
+  EXPECT_EQ(replay("scene", sceneInput), (std::set<std::string>{"cell", "box", "empty-world"}));
+}
+TEST(FuzzCorpus, RequestsAllReadOrFailCleanly) {
+  EXPECT_EQ(replay("request", requestInput), (std::set<std::string>{"request", "mapping-style"}));
+}
+
 }  // namespace
 }  // namespace rsec::fuzz

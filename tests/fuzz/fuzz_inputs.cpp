@@ -17,6 +17,7 @@
 #include "rsec/core/base/executor.h"
 #include "rsec/core/graph/roadmap_check.h"
 #include "rsec/io/errors.h"
+#include "rsec/io/moveit_yaml.h"
 #include "rsec/io/ompl_files.h"
 #include "rsec/io/roadmap_h5.h"
 #include "rsec/io/scenario_file.h"
@@ -69,6 +70,31 @@ bool scenarioInput(const std::uint8_t* data, std::size_t size) {
   } catch (const InputError&) {
     return false;
   }
+}
+
+namespace {
+
+// The text as a file, read by `read`: true when it read, false on an InputError.
+template <class Read>
+bool yamlInput(const std::uint8_t* data, std::size_t size, Read&& read) {
+  const fs::path file = sandbox() / "fuzz.yaml";
+  writeText(file, std::string(reinterpret_cast<const char*>(data), size));
+  try {
+    read(file.string());
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+bool sceneInput(const std::uint8_t* data, std::size_t size) {
+  return yamlInput(data, size, [](const std::string& f) { loadPlanningScene(f); });
+}
+
+bool requestInput(const std::uint8_t* data, std::size_t size) {
+  return yamlInput(data, size, [](const std::string& f) { loadMotionPlanRequest(f); });
 }
 
 namespace {

@@ -38,4 +38,8 @@ bool roadmapImageInput(const std::uint8_t* data, std::size_t size);
 bool archiveInput(const std::uint8_t* data, std::size_t size);
 bool graphmlInput(const std::uint8_t* data, std::size_t size);
 
+// A MoveIt PlanningScene, and a MotionPlanRequest, as YAML text.
+bool sceneInput(const std::uint8_t* data, std::size_t size);
+bool requestInput(const std::uint8_t* data, std::size_t size);
+
 }  // namespace rsec::fuzz

@@ -1,0 +1,2 @@
+name: nothing
+world: {collision_objects: []}
