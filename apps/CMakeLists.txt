@@ -28,7 +28,7 @@ if(RSEC_MPI)
   target_compile_definitions(rsec_batch PRIVATE RSEC_HAVE_MPI)
 endif()
 
-add_library(rsec_cli STATIC cli/cmd_evaluate.cpp cli/cmd_generate.cpp cli/cmd_interop.cpp cli/cmd_plan.cpp cli/cmd_roadmap.cpp
+add_library(rsec_cli STATIC cli/cmd_bench.cpp cli/cmd_evaluate.cpp cli/cmd_generate.cpp cli/cmd_interop.cpp cli/cmd_plan.cpp cli/cmd_roadmap.cpp
                             cli/cmd_scenario.cpp cli/cmd_sparsify.cpp)
 target_link_libraries(rsec_cli PUBLIC rsec_app_common rsec_io_ompl)
 

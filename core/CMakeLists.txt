@@ -22,7 +22,7 @@ target_link_libraries(rsec_core PUBLIC Eigen3::Eigen fcl)
 # scenario, and the state conversion the OMPL interop and the comparisons
 # with OMPL use):
 # not part of rsec::core; installed for rsec::sparsify (SPARS2).
-add_library(rsec_core_ompl ompl/ompl_prm_star.cpp ompl/path_simplifier.cpp ompl/spars2.cpp)
+add_library(rsec_core_ompl ompl/ompl_prm_star.cpp ompl/path_simplifier.cpp ompl/rrt_connect.cpp ompl/spars2.cpp)
 set_target_properties(rsec_core_ompl PROPERTIES EXPORT_NAME core_ompl)
 target_include_directories(rsec_core_ompl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/ompl/include>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

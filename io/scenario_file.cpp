@@ -271,7 +271,7 @@ struct RobotFiles {
   std::vector<std::string> read;
 };
 
-RobotFiles readRobotFiles(const std::string& path, const Keys& keys) {
+RobotFiles readRobotFiles(const std::string& path, const Keys& keys, const CellFiles& cell) {
   const fs::path dir = fs::path(path).parent_path();
   const auto relative = [&](const std::string& key) { return (dir / keys.text(key)).string(); };
   const std::string urdf = relative("urdf");
@@ -289,14 +289,14 @@ RobotFiles readRobotFiles(const std::string& path, const Keys& keys) {
     read.push_back(mesh);
     f.objects.push_back({"world", naming(path, "world", [&] { return loadMesh(mesh); }), {}});
   }
-  if (keys.has("scene")) {
-    const std::string scene = relative("scene");
+  if (!cell.scene.empty() || keys.has("scene")) {
+    const std::string scene = cell.scene.empty() ? relative("scene") : cell.scene;
     read.push_back(scene);
     f.scene = naming(path, "scene", [&] { return loadPlanningScene(scene); });
     for (const WorldObject& o : f.scene->objects) f.objects.push_back(o);
   }
-  if (keys.has("request")) {
-    const std::string request = relative("request");
+  if (!cell.request.empty() || keys.has("request")) {
+    const std::string request = cell.request.empty() ? relative("request") : cell.request;
     read.push_back(request);
     f.request = naming(path, "request", [&] { return loadMotionPlanRequest(request); });
   }
@@ -315,12 +315,13 @@ std::vector<std::pair<std::string, double>> heldValues(const RobotFiles& f) {
 
 }  // namespace
 
-RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck check, TriangleMesh* world_mesh) {
+RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck check, TriangleMesh* world_mesh,
+                                const CellFiles& cell) {
   const std::string path = resolveScenarioPath(name_or_path);
   const Keys keys(path, problemSection(path));
   keys.allowOnly({"name", "urdf", "srdf", "world", "scene", "request", "group", "start", "goal"});
-  RobotFiles f = readRobotFiles(path, keys);
-  if (f.request && (keys.has("start") || keys.has("goal")))
+  RobotFiles f = readRobotFiles(path, keys, cell);
+  if (f.request && cell.request.empty() && (keys.has("start") || keys.has("goal")))
     throw InputError(path, keys.has("start") ? "start" : "goal", "given beside request, which sets both ends");
   const std::string asked = keys.text("group", f.request ? f.request->group : std::string());
   const SrdfGroup* group = chooseGroup(f.groups, asked, path, keys.has("group") ? "group" : "request");
@@ -335,9 +336,10 @@ RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck c
   AllowedFromScene allowed = allowedContacts(robot, f.objects, std::move(f.disabled), f.scene ? &*f.scene : nullptr);
   std::uint64_t hash = 0xcbf29ce484222325ULL;
   for (const auto& file : f.read) hash = fnv1a(readFile(file), hash);
-  JointState start = f.request ? jointStateOf(robot, f.request->start, path, "request: start_state")
+  const std::string request_file = cell.request.empty() ? path : cell.request;
+  JointState start = f.request ? jointStateOf(robot, f.request->start, request_file, "start_state.joint_state")
                                : jointsOf(keys, "start", robot, path);
-  JointState goal = f.request ? goalStateOf(robot, f.request->goal, path) : jointsOf(keys, "goal", robot, path);
+  JointState goal = f.request ? goalStateOf(robot, f.request->goal, request_file) : jointsOf(keys, "goal", robot, path);
   if (world_mesh) {
     *world_mesh = {};
     for (const WorldObject& o : f.objects) world_mesh->append(o.displayMesh());

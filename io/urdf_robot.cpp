@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <optional>
+#include <sstream>
 
 #include "rsec/io/errors.h"
 #include "rsec/io/mesh_loader.h"
@@ -26,8 +29,29 @@ Eigen::Isometry3d isometryOf(const urdf::Pose& p) {
   return t;
 }
 
-// package://NAME/rest: NAME beside the URDF or in a directory above it, as
-// packages sit in a workspace.
+std::vector<std::string>& packagePathSetting() {
+  static std::vector<std::string> roots;
+  return roots;
+}
+
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> out;
+  std::string item;
+  for (std::istringstream in(list); std::getline(in, item, ':');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// Where package NAME is under `root`: the root itself when it is named so, or ROOT/NAME.
+std::optional<fs::path> packageUnder(const fs::path& root, const std::string& package) {
+  if (root.filename() == package && fs::is_directory(root)) return root;
+  if (fs::is_directory(root / package)) return root / package;
+  return std::nullopt;
+}
+
+// package://NAME/rest in the first root of the search path that holds NAME:
+// setPackagePath's, else ROS_PACKAGE_PATH's, else the URDF's folder and
+// each folder above it, as packages sit in a workspace.
 fs::path resolveMesh(const fs::path& urdf_dir, const std::string& uri, const std::string& urdf,
                      const std::string& field) {
   constexpr std::string_view kPackage = "package://", kFile = "file://";
@@ -37,12 +61,18 @@ fs::path resolveMesh(const fs::path& urdf_dir, const std::string& uri, const std
   const auto slash = rest.find('/');
   if (slash == std::string::npos) throw InputError(urdf, field, "'" + uri + "' names no file in its package");
   const std::string package = rest.substr(0, slash);
-  for (fs::path dir = fs::absolute(urdf_dir); !dir.empty(); dir = dir.parent_path()) {
-    if (dir.filename() == package) return dir / rest.substr(slash + 1);
-    if (fs::is_directory(dir / package)) return dir / package / rest.substr(slash + 1);
-    if (dir == dir.root_path()) break;
-  }
-  throw InputError(urdf, field, "package '" + package + "' of '" + uri + "' is not beside or above the URDF");
+  std::vector<std::string> roots = packagePathSetting();
+  const char* ros = std::getenv("ROS_PACKAGE_PATH");
+  if (roots.empty() && ros) roots = split(ros);
+  std::string searched = roots.empty() ? "beside or above the URDF" : "in the package path";
+  if (roots.empty())
+    for (fs::path dir = fs::absolute(urdf_dir); !dir.empty(); dir = dir.parent_path()) {
+      roots.push_back(dir.string());
+      if (dir == dir.root_path()) break;
+    }
+  for (const auto& root : roots)
+    if (const auto dir = packageUnder(root, package)) return *dir / rest.substr(slash + 1);
+  throw InputError(urdf, field, "package '" + package + "' of '" + uri + "' is not " + searched);
 }
 
 // Where a URDF's mesh paths start, and what it has read.
@@ -146,6 +176,8 @@ RobotJoint jointOf(const urdf::Joint& j, const std::vector<std::string>& names,
 }
 
 }  // namespace
+
+void setPackagePath(const std::string& roots) { packagePathSetting() = split(roots); }
 
 RobotModel loadUrdf(const std::string& path, std::vector<std::string>* mesh_files) {
   const std::string xml = readFile(path);

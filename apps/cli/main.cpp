@@ -10,6 +10,7 @@
 #include "rsec/io/roadmap_h5.h"
 #include "rsec/core/base/settings_error.h"
 #include "rsec/io/errors.h"
+#include "rsec/io/urdf_robot.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"rsec: roadmap sparsification by edge contraction (RSEC), with PRM* generation, the SPANNER "
@@ -21,6 +22,10 @@ int main(int argc, char** argv) {
   int threads = tbb::info::default_concurrency();
   app.add_option("--threads", threads, "Worker threads for the parallel stages (default: all cores)")
       ->check(CLI::Range(1, 1024));
+  app.add_option_function<std::string>(
+      "--package-path", [](const std::string& roots) { rsec::setPackagePath(roots); },
+      "Where a URDF's package://NAME/... meshes are found: ROOT/NAME for each ROOT of this colon-separated list "
+      "(default: ROS_PACKAGE_PATH's roots, else the URDF's folder and each folder above it)");
   rsec::app::Run run;
   rsec::app::addScenarioCommand(app, run);
   rsec::app::addGenerateCommand(app, run);
@@ -32,6 +37,7 @@ int main(int argc, char** argv) {
   rsec::app::addBatchCommand(app, run);
   rsec::app::addInteropCommands(app, run);
   rsec::app::addViewCommand(app, run);
+  rsec::app::addBenchCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

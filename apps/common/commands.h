@@ -22,6 +22,7 @@ void addPlanCommand(CLI::App& app, Run& run);
 void addBatchCommand(CLI::App& app, Run& run);
 void addInteropCommands(CLI::App& app, Run& run);  // import, export
 void addViewCommand(CLI::App& app, Run& run);
+void addBenchCommand(CLI::App& app, Run& run);  // a MoveIt problem set, by OMPL's RRTConnect
 
 // Accepts a whole number from 0 to 2^64 - 1 written in digits only: CLI11's
 // own conversion would wrap "-1" and saturate larger numbers.

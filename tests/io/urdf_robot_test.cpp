@@ -147,6 +147,26 @@ TEST_F(UrdfErrors, EveryCutOfThePandasFilesIsReadOrRefusedByName) {
   }
 }
 
+// Packages elsewhere: on the package path, else on ROS_PACKAGE_PATH.
+TEST_F(UrdfErrors, PackageUrisAreFoundOnThePackagePath) {
+  std::filesystem::create_directories(dir.file("share/other/pkgx/meshes"));
+  std::filesystem::create_directories(dir.file("robots"));
+  std::filesystem::copy_file(kPanda + "meshes/link1.stl", dir.file("share/other/pkgx/meshes/l.stl"));
+  const std::string urdf = dir.file("robots/r.urdf");
+  std::ofstream(urdf) << R"(<robot name="r"><link name="base"><collision><geometry>
+      <mesh filename="package://pkgx/meshes/l.stl"/></geometry></collision></link></robot>)";
+  unsetenv("ROS_PACKAGE_PATH");
+  EXPECT_THROW(loadUrdf(urdf), InputError);  // not beside or above the URDF
+  setPackagePath(dir.file("nowhere") + ":" + dir.file("share/other"));
+  const RobotModel panda = loadUrdf(kPanda + "panda.urdf");
+  EXPECT_EQ(loadUrdf(urdf).links()[0].collision.triangles.size(),
+            panda.links()[panda.linkIndex("panda_link1")].collision.triangles.size());
+  setPackagePath("");
+  setenv("ROS_PACKAGE_PATH", dir.file("share/other/pkgx").c_str(), 1);  // a root that is the package itself
+  EXPECT_NO_THROW(loadUrdf(urdf));
+  unsetenv("ROS_PACKAGE_PATH");
+}
+
 TEST_F(UrdfErrors, PackageUrisAreFoundAboveTheUrdf) {
   std::filesystem::create_directories(dir.file("ws/my_robot/meshes"));
   std::filesystem::create_directories(dir.file("ws/my_robot/urdf"));
@@ -279,7 +299,7 @@ TEST_F(UrdfErrors, RobotScenarioErrorsNameTheCfgAndTheKey) {
   expectError([&] { loadRobotScenario(cfg("urdf=" + urdf + "\nstart=" + folded + "\ngoal=" + ready + "\n")); },
               {"r.cfg: start: start is invalid: panda_link5 - panda_link7"});
   expectError([&] { loadRobotScenario(cfg("urdf=" + urdf + "\nsrfd=x.srdf\nstart=" + ready + "\ngoal=" + ready + "\n")); },
-              {"r.cfg: srfd: unknown key in [problem] (allowed: name, urdf, srdf, world, start, goal)"});
+              {"r.cfg: srfd: unknown key in [problem] (allowed: name, urdf, srdf, world, scene, request, group, start, goal)"});
   expectError([&] { loadRobotScenario(cfg("urdf=missing.urdf\nstart=0\ngoal=0\n")); }, {"r.cfg: urdf:", "missing.urdf"});
   expectError([&] { loadRobotScenario(cfg("urdf=" + kPanda + "panda.urdf\nsrdf=no.srdf\nstart=" + ready + "\ngoal=" + ready)); },
               {"r.cfg: srdf:", "no.srdf"});

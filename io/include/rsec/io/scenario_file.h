@@ -60,7 +60,12 @@ std::string scenarioName(const std::string& name_or_path);
 // or goal in collision or beyond a limit is an InputError. Every error names
 // the .cfg and its key. `world_mesh`, when given, receives the world's mesh
 // (for a caller that draws it; empty without a world).
+// A problem of a set (rsec bench): a scene and a request file that stand in
+// for the .cfg's own (paths as given, not relative to the .cfg).
+struct CellFiles {
+  std::string scene, request;
+};
 RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck check = EndpointCheck::Require,
-                                TriangleMesh* world_mesh = nullptr);
+                                TriangleMesh* world_mesh = nullptr, const CellFiles& cell = {});
 
 }  // namespace rsec

@@ -9,10 +9,17 @@
 
 namespace rsec {
 
+// Where package://NAME/... is looked for: ROOT/NAME for each root of a
+// colon-separated list (a root named NAME is the package itself), in
+// order. Unset (or set empty), ROS_PACKAGE_PATH's roots serve, else the
+// URDF's folder and each folder above it. For the whole process
+// (`rsec --package-path`).
+void setPackagePath(const std::string& roots);
+
 // Each link's collision meshes (with their scale) merged into one mesh in
 // the link frame, and its boxes, cylinders and spheres as FCL's shapes.
-// Mesh files are found relative to the URDF, or for package://NAME/... in a
-// directory NAME beside the URDF or above it. Mimic joints follow their
+// Mesh files are found relative to the URDF, file://PATH as PATH, and
+// package://NAME/... on the package path (setPackagePath). Mimic joints follow their
 // leaders; planar and floating joints are held at their zero pose (a
 // warning says so). Throws InputError naming the file and the link or
 // joint: unreadable XML, a primitive without positive dimensions, a missing

@@ -1,0 +1,202 @@
+// rsec bench DIR --robot ROBOT.cfg: a problem set as MotionBenchMaker lays
+// it out (sceneNNNN.yaml and requestNNNN.yaml, in one folder or a folder per
+// class), every problem loaded into the robot's cell and solved by OMPL's
+// RRTConnect in process, one at a time so that times compare; a JSON per
+// problem and a table per class.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "common/commands.h"
+#include "common/console.h"
+#include "rsec/core/base/settings_error.h"
+#include "rsec/core/base/stopwatch.h"
+#include "rsec/core/ompl/rrt_connect.h"
+#include "rsec/io/atomic_file.h"
+#include "rsec/io/errors.h"
+#include "rsec/io/moveit_yaml.h"
+#include "rsec/io/scenario_file.h"
+
+namespace rsec::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Options {
+  std::string dir, robot, out = "bench";
+  std::optional<double> time_limit;
+  std::uint64_t seed = 1;
+  bool quiet = false;
+};
+
+struct Problem {
+  std::string set, id, scene, request;  // set: the class's folder name
+};
+
+// The problems of one folder, by number: sceneN.yaml with requestN.yaml.
+std::vector<Problem> problemsIn(const fs::path& dir) {
+  static const std::regex kScene(R"(scene(\d+)\.yaml)");
+  std::vector<Problem> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    std::smatch m;
+    const std::string name = e.path().filename().string();
+    if (!e.is_regular_file() || !std::regex_match(name, m, kScene)) continue;
+    const fs::path request = dir / ("request" + m[1].str() + ".yaml");
+    if (!fs::exists(request)) throw InputError(e.path().string(), "", "no " + request.filename().string() + " beside it");
+    out.push_back({dir.filename().string(), m[1].str(), e.path().string(), request.string()});
+  }
+  return out;
+}
+
+// DIR's own problems, else those of each folder in it (a class each).
+std::vector<Problem> findProblems(const std::string& dir) {
+  if (!fs::is_directory(dir)) throw InputError(dir, "", "not a folder");
+  std::vector<Problem> all = problemsIn(dir);
+  if (all.empty())
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.is_directory())
+        for (auto& p : problemsIn(e.path())) all.push_back(std::move(p));
+  if (all.empty()) throw InputError(dir, "", "no sceneNNNN.yaml with requestNNNN.yaml in it or in a folder of it");
+  std::sort(all.begin(), all.end(), [](const Problem& a, const Problem& b) {
+    return std::tie(a.set, a.id) < std::tie(b.set, b.id);
+  });
+  return all;
+}
+
+struct Outcome {
+  bool loaded = false, start_valid = false, goal_valid = false, solved = false;
+  std::string why;  // what kept it from being solved
+  double time_limit = 0, seconds = 0, raw_length = 0, simplified_length = 0;
+  std::uint64_t collision_checks = 0;
+};
+
+double lengthOf(const JointSpace& space, const std::vector<JointState>& path) {
+  double l = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) l += space.distance(path[i - 1], path[i]);
+  return l;
+}
+
+Outcome solve(const Options& o, const Problem& p) {
+  Outcome out;
+  std::optional<RobotScenario> s;
+  try {
+    s.emplace(loadRobotScenario(o.robot, EndpointCheck::Skip, nullptr, {p.scene, p.request}));
+    out.time_limit = o.time_limit.value_or(loadMotionPlanRequest(p.request).allowed_planning_time.value_or(5.0));
+  } catch (const InputError& e) {
+    out.why = e.what();
+    return out;
+  }
+  out.loaded = true;
+  const std::string start = s->world->whyInvalid(s->start), goal = s->world->whyInvalid(s->goal);
+  out.start_valid = start.empty(), out.goal_valid = goal.empty();
+  if (!out.start_valid || !out.goal_valid) {
+    out.why = !start.empty() ? "start is invalid: " + start : "goal is invalid: " + goal;
+    return out;
+  }
+  const auto r = solveRrtConnect(*s, s->start, s->goal, out.time_limit, o.seed);
+  out.solved = r.solved, out.seconds = r.seconds, out.collision_checks = r.collision_checks;
+  if (!r.solved) out.why = "no path within " + std::to_string(out.time_limit) + " s";
+  out.raw_length = lengthOf(s->space, r.raw), out.simplified_length = lengthOf(s->space, r.simplified);
+  return out;
+}
+
+nlohmann::json toJson(const Problem& p, const Outcome& r) {
+  nlohmann::json j{{"set", p.set},           {"problem", p.id},           {"scene", p.scene},
+                   {"request", p.request},   {"scene_loaded", r.loaded},  {"start_valid", r.start_valid},
+                   {"goal_valid", r.goal_valid}, {"solved", r.solved},    {"time_limit", r.time_limit},
+                   {"seconds", r.seconds},   {"collision_checks", r.collision_checks}};
+  if (r.solved) j["raw_length"] = r.raw_length, j["simplified_length"] = r.simplified_length;
+  if (!r.why.empty()) j["why"] = r.why;
+  return j;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+}
+
+// A row per class: how many loaded, valid, solved; median time; mean lengths and checks of the solved.
+std::string table(const std::vector<Problem>& problems, const std::vector<Outcome>& outcomes) {
+  std::map<std::string, std::vector<const Outcome*>> by;
+  for (std::size_t i = 0; i < problems.size(); ++i) by[problems[i].set].push_back(&outcomes[i]);
+  std::string s =
+      "| set | problems | loaded | start valid | goal valid | solved | median s (solved) | mean simplified length | "
+      "mean checks |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [set, rows] : by) {
+    std::size_t loaded = 0, start = 0, goal = 0, solved = 0;
+    double length = 0, checks = 0;
+    std::vector<double> seconds;
+    for (const Outcome* r : rows) {
+      loaded += r->loaded, start += r->start_valid, goal += r->goal_valid;
+      if (!r->solved) continue;
+      ++solved, seconds.push_back(r->seconds), length += r->simplified_length;
+      checks += static_cast<double>(r->collision_checks);
+    }
+    char line[256];
+    std::snprintf(line, sizeof line, "| %s | %zu | %zu | %zu | %zu | %zu | %.3f | %.3f | %.0f |\n", set.c_str(),
+                  rows.size(), loaded, start, goal, solved, median(seconds), solved ? length / solved : 0.0,
+                  solved ? checks / solved : 0.0);
+    s += line;
+  }
+  return s;
+}
+
+int bench(const Options& o) {
+  if (o.time_limit && !(*o.time_limit > 0)) throw SettingsError("--time-limit: must be positive");
+  const std::vector<Problem> problems = findProblems(o.dir);
+  if (!isRobotScenario(o.robot)) throw InputError(o.robot, "urdf", "a robot's .cfg is needed (--robot)");
+  fs::create_directories(fs::path(o.out) / "problems");
+  const Stopwatch clock;
+  ProgressPrinter progress(o.quiet);
+  std::vector<Outcome> outcomes;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    const Problem& p = problems[i];
+    progress(Progress{"bench", i, problems.size(), p.set + "/" + p.id, "problems"});
+    outcomes.push_back(solve(o, p));
+    writeFileAtomically((fs::path(o.out) / "problems" / (p.set + "-" + p.id + ".json")).string(),
+                        toJson(p, outcomes.back()).dump(1) + "\n");
+  }
+  progress.finish();
+  const std::string text = table(problems, outcomes);
+  writeFileAtomically((fs::path(o.out) / "bench.md").string(),
+                      "# rsec bench " + o.dir + " --robot " + o.robot + "\n\nOMPL's RRTConnect, then OMPL's "
+                      "PathSimplifier; one problem at a time.\n\n" + text);
+  std::fputs(text.c_str(), stdout);
+  const auto count = [&](bool Outcome::*f) {
+    return std::count_if(outcomes.begin(), outcomes.end(), [f](const Outcome& r) { return r.*f; });
+  };
+  std::printf("benched %zu problems of %s in %.1f s: %td loaded, %td with valid ends, %td solved -> %s\n",
+              problems.size(), o.dir.c_str(), clock.seconds(), count(&Outcome::loaded), count(&Outcome::goal_valid),
+              count(&Outcome::solved), o.out.c_str());
+  return count(&Outcome::loaded) == static_cast<std::ptrdiff_t>(problems.size()) ? 0 : 1;
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app, Run& run) {
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand(
+      "bench",
+      "Solve a problem set as MotionBenchMaker lays it out (sceneNNNN.yaml and requestNNNN.yaml, in DIR or in a "
+      "folder per class) with OMPL's RRTConnect in the robot's cell, then OMPL's PathSimplifier, one problem at a "
+      "time. Writes OUT/problems/SET-N.json (scene loaded, start and goal valid, solved, time, raw and simplified "
+      "length, collision checks) and OUT/bench.md (a row per class). Exit 1 when a problem could not be read");
+  cmd->add_option("dir", o->dir, "The problem set's folder")->required();
+  cmd->add_option("--robot", o->robot, "The robot's .cfg (urdf, srdf, group); each problem's scene and request "
+                                       "stand in for its own")
+      ->required();
+  cmd->add_option("--out,-o", o->out, "Output folder")->capture_default_str();
+  cmd->add_option("--time-limit", o->time_limit,
+                  "Seconds per problem (default: the request's allowed_planning_time, else 5)");
+  cmd->add_option("--seed", o->seed, "OMPL's seed for every problem")->capture_default_str();
+  cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
+  cmd->callback([&run, o] { run = [o] { return bench(*o); }; });
+}
+
+}  // namespace rsec::app
