@@ -14,6 +14,6 @@ target_link_libraries(rsec_io PUBLIC rsec_core PRIVATE assimp::assimp urdfdom::u
 # OMPL's roadmap files (ompl/: apps and tests only, neither installed nor
 # part of rsec::io, which does not depend on OMPL).
 find_package(Boost REQUIRED COMPONENTS graph)  # read_graphml
-add_library(rsec_io_ompl ompl/ompl_files.cpp)
+add_library(rsec_io_ompl ompl/moveit_state_space.cpp ompl/ompl_files.cpp)
 target_include_directories(rsec_io_ompl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ompl/include)
 target_link_libraries(rsec_io_ompl PUBLIC rsec_io rsec_core_ompl PRIVATE Boost::graph)

@@ -104,9 +104,32 @@ class Reader {
   Eigen::Isometry3d pose(const YAML::Node& n, const std::string& field) {
     const auto p = components(required(n, "position", field), field + ".position", "xyz");
     const auto q = components(required(n, "orientation", field), field + ".orientation", "xyzw");
+    return isometry(p, q, field + ".orientation");
+  }
+
+  // joint_names: [...] and transforms: [{translation, rotation}] of a
+  // sensor_msgs/MultiDOFJointState.
+  std::map<std::string, Eigen::Isometry3d> transforms(const YAML::Node& n, const std::string& field) {
+    std::map<std::string, Eigen::Isometry3d> out;
+    if (!n.IsDefined() || n.IsNull()) return out;
+    const auto names = elements(at(n, "joint_names", field), field + ".joint_names");
+    const auto transforms = elements(at(n, "transforms", field), field + ".transforms");
+    if (names.size() != transforms.size())
+      fail(field, std::to_string(names.size()) + " joint names for " + std::to_string(transforms.size()) + " transforms");
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const std::string f = field + ".transforms[" + std::to_string(i) + "]";
+      const auto t = components(required(transforms[i], "translation", f), f + ".translation", "xyz");
+      const auto q = components(required(transforms[i], "rotation", f), f + ".rotation", "xyzw");
+      out[text(names[i], field + ".joint_names[" + std::to_string(i) + "]")] =
+          isometry(t, q, f + ".rotation");
+    }
+    return out;
+  }
+
+  Eigen::Isometry3d isometry(const std::vector<double>& p, const std::vector<double>& q, const std::string& field) {
     const Eigen::Quaterniond rotation(q[3], q[0], q[1], q[2]);
     // MoveIt refuses a quaternion whose norm is off by more than this (1e-3).
-    if (std::abs(rotation.norm() - 1) > 1e-3) fail(field + ".orientation", "not a unit quaternion");
+    if (std::abs(rotation.norm() - 1) > 1e-3) fail(field, "not a unit quaternion");
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.linear() = rotation.normalized().toRotationMatrix();
     t.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
@@ -271,8 +294,11 @@ PlanningSceneFile loadPlanningScene(const std::string& path) {
   if (world.IsDefined() && !world.IsNull())
     for (const auto& o : r.elements(r.at(world, "collision_objects", "world"), "world.collision_objects"))
       out.objects.push_back(objectOf(r, o, "world.collision_objects"));
-  if (const YAML::Node state = r.at(root, "robot_state", "robot_state"); state.IsDefined() && !state.IsNull())
+  if (const YAML::Node state = r.at(root, "robot_state", "robot_state"); state.IsDefined() && !state.IsNull()) {
     out.joint_positions = r.jointState(r.at(state, "joint_state", "robot_state"), "robot_state.joint_state");
+    out.joint_transforms = r.transforms(r.at(state, "multi_dof_joint_state", "robot_state"),
+                                        "robot_state.multi_dof_joint_state");
+  }
   if (const YAML::Node acm = r.at(root, "allowed_collision_matrix", "allowed_collision_matrix");
       acm.IsDefined() && !acm.IsNull())
     readAllowed(r, acm, out);

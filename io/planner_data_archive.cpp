@@ -1,6 +1,7 @@
 #include "rsec/io/planner_data_archive.h"
 
 #include <bit>
+#include <algorithm>
 #include <cstring>
 #include <limits>
 #include <string_view>
@@ -135,8 +136,8 @@ void readPreamble(Cursor& in, PlannerDataArchive& out) {
 
 // The counts, checked against what the rest of the file can hold before
 // anything is allocated for them.
-void readHeader(Cursor& in, ClassIds& ids, const ArchiveSpace& space, PlannerDataArchive& out, std::size_t& vertices,
-                std::size_t& edges) {
+void readHeader(Cursor& in, ClassIds& ids, std::span<const ArchiveSpace> accepted, PlannerDataArchive& out,
+                std::size_t& vertices, std::size_t& edges) {
   in.record("PlannerDataStorage header");
   ids.objectInfo(in, "header class");
   in.expect<std::uint64_t>(kMarker, "marker", "OMPL's PlannerData marker: not an OMPL PlannerData archive");
@@ -148,9 +149,15 @@ void readHeader(Cursor& in, ClassIds& ids, const ArchiveSpace& space, PlannerDat
   if (n > in.left() / sizeof(int)) in.fail(signature_at, "signature length " + std::to_string(n) + " is more than the file holds");
   std::vector<int> signature(n);
   for (int& x : signature) x = in.read<std::int32_t>("signature");
-  if (signature != space.signature)
-    in.fail(signature_at, "the state space's signature differs from the scenario's (not " + space.description +
+  const auto match = std::find_if(accepted.begin(), accepted.end(), [&](const ArchiveSpace& a) { return a.signature == signature; });
+  if (match == accepted.end()) {
+    std::string names;
+    for (const auto& a : accepted) names += (names.empty() ? "" : " or ") + a.description;
+    in.fail(signature_at, "the state space's signature differs from the scenario's (not " + names +
                               ": another space, such as SE(2), SE(3) or a robot's joints of another count)");
+  }
+  out.layout = static_cast<std::size_t>(match - accepted.begin());
+  out.state_size = match->state_size;
   const std::size_t min_vertex = kPointerBytes + 4 + 8 + out.state_size + 4, min_edge = kPointerBytes + 4 + 4 + 8;
   const std::size_t left = in.left();
   if (v > std::numeric_limits<std::uint32_t>::max() || v > left / min_vertex || e > (left - v * min_vertex) / min_edge)
@@ -205,14 +212,13 @@ void readEdges(Cursor& in, ClassIds& ids, PlannerDataArchive& out, std::size_t c
 }  // namespace
 
 PlannerDataArchive parsePlannerDataArchive(const std::string& name, std::span<const std::byte> bytes,
-                                           const ArchiveSpace& space) {
+                                           std::span<const ArchiveSpace> accepted) {
   Cursor in(name, bytes);
   PlannerDataArchive out;
-  out.state_size = space.state_size;
   ClassIds ids;
   std::size_t vertices = 0, edges = 0;
   readPreamble(in, out);
-  readHeader(in, ids, space, out, vertices, edges);
+  readHeader(in, ids, accepted, out, vertices, edges);
   readVertices(in, ids, out, vertices);
   readEdges(in, ids, out, edges);
   in.record("end of file");

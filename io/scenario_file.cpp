@@ -265,6 +265,7 @@ struct RobotFiles {
   RobotModel robot;
   std::vector<std::pair<int, int>> disabled;
   std::vector<SrdfGroup> groups;
+  std::string virtual_joint;  // the SRDF's, placing the robot's root in the planning frame
   std::optional<PlanningSceneFile> scene;
   std::optional<MotionPlanRequestFile> request;
   std::vector<WorldObject> objects;
@@ -277,12 +278,15 @@ RobotFiles readRobotFiles(const std::string& path, const Keys& keys, const CellF
   const std::string urdf = relative("urdf");
   std::vector<std::string> read{path, urdf};
   RobotModel robot = naming(path, "urdf", [&] { return loadUrdf(urdf, &read); });
-  RobotFiles f{std::move(robot), {}, {}, {}, {}, {}, {}};
+  RobotFiles f{std::move(robot), {}, {}, {}, {}, {}, {}, {}};
   if (keys.has("srdf")) {
     const std::string srdf = relative("srdf");
     read.push_back(srdf);
     f.disabled = naming(path, "srdf", [&] { return loadDisabledPairs(srdf, f.robot); });
     f.groups = naming(path, "srdf", [&] { return loadSrdfGroups(srdf, f.robot); });
+    f.virtual_joint = naming(path, "srdf", [&] {
+      return loadSrdfVirtualJoint(srdf, f.robot.links()[f.robot.root()].name);
+    });
   }
   if (keys.has("world")) {
     const std::string mesh = relative("world");
@@ -293,7 +297,16 @@ RobotFiles readRobotFiles(const std::string& path, const Keys& keys, const CellF
     const std::string scene = cell.scene.empty() ? relative("scene") : cell.scene;
     read.push_back(scene);
     f.scene = naming(path, "scene", [&] { return loadPlanningScene(scene); });
-    for (const WorldObject& o : f.scene->objects) f.objects.push_back(o);
+    // The robot's root stands where the scene's virtual joint puts it: the
+    // objects, in the planning frame, are taken into the root's.
+    const auto placed = f.scene->joint_transforms.find(f.virtual_joint);
+    const Eigen::Isometry3d to_root =
+        placed == f.scene->joint_transforms.end() ? Eigen::Isometry3d::Identity() : placed->second.inverse();
+    for (WorldObject o : f.scene->objects) {
+      for (auto& v : o.mesh.vertices) v = to_root * v;
+      for (Shape& s : o.shapes) s.pose = to_root * s.pose;
+      f.objects.push_back(std::move(o));
+    }
   }
   if (!cell.request.empty() || keys.has("request")) {
     const std::string request = cell.request.empty() ? relative("request") : cell.request;

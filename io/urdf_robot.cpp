@@ -296,6 +296,15 @@ std::vector<SrdfGroup> loadSrdfGroups(const std::string& srdf_path, const RobotM
   return groups;
 }
 
+std::string loadSrdfVirtualJoint(const std::string& srdf_path, const std::string& root_link) {
+  const TiXmlDocument doc = parseXml(srdf_path);
+  for (const TiXmlElement* v = doc.RootElement()->FirstChildElement("virtual_joint"); v;
+       v = v->NextSiblingElement("virtual_joint"))
+    if (const char* child = v->Attribute("child_link"); child && root_link == child)
+      if (const char* name = v->Attribute("name")) return name;
+  return {};
+}
+
 std::vector<std::pair<int, int>> loadDisabledPairs(const std::string& srdf_path, const RobotModel& robot) {
   const TiXmlDocument doc = parseXml(srdf_path);
   std::vector<std::pair<int, int>> pairs;

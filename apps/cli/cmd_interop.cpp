@@ -32,7 +32,9 @@ int importIn(const ImportOptions& o, const std::string& source, const Sc& scenar
   const RoadmapDefects defects = findDefects(scenario, in.roadmap, TbbExecutor());
   const auto g = screened(source, in.roadmap, defects, o.drop_invalid, "--drop-invalid");
   const nlohmann::json params = {{"source", std::filesystem::absolute(source).string()},
-                                 {"source_format", o.ompl ? "ompl-planner-data-storage" : "ompl-graphml"},
+                                 {"source_format", !o.ompl               ? "ompl-graphml"
+                                                   : in.moveit_layout ? "moveit-planner-data-storage"
+                                                                      : "ompl-planner-data-storage"},
                                  {"archive_vertices", in.archive_vertices},
                                  {"archive_edges", in.archive_edges},
                                  {"weights", "recomputed with rsec's metric"},
@@ -65,14 +67,14 @@ int importRoadmap(const ImportOptions& o) {
 struct ExportOptions {
   std::string input;
   std::optional<std::string> scenario, ompl, graphml;
-  bool largest_component = false;
+  bool largest_component = false, moveit = false;
 };
 
 template <class Sc>
 int exportIn(const ExportOptions& o, const Sc& scenario, const BasicStoredRoadmap<typename Sc::Roadmap>& stored) {
   const std::size_t components = componentCount(stored.roadmap);
   const auto g = o.largest_component ? largestComponent(stored.roadmap) : stored.roadmap;
-  if (o.ompl) exportPlannerData(*o.ompl, g, scenario);
+  if (o.ompl) exportPlannerData(*o.ompl, g, scenario, o.moveit);
   if (o.graphml) exportGraphML(*o.graphml, g, scenario);
   std::printf("exported %s: %zu vertices, %zu edges (each as both directions, as OMPL's PRM stores them)%s -> %s\n",
               o.input.c_str(), g.vertexCount(), g.edgeCount(),
@@ -123,9 +125,13 @@ void addInteropCommands(CLI::App& app, Run& run) {
                 "seeds og::PRM(si, data), and/or GraphML (PlannerData::printGraphML). OMPL 1.5's PRM merges a "
                 "loaded roadmap's components into one (ompl#1112, fixed in 1.7): export connected roadmaps");
   exp->add_option("input", ex->input, "Roadmap file (.h5)")->required();
-  exp->add_option("--ompl", ex->ompl, "PlannerDataStorage archive to write");
+  auto* ompl_opt = exp->add_option("--ompl", ex->ompl, "PlannerDataStorage archive to write");
   exp->add_option("--graphml", ex->graphml, "GraphML file to write");
   exp->add_option("--scenario,-s", ex->scenario, "Scenario (default: the one the file names)");
+  exp->add_flag("--moveit", ex->moveit,
+                "A robot's archive in MoveIt's layout (its ModelBasedStateSpace: a tag, then the group's variables), "
+                "as MoveIt's store_planner_data writes and load_planner_data reads it; rsec import reads either")
+      ->needs(ompl_opt);
   exp->add_flag("--largest-component", ex->largest_component,
                 "Export only the largest connected component (for OMPL 1.5's PRM, see above)");
   exp->callback([&run, ex] { run = [ex] { return exportRoadmap(*ex); }; });

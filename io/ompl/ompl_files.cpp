@@ -7,13 +7,17 @@
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/graphml.hpp>
 #include <charconv>
+#include <cstring>
+#include <type_traits>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "rsec/core/ompl/ompl_bridge.h"
 #include "rsec/io/atomic_file.h"
+#include "rsec/core/base/settings_error.h"
 #include "rsec/io/errors.h"
+#include "rsec/io/moveit_state_space.h"
 #include "rsec/io/planner_data_archive.h"
 #include "rsec/io/read_file.h"
 
@@ -68,22 +72,51 @@ void addImportedEdge(BasicImportedRoadmap<G>& out, VertexId u, VertexId v, doubl
 
 }  // namespace
 
+namespace {
+
+ArchiveSpace archiveSpaceOf(const ob::StateSpace& space, std::string description) {
+  ArchiveSpace a{{}, space.getSerializationLength(), std::move(description)};
+  space.computeSignature(a.signature);
+  return a;
+}
+
+// The spaces an archive may be written for: OMPL's of the scenario, and for
+// a robot also MoveIt's layout of its joints.
+std::vector<ArchiveSpace> acceptedSpaces(const SE3Space& s) { return {archiveSpaceOf(*ompl_bridge::omplSpace(s), "SE(3)")}; }
+std::vector<ArchiveSpace> acceptedSpaces(const JointSpace& j) {
+  const auto n = static_cast<unsigned>(j.dimension());
+  return {archiveSpaceOf(*ompl_bridge::omplSpace(j), spaceDescription(j)),
+          archiveSpaceOf(MoveItLayoutSpace(n), "MoveIt's ModelBasedStateSpace of " + std::to_string(n) + " variables")};
+}
+
+// A stored state, deserialized by the space of its layout.
+State stateOf(const PlannerDataArchive& a, std::size_t i, const SE3Space& s) {
+  const auto space = ompl_bridge::omplSpace(s);
+  ob::State* st = space->allocState();
+  space->deserialize(st, a.state(i).data());
+  State out = ompl_bridge::fromOmpl(st, s);
+  space->freeState(st);
+  return out;
+}
+JointState stateOf(const PlannerDataArchive& a, std::size_t i, const JointSpace& j) {
+  const std::size_t skip = a.layout == 1 ? sizeof(int) : 0;  // MoveIt's tag
+  JointState q(j.dimension());
+  std::memcpy(q.data(), a.state(i).data() + skip, static_cast<std::size_t>(j.dimension()) * sizeof(double));
+  return q;
+}
+
+}  // namespace
+
 template <class Sc>
 ImportedRoadmapOf<Sc> importPlannerDataImage(const std::string& name, std::span<const std::byte> bytes, const Sc& s) {
-  const auto space = ompl_bridge::omplSpace(s.space);
-  ArchiveSpace expected{{}, space->getSerializationLength(), spaceDescription(s.space)};
-  space->computeSignature(expected.signature);
-  const PlannerDataArchive archive = parsePlannerDataArchive(name, bytes, expected);
+  const PlannerDataArchive archive = parsePlannerDataArchive(name, bytes, acceptedSpaces(s.space));
   ImportedRoadmapOf<Sc> out{typename Sc::Roadmap(s.space.metric())};
   out.archive_vertices = archive.vertexCount();
   out.archive_edges = archive.edges.size();
-  const std::unique_ptr<ob::State, std::function<void(ob::State*)>> state(space->allocState(),
-                                                                          [&](ob::State* x) { space->freeState(x); });
+  out.moveit_layout = std::is_same_v<Sc, RobotScenario> && archive.layout == 1;
   // OMPL keeps SO(3) states normalised to its own rounding.
-  for (std::size_t i = 0; i < archive.vertexCount(); ++i) {
-    space->deserialize(state.get(), archive.state(i).data());
-    out.roadmap.addVertex(checkedState(ompl_bridge::fromOmpl(state.get(), s.space), s.space, name, i, 1e-6));
-  }
+  for (std::size_t i = 0; i < archive.vertexCount(); ++i)
+    out.roadmap.addVertex(checkedState(stateOf(archive, i, s.space), s.space, name, i, 1e-6));
   for (const auto& e : archive.edges) addImportedEdge(out, e.from, e.to, e.weight, 1e-9);
   return out;
 }
@@ -190,14 +223,14 @@ ImportedRoadmapOf<Sc> importGraphML(const std::string& path, const Sc& s) {
 namespace {
 
 // The roadmap as OMPL PlannerData, in compacted id order, weights our distances.
-template <class G>
-void toPlannerData(const G& g, ob::PlannerData& pd) {
+template <class G, class ToOmpl>
+void toPlannerData(const G& g, ob::PlannerData& pd, ToOmpl toOmpl) {
   const G c = g.compacted();
   const auto& space = pd.getSpaceInformation();
   std::vector<ob::State*> states;
   for (VertexId v = 0; v < c.idBound(); ++v) {
     states.push_back(space->allocState());
-    ompl_bridge::toOmpl(c.state(v), states.back());
+    toOmpl(c.state(v), states.back());
     pd.addVertex(ob::PlannerDataVertex(states.back()));
   }
   c.forEachEdge([&](VertexId u, VertexId v, double w) {
@@ -208,10 +241,27 @@ void toPlannerData(const G& g, ob::PlannerData& pd) {
   for (ob::State* st : states) space->freeState(st);
 }
 
+// The space information a file is written for: the scenario's OMPL space,
+// or MoveIt's layout of a robot's joints.
+template <class Sc>
+ob::SpaceInformationPtr exportSpace(const Sc& s, bool moveit) {
+  if constexpr (std::is_same_v<Sc, RobotScenario>)
+    if (moveit) return std::make_shared<ob::SpaceInformation>(std::make_shared<MoveItLayoutSpace>(s.space.dimension()));
+  return ompl_bridge::omplSpaceFor(s);
+}
+
 template <class Sc, typename Write>
-void exportWith(const std::string& path, const typename Sc::Roadmap& g, const Sc& s, Write write) {
-  ob::PlannerData pd(ompl_bridge::omplSpaceFor(s));
-  toPlannerData(g, pd);
+void exportWith(const std::string& path, const typename Sc::Roadmap& g, const Sc& s, Write write, bool moveit = false) {
+  ob::PlannerData pd(exportSpace(s, moveit));
+  toPlannerData(g, pd, [moveit](const typename Sc::State& q, ob::State* out) {
+    if constexpr (std::is_same_v<Sc, RobotScenario>)
+      if (moveit) {
+        std::memcpy(out->as<MoveItLayoutSpace::StateType>()->values, q.data(), static_cast<std::size_t>(q.size()) * sizeof(double));
+        out->as<MoveItLayoutSpace::StateType>()->tag = -1;
+        return;
+      }
+    ompl_bridge::toOmpl(q, out);
+  });
   AtomicFile file(path);
   {
     std::ofstream out(file.tempPath(), std::ios::binary);
@@ -224,8 +274,12 @@ void exportWith(const std::string& path, const typename Sc::Roadmap& g, const Sc
 }  // namespace
 
 template <class Sc>
-void exportPlannerData(const std::string& path, const typename Sc::Roadmap& g, const Sc& s) {
-  exportWith(path, g, s, [](const ob::PlannerData& pd, std::ostream& out) { ob::PlannerDataStorage().store(pd, out); });
+void exportPlannerData(const std::string& path, const typename Sc::Roadmap& g, const Sc& s, bool moveit_layout) {
+  if (moveit_layout && !std::is_same_v<Sc, RobotScenario>)
+    throw SettingsError("--moveit: MoveIt's layout is a robot's; this roadmap is a rigid body's");
+  exportWith(
+      path, g, s, [](const ob::PlannerData& pd, std::ostream& out) { ob::PlannerDataStorage().store(pd, out); },
+      moveit_layout);
 }
 
 template <class Sc>
@@ -238,7 +292,7 @@ void exportGraphML(const std::string& path, const typename Sc::Roadmap& g, const
   template ImportedRoadmapOf<Sc> importPlannerDataImage(const std::string&, std::span<const std::byte>, const Sc&); \
   template ImportedRoadmapOf<Sc> importGraphML(const std::string&, const Sc&);                                  \
   template ImportedRoadmapOf<Sc> importGraphMLImage(const std::string&, std::string_view, const Sc&);            \
-  template void exportPlannerData(const std::string&, const Sc::Roadmap&, const Sc&);                           \
+  template void exportPlannerData(const std::string&, const Sc::Roadmap&, const Sc&, bool);                     \
   template void exportGraphML(const std::string&, const Sc::Roadmap&, const Sc&);
 RSEC_OMPL_FILES(Scenario)
 RSEC_OMPL_FILES(RobotScenario)

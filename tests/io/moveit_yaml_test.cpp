@@ -115,6 +115,26 @@ TEST_F(MoveItCell, WhatCollidesNamesTheObject) {
   EXPECT_THROW(loadRobotScenario(dir.file("cell.cfg")), InputError);
 }
 
+// A mobile robot's root where the scene's virtual joint puts it: with it,
+// the table set down where the robot stands touches its base again.
+TEST_F(MoveItCell, TheVirtualJointPlacesTheRobotInTheScene) {
+  std::string srdf = kSrdf;
+  srdf.replace(srdf.find("</robot>"), 8,
+               R"(<virtual_joint name="world_joint" type="floating" parent_frame="world" child_link="panda_link0"/></robot>)");
+  dir.write("panda.srdf", srdf);
+  std::string scene = kScene;
+  scene.replace(scene.find("allowed_collision_matrix"), std::string::npos, "");
+  scene.replace(scene.find("- position: [0, 0, 0.05]"), 24, "- position: [3, 2, 0.05]");
+  dir.write("scene.yaml", scene);
+  const std::string cell = cfg("scene=scene.yaml\nrequest=request.yaml\n");
+  const RobotScenario apart = loadRobotScenario(cell, EndpointCheck::Skip);
+  EXPECT_EQ(apart.world->whyInvalid(apart.start), "");
+  dir.write("scene.yaml", scene + "  multi_dof_joint_state:\n    joint_names: [world_joint]\n"
+                                  "    transforms: [{translation: [3, 2, 0], rotation: [0, 0, 0.7071068, 0.7071068]}]\n");
+  const RobotScenario placed = loadRobotScenario(cell, EndpointCheck::Skip);
+  EXPECT_EQ(placed.world->whyInvalid(placed.start), "panda_link0 - table");
+}
+
 TEST_F(MoveItCell, TheGroupIsChosenAsMoveItWould) {
   EXPECT_EQ(loadRobotScenario(cfg("scene=scene.yaml\ngroup=wrist\nstart=0 0\ngoal=0 0\n"), EndpointCheck::Skip)
                 .space.dimension(),

@@ -38,7 +38,7 @@ std::string archiveOf(const Fixture& f, unsigned milestones) {
 }
 
 PlannerDataArchive parse(const std::string& bytes, const ArchiveSpace& space) {
-  return parsePlannerDataArchive("a.ompl", std::as_bytes(std::span(bytes)), space);
+  return parsePlannerDataArchive("a.ompl", std::as_bytes(std::span(bytes)), std::span(&space, 1));
 }
 
 // The message of the refusal, or "accepted".

@@ -33,6 +33,9 @@ struct PlanningSceneFile {
   // radius] (shape_msgs/SolidPrimitive); meshes are their triangles.
   std::vector<WorldObject> objects;
   std::map<std::string, double> joint_positions;  // robot_state.joint_state
+  // robot_state.multi_dof_joint_state: each multi-DOF joint's transform (the
+  // SRDF's virtual joint places the robot's root link in the planning frame).
+  std::map<std::string, Eigen::Isometry3d> joint_transforms;
   // allowed_collision_matrix: the pairs of names whose entry is true, and the
   // names whose default entry is.
   std::vector<std::pair<std::string, std::string>> allowed;

@@ -21,6 +21,7 @@ struct PlannerDataArchive {
     double weight;           // as stored: not checked (rsec recomputes weights)
   };
   std::uint16_t boost_library_version = 0;
+  std::size_t layout = 0;                   // which of the accepted ArchiveSpaces it is written for
   std::size_t state_size = 0;               // bytes of one serialized state (ArchiveSpace's)
   std::vector<unsigned char> states;        // vertex i's state at [i * state_size, (i + 1) * state_size)
   std::vector<VertexType> types;
@@ -39,8 +40,9 @@ struct ArchiveSpace {
   std::string description = "SE(3)";  // named when the file's signature differs
 };
 
-// `name` is the file named in errors.
+// `name` is the file named in errors; the archive must be written for one
+// of `accepted` (its signature), and its states are of that one's size.
 PlannerDataArchive parsePlannerDataArchive(const std::string& name, std::span<const std::byte> bytes,
-                                           const ArchiveSpace& space);
+                                           std::span<const ArchiveSpace> accepted);
 
 }  // namespace rsec

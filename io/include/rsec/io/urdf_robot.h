@@ -41,6 +41,10 @@ struct SrdfGroup {
 // defined, or a cycle of subgroups.
 std::vector<SrdfGroup> loadSrdfGroups(const std::string& srdf_path, const RobotModel& robot);
 
+// The name of the SRDF's virtual joint that places `root_link` (MoveIt's
+// joint between the planning frame and the robot), or "" when it has none.
+std::string loadSrdfVirtualJoint(const std::string& srdf_path, const std::string& root_link);
+
 // The disable_collisions pairs of an SRDF file as link indices of `robot`;
 // a pair naming a link the robot lacks is skipped with a warning. Throws InputError for unreadable XML or a pair without both links.
 std::vector<std::pair<int, int>> loadDisabledPairs(const std::string& srdf_path, const RobotModel& robot);

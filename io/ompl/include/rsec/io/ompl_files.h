@@ -22,6 +22,7 @@ struct BasicImportedRoadmap {
   G roadmap;  // original vertices (each its own ancestor)
   std::size_t archive_vertices = 0, archive_edges = 0;  // directed, as OMPL stores them
   std::size_t weights_changed = 0;  // stored weights that differed from our metric's
+  bool moveit_layout = false;       // a robot's archive in MoveIt's layout (moveit_state_space.h)
 };
 using ImportedRoadmap = BasicImportedRoadmap<Roadmap>;
 template <class Sc>
@@ -31,7 +32,8 @@ using ImportedRoadmapOf = BasicImportedRoadmap<typename Sc::Roadmap>;
 // planner_data_archive.h; its states are deserialized by OMPL's own state
 // space for the scenario, whose signature the archive must carry (an
 // SE(3) archive is refused for a robot, and one of 6 joints for a robot of
-// 7). Every state must be finite, an SE(3) one with a unit quaternion
+// 7), or for a robot by MoveIt's layout of its joints (MoveIt's
+// store_planner_data: moveit_state_space.h). Every state must be finite, an SE(3) one with a unit quaternion
 // (normalised when within 1e-6 of unit norm), as rsec's own reader
 // requires; states outside the bounds, in collision, and edges in collision
 // are left for findDefects (roadmap_check.h).
@@ -51,9 +53,11 @@ ImportedRoadmapOf<Sc> importGraphML(const std::string& path, const Sc& s);
 template <class Sc>
 ImportedRoadmapOf<Sc> importGraphMLImage(const std::string& name, std::string_view text, const Sc& s);
 
-// Written atomically; each undirected edge as both directions (as OMPL's PRM stores it).
+// Written atomically; each undirected edge as both directions (as OMPL's PRM
+// stores it). `moveit_layout`: a robot's states as MoveIt stores a group's
+// (a tag of -1, then the joint values), for MoveIt's load_planner_data.
 template <class Sc>
-void exportPlannerData(const std::string& path, const typename Sc::Roadmap& g, const Sc& s);
+void exportPlannerData(const std::string& path, const typename Sc::Roadmap& g, const Sc& s, bool moveit_layout = false);
 template <class Sc>
 void exportGraphML(const std::string& path, const typename Sc::Roadmap& g, const Sc& s);
 
