@@ -9,7 +9,10 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <atomic>
+#include <mutex>
 #include <regex>
+#include <thread>
 
 #include "common/commands.h"
 #include "common/console.h"
@@ -31,6 +34,7 @@ struct Options {
   std::string dir, robot, out = "bench";
   std::optional<double> time_limit;
   std::uint64_t seed = 1;
+  unsigned jobs = 1;
   bool quiet = false;
 };
 
@@ -154,14 +158,24 @@ int bench(const Options& o) {
   fs::create_directories(fs::path(o.out) / "problems");
   const Stopwatch clock;
   ProgressPrinter progress(o.quiet);
-  std::vector<Outcome> outcomes;
-  for (std::size_t i = 0; i < problems.size(); ++i) {
-    const Problem& p = problems[i];
-    progress(Progress{"bench", i, problems.size(), p.set + "/" + p.id, "problems"});
-    outcomes.push_back(solve(o, p));
-    writeFileAtomically((fs::path(o.out) / "problems" / (p.set + "-" + p.id + ".json")).string(),
-                        toJson(p, outcomes.back()).dump(1) + "\n");
-  }
+  std::vector<Outcome> outcomes(problems.size());
+  // --jobs workers take the next problem in turn; each problem's world is its own.
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex report;
+  const auto work = [&] {
+    for (std::size_t i; (i = next++) < problems.size();) {
+      const Problem& p = problems[i];
+      outcomes[i] = solve(o, p);
+      writeFileAtomically((fs::path(o.out) / "problems" / (p.set + "-" + p.id + ".json")).string(),
+                          toJson(p, outcomes[i]).dump(1) + "\n");
+      const std::lock_guard lock(report);
+      progress(Progress{"bench", ++done, problems.size(), p.set + "/" + p.id, "problems"});
+    }
+  };
+  std::vector<std::thread> workers;
+  for (unsigned w = 1; w < std::min<std::size_t>(o.jobs, problems.size()); ++w) workers.emplace_back(work);
+  work();
+  for (auto& t : workers) t.join();
   progress.finish();
   const std::string text = table(problems, outcomes);
   writeFileAtomically((fs::path(o.out) / "bench.md").string(),
@@ -185,7 +199,7 @@ void addBenchCommand(CLI::App& app, Run& run) {
       "bench",
       "Solve a problem set as MotionBenchMaker lays it out (sceneNNNN.yaml and requestNNNN.yaml, in DIR or in a "
       "folder per class) with OMPL's RRTConnect in the robot's cell, then OMPL's PathSimplifier, one problem at a "
-      "time. Writes OUT/problems/SET-N.json (scene loaded, start and goal valid, solved, time, raw and simplified "
+      "time (--jobs: several). Writes OUT/problems/SET-N.json (scene loaded, start and goal valid, solved, time, raw and simplified "
       "length, collision checks) and OUT/bench.md (a row per class). Exit 1 when a problem could not be read");
   cmd->add_option("dir", o->dir, "The problem set's folder")->required();
   cmd->add_option("--robot", o->robot, "The robot's .cfg (urdf, srdf, group); each problem's scene and request "
@@ -195,6 +209,10 @@ void addBenchCommand(CLI::App& app, Run& run) {
   cmd->add_option("--time-limit", o->time_limit,
                   "Seconds per problem (default: the request's allowed_planning_time, else 5)");
   cmd->add_option("--seed", o->seed, "OMPL's seed for every problem")->capture_default_str();
+  cmd->add_option("--jobs,-j", o->jobs,
+                  "Problems solved at once, for throughput (their times then share the cores: compare times at 1)")
+      ->check(CLI::Range(1u, 256u))
+      ->capture_default_str();
   cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
   cmd->callback([&run, o] { run = [o] { return bench(*o); }; });
 }

@@ -34,8 +34,8 @@ class Bench : public ::testing::Test {
     request.replace(request.find(from), from.size(), to);
     return request;
   }
-  std::string args() const {
-    return "bench " + dir.file("set") + " --robot " + dir.file("robot.cfg") + " -o " + dir.file("out") +
+  std::string args(const std::string& out = "out") const {
+    return "bench " + dir.file("set") + " --robot " + dir.file("robot.cfg") + " -o " + dir.file(out) +
            " --time-limit 5 -q";
   }
   rsec::test::TempDir dir;
@@ -52,6 +52,11 @@ TEST_F(Bench, SolvesEveryProblemAndReportsEachClass) {
   EXPECT_LE(j["simplified_length"].get<double>(), j["raw_length"].get<double>() + 1e-9);
   EXPECT_GT(j["collision_checks"].get<int>(), 0);
   EXPECT_TRUE(fs::exists(dir.file("out/bench.md")));
+  // Two at a time: every problem still solved, each written once.
+  const auto jobs = runRsec(args("out2") + " --jobs 2");
+  ASSERT_EQ(jobs.code, 0) << jobs.output;
+  EXPECT_NE(jobs.output.find("| box | 2 | 2 | 2 | 2 | 2 |"), std::string::npos) << jobs.output;
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.file("out2/problems")), fs::directory_iterator()), 4);
 }
 
 TEST_F(Bench, ABrokenProblemIsReportedAndExitsOne) {
