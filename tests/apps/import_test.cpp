@@ -42,16 +42,20 @@ class Import : public test::EasyOmplFiles {
   test::TempDir dir_;
 };
 
+// OMPL's PRMstar grows by the clock, so the files (and which mutations
+// survive) differ from run to run: the unmutated files are the accepted ones
+// every run has, and each mutation is refused or passes the check.
 TEST_F(Import, RefusalsExitTwoAndWriteNothingAndAcceptedFilesPassTheCheck) {
+  EXPECT_EQ(importOf("m.ompl", files_->archive).code, 0);
+  EXPECT_EQ(importOf("m.graphml", files_->graphml).code, 0);
   std::mt19937_64 rng(5);
-  int refused = 0, accepted = 0;
+  int refused = 0;
   for (int i = 0; i < 30; ++i) {
     const bool archive = i % 2 == 0;
     const auto r = importOf(archive ? "m.ompl" : "m.graphml", test::mutated(archive ? files_->archive : files_->graphml, rng));
-    (r.code == 0 ? accepted : refused)++;
+    refused += r.code != 0;
   }
   EXPECT_GT(refused, 10);
-  EXPECT_GT(accepted, 0);
   const auto cut = importOf("cut.ompl", files_->archive.substr(0, files_->archive.size() / 2));
   EXPECT_NE(cut.output.find("cut.ompl: offset "), std::string::npos) << cut.output;
   EXPECT_NE(cut.output.find("cut short"), std::string::npos) << cut.output;
