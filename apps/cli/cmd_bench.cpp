@@ -90,7 +90,7 @@ Outcome solve(const Options& o, const Problem& p) {
   std::optional<RobotScenario> s;
   try {
     s.emplace(loadRobotScenario(o.robot, EndpointCheck::Skip, nullptr, {p.scene, p.request}));
-    out.time_limit = o.time_limit.value_or(loadMotionPlanRequest(p.request).allowed_planning_time.value_or(5.0));
+    out.time_limit = o.time_limit ? *o.time_limit : loadMotionPlanRequest(p.request).allowed_planning_time.value_or(5.0);
   } catch (const InputError& e) {
     out.why = e.what();
     return out;

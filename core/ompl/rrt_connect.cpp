@@ -130,9 +130,7 @@ BasicRrtConnectResult<typename Sc::State> solveRrtConnect(const Sc& scenario, co
   if (out.solved) {
     og::PathGeometric path(*pdef->getSolutionPath()->template as<og::PathGeometric>());
     out.raw = states(path);
-    const Stopwatch simplify;
     og::PathSimplifier(si).simplifyMax(path);
-    out.simplify_seconds = simplify.seconds();
     out.simplified = states(path);
   }
   out.seconds = clock.seconds();

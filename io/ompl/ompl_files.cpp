@@ -82,27 +82,31 @@ ArchiveSpace archiveSpaceOf(const ob::StateSpace& space, std::string description
 
 // The spaces an archive may be written for: OMPL's of the scenario, and for
 // a robot also MoveIt's layout of its joints.
-std::vector<ArchiveSpace> acceptedSpaces(const SE3Space& s) { return {archiveSpaceOf(*ompl_bridge::omplSpace(s), "SE(3)")}; }
+std::vector<ArchiveSpace> acceptedSpaces(const SE3Space& s) { return {archiveSpaceOf(*ompl_bridge::omplSpace(s), spaceDescription(s))}; }
 std::vector<ArchiveSpace> acceptedSpaces(const JointSpace& j) {
   const auto n = static_cast<unsigned>(j.dimension());
   return {archiveSpaceOf(*ompl_bridge::omplSpace(j), spaceDescription(j)),
           archiveSpaceOf(MoveItLayoutSpace(n), "MoveIt's ModelBasedStateSpace of " + std::to_string(n) + " variables")};
 }
 
-// A stored state, deserialized by the space of its layout.
-State stateOf(const PlannerDataArchive& a, std::size_t i, const SE3Space& s) {
+// What reads the archive's stored states: OMPL's own SE3StateSpace (made
+// once, with one state to deserialize into), or a robot's doubles after
+// MoveIt's tag when the archive is in MoveIt's layout.
+auto stateReader(const SE3Space& s) {
   const auto space = ompl_bridge::omplSpace(s);
-  ob::State* st = space->allocState();
-  space->deserialize(st, a.state(i).data());
-  State out = ompl_bridge::fromOmpl(st, s);
-  space->freeState(st);
-  return out;
+  const std::shared_ptr<ob::State> st(space->allocState(), [space](ob::State* x) { space->freeState(x); });
+  return [space, st, &s](const PlannerDataArchive& a, std::size_t i) {
+    space->deserialize(st.get(), a.state(i).data());
+    return ompl_bridge::fromOmpl(st.get(), s);
+  };
 }
-JointState stateOf(const PlannerDataArchive& a, std::size_t i, const JointSpace& j) {
-  const std::size_t skip = a.layout == 1 ? sizeof(int) : 0;  // MoveIt's tag
-  JointState q(j.dimension());
-  std::memcpy(q.data(), a.state(i).data() + skip, static_cast<std::size_t>(j.dimension()) * sizeof(double));
-  return q;
+auto stateReader(const JointSpace& j) {
+  return [&j](const PlannerDataArchive& a, std::size_t i) {
+    const std::size_t skip = a.layout == 1 ? sizeof(int) : 0;  // MoveIt's tag
+    JointState q(j.dimension());
+    std::memcpy(q.data(), a.state(i).data() + skip, static_cast<std::size_t>(j.dimension()) * sizeof(double));
+    return q;
+  };
 }
 
 }  // namespace
@@ -115,8 +119,9 @@ ImportedRoadmapOf<Sc> importPlannerDataImage(const std::string& name, std::span<
   out.archive_edges = archive.edges.size();
   out.moveit_layout = std::is_same_v<Sc, RobotScenario> && archive.layout == 1;
   // OMPL keeps SO(3) states normalised to its own rounding.
+  const auto stateOf = stateReader(s.space);
   for (std::size_t i = 0; i < archive.vertexCount(); ++i)
-    out.roadmap.addVertex(checkedState(stateOf(archive, i, s.space), s.space, name, i, 1e-6));
+    out.roadmap.addVertex(checkedState(stateOf(archive, i), s.space, name, i, 1e-6));
   for (const auto& e : archive.edges) addImportedEdge(out, e.from, e.to, e.weight, 1e-9);
   return out;
 }

@@ -12,8 +12,7 @@ namespace rsec::sparsify {
 namespace {
 
 struct HybridSettings : RsecSettings {
-  unsigned spanner_k = 2;  // the spanner stage's k (stretch 2k - 1); its seed is RSEC's
-  void validate() const { RsecSettings::validate(); }
+  unsigned spanner_k = 2;  // the spanner stage's k (stretch 2k - 1, checked by its range); its seed is RSEC's
 };
 
 Result runHybrid(const HybridSettings& s, Roadmap g, const RunContext& c) {

@@ -93,7 +93,6 @@ class Settings {
   const S* as() const {
     return std::any_cast<S>(&value_);
   }
-  const StageSettings& stages() const { return stages_; }
 
  private:
   friend class Method;
