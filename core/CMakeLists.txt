@@ -1,11 +1,11 @@
 # The algorithms and their data, a folder per area (base, space, world,
-# robot, motion, graph, prm, contraction, spanner, evaluation), each with
-# its public headers under include/rsec/core/AREA and its internals under
+# robot, motion, graph, prm, contraction, spanner, evaluation,
+# revalidation), each with its public headers under include/rsec/core/AREA and its internals under
 # AREA/detail (the contraction's queue, speculation window, contractibility
 # checker and local shortest paths; the FCL models; the local planner's
 # cutoff tuner). Depends on Eigen and FCL only. A file is picked up here
 # without a list to edit.
-set(core_areas base space world robot motion graph prm contraction spanner evaluation)
+set(core_areas base space world robot motion graph prm contraction spanner evaluation revalidation)
 set(core_globs)
 foreach(area IN LISTS core_areas)
   list(APPEND core_globs ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/${area}/detail/*.cpp)

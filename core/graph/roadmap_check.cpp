@@ -52,21 +52,27 @@ void perVertex(const std::vector<VertexId>& ids, const Executor& ex, std::vector
 }  // namespace
 
 template <class Sc>
-RoadmapDefects findDefects(const Sc& scenario, const typename Sc::Roadmap& g, const Executor& executor) {
+RoadmapDefects findDefects(const Sc& scenario, const typename Sc::Roadmap& g, const Executor& executor,
+                           const CertificatePolicy& certificates) {
   enum Verdict : char { kValid, kOutOfBounds, kInCollision };
+  const BasicLocalPlanner<Sc> planner(scenario.space, *scenario.world, certificates);
   std::vector<char> verdict(g.idBound(), kValid);
+  std::vector<double> clearance(certificates.enabled ? g.idBound() : 0, 0.0);
   const auto ids = g.vertexIds();
   executor.forEach(ids.size(), [&](std::size_t i) {
     const auto& s = g.state(ids[i]);
-    verdict[ids[i]] = !scenario.space.inBounds(s) ? kOutOfBounds : !scenario.world->isValid(s) ? kInCollision : kValid;
+    verdict[ids[i]] = !scenario.space.inBounds(s) ? kOutOfBounds : !planner.isValid(s) ? kInCollision : kValid;
+    if (!clearance.empty() && verdict[ids[i]] == kValid) clearance[ids[i]] = planner.clearance(s);
   });
-  const BasicLocalPlanner<Sc> planner(scenario.space, *scenario.world);
+  const auto clearanceOf = [&](VertexId v) { return clearance.empty() ? 0.0 : clearance[v]; };
   std::vector<std::vector<VertexId>> blocked(ids.size());
   executor.forEach(ids.size(), [&](std::size_t i) {
     const VertexId u = ids[i];
     if (verdict[u] != kValid) return;
     for (const auto& n : g.neighbors(u))
-      if (u < n.id && verdict[n.id] == kValid && !planner.motionValid(g.state(u), g.state(n.id))) blocked[i].push_back(n.id);
+      if (u < n.id && verdict[n.id] == kValid &&
+          !planner.motionValid(g.state(u), clearanceOf(u), g.state(n.id), clearanceOf(n.id)))
+        blocked[i].push_back(n.id);
   });
   RoadmapDefects d;
   for (std::size_t i = 0; i < ids.size(); ++i) {
@@ -74,6 +80,7 @@ RoadmapDefects findDefects(const Sc& scenario, const typename Sc::Roadmap& g, co
     if (verdict[ids[i]] == kInCollision) d.in_collision.push_back(ids[i]);
     for (VertexId v : blocked[i]) d.blocked_edges.emplace_back(ids[i], v);
   }
+  d.checks = planner.counts();
   return d;
 }
 
@@ -138,6 +145,13 @@ std::vector<VertexId> componentRoots(const RoadmapGraph& g) {
   return parent;
 }
 
+// Each representative's component size (indexed by vertex id).
+std::vector<std::size_t> componentSizes(const RoadmapGraph& g, const std::vector<VertexId>& roots) {
+  std::vector<std::size_t> size(g.idBound(), 0);
+  for (VertexId v : g.vertexIds()) ++size[roots[v]];
+  return size;
+}
+
 }  // namespace
 
 std::size_t componentCount(const RoadmapGraph& g) {
@@ -147,11 +161,15 @@ std::size_t componentCount(const RoadmapGraph& g) {
   return components;
 }
 
+std::size_t largestComponentSize(const RoadmapGraph& g) {
+  const auto size = componentSizes(g, componentRoots(g));
+  return size.empty() ? 0 : *std::max_element(size.begin(), size.end());
+}
+
 template <class G>
 G largestComponent(const G& g) {
   const auto roots = componentRoots(g);
-  std::vector<std::size_t> size(g.idBound(), 0);
-  for (VertexId v : g.vertexIds()) ++size[roots[v]];
+  const auto size = componentSizes(g, roots);
   const auto largest = static_cast<VertexId>(std::max_element(size.begin(), size.end()) - size.begin());
   G out = g;
   for (VertexId v : g.vertexIds())
@@ -160,7 +178,7 @@ G largestComponent(const G& g) {
 }
 
 #define RSEC_ROADMAP_CHECK(Sc)                                                                                   \
-  template RoadmapDefects findDefects(const Sc&, const Sc::Roadmap&, const Executor&);                         \
+  template RoadmapDefects findDefects(const Sc&, const Sc::Roadmap&, const Executor&, const CertificatePolicy&); \
   template Sc::Roadmap withoutDefects(const Sc::Roadmap&, const RoadmapDefects&);                              \
   template std::vector<std::string> checkRoadmap(const Sc&, const Sc::Roadmap&, const Executor&,               \
                                                  const RoadmapCheckOptions&);                                  \

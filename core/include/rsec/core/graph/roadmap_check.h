@@ -6,6 +6,7 @@
 
 #include "rsec/core/base/executor.h"
 #include "rsec/core/graph/roadmap.h"
+#include "rsec/core/motion/local_planner.h"
 #include "rsec/core/world/scenario.h"
 
 namespace rsec {
@@ -18,15 +19,19 @@ struct RoadmapCheckOptions {
 // The vertices and edges of a roadmap that break the scenario's geometry:
 // vertices outside its bounds or in collision, and edges between valid
 // vertices whose motion the local planner refuses. Found in parallel; each
-// list in increasing order.
+// list in increasing order. With certificates (on a roadmap checked in
+// another scene than its own, where they pay), the states a vertex's
+// clearance certifies are skipped; the defects are the same.
 struct RoadmapDefects {
   std::vector<VertexId> out_of_bounds, in_collision;
   std::vector<std::pair<VertexId, VertexId>> blocked_edges;  // (u, v), u < v
+  CheckCounts checks;  // spent finding them
   bool empty() const { return out_of_bounds.empty() && in_collision.empty() && blocked_edges.empty(); }
 };
 // Sc: Scenario or RobotScenario, as below.
 template <class Sc>
-RoadmapDefects findDefects(const Sc& scenario, const typename Sc::Roadmap& g, const Executor& executor);
+RoadmapDefects findDefects(const Sc& scenario, const typename Sc::Roadmap& g, const Executor& executor,
+                           const CertificatePolicy& certificates = {});
 
 // An original roadmap (each vertex its own ancestor, as an import makes)
 // without its defects: the defective vertices with their edges, and the
@@ -44,6 +49,8 @@ std::vector<std::string> checkRoadmap(const Sc& scenario, const typename Sc::Roa
 
 // Connected components (union-find over the edges).
 std::size_t componentCount(const RoadmapGraph& g);
+// The number of vertices in the largest of them (0 for an empty roadmap).
+std::size_t largestComponentSize(const RoadmapGraph& g);
 // The roadmap without every vertex outside its largest connected component
 // (the first such, by representative, when several are as large).
 template <class G>
