@@ -28,8 +28,8 @@ if(RSEC_MPI)
   target_compile_definitions(rsec_batch PRIVATE RSEC_HAVE_MPI)
 endif()
 
-add_library(rsec_cli STATIC cli/cmd_bench.cpp cli/cmd_evaluate.cpp cli/cmd_generate.cpp cli/cmd_interop.cpp cli/cmd_plan.cpp cli/cmd_roadmap.cpp
-                            cli/cmd_scenario.cpp cli/cmd_sparsify.cpp)
+add_library(rsec_cli STATIC cli/cmd_bench.cpp cli/cmd_evaluate.cpp cli/cmd_generate.cpp cli/cmd_interop.cpp cli/cmd_plan.cpp cli/cmd_revalidate.cpp
+                            cli/cmd_roadmap.cpp cli/cmd_scenario.cpp cli/cmd_sparsify.cpp)
 target_link_libraries(rsec_cli PUBLIC rsec_app_common rsec_io_ompl)
 
 # Everything the command line is made of (for the apps' tests).

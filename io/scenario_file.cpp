@@ -236,6 +236,15 @@ JointState jointsOf(const Keys& keys, const std::string& key, const RobotModel& 
   return Eigen::Map<const JointState>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
+// Each moving joint at the middle of its limits (0 for a continuous one).
+JointState middleOf(const RobotModel& robot) {
+  const auto limits = robot.jointLimits();
+  JointState q(static_cast<Eigen::Index>(limits.size()));
+  for (std::size_t i = 0; i < limits.size(); ++i)
+    q[static_cast<Eigen::Index>(i)] = limits[i].continuous ? 0.0 : (limits[i].lower + limits[i].upper) / 2;
+  return q;
+}
+
 }  // namespace
 
 template <class Sc>
@@ -350,9 +359,11 @@ RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck c
   std::uint64_t hash = 0xcbf29ce484222325ULL;
   for (const auto& file : f.read) hash = fnv1a(readFile(file), hash);
   const std::string request_file = cell.request.empty() ? path : cell.request;
-  JointState start = f.request ? jointStateOf(robot, f.request->start, request_file, "start_state.joint_state")
-                               : jointsOf(keys, "start", robot, path);
-  JointState goal = f.request ? goalStateOf(robot, f.request->goal, request_file) : jointsOf(keys, "goal", robot, path);
+  // A robot without a query of its own (a roadmap for the robot rather than a problem): both ends at the middle.
+  const bool has_query = f.request || keys.has("start") || keys.has("goal");
+  const auto end = [&](const char* key) { return has_query ? jointsOf(keys, key, robot, path) : middleOf(robot); };
+  JointState start = f.request ? jointStateOf(robot, f.request->start, request_file, "start_state.joint_state") : end("start");
+  JointState goal = f.request ? goalStateOf(robot, f.request->goal, request_file) : end("goal");
   if (world_mesh) {
     *world_mesh = {};
     for (const WorldObject& o : f.objects) world_mesh->append(o.displayMesh());
@@ -367,8 +378,9 @@ RobotScenario loadRobotScenario(const std::string& name_or_path, EndpointCheck c
                   std::move(goal),
                   f.read,
                   group ? group->name : std::string(),
-                  allowed.used};
-  if (check == EndpointCheck::Require) requireValidEndpoints(s);
+                  allowed.used,
+                  has_query};
+  if (check == EndpointCheck::Require && has_query) requireValidEndpoints(s);
   return s;
 }
 

@@ -16,9 +16,14 @@
 
 #include "common/commands.h"
 #include "common/console.h"
+#include "common/roadmap_files.h"
 #include "rsec/core/base/settings_error.h"
 #include "rsec/core/base/stopwatch.h"
+#include "rsec/core/ompl/path_simplifier.h"
 #include "rsec/core/ompl/rrt_connect.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/revalidation/lazy_querier.h"
+#include "rsec/io/roadmap_h5.h"
 #include "rsec/io/atomic_file.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/moveit_yaml.h"
@@ -32,6 +37,7 @@ namespace fs = std::filesystem;
 
 struct Options {
   std::string dir, robot, out = "bench";
+  std::vector<std::string> roadmaps;  // each a route of its own, beside RRTConnect
   std::optional<double> time_limit;
   std::uint64_t seed = 1;
   unsigned jobs = 1;
@@ -72,11 +78,19 @@ std::vector<Problem> findProblems(const std::string& dir) {
   return all;
 }
 
+// One problem by one route: RRTConnect, or a roadmap planned in lazily.
 struct Outcome {
   bool loaded = false, start_valid = false, goal_valid = false, solved = false;
-  std::string why;  // what kept it from being solved
+  bool by_fallback = false;  // the roadmap had no path; RRTConnect found this one
+  std::string why;           // what kept it from being solved
   double time_limit = 0, seconds = 0, raw_length = 0, simplified_length = 0;
   std::uint64_t collision_checks = 0;
+};
+
+// The routes: RRTConnect first, then each roadmap (loaded once, in the robot's joints).
+struct Route {
+  std::string name, path;
+  std::optional<StoredJointRoadmap> roadmap;
 };
 
 double lengthOf(const JointSpace& space, const std::vector<JointState>& path) {
@@ -85,7 +99,35 @@ double lengthOf(const JointSpace& space, const std::vector<JointState>& path) {
   return l;
 }
 
-Outcome solve(const Options& o, const Problem& p) {
+// RRTConnect for the whole time, or the roadmap checked lazily in the
+// problem's scene (LazyPRM) with RRTConnect for the time left when it has no
+// path; either path then simplified by OMPL's PathSimplifier.
+Outcome solveBy(const Route& route, const RobotScenario& s, Outcome out, std::uint64_t seed) {
+  const Stopwatch clock;
+  std::vector<JointState> raw;
+  std::atomic<std::uint64_t> checks{0};
+  if (route.roadmap) {
+    LazyJointQuerier lazy(s, route.roadmap->roadmap, queryK(*route.roadmap, route.path));
+    if (auto path = lazy.planStates({s.start, s.goal})) raw = std::move(*path);
+    checks += lazy.counts().collision;
+  }
+  std::vector<JointState> simplified;
+  if (raw.empty()) {
+    const double left = out.time_limit - clock.seconds();
+    const auto r = solveRrtConnect(s, s.start, s.goal, std::max(left, 0.0), seed);
+    checks += r.collision_checks;
+    if (r.solved) raw = r.raw, simplified = r.simplified, out.by_fallback = route.roadmap.has_value();
+  } else {
+    simplified = simplifyPath(s, raw, seed, &checks);
+  }
+  out.solved = !raw.empty(), out.seconds = clock.seconds(), out.collision_checks = checks;
+  if (!out.solved) out.why = "no path within " + std::to_string(out.time_limit) + " s";
+  out.raw_length = lengthOf(s.space, raw), out.simplified_length = lengthOf(s.space, simplified);
+  return out;
+}
+
+// The problem by every route, its scene loaded once.
+std::vector<Outcome> solve(const Options& o, const Problem& p, const std::vector<Route>& routes) {
   Outcome out;
   std::optional<RobotScenario> s;
   try {
@@ -93,24 +135,22 @@ Outcome solve(const Options& o, const Problem& p) {
     out.time_limit = o.time_limit ? *o.time_limit : loadMotionPlanRequest(p.request).allowed_planning_time.value_or(5.0);
   } catch (const InputError& e) {
     out.why = e.what();
-    return out;
+    return std::vector<Outcome>(routes.size(), out);
   }
   out.loaded = true;
   const std::string start = s->world->whyInvalid(s->start), goal = s->world->whyInvalid(s->goal);
   out.start_valid = start.empty(), out.goal_valid = goal.empty();
   if (!out.start_valid || !out.goal_valid) {
     out.why = !start.empty() ? "start is invalid: " + start : "goal is invalid: " + goal;
-    return out;
+    return std::vector<Outcome>(routes.size(), out);
   }
-  const auto r = solveRrtConnect(*s, s->start, s->goal, out.time_limit, o.seed);
-  out.solved = r.solved, out.seconds = r.seconds, out.collision_checks = r.collision_checks;
-  if (!r.solved) out.why = "no path within " + std::to_string(out.time_limit) + " s";
-  out.raw_length = lengthOf(s->space, r.raw), out.simplified_length = lengthOf(s->space, r.simplified);
-  return out;
+  std::vector<Outcome> by;
+  for (const Route& r : routes) by.push_back(solveBy(r, *s, out, o.seed));
+  return by;
 }
 
 nlohmann::json toJson(const Problem& p, const Outcome& r) {
-  nlohmann::json j{{"set", p.set},           {"problem", p.id},           {"scene", p.scene},
+  nlohmann::json j{{"set", p.set},           {"problem", p.id},           {"scene", p.scene}, {"by_fallback", r.by_fallback},
                    {"request", p.request},   {"scene_loaded", r.loaded},  {"start_valid", r.start_valid},
                    {"goal_valid", r.goal_valid}, {"solved", r.solved},    {"time_limit", r.time_limit},
                    {"seconds", r.seconds},   {"collision_checks", r.collision_checks}};
@@ -119,55 +159,74 @@ nlohmann::json toJson(const Problem& p, const Outcome& r) {
   return j;
 }
 
-double median(std::vector<double> v) {
+// The value at quantile q of v (nearest rank; 0 for none).
+double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - (q > 0))];
 }
 
-// A row per class: how many loaded, valid, solved; median time; mean lengths and checks of the solved.
-std::string table(const std::vector<Problem>& problems, const std::vector<Outcome>& outcomes) {
-  std::map<std::string, std::vector<const Outcome*>> by;
-  for (std::size_t i = 0; i < problems.size(); ++i) by[problems[i].set].push_back(&outcomes[i]);
+// A row per class and route: how many loaded, valid, solved (and of those by
+// the fallback); median and 95th-percentile time, mean lengths and checks of the solved.
+std::string table(const std::vector<Problem>& problems, const std::vector<std::vector<Outcome>>& outcomes,
+                  const std::vector<Route>& routes) {
+  std::map<std::string, std::vector<std::size_t>> by;
+  for (std::size_t i = 0; i < problems.size(); ++i) by[problems[i].set].push_back(i);
   std::string s =
-      "| set | problems | loaded | start valid | goal valid | solved | median s (solved) | mean simplified length | "
-      "mean checks |\n|---|---|---|---|---|---|---|---|---|\n";
+      "| set | route | problems | loaded | start valid | goal valid | solved | by fallback | median s | p95 s | mean "
+      "simplified length | mean checks |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [set, rows] : by) {
-    std::size_t loaded = 0, start = 0, goal = 0, solved = 0;
-    double length = 0, checks = 0;
-    std::vector<double> seconds;
-    for (const Outcome* r : rows) {
-      loaded += r->loaded, start += r->start_valid, goal += r->goal_valid;
-      if (!r->solved) continue;
-      ++solved, seconds.push_back(r->seconds), length += r->simplified_length;
-      checks += static_cast<double>(r->collision_checks);
+    for (std::size_t k = 0; k < routes.size(); ++k) {
+      std::size_t loaded = 0, start = 0, goal = 0, solved = 0, fallback = 0;
+      double length = 0, checks = 0;
+      std::vector<double> seconds;
+      for (std::size_t i : rows) {
+        const Outcome& r = outcomes[i][k];
+        loaded += r.loaded, start += r.start_valid, goal += r.goal_valid;
+        if (!r.solved) continue;
+        ++solved, fallback += r.by_fallback, seconds.push_back(r.seconds), length += r.simplified_length;
+        checks += static_cast<double>(r.collision_checks);
+      }
+      char line[512];
+      std::snprintf(line, sizeof line, "| %s | %s | %zu | %zu | %zu | %zu | %zu | %zu | %.4f | %.4f | %.3f | %.0f |\n",
+                    set.c_str(), routes[k].name.c_str(), rows.size(), loaded, start, goal, solved, fallback,
+                    quantile(seconds, 0.5), quantile(seconds, 0.95), solved ? length / solved : 0.0,
+                    solved ? checks / solved : 0.0);
+      s += line;
     }
-    char line[256];
-    std::snprintf(line, sizeof line, "| %s | %zu | %zu | %zu | %zu | %zu | %.3f | %.3f | %.0f |\n", set.c_str(),
-                  rows.size(), loaded, start, goal, solved, median(seconds), solved ? length / solved : 0.0,
-                  solved ? checks / solved : 0.0);
-    s += line;
   }
   return s;
+}
+
+// RRTConnect, then each roadmap, loaded in the joints of the first problem's cell.
+std::vector<Route> routesOf(const Options& o, const Problem& first) {
+  std::vector<Route> routes{{"rrtconnect", "", std::nullopt}};
+  if (o.roadmaps.empty()) return routes;
+  const RobotScenario s = loadRobotScenario(o.robot, EndpointCheck::Skip, nullptr, {first.scene, first.request});
+  for (const auto& path : o.roadmaps)
+    routes.push_back({"lazy " + fs::path(path).filename().string(), path, loadJointRoadmap(path, s.space)});
+  return routes;
 }
 
 int bench(const Options& o) {
   if (o.time_limit && !(*o.time_limit > 0)) throw SettingsError("--time-limit: must be positive");
   const std::vector<Problem> problems = findProblems(o.dir);
   if (!isRobotScenario(o.robot)) throw InputError(o.robot, "urdf", "a robot's .cfg is needed (--robot)");
+  const std::vector<Route> routes = routesOf(o, problems.front());
   fs::create_directories(fs::path(o.out) / "problems");
   const Stopwatch clock;
   ProgressPrinter progress(o.quiet);
-  std::vector<Outcome> outcomes(problems.size());
+  std::vector<std::vector<Outcome>> outcomes(problems.size());
   // --jobs workers take the next problem in turn; each problem's world is its own.
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex report;
   const auto work = [&] {
     for (std::size_t i; (i = next++) < problems.size();) {
       const Problem& p = problems[i];
-      outcomes[i] = solve(o, p);
-      writeFileAtomically((fs::path(o.out) / "problems" / (p.set + "-" + p.id + ".json")).string(),
-                          toJson(p, outcomes[i]).dump(1) + "\n");
+      outcomes[i] = solve(o, p, routes);
+      nlohmann::json j = toJson(p, outcomes[i][0]);
+      for (std::size_t k = 1; k < routes.size(); ++k) j["routes"][routes[k].name] = toJson(p, outcomes[i][k]);
+      writeFileAtomically((fs::path(o.out) / "problems" / (p.set + "-" + p.id + ".json")).string(), j.dump(1) + "\n");
       const std::lock_guard lock(report);
       progress(Progress{"bench", ++done, problems.size(), p.set + "/" + p.id, "problems"});
     }
@@ -177,13 +236,18 @@ int bench(const Options& o) {
   work();
   for (auto& t : workers) t.join();
   progress.finish();
-  const std::string text = table(problems, outcomes);
+  const std::string text = table(problems, outcomes, routes);
+  std::string args;
+  for (const auto& r : o.roadmaps) args += " --roadmap " + r;
   writeFileAtomically((fs::path(o.out) / "bench.md").string(),
-                      "# rsec bench " + o.dir + " --robot " + o.robot + "\n\nOMPL's RRTConnect, then OMPL's "
-                      "PathSimplifier; one problem at a time.\n\n" + text);
+                      "# rsec bench " + o.dir + " --robot " + o.robot + args +
+                          "\n\nOMPL's RRTConnect, or a roadmap checked lazily in each problem's scene with "
+                          "RRTConnect for the time left when it has no path; then OMPL's PathSimplifier. One "
+                          "problem at a time" + (o.jobs > 1 ? " per job (" + std::to_string(o.jobs) + " jobs)" : "") +
+                          ".\n\n" + text);
   std::fputs(text.c_str(), stdout);
   const auto count = [&](bool Outcome::*f) {
-    return std::count_if(outcomes.begin(), outcomes.end(), [f](const Outcome& r) { return r.*f; });
+    return std::count_if(outcomes.begin(), outcomes.end(), [f](const std::vector<Outcome>& r) { return r[0].*f; });
   };
   std::printf("benched %zu problems of %s in %.1f s: %td loaded, %td with valid ends, %td solved -> %s\n",
               problems.size(), o.dir.c_str(), clock.seconds(), count(&Outcome::loaded), count(&Outcome::goal_valid),
@@ -205,6 +269,11 @@ void addBenchCommand(CLI::App& app, Run& run) {
   cmd->add_option("--robot", o->robot, "The robot's .cfg (urdf, srdf, group); each problem's scene and request "
                                        "stand in for its own")
       ->required();
+  cmd->add_option("--roadmap", o->roadmaps,
+                  "A roadmap of the robot (for it alone or any scene: rsec generate on a .cfg without a scene) to "
+                  "plan each problem with as well, checked lazily in the problem's scene (rsec plan --lazy) with "
+                  "RRTConnect for the time left when it has no path; a route of its own in the table (repeat for "
+                  "several)");
   cmd->add_option("--out,-o", o->out, "Output folder")->capture_default_str();
   cmd->add_option("--time-limit", o->time_limit,
                   "Seconds per problem (default: the request's allowed_planning_time, else 5)");

@@ -16,6 +16,10 @@
 #include "common/state_values.h"
 #include "rsec/core/evaluation/evaluation.h"
 #include "rsec/core/ompl/path_simplifier.h"
+#include "rsec/core/ompl/rrt_connect.h"
+#include "rsec/core/prm/prm_star.h"
+#include "rsec/core/revalidation/lazy_querier.h"
+#include "rsec/core/base/settings_error.h"
 #include "rsec/core/base/stopwatch.h"
 #include "rsec/io/atomic_file.h"
 #include "rsec/io/errors.h"
@@ -29,11 +33,12 @@ namespace {
 
 struct Options {
   std::string roadmap;
-  std::optional<std::string> scenario, start, goal, query_file, request, output, json;
-  bool simplify = false;
+  std::optional<std::string> scenario, scene, start, goal, query_file, request, output, json;
+  bool simplify = false, lazy = false;
+  std::optional<std::string> fallback;  // rrtconnect
+  double fallback_seconds = 5;
   std::uint64_t seed = 1;
   CertificateMode certificates = CertificateMode::Auto;
-  bool quiet = false;
 };
 
 // A state as the numbers OMPL's PathGeometric::printAsMatrix prints of it:
@@ -111,10 +116,16 @@ std::vector<Query> requestQueries(const std::string& file, const Scenario&) {
   throw SettingsError("--request: " + file + ": a MotionPlanRequest is a robot's; this roadmap is a rigid body's");
 }
 
+bool hasQuery(const Scenario&) { return true; }
+bool hasQuery(const RobotScenario& s) { return s.has_query; }
+
 template <class Sc>
 std::vector<BasicQuery<typename Sc::State>> queriesOf(const Options& o, const Sc& scenario) {
   if (o.query_file) return readQueries(*o.query_file, scenario.space);
   if (o.request) return requestQueries(*o.request, scenario);
+  if (!(o.start && o.goal) && !hasQuery(scenario))
+    throw SettingsError(scenario.source + " has no start and goal of its own (a robot without a query): give --start "
+                        "and --goal, --query-file or --request");
   return {{o.start ? stateOption(*o.start, "--start", scenario.space) : scenario.start,
            o.goal ? stateOption(*o.goal, "--goal", scenario.space) : scenario.goal}};
 }
@@ -125,24 +136,72 @@ struct Planned {
   std::string failure;  // why there is no path
   std::size_t roadmap_vertices = 0;
   double seconds = 0;
+  bool by_fallback = false;               // the roadmap had no path; RRTConnect found this one
+  std::optional<std::uint64_t> checks{};  // the query's own collision checks (lazy queries, one at a time)
 };
 
-template <class Sc>
-Planned<typename Sc::State> plan(const Sc& s, const BasicRoadmapQuerier<Sc>& querier,
-                                 const BasicQuery<typename Sc::State>& q, const Options& o, std::size_t index) {
+// `answer(q)`: the roadmap's path for valid ends, or nothing.
+template <class Sc, class Answer>
+Planned<typename Sc::State> plan(const Sc& s, Answer&& answer, const BasicQuery<typename Sc::State>& q,
+                                 const Options& o, std::size_t index) {
   const Stopwatch clock;
   Planned<typename Sc::State> p;
   p.failure = invalidQuery(s, q);
   if (p.failure.empty()) {
-    p.path = querier.planStates(q);
+    p.path = answer(q);
     if (!p.path) p.failure = kNoPathReason;
   }
   if (p.path) {
     p.roadmap_vertices = p.path->size() - 2;
-    if (o.simplify) p.path = simplifyPath(s, *p.path, o.seed + index);
+  } else if (p.failure == kNoPathReason && o.fallback) {
+    const auto r = solveRrtConnect(s, q.start, q.goal, o.fallback_seconds, o.seed + index);
+    p.checks = r.collision_checks;
+    if (r.solved) p.path = r.raw, p.by_fallback = true;
+    else p.failure += "; RRTConnect found none in " + std::to_string(o.fallback_seconds) + " s";
   }
+  if (p.path && o.simplify) p.path = simplifyPath(s, *p.path, o.seed + index);
   p.seconds = clock.seconds();
   return p;
+}
+
+// Queries answered by a roadmap trusted whole (in parallel) or checked lazily
+// in the scene (one at a time, each learning from those before), with the
+// seconds of the set-up before the first.
+template <class Sc>
+struct PlannedSet {
+  std::vector<Planned<typename Sc::State>> planned;
+  double setup_seconds = 0, seconds = 0;
+  unsigned k = 0;
+  LazyFigures lazy{};
+};
+
+template <class Sc>
+PlannedSet<Sc> planSet(const Options& o, const Sc& scenario, const BasicStoredRoadmap<typename Sc::Roadmap>& stored,
+                       const QueriesOf<Sc>& queries, const Executor& executor) {
+  PlannedSet<Sc> out;
+  out.planned.resize(queries.size());
+  out.k = queryK(stored, o.roadmap);
+  const Stopwatch setup;
+  if (o.lazy) {
+    BasicLazyQuerier<Sc> lazy(scenario, stored.roadmap, out.k);
+    out.setup_seconds = setup.seconds();
+    const Stopwatch clock;
+    for (std::size_t i = 0; i < queries.size(); ++i) {
+      const std::uint64_t before = lazy.counts().collision;
+      auto& p = out.planned[i] = plan(scenario, [&](const auto& q) { return lazy.planStates(q); }, queries[i], o, i);
+      p.checks = p.checks.value_or(0) + lazy.counts().collision - before;
+    }
+    out.seconds = clock.seconds(), out.lazy = lazy.figures();
+    return out;
+  }
+  const BasicRoadmapQuerier<Sc> querier(scenario, stored.roadmap, executor, o.certificates, out.k);
+  out.setup_seconds = setup.seconds();
+  const Stopwatch clock;
+  executor.forEach(queries.size(), [&](std::size_t i) {
+    out.planned[i] = plan(scenario, [&](const auto& q) { return querier.planStates(q); }, queries[i], o, i);
+  });
+  out.seconds = clock.seconds();
+  return out;
 }
 
 template <class State>
@@ -162,48 +221,63 @@ std::string matrixOf(const std::vector<State>& path) {
 template <class Metric, class State>
 nlohmann::json jsonOf(const Metric& metric, const Planned<State>& p, std::size_t index) {
   nlohmann::json j{{"query", index}, {"answered", p.path.has_value()}, {"seconds", p.seconds}};
+  if (p.checks) j["collision_checks"] = *p.checks;
   if (!p.path) return j["failure"] = p.failure, j;
+  if (p.by_fallback) j["by"] = "rrtconnect";
   nlohmann::json states = nlohmann::json::array();
   for (const State& s : *p.path) states.push_back(valuesOf(s));
   j["length"] = pathLength(metric, *p.path), j["roadmap_vertices"] = p.roadmap_vertices, j["states"] = states;
   return j;
 }
 
+nlohmann::json jsonOf(const LazyFigures& f) {
+  return {{"vertices_checked", f.vertices_checked}, {"vertices_refused", f.vertices_refused},
+          {"edges_checked", f.edges_checked},       {"edges_refused", f.edges_refused},
+          {"joins_checked", f.joins_checked},       {"joins_refused", f.joins_refused},
+          {"searches", f.searches}};
+}
+
 template <class Sc>
 int planIn(const Options& o, const Sc& scenario, const BasicStoredRoadmap<typename Sc::Roadmap>& stored) {
   const auto queries = queriesOf(o, scenario);
   const TbbExecutor executor;
-  const Stopwatch setup;
-  const BasicRoadmapQuerier<Sc> querier(scenario, stored.roadmap, executor, o.certificates);
-  const double setup_seconds = setup.seconds();
-  const Stopwatch clock;
-  std::vector<Planned<typename Sc::State>> planned(queries.size());
-  executor.forEach(queries.size(), [&](std::size_t i) { planned[i] = plan(scenario, querier, queries[i], o, i); });
-  const double seconds = clock.seconds();
+  const PlannedSet<Sc> set = planSet(o, scenario, stored, queries, executor);
+  const auto& planned = set.planned;
 
   std::string matrix;
   nlohmann::json report{{"roadmap", o.roadmap}, {"scenario", scenario.name}, {"simplified", o.simplify},
-                        {"queries", nlohmann::json::array()}};
-  std::size_t answered = 0;
+                        {"lazy", o.lazy}, {"k", set.k}, {"queries", nlohmann::json::array()}};
+  if (o.lazy) report["lazy_checks"] = jsonOf(set.lazy);
+  std::size_t answered = 0, by_fallback = 0;
+  std::uint64_t checks = 0;
   double length = 0;
   for (std::size_t i = 0; i < planned.size(); ++i) {
     const auto& p = planned[i];
+    checks += p.checks.value_or(0);
     report["queries"].push_back(jsonOf(stored.roadmap.metric(), p, i));
     if (!p.path) {
       std::fprintf(stderr, "rsec plan: query %zu: %s\n", i, p.failure.c_str());
       continue;
     }
-    ++answered, length += pathLength(stored.roadmap.metric(), *p.path);
+    ++answered, by_fallback += p.by_fallback, length += pathLength(stored.roadmap.metric(), *p.path);
     matrix += (matrix.empty() ? "" : "\n") + matrixOf(*p.path);
   }
   if (o.output) writeFileAtomically(*o.output, matrix);
   if (o.json) writeFileAtomically(*o.json, report.dump(1) + "\n");
   if (!o.output && !o.json && queries.size() == 1 && answered) std::fputs(matrix.c_str(), stdout);
-  std::printf("planned %zu of %zu queries on %s (%zu vertices%s): mean length %.4g, %.0f queries/s (%.3f s, after "
-              "%.3f s of set-up), threads %d\n",
-              answered, queries.size(), o.roadmap.c_str(), stored.roadmap.vertexCount(),
+  std::string lazy;
+  if (o.lazy)
+    lazy = "; checked lazily in " + scenario.name + ": " + std::to_string(set.lazy.vertices_checked) + " vertices (" +
+           std::to_string(set.lazy.vertices_refused) + " refused), " + std::to_string(set.lazy.edges_checked) +
+           " edges (" + std::to_string(set.lazy.edges_refused) + " refused), " + std::to_string(checks / queries.size()) +
+           " collision checks and " + std::to_string(set.seconds / static_cast<double>(queries.size())) + " s a query" +
+           (o.fallback ? ", " + std::to_string(by_fallback) + " by RRTConnect" : "");
+  std::printf("planned %zu of %zu queries on %s (%zu vertices, k %u%s): mean length %.4g, %.0f queries/s (%.3f s, "
+              "after %.3f s of set-up), threads %d%s\n",
+              answered, queries.size(), o.roadmap.c_str(), stored.roadmap.vertexCount(), set.k,
               o.simplify ? ", simplified by OMPL's PathSimplifier" : "", answered ? length / answered : 0.0,
-              static_cast<double>(queries.size()) / seconds, seconds, setup_seconds, executor.concurrency());
+              static_cast<double>(queries.size()) / set.seconds, set.seconds, set.setup_seconds,
+              o.lazy ? 1 : executor.concurrency(), lazy.c_str());
   return answered == queries.size() ? 0 : 1;
 }
 
@@ -215,10 +289,17 @@ int planCommand(const Options& o) {
   for (const auto& f : {o.query_file, o.request})
     if (f) inputs.push_back(*f);
   checkOutputs(outputs, inputs);
-  return withStoredRoadmap(o.roadmap, o.scenario, [&](const auto& scenario, const auto& stored) {
+  if (o.fallback && *o.fallback != "rrtconnect") throw SettingsError("--fallback: '" + *o.fallback + "'; the one fallback is rrtconnect");
+  if (o.scene && !o.lazy) throw SettingsError("--scene: a changed scene is planned in with --lazy");
+  if (!(o.fallback_seconds > 0)) throw SettingsError("--fallback-time: must be positive");
+  const auto use = [&](const auto& scenario, const auto& stored) {
     checkOutputs(outputs, scenario.files);
     return planIn(o, scenario, stored);
-  });
+  };
+  // Lazily, any scene of the robot will do; trusted whole, only the roadmap's own.
+  if (o.lazy && o.scenario) return withRoadmapInScene(o.roadmap, *o.scenario, o.scene, use);
+  if (o.scene) throw SettingsError("--scene: give the robot's .cfg too (-s)");
+  return withStoredRoadmap(o.roadmap, o.scenario, use);
 }
 
 }  // namespace
@@ -234,7 +315,19 @@ void addPlanCommand(CLI::App& app, Run& run) {
       "PathGeometric::printAsMatrix does (one state a line: x y z qx qy qz qw, or a robot's joint values), or writes it with -o/--json. Exit 1 "
       "when a query has no path (its start or goal invalid, or not connected), naming it");
   cmd->add_option("roadmap", o->roadmap, "The roadmap (.h5)")->required();
-  cmd->add_option("--scenario,-s", o->scenario, "The scenario (default: the one the roadmap records)");
+  cmd->add_option("--scenario,-s", o->scenario,
+                  "The scenario (default: the one the roadmap records); with --lazy, any scene of the same robot");
+  cmd->add_flag("--lazy", o->lazy,
+                "Plan as LazyPRM does, in a scene the roadmap was not checked in (-s): search as if every stored "
+                "vertex and edge were valid, check only what the path uses, drop what fails and search again. The "
+                "path is the one `rsec plan` gives on the roadmap `rsec revalidate` makes for that scene; queries "
+                "run one at a time, each learning from those before. Reports the checks and the time per query");
+  cmd->add_option("--scene", o->scene,
+                  "With --lazy, a MoveIt PlanningScene (YAML) that stands in for the robot .cfg's own scene");
+  cmd->add_option("--fallback", o->fallback,
+                  "When the roadmap has no path between valid ends: rrtconnect (OMPL's RRTConnect between the ends, "
+                  "its path simplified as the roadmap's would be)");
+  cmd->add_option("--fallback-time", o->fallback_seconds, "Seconds RRTConnect may take per query")->capture_default_str();
   cmd->add_option("--start", o->start,
                   "Start state: x,y,z,qx,qy,qz,qw, or a robot's joint values (default: the scenario's start)");
   cmd->add_option("--goal", o->goal, "Goal state, as --start (default: the scenario's goal)");

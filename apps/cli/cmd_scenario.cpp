@@ -89,10 +89,14 @@ int robotInfo(const std::string& which) {
       std::printf("joint %-7zu %s [%g, %g], reach %.3f\n", k + 1, j.name.c_str(), l.lower, l.upper, robot.jointReach()[k]);
   }
   std::printf("diagonal      %g (joint space)\n", s.diagonal());
-  std::printf("start         %s %s, clearance %.4g\n", joints(s.start).c_str(), validity(s, s.start).c_str(),
-              s.world->clearance(s.start));
-  std::printf("goal          %s %s, clearance %.4g\n", joints(s.goal).c_str(), validity(s, s.goal).c_str(),
-              s.world->clearance(s.goal));
+  if (!s.has_query) {
+    std::printf("start, goal   none (a robot without a query: no start, goal or request)\n");
+  } else {
+    std::printf("start         %s %s, clearance %.4g\n", joints(s.start).c_str(), validity(s, s.start).c_str(),
+                s.world->clearance(s.start));
+    std::printf("goal          %s %s, clearance %.4g\n", joints(s.goal).c_str(), validity(s, s.goal).c_str(),
+                s.world->clearance(s.goal));
+  }
   const CheckRate rate = checkRate(s.space, *s.world);
   std::printf("checks/s      %.0f (one thread, uniform random states, %.1f %% of them valid)\n", rate.per_second,
               100.0 * rate.valid_share);

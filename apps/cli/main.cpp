@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   rsec::app::addRepairCommand(app, run);
   rsec::app::addEvaluateCommand(app, run);
   rsec::app::addPlanCommand(app, run);
+  rsec::app::addRevalidateCommand(app, run);
   rsec::app::addBatchCommand(app, run);
   rsec::app::addInteropCommands(app, run);
   rsec::app::addViewCommand(app, run);

@@ -19,6 +19,7 @@ void addSparsifyCommand(CLI::App& app, Run& run);
 void addRepairCommand(CLI::App& app, Run& run);
 void addEvaluateCommand(CLI::App& app, Run& run);
 void addPlanCommand(CLI::App& app, Run& run);
+void addRevalidateCommand(CLI::App& app, Run& run);  // a roadmap checked in another scene
 void addBatchCommand(CLI::App& app, Run& run);
 void addInteropCommands(CLI::App& app, Run& run);  // import, export
 void addViewCommand(CLI::App& app, Run& run);

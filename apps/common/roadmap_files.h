@@ -8,10 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "rsec/core/base/settings_error.h"
 #include "rsec/core/graph/roadmap_check.h"
+#include "rsec/core/prm/prm_star.h"
 #include "rsec/core/world/scenario.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/roadmap_h5.h"
+#include "rsec/io/scenario_file.h"
 #include "rsec/sparsify/method.h"
 
 namespace rsec::app {
@@ -103,10 +106,43 @@ decltype(auto) withStoredRoadmap(const std::string& path, const std::optional<st
   return use(scenario, loadStoredRoadmap(path, scenario));
 }
 
+// Calls use(scene, stored) with the file's roadmap in another scene of the
+// same robot: `scene` as given, without the hash check (a robot's roadmap
+// must still load in the scene's joints), its start and goal not required
+// valid; for a robot, `planning_scene` (a MoveIt scene) stands in for the
+// .cfg's own when given. An InputError naming the scene when it is of the
+// other kind than the roadmap.
+template <class Use>
+decltype(auto) withRoadmapInScene(const std::string& path, const std::string& scene,
+                                  const std::optional<std::string>& planning_scene, Use&& use) {
+  const RoadmapHeader header = loadRoadmapHeader(path);
+  if (header.isRobot() != isRobotScenario(scene))
+    throw InputError(scene, header.isRobot() ? "urdf" : "robot",
+                     std::string("is a ") + (header.isRobot() ? "rigid body's" : "robot's") + " scenario; " + path +
+                         " is a " + (header.isRobot() ? "robot's" : "rigid body's") + " roadmap");
+  if (header.isRobot()) {
+    const auto s = loadRobotScenario(scene, EndpointCheck::Skip, nullptr, {planning_scene.value_or(""), ""});
+    return use(s, loadStoredRoadmap(path, s));
+  }
+  if (planning_scene) throw SettingsError("--scene: a MoveIt planning scene is a robot's; " + path + " is a rigid body's roadmap");
+  const auto s = loadScenario(scene, EndpointCheck::Skip);
+  return use(s, loadStoredRoadmap(path, s));
+}
+
 // The number the file's `parameters` attribute records under `key`; nothing
 // when it records none. An InputError naming the file (`path`), the attribute
 // and the key when the value is there but not a number.
 std::optional<double> recordedNumber(const RoadmapInfo& info, const std::string& path, const std::string& key);
+
+// How many vertices a query's ends join on this roadmap: what a revalidated
+// roadmap records (its input's k, so that it answers as the input planned in
+// lazily), else PRM*'s k for its size.
+template <class G>
+unsigned queryK(const BasicStoredRoadmap<G>& stored, const std::string& path) {
+  const auto recorded = recordedNumber(stored.info, path, "query_k");
+  return recorded ? static_cast<unsigned>(*recorded)
+                  : prmStarK(stored.roadmap.vertexCount(), stored.roadmap.metric().dimension());
+}
 
 // size(input) / size(this) from the sizes a sparsifier records of its input
 // (SPARS2 too, though it makes its own vertices); else 1 for an original

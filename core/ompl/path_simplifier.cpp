@@ -9,7 +9,7 @@ namespace rsec {
 
 template <class Sc>
 std::vector<typename Sc::State> simplifyPath(const Sc& scenario, const std::vector<typename Sc::State>& path,
-                                             std::uint64_t seed) {
+                                             std::uint64_t seed, std::atomic<std::uint64_t>* checks) {
   if (path.size() <= 2) return path;
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // not its notes on repaired smoothing
   // Held throughout: besides the simplifier's own generator, a smoothing that
@@ -18,7 +18,7 @@ std::vector<typename Sc::State> simplifyPath(const Sc& scenario, const std::vect
   // generators too: another thread doing either would take its seed.
   const auto lock = ompl_bridge::reseedOmpl(seed ? seed : 1);
   // Its own space information: OMPL's motion validator counts without atomics.
-  const auto si = ompl_bridge::omplSpaceFor(scenario);
+  const auto si = ompl_bridge::omplSpaceFor(scenario, checks);
   ompl::geometric::PathGeometric p(si);
   for (const auto& s : path) {
     ompl::base::ScopedState<> o(si);
@@ -39,7 +39,8 @@ BasicPathRefiner<typename Sc::State> simplifyingRefiner(const Sc& scenario, std:
 }
 
 #define RSEC_PATH_SIMPLIFIER(Sc)                                                                                 \
-  template std::vector<Sc::State> simplifyPath(const Sc&, const std::vector<Sc::State>&, std::uint64_t);          \
+  template std::vector<Sc::State> simplifyPath(const Sc&, const std::vector<Sc::State>&, std::uint64_t,           \
+                                              std::atomic<std::uint64_t>*);                                      \
   template BasicPathRefiner<Sc::State> simplifyingRefiner(const Sc&, std::uint64_t);
 RSEC_PATH_SIMPLIFIER(Scenario)
 RSEC_PATH_SIMPLIFIER(RobotScenario)

@@ -1,5 +1,5 @@
 rsec_test_suite(apps_tests LINK rsec_app_lib SOURCES batch_dispatch_test.cpp batch_tables_test.cpp ompl_generator_test.cpp
-                batch_test.cpp batch_methods_test.cpp bench_test.cpp cli_test.cpp first_contact_test.cpp import_test.cpp plan_test.cpp ompl_interop_test.cpp view_page_test.cpp)
+                batch_test.cpp batch_methods_test.cpp bench_test.cpp changed_scene_test.cpp cli_test.cpp first_contact_test.cpp import_test.cpp plan_test.cpp ompl_interop_test.cpp view_page_test.cpp)
 target_compile_definitions(apps_tests PRIVATE RSEC_BINARY="$<TARGET_FILE:rsec>" RSEC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 add_dependencies(apps_tests rsec)
 

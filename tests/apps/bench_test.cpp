@@ -44,8 +44,8 @@ class Bench : public ::testing::Test {
 TEST_F(Bench, SolvesEveryProblemAndReportsEachClass) {
   const auto r = runRsec(args());
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("| box | 2 | 2 | 2 | 2 | 2 |"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("| shelf | 2 | 2 | 2 | 2 | 2 |"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| box | rrtconnect | 2 | 2 | 2 | 2 | 2 |"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| shelf | rrtconnect | 2 | 2 | 2 | 2 | 2 |"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("benched 4 problems"), std::string::npos) << r.output;
   const auto j = nlohmann::json::parse(rsec::test::readText(dir.file("out/problems/box-0001.json")));
   EXPECT_TRUE(j["solved"].get<bool>());
@@ -55,7 +55,7 @@ TEST_F(Bench, SolvesEveryProblemAndReportsEachClass) {
   // Two at a time: every problem still solved, each written once.
   const auto jobs = runRsec(args("out2") + " --jobs 2");
   ASSERT_EQ(jobs.code, 0) << jobs.output;
-  EXPECT_NE(jobs.output.find("| box | 2 | 2 | 2 | 2 | 2 |"), std::string::npos) << jobs.output;
+  EXPECT_NE(jobs.output.find("| box | rrtconnect | 2 | 2 | 2 | 2 | 2 |"), std::string::npos) << jobs.output;
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.file("out2/problems")), fs::directory_iterator()), 4);
 }
 
@@ -66,7 +66,7 @@ TEST_F(Bench, ABrokenProblemIsReportedAndExitsOne) {
   dir.write("set/box/request0002.yaml", request);
   const auto r = runRsec(args());
   EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("| shelf | 2 | 1 |"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| shelf | rrtconnect | 2 | 1 |"), std::string::npos) << r.output;
   const auto broken = nlohmann::json::parse(rsec::test::readText(dir.file("out/problems/shelf-0002.json")));
   EXPECT_FALSE(broken["scene_loaded"].get<bool>());
   EXPECT_NE(broken["why"].get<std::string>().find("scene0002.yaml"), std::string::npos) << broken;

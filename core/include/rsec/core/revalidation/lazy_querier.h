@@ -21,6 +21,7 @@
 #include "rsec/core/graph/path_search.h"
 #include "rsec/core/graph/roadmap.h"
 #include "rsec/core/motion/local_planner.h"
+#include "rsec/core/world/scenario.h"
 
 namespace rsec {
 
@@ -79,5 +80,6 @@ class BasicLazyQuerier {
 };
 
 using LazyQuerier = BasicLazyQuerier<Scenario>;
+using LazyJointQuerier = BasicLazyQuerier<RobotScenario>;
 
 }  // namespace rsec

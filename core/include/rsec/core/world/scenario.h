@@ -50,6 +50,10 @@ struct RobotScenario {
   std::vector<std::string> files{};  // as Scenario's: the .cfg, URDF, SRDF, world, scene, request and link meshes
   std::string group{};               // the SRDF planning group its states move (empty: every moving joint)
   std::size_t allowed_entries = 0;   // a planning scene's allowed-collision entries that applied
+  // False for a robot without a query of its own (no start, goal or
+  // request: a roadmap for the robot rather than a problem); start and goal
+  // then stand at the middle of the joints' limits, unchecked.
+  bool has_query = true;
 
   double diagonal() const { return space.diagonal(); }
 };

@@ -4,6 +4,7 @@
 // scenario, every change checked by the scenario's collision world through
 // OMPL's motion validator at our resolution. Seeded: the same path and seed
 // give the same result, whichever thread runs it. Library rsec_core_ompl.
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -14,10 +15,11 @@ namespace rsec {
 
 // `path`: states from start to goal, each motion valid. The result keeps
 // the start and the goal. Sc: Scenario, or RobotScenario (in OMPL's
-// RealVectorStateSpace of its joints, ompl_bridge.h).
+// RealVectorStateSpace of its joints, ompl_bridge.h). `checks`, when given,
+// counts the collision checks it spends.
 template <class Sc>
 std::vector<typename Sc::State> simplifyPath(const Sc& scenario, const std::vector<typename Sc::State>& path,
-                                             std::uint64_t seed);
+                                             std::uint64_t seed, std::atomic<std::uint64_t>* checks = nullptr);
 
 // The refiner of rsec evaluate --simplify: query i's path simplified with
 // seed + i, so its paths in every roadmap are simplified alike.
