@@ -17,3 +17,7 @@ target_link_libraries(plan_bench PRIVATE benchmark::benchmark rsec_core_ompl rse
 # Side by side with OMPL's own PRMstar: its timed phases against rsec's by checks.
 add_executable(ompl_roadmaps ompl_roadmaps.cpp)
 target_link_libraries(ompl_roadmaps PRIVATE rsec_core_ompl rsec_io)
+
+# A roadmap in a changed scene: revalidated, planned in lazily, or built afresh.
+add_executable(changed_scene changed_scene.cpp)
+target_link_libraries(changed_scene PRIVATE rsec_parallel rsec_io)

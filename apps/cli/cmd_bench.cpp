@@ -16,6 +16,7 @@
 
 #include "common/commands.h"
 #include "common/console.h"
+#include "common/json_records.h"
 #include "common/roadmap_files.h"
 #include "rsec/core/base/settings_error.h"
 #include "rsec/core/base/stopwatch.h"
@@ -84,7 +85,9 @@ struct Outcome {
   bool by_fallback = false;  // the roadmap had no path; RRTConnect found this one
   std::string why;           // what kept it from being solved
   double time_limit = 0, seconds = 0, raw_length = 0, simplified_length = 0;
+  double simplify_seconds = 0;  // of `seconds`, OMPL's PathSimplifier's
   std::uint64_t collision_checks = 0;
+  std::optional<LazyFigures> lazy{};  // what the roadmap's lazy checks found
 };
 
 // The routes: RRTConnect first, then each roadmap (loaded once, in the robot's joints).
@@ -110,6 +113,7 @@ Outcome solveBy(const Route& route, const RobotScenario& s, Outcome out, std::ui
     LazyJointQuerier lazy(s, route.roadmap->roadmap, queryK(*route.roadmap, route.path));
     if (auto path = lazy.planStates({s.start, s.goal})) raw = std::move(*path);
     checks += lazy.counts().collision;
+    out.lazy = lazy.figures();
   }
   std::vector<JointState> simplified;
   if (raw.empty()) {
@@ -117,8 +121,11 @@ Outcome solveBy(const Route& route, const RobotScenario& s, Outcome out, std::ui
     const auto r = solveRrtConnect(s, s.start, s.goal, std::max(left, 0.0), seed);
     checks += r.collision_checks;
     if (r.solved) raw = r.raw, simplified = r.simplified, out.by_fallback = route.roadmap.has_value();
+    out.simplify_seconds = r.simplify_seconds;
   } else {
+    const Stopwatch simplifying;
     simplified = simplifyPath(s, raw, seed, &checks);
+    out.simplify_seconds = simplifying.seconds();
   }
   out.solved = !raw.empty(), out.seconds = clock.seconds(), out.collision_checks = checks;
   if (!out.solved) out.why = "no path within " + std::to_string(out.time_limit) + " s";
@@ -155,6 +162,8 @@ nlohmann::json toJson(const Problem& p, const Outcome& r) {
                    {"goal_valid", r.goal_valid}, {"solved", r.solved},    {"time_limit", r.time_limit},
                    {"seconds", r.seconds},   {"collision_checks", r.collision_checks}};
   if (r.solved) j["raw_length"] = r.raw_length, j["simplified_length"] = r.simplified_length;
+  if (r.simplify_seconds > 0) j["simplify_seconds"] = r.simplify_seconds;
+  if (r.lazy) j["lazy_checks"] = app::toJson(*r.lazy);
   if (!r.why.empty()) j["why"] = r.why;
   return j;
 }
@@ -167,31 +176,33 @@ double quantile(std::vector<double> v, double q) {
 }
 
 // A row per class and route: how many loaded, valid, solved (and of those by
-// the fallback); median and 95th-percentile time, mean lengths and checks of the solved.
+// the fallback); median and 95th-percentile time, the median before
+// simplifying, mean lengths and checks of the solved.
 std::string table(const std::vector<Problem>& problems, const std::vector<std::vector<Outcome>>& outcomes,
                   const std::vector<Route>& routes) {
   std::map<std::string, std::vector<std::size_t>> by;
   for (std::size_t i = 0; i < problems.size(); ++i) by[problems[i].set].push_back(i);
   std::string s =
-      "| set | route | problems | loaded | start valid | goal valid | solved | by fallback | median s | p95 s | mean "
-      "simplified length | mean checks |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "| set | route | problems | loaded | start valid | goal valid | solved | by fallback | median s | p95 s | median s "
+      "before simplifying | mean simplified length | mean checks |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [set, rows] : by) {
     for (std::size_t k = 0; k < routes.size(); ++k) {
       std::size_t loaded = 0, start = 0, goal = 0, solved = 0, fallback = 0;
       double length = 0, checks = 0;
-      std::vector<double> seconds;
+      std::vector<double> seconds, planning;
       for (std::size_t i : rows) {
         const Outcome& r = outcomes[i][k];
         loaded += r.loaded, start += r.start_valid, goal += r.goal_valid;
         if (!r.solved) continue;
-        ++solved, fallback += r.by_fallback, seconds.push_back(r.seconds), length += r.simplified_length;
+        ++solved, fallback += r.by_fallback, length += r.simplified_length;
+        seconds.push_back(r.seconds), planning.push_back(r.seconds - r.simplify_seconds);
         checks += static_cast<double>(r.collision_checks);
       }
       char line[512];
-      std::snprintf(line, sizeof line, "| %s | %s | %zu | %zu | %zu | %zu | %zu | %zu | %.4f | %.4f | %.3f | %.0f |\n",
+      std::snprintf(line, sizeof line, "| %s | %s | %zu | %zu | %zu | %zu | %zu | %zu | %.4f | %.4f | %.4f | %.3f | %.0f |\n",
                     set.c_str(), routes[k].name.c_str(), rows.size(), loaded, start, goal, solved, fallback,
-                    quantile(seconds, 0.5), quantile(seconds, 0.95), solved ? length / solved : 0.0,
-                    solved ? checks / solved : 0.0);
+                    quantile(seconds, 0.5), quantile(seconds, 0.95), quantile(planning, 0.5),
+                    solved ? length / solved : 0.0, solved ? checks / solved : 0.0);
       s += line;
     }
   }

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/commands.h"
+#include "common/json_records.h"
 #include "common/query_ends.h"
 #include "common/roadmap_files.h"
 #include "common/state_values.h"
@@ -230,13 +231,6 @@ nlohmann::json jsonOf(const Metric& metric, const Planned<State>& p, std::size_t
   return j;
 }
 
-nlohmann::json jsonOf(const LazyFigures& f) {
-  return {{"vertices_checked", f.vertices_checked}, {"vertices_refused", f.vertices_refused},
-          {"edges_checked", f.edges_checked},       {"edges_refused", f.edges_refused},
-          {"joins_checked", f.joins_checked},       {"joins_refused", f.joins_refused},
-          {"searches", f.searches}};
-}
-
 template <class Sc>
 int planIn(const Options& o, const Sc& scenario, const BasicStoredRoadmap<typename Sc::Roadmap>& stored) {
   const auto queries = queriesOf(o, scenario);
@@ -247,7 +241,7 @@ int planIn(const Options& o, const Sc& scenario, const BasicStoredRoadmap<typena
   std::string matrix;
   nlohmann::json report{{"roadmap", o.roadmap}, {"scenario", scenario.name}, {"simplified", o.simplify},
                         {"lazy", o.lazy}, {"k", set.k}, {"queries", nlohmann::json::array()}};
-  if (o.lazy) report["lazy_checks"] = jsonOf(set.lazy);
+  if (o.lazy) report["lazy_checks"] = toJson(set.lazy);
   std::size_t answered = 0, by_fallback = 0;
   std::uint64_t checks = 0;
   double length = 0;

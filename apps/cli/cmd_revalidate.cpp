@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/commands.h"
+#include "common/json_records.h"
 #include "common/roadmap_files.h"
 #include "rsec/core/base/stopwatch.h"
 #include "rsec/core/prm/prm_star.h"
@@ -31,23 +32,6 @@ std::vector<std::string> outputsOf(const Options& o) {
   return out;
 }
 
-nlohmann::json jsonOf(const RevalidationFigures& f) {
-  return {{"vertices", f.vertices},
-          {"edges", f.edges},
-          {"lost_vertices", f.lost_vertices},
-          {"blocked_edges", f.blocked_edges},
-          {"lost_edges", f.lost_edges},
-          {"lost_originals", f.lost_originals},
-          {"restored_vertices", f.restored_vertices},
-          {"restored_edges", f.restored_edges},
-          {"components_before", f.components_before},
-          {"components_after", f.components_after},
-          {"largest_component_before", f.largest_component_before},
-          {"largest_component_after", f.largest_component_after},
-          {"collision_checks", f.checks.collision},
-          {"distance_queries", f.checks.distance}};
-}
-
 template <class Sc, class G>
 int revalidateIn(const Options& o, const Sc& scene, const BasicStoredRoadmap<G>& stored) {
   checkOutputs(outputsOf(o), scene.files);
@@ -67,7 +51,7 @@ int revalidateIn(const Options& o, const Sc& scene, const BasicStoredRoadmap<G>&
                         {"query_k", prmStarK(stored.roadmap.vertexCount(), stored.roadmap.metric().dimension())},
                         {"repair", o.repair},
                         {"seconds", seconds},
-                        {"revalidation", jsonOf(f)}};
+                        {"revalidation", toJson(f)}};
   saveRoadmap(o.output, r.roadmap, roadmapInfo(o.scene, scene, "revalidate", params.dump(), stored.info.seed));
   if (o.json) writeFileAtomically(*o.json, params.dump(1) + "\n");
   std::printf("revalidated %s in %s in %.2f s: kept %zu of %zu vertices and %zu of %zu edges (lost %zu vertices, %zu "

@@ -4,6 +4,30 @@
 
 namespace rsec::app {
 
+nlohmann::json toJson(const LazyFigures& f) {
+  return {{"vertices_checked", f.vertices_checked}, {"vertices_refused", f.vertices_refused},
+          {"edges_checked", f.edges_checked},       {"edges_refused", f.edges_refused},
+          {"joins_checked", f.joins_checked},       {"joins_refused", f.joins_refused},
+          {"searches", f.searches}};
+}
+
+nlohmann::json toJson(const RevalidationFigures& f) {
+  return {{"vertices", f.vertices},
+          {"edges", f.edges},
+          {"lost_vertices", f.lost_vertices},
+          {"blocked_edges", f.blocked_edges},
+          {"lost_edges", f.lost_edges},
+          {"lost_originals", f.lost_originals},
+          {"restored_vertices", f.restored_vertices},
+          {"restored_edges", f.restored_edges},
+          {"components_before", f.components_before},
+          {"components_after", f.components_after},
+          {"largest_component_before", f.largest_component_before},
+          {"largest_component_after", f.largest_component_after},
+          {"collision_checks", f.checks.collision},
+          {"distance_queries", f.checks.distance}};
+}
+
 JsonFields JsonFields::at(const char* key) const {
   if (!j_.contains(key) || !j_[key].is_object()) fail(key, "missing or not an object");
   return {file_, j_[key], prefix_ + key + "."};

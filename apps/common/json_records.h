@@ -11,6 +11,8 @@
 #include "rsec/core/contraction/attempt_profile.h"
 #include "rsec/core/evaluation/evaluation.h"
 #include "rsec/core/prm/prm_star.h"
+#include "rsec/core/revalidation/lazy_querier.h"
+#include "rsec/core/revalidation/revalidation.h"
 
 namespace rsec::app {
 
@@ -35,6 +37,11 @@ class JsonFields {
   const nlohmann::json& j_;
   std::string prefix_;
 };
+
+// What a lazy planner's checks found (plan --lazy, bench --roadmap) and what
+// a revalidation lost and restored (revalidate).
+nlohmann::json toJson(const LazyFigures& f);
+nlohmann::json toJson(const RevalidationFigures& f);
 
 // `dof`: the space's, for PRM*'s k.
 nlohmann::json toJson(const PrmSettings& s, int dof = SE3Space::kDof);

@@ -130,8 +130,10 @@ BasicRrtConnectResult<typename Sc::State> solveRrtConnect(const Sc& scenario, co
   if (out.solved) {
     og::PathGeometric path(*pdef->getSolutionPath()->template as<og::PathGeometric>());
     out.raw = states(path);
+    const Stopwatch simplifying;
     og::PathSimplifier(si).simplifyMax(path);
     out.simplified = states(path);
+    out.simplify_seconds = simplifying.seconds();
   }
   out.seconds = clock.seconds();
   out.collision_checks = checks.load();

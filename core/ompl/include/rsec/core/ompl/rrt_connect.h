@@ -13,6 +13,7 @@ template <class State>
 struct BasicRrtConnectResult {
   bool solved = false;            // an exact solution within the time
   double seconds = 0;             // planning, then simplifying
+  double simplify_seconds = 0;    // of `seconds`, the simplifier's
   std::vector<State> raw, simplified;
   std::uint64_t collision_checks = 0;  // the planner's and the simplifier's
 };
