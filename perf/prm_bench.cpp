@@ -3,6 +3,9 @@
 // on, and OMPL's PRMstar growing a roadmap of the same vertex count (OMPL's
 // PRM* is serial). Same roadmap either way; checks_per_thread_s is the rate
 // at which each thread checks states (compare it with OMPL's at 1 thread).
+// A robot's scenario (RSEC_BENCH_SCENARIO=panda_shelf) runs both in its
+// joint space with the same FCL robot world, and RSEC on the roadmap built
+// (BM_RsecSparsify, at RSEC_BENCH_DRIFT, default 0.16).
 //   build/perf/prm_bench --benchmark_repetitions=3   (RSEC_BENCH_SCENARIO, RSEC_BENCH_VERTICES, RSEC_BENCH_K)
 // Pin 1-thread runs (taskset -c 0, then -c 1): the two cores of this machine
 // kind differ by up to 1.5x.
@@ -15,6 +18,7 @@
 #include <ompl/util/Console.h>
 
 #include "rsec/core/ompl/ompl_bridge.h"
+#include "rsec/core/contraction/rsec.h"
 #include "rsec/core/prm/prm_star.h"
 #include "rsec/core/base/stopwatch.h"
 #include "rsec/io/scenario_file.h"
@@ -30,8 +34,14 @@ std::string envOr(const char* name, const char* fallback) {
   return v ? v : fallback;
 }
 
-const Scenario& scenario() {
-  static const Scenario s = loadScenario(envOr("RSEC_BENCH_SCENARIO", "cubicles"));
+std::string scenarioName() { return envOr("RSEC_BENCH_SCENARIO", "cubicles"); }
+
+template <class Sc>
+const Sc& scenario() {
+  static const Sc s = [] {
+    if constexpr (std::is_same_v<Sc, RobotScenario>) return loadRobotScenario(scenarioName());
+    else return loadScenario(scenarioName());
+  }();
   return s;
 }
 
@@ -50,6 +60,7 @@ void report(benchmark::State& state, std::size_t edges, std::uint64_t checks, do
   state.counters["wall_s"] = seconds_total / iterations;
 }
 
+template <class Sc>
 void BM_RsecPrmStar(benchmark::State& state) {
   const int threads = state.range(0) ? static_cast<int>(state.range(0)) : tbb::info::default_concurrency();
   tbb::task_arena arena(threads);
@@ -62,8 +73,8 @@ void BM_RsecPrmStar(benchmark::State& state) {
   std::uint64_t checks = 0, distances = 0;
   double seconds = 0;
   for (auto _ : state) {
-    PrmStar prm(scenario(), settings, executor);
-    const Roadmap g = arena.execute([&] { return prm.build(); });
+    BasicPrmStar<Sc> prm(scenario<Sc>(), settings, executor);
+    const auto g = arena.execute([&] { return prm.build(); });
     edges = g.edgeCount();
     checks += prm.stats().collision_checks;
     distances += prm.stats().distance_queries;
@@ -71,17 +82,12 @@ void BM_RsecPrmStar(benchmark::State& state) {
   }
   report(state, edges, checks, seconds, threads, distances);
 }
-BENCHMARK(BM_RsecPrmStar)
-    ->ArgNames({"threads", "certificates"})
-    ->ArgsProduct({{1, 0}, {0, 1}})
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1)
-    ->UseRealTime();
 
+template <class Sc>
 void BM_OmplPrmStar(benchmark::State& state) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   std::atomic<std::uint64_t> counted{0};
-  const auto si = omplSpaceFor(scenario(), &counted);
+  const auto si = omplSpaceFor(scenario<Sc>(), &counted);
   std::size_t edges = 0;
   std::uint64_t checks = 0;
   double seconds = 0;
@@ -99,9 +105,51 @@ void BM_OmplPrmStar(benchmark::State& state) {
   }
   report(state, edges, checks, seconds, 1);
 }
-BENCHMARK(BM_OmplPrmStar)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// RSEC at all threads on the PRM* roadmap of the vertex count (built once, outside the timing).
+template <class Sc>
+void BM_RsecSparsify(benchmark::State& state) {
+  const TbbExecutor executor;
+  PrmSettings prm;
+  prm.vertices = vertices();
+  static const auto g = BasicPrmStar<Sc>(scenario<Sc>(), prm, executor).build();
+  RsecSettings settings;
+  settings.drift = std::stod(envOr("RSEC_BENCH_DRIFT", "0.16"));
+  std::size_t edges = 0;
+  std::uint64_t checks = 0;
+  double seconds = 0;
+  for (auto _ : state) {
+    BasicRsec<Sc> rsec(scenario<Sc>(), settings, executor);
+    const rsec::Stopwatch clock;
+    const auto sparse = rsec.run(g);
+    seconds += clock.seconds();
+    edges = sparse.edgeCount();
+    checks += rsec.stats().collision_checks;
+    state.counters["sparse_vertices"] = static_cast<double>(sparse.vertexCount());
+  }
+  report(state, edges, checks, seconds, tbb::info::default_concurrency());
+}
+
+template <class Sc>
+void registerAll() {
+  benchmark::RegisterBenchmark("BM_RsecPrmStar", BM_RsecPrmStar<Sc>)
+      ->ArgNames({"threads", "certificates"})
+      ->ArgsProduct({{1, 0}, {0, 1}})
+      ->Unit(benchmark::kSecond)
+      ->Iterations(1)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("BM_OmplPrmStar", BM_OmplPrmStar<Sc>)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+  if constexpr (std::is_same_v<Sc, RobotScenario>)
+    benchmark::RegisterBenchmark("BM_RsecSparsify", BM_RsecSparsify<Sc>)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+}
 
 }  // namespace
 }  // namespace rsec::perf
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (rsec::isRobotScenario(rsec::perf::scenarioName())) rsec::perf::registerAll<rsec::RobotScenario>();
+  else rsec::perf::registerAll<rsec::Scenario>();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+}
