@@ -58,8 +58,14 @@ std::optional<double> BasicPathSearch<G>::length(std::span<const PathEnd> from, 
 template <class G>
 std::optional<FoundPath> BasicPathSearch<G>::path(std::span<const PathEnd> from, std::span<const PathEnd> to,
                                           const State& goal) {
+  return path(from, to, goal, EdgeFilter());
+}
+
+template <class G>
+std::optional<FoundPath> BasicPathSearch<G>::path(std::span<const PathEnd> from, std::span<const PathEnd> to,
+                                                  const State& goal, const EdgeFilter& skip) {
   std::optional<FoundPath> out;
-  if (const auto length = search(from, to, goal, kInf)) {
+  if (const auto length = search(from, to, goal, kInf, skip ? &skip : nullptr)) {
     out.emplace().length = *length;
     for (VertexId x = best_target_; x != kNoVertex; x = parent_[x]) out->vertices.push_back(x);
     std::reverse(out->vertices.begin(), out->vertices.end());
@@ -70,7 +76,7 @@ std::optional<FoundPath> BasicPathSearch<G>::path(std::span<const PathEnd> from,
 
 template <class G>
 std::optional<double> BasicPathSearch<G>::search(std::span<const PathEnd> from, std::span<const PathEnd> to,
-                                         const State& goal, double limit) {
+                                                 const State& goal, double limit, const EdgeFilter* skip) {
   for (const auto& t : to) {
     if (dist_[t.vertex] == kInf && to_goal_[t.vertex] == kInf) touched_.push_back(t.vertex);
     to_goal_[t.vertex] = std::min(to_goal_[t.vertex], t.cost);
@@ -91,7 +97,7 @@ std::optional<double> BasicPathSearch<G>::search(std::span<const PathEnd> from, 
     if (d + to_goal_[x] < best) best = d + to_goal_[x], best_target_ = x;
     for (const auto& n : g_.neighbors(x)) {
       const double nd = d + n.weight;
-      if (nd >= dist_[n.id]) continue;
+      if (nd >= dist_[n.id] || (skip && (*skip)(x, n.id))) continue;
       const double nf = nd + heuristic(n.id, goal);
       if (nf > limit) continue;  // every path through n is longer than the limit
       settle(n.id, nd);

@@ -16,13 +16,24 @@ enum VertexStatus : char { kUnknown, kValid, kRefused };
 template <class Sc>
 BasicLazyQuerier<Sc>::BasicLazyQuerier(const Sc& scene, const Roadmap& g, unsigned k)
     : scene_(scene),
-      g_(g.compacted()),
+      g_(g),
       planner_(scene.space, *scene.world),
-      search_(g_),
-      vertex_(g_.idBound(), kUnknown),
+      search_(g),
+      vertex_(g.idBound(), kUnknown),
+      refused_([this](VertexId from, VertexId to) {
+        return vertex_[to] == kRefused || (!refused_edges_.empty() && refused_edges_.contains(edgeKey(from, to)));
+      }),
       k_(k ? k : prmStarK(g.vertexCount(), g.metric().dimension())) {
-  states_.reserve(g_.idBound());
-  for (VertexId v = 0; v < g_.idBound(); ++v) states_.push_back(g_.state(v));
+  states_.reserve(g.idBound());
+  for (VertexId v = 0; v < g.idBound(); ++v) {
+    states_.push_back(g.alive(v) ? g.state(v) : typename Roadmap::State());
+    if (!g.alive(v)) vertex_[v] = kRefused;
+  }
+}
+
+template <class Sc>
+std::uint64_t BasicLazyQuerier<Sc>::edgeKey(VertexId u, VertexId v) const {
+  return static_cast<std::uint64_t>(std::min(u, v)) * g_.idBound() + std::max(u, v);
 }
 
 template <class Sc>
@@ -31,18 +42,18 @@ bool BasicLazyQuerier<Sc>::vertexValid(VertexId v) {
     ++figures_.vertices_checked;
     const bool valid = scene_.space.inBounds(states_[v]) && planner_.isValid(states_[v]);
     vertex_[v] = valid ? kValid : kRefused;
-    if (!valid) ++figures_.vertices_refused, g_.removeVertex(v);
+    figures_.vertices_refused += !valid;
   }
   return vertex_[v] == kValid;
 }
 
 template <class Sc>
 bool BasicLazyQuerier<Sc>::edgeValid(VertexId u, VertexId v) {
-  const std::uint64_t key = static_cast<std::uint64_t>(std::min(u, v)) * g_.idBound() + std::max(u, v);
+  const std::uint64_t key = edgeKey(u, v);
   if (valid_edges_.contains(key)) return true;
   ++figures_.edges_checked;
   if (planner_.motionValid(states_[u], states_[v])) return valid_edges_.insert(key), true;
-  ++figures_.edges_refused, g_.removeEdge(u, v);
+  ++figures_.edges_refused, refused_edges_.insert(key);
   return false;
 }
 
@@ -97,7 +108,7 @@ auto BasicLazyQuerier<Sc>::planStates(const Query& q) -> std::optional<std::vect
     return std::vector<State>{q.start, q.goal};
   for (;;) {
     ++figures_.searches;
-    const auto found = search_.path(from.joins, to.joins, q.goal);
+    const auto found = search_.path(from.joins, to.joins, q.goal, refused_);
     if (!found) return std::nullopt;
     if (!holds(*found, from, to)) continue;
     std::vector<State> out{q.start};

@@ -3,6 +3,7 @@
 // query: A* with the space's distance to the goal as its heuristic. Edge
 // weights are that distance, so it never overestimates what is left, and the
 // lengths found are Dijkstra's.
+#include <functional>
 #include <limits>
 #include <optional>
 #include <span>
@@ -44,10 +45,15 @@ class BasicPathSearch {
                                double limit = std::numeric_limits<double>::infinity());
   // The same search, with the path's vertices.
   std::optional<FoundPath> path(std::span<const PathEnd> from, std::span<const PathEnd> to, const State& goal);
+  // What a search may not use (a lazy planner's refusals): true for an edge
+  // from -> to to be skipped.
+  using EdgeFilter = std::function<bool(VertexId from, VertexId to)>;
+  std::optional<FoundPath> path(std::span<const PathEnd> from, std::span<const PathEnd> to, const State& goal,
+                                const EdgeFilter& skip);
 
  private:
   std::optional<double> search(std::span<const PathEnd> from, std::span<const PathEnd> to, const State& goal,
-                               double limit);
+                               double limit, const EdgeFilter* skip = nullptr);
   void reset();
   double heuristic(VertexId x, const State& goal) const;
   void settle(VertexId x, double d);

@@ -40,10 +40,12 @@ class BasicLazyQuerier {
   using Roadmap = typename Sc::Roadmap;
   using Query = BasicQuery<State>;
 
-  // Keeps a copy of the roadmap to drop from. `k`: the nearest valid
-  // vertices an end may join (0: prmStarK of the roadmap as given, which is
-  // what a roadmap revalidated from it records for its own queries).
+  // Reads the roadmap in place: what fails is skipped, not removed, so a
+  // querier per scene costs no copy. `k`: the nearest valid vertices an end
+  // may join (0: prmStarK of the roadmap, which is what a roadmap
+  // revalidated from it records for its own queries).
   BasicLazyQuerier(const Sc& scene, const Roadmap& g, unsigned k = 0);
+  BasicLazyQuerier(const Sc&, Roadmap&&, unsigned = 0) = delete;  // the roadmap must outlive it
 
   // The path og::PRM returns from the revalidated roadmap (see
   // BasicRoadmapQuerier::planStates): start, vertices, goal; or nothing.
@@ -68,13 +70,16 @@ class BasicLazyQuerier {
   // The path's first failure dropped from the roadmap or from an end; true when all of it holds.
   bool holds(const FoundPath& path, End& from, End& to);
 
+  std::uint64_t edgeKey(VertexId u, VertexId v) const;
+
   const Sc& scene_;
-  Roadmap g_;                          // what is not known to fail
+  const Roadmap& g_;
   BasicLocalPlanner<Sc> planner_;
   BasicPathSearch<Roadmap> search_;
   std::vector<typename Roadmap::State> states_;  // by id, for the nearest vertices
-  std::vector<char> vertex_;                     // by id: 0 unknown, 1 valid, 2 refused
-  std::unordered_set<std::uint64_t> valid_edges_;
+  std::vector<char> vertex_;                     // by id: 0 unknown, 1 valid, 2 refused (or no vertex)
+  std::unordered_set<std::uint64_t> valid_edges_, refused_edges_;
+  typename BasicPathSearch<Roadmap>::EdgeFilter refused_;  // what the searches skip
   unsigned k_;
   LazyFigures figures_;
 };
