@@ -10,7 +10,6 @@
 #include "common/json_records.h"
 #include "common/roadmap_files.h"
 #include "rsec/core/base/stopwatch.h"
-#include "rsec/core/prm/prm_star.h"
 #include "rsec/core/revalidation/revalidation.h"
 #include "rsec/io/atomic_file.h"
 #include "rsec/parallel/tbb_executor.h"
@@ -41,19 +40,10 @@ int revalidateIn(const Options& o, const Sc& scene, const BasicStoredRoadmap<G>&
                             {.repair = o.repair, .certificates = calibrateCertificates(scene, o.certificates)});
   const double seconds = clock.seconds();
   const auto& f = r.figures;
-  nlohmann::json params{{"input", std::filesystem::absolute(o.roadmap).string()},
-                        {"input_generator", stored.info.generator},
-                        {"input_scenario", stored.info.scenario},
-                        {"input_vertices", f.vertices},
-                        {"input_edges", f.edges},
-                        // Queries join as many vertices as on the input, so that planning here
-                        // answers as `rsec plan --lazy` does on the input in this scene.
-                        {"query_k", prmStarK(stored.roadmap.vertexCount(), stored.roadmap.metric().dimension())},
-                        {"repair", o.repair},
-                        {"seconds", seconds},
-                        {"revalidation", toJson(f)}};
-  saveRoadmap(o.output, r.roadmap, roadmapInfo(o.scene, scene, "revalidate", params.dump(), stored.info.seed));
-  if (o.json) writeFileAtomically(*o.json, params.dump(1) + "\n");
+  const RoadmapInfo info = revalidatedInfo(std::filesystem::absolute(o.roadmap).string(), stored, o.scene, scene,
+                                           o.repair, seconds, toJson(f));
+  saveRoadmap(o.output, r.roadmap, info);
+  if (o.json) writeFileAtomically(*o.json, nlohmann::json::parse(info.parameters).dump(1) + "\n");
   std::printf("revalidated %s in %s in %.2f s: kept %zu of %zu vertices and %zu of %zu edges (lost %zu vertices, %zu "
               "blocked edges, %zu originals%s); components %zu -> %zu, the largest %.1f%% -> %.1f%% of the vertices; "
               "%llu collision checks, %llu distance queries -> %s\n",

@@ -144,6 +144,26 @@ unsigned queryK(const BasicStoredRoadmap<G>& stored, const std::string& path) {
                   : prmStarK(stored.roadmap.vertexCount(), stored.roadmap.metric().dimension());
 }
 
+// What the file of a revalidated roadmap records (generator `revalidate`):
+// its input, the input's k for queries (queryK), and what the scene took
+// (`revalidation`: json_records' converter). Sc: Scenario or RobotScenario.
+template <class Sc, class G>
+RoadmapInfo revalidatedInfo(const std::string& input_path, const BasicStoredRoadmap<G>& input,
+                            const std::string& scene_as_given, const Sc& scene, bool repair, double seconds,
+                            const nlohmann::json& figures) {
+  const nlohmann::json params{{"input", input_path},
+                              {"input_generator", input.info.generator},
+                              {"input_scenario", input.info.scenario},
+                              {"input_vertices", input.roadmap.vertexCount()},
+                              {"input_edges", input.roadmap.edgeCount()},
+                              {"query_k", queryK(input, input_path)},
+                              {"repair", repair},
+                              {"seconds", seconds},
+                              {"revalidation", figures}};
+  return roadmapInfo(scene_as_given, scene, "revalidate", params.dump(), input.info.seed);
+}
+
+
 // size(input) / size(this) from the sizes a sparsifier records of its input
 // (SPARS2 too, though it makes its own vertices); else 1 for an original
 // roadmap (isOriginalRoadmap), nothing for any other. G: Roadmap or JointRoadmap.

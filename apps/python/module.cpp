@@ -1,6 +1,6 @@
 // The Python module `rsec`: roadmaps as numpy arrays, to and from HDF5, and
 // what the command line does (generate, sparsify with any registered method,
-// repair, evaluate, plan) as functions with keyword settings. Long calls release the
+// repair, evaluate, plan, revalidate) as functions with keyword settings. Long calls release the
 // GIL and report through an optional progress callback; errors are Python
 // exceptions carrying the message the command line prints (docs/PYTHON.md).
 #include <pybind11/functional.h>
@@ -25,6 +25,9 @@
 #include "rsec/core/evaluation/evaluation.h"
 #include "rsec/core/ompl/path_simplifier.h"
 #include "rsec/core/graph/roadmap_check.h"
+#include "rsec/core/revalidation/lazy_querier.h"
+#include "rsec/core/revalidation/revalidation.h"
+#include "rsec/core/base/stopwatch.h"
 #include "rsec/core/base/settings_error.h"
 #include "rsec/core/contraction/stretch_repair.h"
 #include "rsec/io/errors.h"
@@ -294,11 +297,67 @@ py::object evaluate(const PyRoadmap& original, const PyRoadmap& sparse, const py
   return jsonToPython(report);
 }
 
+// f(scene, stored): the roadmap in another scene of its robot (a built-in
+// name or a .cfg path, of the roadmap's kind; a robot's with the same
+// joints), its start and goal not required valid, as `rsec revalidate -s`
+// loads it.
+template <class F>
+auto withScene(const PyRoadmap& r, const std::string& scene_name, F&& f) {
+  return std::visit(
+      [&](const auto& stored) {
+        const std::string kind = isRobotScenario(scene_name) ? "a robot's" : "a rigid body's";
+        if constexpr (std::is_same_v<std::decay_t<decltype(stored)>, StoredJointRoadmap>) {
+          if (!isRobotScenario(scene_name)) throw SettingsError("scenario: " + scene_name + " is " + kind + "; the roadmap is a robot's");
+          const RobotScenario scene = loadRobotScenario(scene_name, EndpointCheck::Skip);
+          const auto same = [](const JointLimits& a, const JointLimits& b) {
+            return a.name == b.name && a.lower == b.lower && a.upper == b.upper && a.continuous == b.continuous;
+          };
+          if (!std::ranges::equal(stored.roadmap.metric().joints(), scene.space.joints(), same))
+            throw SettingsError("scenario: " + scene_name + " moves other joints (or limits) than the roadmap's");
+          return f(scene, stored);
+        } else {
+          if (isRobotScenario(scene_name)) throw SettingsError("scenario: " + scene_name + " is " + kind + "; the roadmap is a rigid body's");
+          return f(loadScenario(scene_name, EndpointCheck::Skip), stored);
+        }
+      },
+      r.stored);
+}
+
+PyRoadmap revalidateIn(const PyRoadmap& r, const std::string& scene_name, bool repair) {
+  return withScene(r, scene_name, [&](const auto& scene, const auto& stored) {
+    py::gil_scoped_release released;
+    const TbbExecutor executor;
+    const Stopwatch clock;
+    auto out = revalidate(scene, stored.roadmap, executor,
+                          {.repair = repair, .certificates = calibrateCertificates(scene, CertificateMode::Auto)});
+    const RoadmapInfo info =
+        app::revalidatedInfo("(python)", stored, scene_name, scene, repair, clock.seconds(), app::toJson(out.figures));
+    return PyRoadmap{BasicStoredRoadmap<decltype(out.roadmap)>{std::move(out.roadmap), info}};
+  });
+}
+
+// The roadmap's path for a valid query: trusted whole in its own scene, or
+// checked lazily in another (`rsec plan --lazy -s`); its k as the command line's.
+template <class Sc, class G>
+auto roadmapPath(const Sc& scenario, const BasicStoredRoadmap<G>& stored, const BasicQuery<typename Sc::State>& q,
+                 bool lazy) {
+  const unsigned k = app::queryK(stored, "roadmap");
+  if (lazy) return BasicLazyQuerier<Sc>(scenario, stored.roadmap, k).planStates(q);
+  const TbbExecutor executor;
+  return BasicRoadmapQuerier<Sc>(scenario, stored.roadmap, executor, CertificateMode::Auto, k).planStates(q);
+}
+
+bool hasQuery(const Scenario&) { return true; }
+bool hasQuery(const RobotScenario& s) { return s.has_query; }
+
 // No path is not an error, so it is None; why is said as `rsec plan --json` says it, as a warning.
 py::object plan(const PyRoadmap& r, const std::optional<Array>& start, const std::optional<Array>& goal,
-                bool simplify, const py::int_& seed_given) {
+                bool simplify, const py::int_& seed_given, const std::optional<std::string>& scene, bool lazy) {
   const auto seed = whole<std::uint64_t>(seed_given, "seed");
-  return withScenario(r, [&](const auto& scenario, const auto& stored) -> py::object {
+  if (scene && !lazy) throw SettingsError("scenario: another scene is planned in with lazy=True");
+  const auto planIn = [&](const auto& scenario, const auto& stored) -> py::object {
+    if (!(start && goal) && !hasQuery(scenario))
+      throw SettingsError(scenario.source + " has no start and goal of its own (a robot without a query): give start and goal");
     const BasicQuery<std::decay_t<decltype(scenario.start)>> q{
         start ? stateOf(*start, scenario.space, "start") : scenario.start,
         goal ? stateOf(*goal, scenario.space, "goal") : scenario.goal};
@@ -310,14 +369,13 @@ py::object plan(const PyRoadmap& r, const std::optional<Array>& start, const std
     std::optional<std::vector<std::decay_t<decltype(scenario.start)>>> path;
     {
       py::gil_scoped_release released;
-      const TbbExecutor executor;
-      const BasicRoadmapQuerier<std::decay_t<decltype(scenario)>> querier(scenario, stored.roadmap, executor);
-      path = querier.planStates(q);
+      path = roadmapPath(scenario, stored, q, lazy);
       if (path && simplify) path = simplifyPath(scenario, *path, seed);
     }
     if (!path) return noPath(app::kNoPathReason);
     return statesOf(*path, valueCount(scenario.space));
-  });
+  };
+  return scene ? withScene(r, *scene, planIn) : withScenario(r, planIn);
 }
 
 // --threads: TBB's limit, held for the rest of the process or until set again.
@@ -386,10 +444,15 @@ PYBIND11_MODULE(rsec, m) {
         "same scenario. protocol: how a query's length is counted, joined, graph or vertices (rsec evaluate "
         "--protocol)");
   m.def("plan", &plan, py::arg("roadmap"), py::arg("start") = py::none(), py::arg("goal") = py::none(),
-        py::arg("simplify") = false, py::arg("seed") = 1,
+        py::arg("simplify") = false, py::arg("seed") = 1, py::arg("scenario") = py::none(), py::arg("lazy") = false,
         "A path from start to goal (default: the scenario's) as a (K, 7) array (a robot's: (K, n)), or None when "
         "there is none, with a RuntimeWarning saying why (an end out of bounds or in collision, naming what "
-        "collides, or no connection)");
+        "collides, or no connection). lazy=True checks only what the path uses, as `rsec plan --lazy`, in "
+        "`scenario` (another scene of the roadmap's robot; default: its own)");
+  m.def("revalidate", &revalidateIn, py::arg("roadmap"), py::arg("scenario"), py::arg("repair") = false,
+        "The roadmap as another scene of its robot (a built-in name or a .cfg path) allows it, as `rsec "
+        "revalidate`: vertices and edges in collision go, what was lost is in .parameters['revalidation']; "
+        "repair=True brings back the originals the scene allows");
   m.def("set_threads", &setThreads, py::arg("threads"),
         "How many worker threads the parallel stages use from now on (default: all cores), as --threads");
 }

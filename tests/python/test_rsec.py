@@ -165,3 +165,34 @@ def test_evaluate_under_each_query_protocol():
         assert report["protocol"] == protocol and report["comparison"]["common_answered"] > 0
     with pytest.raises(rsec.SettingsError, match="protocol"):
         rsec.evaluate(prm, sparse, protocol="nearest")
+
+
+def test_a_roadmap_in_another_scene(tmp_path):
+    # cubicles with a box in the middle, as a .cfg of its own
+    data = os.path.join(os.path.dirname(__file__), "..", "..", "data", "scenarios")
+    with open(os.path.join(data, "cubicles_env.obj")) as f:
+        env = f.read()
+    corners = [(x, y, z) for x in (-40, 40) for y in (-40, 40) for z in (-60, 60)]
+    faces = [(1, 2, 4), (1, 4, 3), (5, 7, 8), (5, 8, 6), (1, 5, 6), (1, 6, 2), (3, 4, 8), (3, 8, 7), (1, 3, 7),
+             (1, 7, 5), (2, 6, 8), (2, 8, 4)]
+    env += "".join("v %d %d %d\n" % c for c in corners) + "".join("f %d %d %d\n" % tuple(448 + i for i in t) for t in faces)
+    (tmp_path / "box_env.obj").write_text(env)
+    with open(os.path.join(data, "cubicles.cfg")) as f:
+        cfg = f.read().replace("robot=cubicles_robot.obj", "robot=" + os.path.abspath(os.path.join(data, "cubicles_robot.obj")))
+    (tmp_path / "box.cfg").write_text(cfg.replace("world=cubicles_env.obj", "world=box_env.obj"))
+    box = str(tmp_path / "box.cfg")
+
+    prm = rsec.generate("cubicles", vertices=400, seed=2)
+    same = rsec.revalidate(prm, "cubicles")
+    assert np.array_equal(same.states, prm.states) and np.array_equal(same.edges, prm.edges)
+    changed = rsec.revalidate(prm, box)
+    lost = changed.parameters["revalidation"]
+    assert changed.generator == "revalidate" and lost["lost_edges"] > 0
+    assert changed.vertex_count == prm.vertex_count - lost["lost_vertices"]
+    start, goal = np.array([-200, -150, 50, 0, 0, 0, 1.0]), np.array([200, 150, -60, 0, 0, 0, 1.0])
+    lazy = rsec.plan(prm, start=start, goal=goal, scenario=box, lazy=True)
+    assert lazy is not None and np.array_equal(lazy, rsec.plan(changed, start=start, goal=goal))
+    with pytest.raises(rsec.SettingsError, match="lazy=True"):
+        rsec.plan(prm, scenario=box)
+    with pytest.raises(rsec.SettingsError, match="a robot's"):
+        rsec.revalidate(prm, "panda_shelf")
