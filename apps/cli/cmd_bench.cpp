@@ -1,8 +1,9 @@
 // rsec bench DIR --robot ROBOT.cfg: a problem set as MotionBenchMaker lays
 // it out (sceneNNNN.yaml and requestNNNN.yaml, in one folder or a folder per
 // class), every problem loaded into the robot's cell and solved by OMPL's
-// RRTConnect in process, one at a time so that times compare; a JSON per
-// problem and a table per class.
+// RRTConnect in process, and with --roadmap by each roadmap planned in
+// lazily there (RRTConnect for the time left when it has no path), one at a
+// time so that times compare; a JSON per problem and a table per class and route.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -273,9 +274,9 @@ void addBenchCommand(CLI::App& app, Run& run) {
   auto* cmd = app.add_subcommand(
       "bench",
       "Solve a problem set as MotionBenchMaker lays it out (sceneNNNN.yaml and requestNNNN.yaml, in DIR or in a "
-      "folder per class) with OMPL's RRTConnect in the robot's cell, then OMPL's PathSimplifier, one problem at a "
-      "time (--jobs: several). Writes OUT/problems/SET-N.json (scene loaded, start and goal valid, solved, time, raw and simplified "
-      "length, collision checks) and OUT/bench.md (a row per class). Exit 1 when a problem could not be read");
+      "folder per class) with OMPL's RRTConnect in the robot's cell (and with each --roadmap, checked lazily in "
+      "the cell), then OMPL's PathSimplifier, one problem at a time (--jobs: several). Writes OUT/problems/SET-N.json (scene loaded, start and goal valid, solved, time, raw and simplified "
+      "length, collision checks; per route with --roadmap) and OUT/bench.md (a row per class and route). Exit 1 when a problem could not be read");
   cmd->add_option("dir", o->dir, "The problem set's folder")->required();
   cmd->add_option("--robot", o->robot, "The robot's .cfg (urdf, srdf, group); each problem's scene and request "
                                        "stand in for its own")

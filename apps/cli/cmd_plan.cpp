@@ -1,7 +1,9 @@
 // rsec plan: answer queries with a stored roadmap, as OMPL's PRM answers
 // them (each end joined to its k nearest vertices whose motion is valid, and
 // the goal to the start as well when it is among them; A* over the
-// roadmap), optionally simplified by OMPL's PathSimplifier.
+// roadmap), optionally simplified by OMPL's PathSimplifier. With --lazy, in
+// another scene of the robot, as LazyPRM answers them (the revalidated
+// roadmap's paths), with RRTConnect as a fallback when asked.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
