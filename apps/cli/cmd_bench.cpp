@@ -23,7 +23,6 @@
 #include "rsec/core/base/stopwatch.h"
 #include "rsec/core/ompl/path_simplifier.h"
 #include "rsec/core/ompl/rrt_connect.h"
-#include "rsec/core/prm/prm_star.h"
 #include "rsec/core/revalidation/lazy_querier.h"
 #include "rsec/io/roadmap_h5.h"
 #include "rsec/io/atomic_file.h"

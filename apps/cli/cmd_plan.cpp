@@ -20,7 +20,6 @@
 #include "rsec/core/evaluation/evaluation.h"
 #include "rsec/core/ompl/path_simplifier.h"
 #include "rsec/core/ompl/rrt_connect.h"
-#include "rsec/core/prm/prm_star.h"
 #include "rsec/core/revalidation/lazy_querier.h"
 #include "rsec/core/base/settings_error.h"
 #include "rsec/core/base/stopwatch.h"
