@@ -21,3 +21,7 @@ target_link_libraries(ompl_roadmaps PRIVATE rsec_core_ompl rsec_io)
 # A roadmap in a changed scene: revalidated, planned in lazily, or built afresh.
 add_executable(changed_scene changed_scene.cpp)
 target_link_libraries(changed_scene PRIVATE rsec_parallel rsec_io)
+
+# A problem set's starts and goals picked in each problem's scene, the goals near obstacles.
+add_executable(problem_ends problem_ends.cpp)
+target_link_libraries(problem_ends PRIVATE rsec_io)

@@ -5,6 +5,9 @@
 # its own scene beside OMPL's RRTConnect. The problems are procedural
 # (panda_problem_set.py: 4 classes, a scene each); those whose start or goal
 # is in collision are dropped first, by a bench pass that only checks them.
+# A second set of the same classes (seed 2) has each goal picked in its own
+# scene within 2 cm of an obstacle or the arm (build/perf/problem_ends), as
+# a grasp's is.
 # Usage: perf/experiments/panda_problem_set.sh [VERTICES] [CANDIDATES_PER_CLASS] [DRIFTS...]
 #   (from the repository root; results/panda-problem-set: 10000 60 0.16 0.24 0.32)
 set -euo pipefail
@@ -36,3 +39,6 @@ for d in "${drifts[@]}"; do
 done
 for f in "$out"/panda-*.h5; do "$rsec" roadmap info "$f" | head -3; done
 "$rsec" bench "$out/valid" --robot "$out/robot.cfg" "${roadmaps[@]}" -o "$out/bench" -q
+/usr/bin/python3 "$here/panda_problem_set.py" "$out/near" 30 2
+"${PROBLEM_ENDS:-build/perf/problem_ends}" "$out/near/robot.cfg" "$out/near/set" --near 0.02
+"$rsec" bench "$out/near/set" --robot "$out/near/robot.cfg" "${roadmaps[@]}" -o "$out/bench-near" -q
