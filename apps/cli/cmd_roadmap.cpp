@@ -68,6 +68,17 @@ std::string compressionText(const BasicStoredRoadmap<G>& stored, const std::stri
   return text;
 }
 
+// What a revalidated roadmap's scene took from its input (empty for another generator).
+std::string revalidationText(const RoadmapInfo& info) {
+  const nlohmann::json params = nlohmann::json::parse(info.parameters, nullptr, false);
+  if (info.generator != "revalidate" || !params.is_object() || !params.contains("revalidation")) return {};
+  const nlohmann::json& r = params["revalidation"];
+  const auto count = [&](const char* key) { return r.value(key, nlohmann::json(0)).dump(); };
+  return "in " + info.scenario + ", from " + params.value("input", std::string("?")) + " (" +
+         params.value("input_scenario", std::string("?")) + "): lost " + count("lost_vertices") + " vertices and " +
+         count("lost_edges") + " edges, restored " + count("restored_vertices") + " originals";
+}
+
 template <class G>
 int infoOf(const Options& o, const BasicStoredRoadmap<G>& stored, const std::string& state_space) {
   const auto sum = summarize(stored.roadmap);
@@ -78,6 +89,7 @@ int infoOf(const Options& o, const BasicStoredRoadmap<G>& stored, const std::str
   std::printf("  edges        %zu, average degree %.1f, %zu connected components\n", sum.edges, sum.average_degree,
               componentCount(stored.roadmap));
   std::printf("  compression  %s\n", compressionText(stored, o.file).c_str());
+  if (const std::string took = revalidationText(stored.info); !took.empty()) std::printf("  revalidated  %s\n", took.c_str());
   std::printf("  state space  %s\n", state_space.c_str());
   std::printf("  generator    %s (rsec %s), seed %llu\n", stored.info.generator.c_str(), stored.info.rsec_version.c_str(),
               static_cast<unsigned long long>(stored.info.seed));

@@ -67,6 +67,8 @@ TEST_F(ChangedSceneCli, RevalidateRecordsWhatTheSceneTook) {
   EXPECT_EQ(stored.roadmap.vertexCount(), lost["vertices"].get<std::size_t>() - lost["lost_vertices"].get<std::size_t>());
   EXPECT_EQ(params["query_k"], params["query_k"].get<unsigned>());
   EXPECT_EQ(nlohmann::json::parse(test::readText(file("r.json")))["revalidation"], lost);
+  const auto info = runRsec("roadmap info " + file("r.h5"));
+  EXPECT_NE(info.output.find("revalidated  in " + file("box.cfg") + ", from "), std::string::npos) << info.output;
   // An unchanged scene: the same roadmap.
   ASSERT_EQ(runRsec("revalidate " + file("g.h5") + " -s cubicles -o " + file("same.h5")).code, 0);
   const auto a = loadRoadmap(file("g.h5")).roadmap, b = loadRoadmap(file("same.h5")).roadmap;
