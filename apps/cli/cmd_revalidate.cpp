@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/commands.h"
+#include "common/console.h"
 #include "common/json_records.h"
 #include "common/roadmap_files.h"
 #include "rsec/core/base/stopwatch.h"
@@ -21,7 +22,7 @@ namespace {
 struct Options {
   std::string roadmap, scene, output;
   std::optional<std::string> json;
-  bool repair = false;
+  bool repair = false, quiet = false;
   CertificateMode certificates = CertificateMode::Auto;
 };
 
@@ -36,8 +37,11 @@ int revalidateIn(const Options& o, const Sc& scene, const BasicStoredRoadmap<G>&
   checkOutputs(outputsOf(o), scene.files);
   const TbbExecutor executor;
   const Stopwatch clock;
+  ProgressPrinter progress(o.quiet);
   const auto r = revalidate(scene, stored.roadmap, executor,
-                            {.repair = o.repair, .certificates = calibrateCertificates(scene, o.certificates)});
+                            {.repair = o.repair, .certificates = calibrateCertificates(scene, o.certificates)},
+                            progress.fn());
+  progress.finish();
   const double seconds = clock.seconds();
   const auto& f = r.figures;
   const RoadmapInfo info = revalidatedInfo(std::filesystem::absolute(o.roadmap).string(), stored, o.scene, scene,
@@ -86,6 +90,7 @@ void addRevalidateCommand(CLI::App& app, Run& run) {
                 "where the motion is valid to the lost vertex's kept neighbours and to the originals restored around "
                 "it (each is within the drift bound of where the lost vertex stood)");
   addCertificatesOption(*cmd, o->certificates);
+  cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
   cmd->callback([&run, o] { run = [o] { return revalidateCommand(*o); }; });
 }
 

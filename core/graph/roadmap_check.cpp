@@ -53,20 +53,20 @@ void perVertex(const std::vector<VertexId>& ids, const Executor& ex, std::vector
 
 template <class Sc>
 RoadmapDefects findDefects(const Sc& scenario, const typename Sc::Roadmap& g, const Executor& executor,
-                           const CertificatePolicy& certificates) {
+                           const CertificatePolicy& certificates, const ProgressFn& progress) {
   enum Verdict : char { kValid, kOutOfBounds, kInCollision };
   const BasicLocalPlanner<Sc> planner(scenario.space, *scenario.world, certificates);
   std::vector<char> verdict(g.idBound(), kValid);
   std::vector<double> clearance(certificates.enabled ? g.idBound() : 0, 0.0);
   const auto ids = g.vertexIds();
-  executor.forEach(ids.size(), [&](std::size_t i) {
+  forEachReporting(executor, ids.size(), "checking vertices", progress, [&](std::size_t i) {
     const auto& s = g.state(ids[i]);
     verdict[ids[i]] = !scenario.space.inBounds(s) ? kOutOfBounds : !planner.isValid(s) ? kInCollision : kValid;
     if (!clearance.empty() && verdict[ids[i]] == kValid) clearance[ids[i]] = planner.clearance(s);
   });
   const auto clearanceOf = [&](VertexId v) { return clearance.empty() ? 0.0 : clearance[v]; };
   std::vector<std::vector<VertexId>> blocked(ids.size());
-  executor.forEach(ids.size(), [&](std::size_t i) {
+  forEachReporting(executor, ids.size(), "checking edges (by vertex)", progress, [&](std::size_t i) {
     const VertexId u = ids[i];
     if (verdict[u] != kValid) return;
     for (const auto& n : g.neighbors(u))
@@ -178,7 +178,8 @@ G largestComponent(const G& g) {
 }
 
 #define RSEC_ROADMAP_CHECK(Sc)                                                                                   \
-  template RoadmapDefects findDefects(const Sc&, const Sc::Roadmap&, const Executor&, const CertificatePolicy&); \
+  template RoadmapDefects findDefects(const Sc&, const Sc::Roadmap&, const Executor&, const CertificatePolicy&,  \
+                                      const ProgressFn&);                                                        \
   template Sc::Roadmap withoutDefects(const Sc::Roadmap&, const RoadmapDefects&);                              \
   template std::vector<std::string> checkRoadmap(const Sc&, const Sc::Roadmap&, const Executor&,               \
                                                  const RoadmapCheckOptions&);                                  \

@@ -15,19 +15,6 @@ namespace rsec {
 namespace {
 
 constexpr std::uint64_t kSampleSalt = 0x5a4d;  // streams of PRM* samples
-constexpr std::size_t kChunk = 2048;           // pieces between progress reports
-
-
-
-// Runs body over [0, n) in chunks so that progress can be reported between them.
-void chunked(const Executor& ex, std::size_t n, const std::string& stage, const ProgressFn& progress,
-             const std::function<void(std::size_t)>& body) {
-  for (std::size_t begin = 0; begin < n; begin += kChunk) {
-    const std::size_t count = std::min(kChunk, n - begin);
-    ex.forEach(count, [&](std::size_t i) { body(begin + i); });
-    if (progress) progress(Progress{stage, begin + count, n, {}});
-  }
-}
 
 }  // namespace
 
@@ -109,7 +96,7 @@ BasicPrmStar<Sc>::BasicPrmStar(const Sc& scenario, PrmSettings settings, const E
 template <class Sc>
 auto BasicPrmStar<Sc>::sample(const ProgressFn& progress) const -> std::vector<State> {
   std::vector<State> states(settings_.vertices);
-  chunked(executor_, states.size(), "sampling", progress, [&](std::size_t i) {
+  forEachReporting(executor_, states.size(), "sampling", progress, [&](std::size_t i) {
     states[i] = sampleValidState(scenario_, planner_, settings_.seed, kSampleSalt, i, settings_.max_attempts_per_sample);
   });
   return states;
@@ -154,12 +141,12 @@ std::vector<char> BasicPrmStar<Sc>::validate(const std::vector<State>& states,
   std::vector<double> clearance;
   if (planner_.certificates().enabled) {
     clearance.resize(states.size());
-    chunked(executor_, states.size(), "vertex clearances", progress,
+    forEachReporting(executor_, states.size(), "vertex clearances", progress,
             [&](std::size_t i) { clearance[i] = planner_.clearance(states[i]); });
   }
   const auto known = [&](VertexId v) { return clearance.empty() ? 0.0 : clearance[v]; };
   std::vector<char> valid(edges.size(), 0);
-  chunked(executor_, edges.size(), "validating edges", progress, [&](std::size_t e) {
+  forEachReporting(executor_, edges.size(), "validating edges", progress, [&](std::size_t e) {
     const auto [a, b] = edges[e];
     valid[e] = planner_.motionValid(states[a], known(a), states[b], known(b)) ? 1 : 0;
   });

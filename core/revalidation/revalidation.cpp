@@ -86,8 +86,9 @@ double share(std::size_t part, std::size_t whole) {
 
 template <class Sc>
 BasicRevalidated<typename Sc::Roadmap> revalidate(const Sc& scene, const typename Sc::Roadmap& g,
-                                                  const Executor& executor, const RevalidationSettings& settings) {
-  const RoadmapDefects d = findDefects(scene, g, executor, settings.certificates);
+                                                  const Executor& executor, const RevalidationSettings& settings,
+                                                  const ProgressFn& progress) {
+  const RoadmapDefects d = findDefects(scene, g, executor, settings.certificates, progress);
   RevalidationFigures f;
   f.vertices = g.vertexCount(), f.edges = g.edgeCount();
   f.components_before = componentCount(g), f.largest_component_before = share(largestComponentSize(g), g.vertexCount());
@@ -136,8 +137,9 @@ BasicRevalidated<typename Sc::Roadmap> revalidate(const Sc& scene, const typenam
 }
 
 template BasicRevalidated<Scenario::Roadmap> revalidate(const Scenario&, const Scenario::Roadmap&, const Executor&,
-                                                        const RevalidationSettings&);
+                                                        const RevalidationSettings&, const ProgressFn&);
 template BasicRevalidated<RobotScenario::Roadmap> revalidate(const RobotScenario&, const RobotScenario::Roadmap&,
-                                                             const Executor&, const RevalidationSettings&);
+                                                             const Executor&, const RevalidationSettings&,
+                                                             const ProgressFn&);
 
 }  // namespace rsec

@@ -7,6 +7,9 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <string>
+
+#include "rsec/core/base/progress.h"
 
 namespace rsec {
 
@@ -39,5 +42,10 @@ class SerialExecutor final : public Executor {
                                           std::size_t* started = nullptr) const override;
   int concurrency() const override { return 1; }
 };
+
+// ex.forEach over [0, n) in chunks, `progress` told of `stage` after each
+// from the calling thread (nothing to tell: one forEach).
+void forEachReporting(const Executor& ex, std::size_t n, const std::string& stage, const ProgressFn& progress,
+                      const std::function<void(std::size_t)>& body);
 
 }  // namespace rsec

@@ -31,7 +31,7 @@ struct RoadmapDefects {
 // Sc: Scenario or RobotScenario, as below.
 template <class Sc>
 RoadmapDefects findDefects(const Sc& scenario, const typename Sc::Roadmap& g, const Executor& executor,
-                           const CertificatePolicy& certificates = {});
+                           const CertificatePolicy& certificates = {}, const ProgressFn& progress = {});
 
 // An original roadmap (each vertex its own ancestor, as an import makes)
 // without its defects: the defective vertices with their edges, and the

@@ -45,6 +45,7 @@ struct BasicRevalidated {
 // roadmap itself (compacted). Sc: Scenario or RobotScenario.
 template <class Sc>
 BasicRevalidated<typename Sc::Roadmap> revalidate(const Sc& scene, const typename Sc::Roadmap& g,
-                                                  const Executor& executor, const RevalidationSettings& settings = {});
+                                                  const Executor& executor, const RevalidationSettings& settings = {},
+                                                  const ProgressFn& progress = {});
 
 }  // namespace rsec
