@@ -118,14 +118,11 @@ std::vector<Query> requestQueries(const std::string& file, const Scenario&) {
   throw SettingsError("--request: " + file + ": a MotionPlanRequest is a robot's; this roadmap is a rigid body's");
 }
 
-bool hasQuery(const Scenario&) { return true; }
-bool hasQuery(const RobotScenario& s) { return s.has_query; }
-
 template <class Sc>
 std::vector<BasicQuery<typename Sc::State>> queriesOf(const Options& o, const Sc& scenario) {
   if (o.query_file) return readQueries(*o.query_file, scenario.space);
   if (o.request) return requestQueries(*o.request, scenario);
-  if (!(o.start && o.goal) && !hasQuery(scenario))
+  if (!(o.start && o.goal) && !hasOwnQuery(scenario))
     throw SettingsError(scenario.source + " has no start and goal of its own (a robot without a query): give --start "
                         "and --goal, --query-file or --request");
   return {{o.start ? stateOption(*o.start, "--start", scenario.space) : scenario.start,

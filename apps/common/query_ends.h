@@ -4,6 +4,8 @@
 // with what), or no connection through the roadmap.
 #include <string>
 
+#include "rsec/core/world/scenario.h"
+
 namespace rsec::app {
 
 inline constexpr const char* kNoPathReason = "no path: an end joins no vertex, or they join different components";
@@ -15,6 +17,11 @@ std::string invalidEnd(const Sc& s, const typename Sc::State& q, const char* end
   if (const std::string why = s.world->whyInvalid(q); !why.empty()) return std::string(end) + " is in collision (" + why + ")";
   return {};
 }
+
+// Whether the scenario has a start and goal of its own to plan between (a
+// robot's .cfg without a query has none).
+inline bool hasOwnQuery(const Scenario&) { return true; }
+inline bool hasOwnQuery(const RobotScenario& s) { return s.has_query; }
 
 // The first end that cannot be planned from, else empty.
 template <class Sc, class Query>

@@ -347,16 +347,13 @@ auto roadmapPath(const Sc& scenario, const BasicStoredRoadmap<G>& stored, const 
   return BasicRoadmapQuerier<Sc>(scenario, stored.roadmap, executor, CertificateMode::Auto, k).planStates(q);
 }
 
-bool hasQuery(const Scenario&) { return true; }
-bool hasQuery(const RobotScenario& s) { return s.has_query; }
-
 // No path is not an error, so it is None; why is said as `rsec plan --json` says it, as a warning.
 py::object plan(const PyRoadmap& r, const std::optional<Array>& start, const std::optional<Array>& goal,
                 bool simplify, const py::int_& seed_given, const std::optional<std::string>& scene, bool lazy) {
   const auto seed = whole<std::uint64_t>(seed_given, "seed");
   if (scene && !lazy) throw SettingsError("scenario: another scene is planned in with lazy=True");
   const auto planIn = [&](const auto& scenario, const auto& stored) -> py::object {
-    if (!(start && goal) && !hasQuery(scenario))
+    if (!(start && goal) && !app::hasOwnQuery(scenario))
       throw SettingsError(scenario.source + " has no start and goal of its own (a robot without a query): give start and goal");
     const BasicQuery<std::decay_t<decltype(scenario.start)>> q{
         start ? stateOf(*start, scenario.space, "start") : scenario.start,
