@@ -25,3 +25,7 @@ target_link_libraries(changed_scene PRIVATE rsec_parallel rsec_io)
 # A problem set's starts and goals picked in each problem's scene, the goals near obstacles.
 add_executable(problem_ends problem_ends.cpp)
 target_link_libraries(problem_ends PRIVATE rsec_io)
+
+# How far a per-link certificate could reach on a robot, at best (actual link displacements).
+add_executable(link_coverage link_coverage.cpp)
+target_link_libraries(link_coverage PRIVATE rsec_io)
