@@ -3,10 +3,11 @@
 // least over every checked pair) with the largest displacement of any link
 // point (RobotModel::displacementBound). A per-link one would compare each
 // pair's own distance with that pair's own displacement. Here each pair's
-// displacement is the *actual* one over the motion's first segment, from
-// forward kinematics of its links' mesh vertices: no sound bound can be
-// smaller, so the coverage printed is an upper bound on any per-link
-// certificate's.
+// displacement is the *actual* one over the first segment from the state,
+// from forward kinematics of its links' mesh vertices: no sound bound over
+// that segment can be smaller, so the coverage printed (distance over that
+// displacement, in segments) is what any per-link certificate could reach
+// at best, up to how the motion bends over the segments after it.
 //
 // The motions are the edges of a PRM* roadmap of the scenario (1,000
 // vertices), from each edge's first end. Coverage is in segments of the

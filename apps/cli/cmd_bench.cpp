@@ -103,7 +103,7 @@ double lengthOf(const JointSpace& space, const std::vector<JointState>& path) {
 }
 
 // RRTConnect for the whole time, or the roadmap checked lazily in the
-// problem's scene (LazyPRM) with RRTConnect for the time left when it has no
+// problem's scene (in the style of LazyPRM) with RRTConnect for the time left when it has no
 // path; either path then simplified by OMPL's PathSimplifier.
 Outcome solveBy(const Route& route, const RobotScenario& s, Outcome out, std::uint64_t seed) {
   const Stopwatch clock;

@@ -2,8 +2,9 @@
 // them (each end joined to its k nearest vertices whose motion is valid, and
 // the goal to the start as well when it is among them; A* over the
 // roadmap), optionally simplified by OMPL's PathSimplifier. With --lazy, in
-// another scene of the robot, as LazyPRM answers them (the revalidated
-// roadmap's paths), with RRTConnect as a fallback when asked.
+// another scene of the robot, checking only what the paths use, in the style
+// of LazyPRM (the revalidated roadmap's paths), with RRTConnect as a
+// fallback when asked.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -310,7 +311,7 @@ void addPlanCommand(CLI::App& app, Run& run) {
   cmd->add_option("--scenario,-s", o->scenario,
                   "The scenario (default: the one the roadmap records); with --lazy, any scene of the same robot");
   cmd->add_flag("--lazy", o->lazy,
-                "Plan as LazyPRM does, in a scene the roadmap was not checked in (-s): search as if every stored "
+                "Plan in a scene the roadmap was not checked in (-s), in the style of LazyPRM: search as if every stored "
                 "vertex and edge were valid, check only what the path uses, drop what fails and search again. The "
                 "path is the one `rsec plan` gives on the roadmap `rsec revalidate` makes for that scene; queries "
                 "run one at a time, each learning from those before. Reports the checks and the time per query");
