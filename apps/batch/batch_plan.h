@@ -30,6 +30,7 @@ struct BatchSettings {
   std::optional<std::size_t> vertices;
   std::optional<unsigned> k;
   Generator generator = Generator::Rsec;  // who builds the original roadmaps (--generator rsec|ompl)
+  OmplPhases ompl_phases;                 // OMPL's phase budgets (--growth-checks, --expansion-checks)
   unsigned runs = 5;
   std::uint64_t seed = 1;  // run r uses seed + r
   // The methods that run (the paper's: rsec and spanner), each over every

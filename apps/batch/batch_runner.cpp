@@ -328,11 +328,12 @@ std::unique_ptr<LoadedRun> BatchRunner::loadRunOf(const BatchRun& run, Sc scenar
   const PrmSettings prm = prmSettingsOf(settings_, run.seed);
   const std::string roadmap_path = roadmapPath(run);
   checkOutputTarget(roadmap_path);  // before PRM* spends its time
-  const std::string params = generatorParameters(settings_.generator, prm, c->scenario.space.dimension()).dump();
+  const std::string params =
+      generatorParameters(settings_.generator, prm, c->scenario.space.dimension(), settings_.ompl_phases).dump();
   const bool built = buildOnce(
       roadmap_path,
       [&] {
-        auto g = generateRoadmap(settings_.generator, c->scenario, prm, kExecutor, progress);
+        auto g = generateRoadmap(settings_.generator, c->scenario, prm, kExecutor, progress, settings_.ompl_phases);
         c->original = std::move(g.roadmap);
         c->generated = {g.seconds, g.collision_checks, g.distance_queries};
         saveRoadmap(roadmap_path, c->original, roadmapInfo(run.scenario, c->scenario, g.generator, params, run.seed));

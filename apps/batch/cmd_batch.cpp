@@ -200,6 +200,7 @@ void addBatchCommand(CLI::App& app, Run& run) {
          "the idle cores")
       ->check(CLI::IsMember({"auto"}) | wholeNumber())
       ->default_str("auto");
+  addOmplPhaseOptions(*cmd, b.ompl_phases);
   addCertificatesOption(*cmd, b.certificates);
   cmd->add_option("--shard", o->shard,
                   "Run only part I of N of the job list (I/N, 0 <= I < N; e.g. Slurm's $SLURM_ARRAY_TASK_ID/N): "

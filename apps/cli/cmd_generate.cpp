@@ -24,6 +24,7 @@ struct Options {
   std::string connect = "knearest", generator = "rsec";
   std::uint64_t seed = 1;
   CertificateMode certificates = CertificateMode::Auto;
+  OmplPhases phases;
   bool quiet = false;
 };
 
@@ -60,7 +61,7 @@ int generateIn(const Options& o, const Sc& scenario, Generator generator, const 
   checkOutputs({o.output}, scenario.files);
   const TbbExecutor executor;
   ProgressPrinter progress(o.quiet);
-  const auto out = generateRoadmap(generator, scenario, settings, executor, progress.fn());
+  const auto out = generateRoadmap(generator, scenario, settings, executor, progress.fn(), o.phases);
   progress.finish();
   return store(o, scenario, out, settings.seed, generator == Generator::Rsec ? executor.concurrency() : 1);
 }
@@ -113,6 +114,7 @@ void addGenerateCommand(CLI::App& app, Run& run) {
   cmd->add_option("--seed", o->seed, "Random seed: the same seed gives the same roadmap with any thread count")
       ->check(wholeNumber())
       ->capture_default_str();
+  addOmplPhaseOptions(*cmd, o->phases);
   addCertificatesOption(*cmd, o->certificates);
   cmd->add_flag("--quiet,-q", o->quiet, "No progress output");
   refuseRenamed(*cmd, "--preset", "now --setting, as in rsec batch");

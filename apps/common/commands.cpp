@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdint>
+#include <string>
 
 namespace rsec::app {
 
@@ -26,6 +27,22 @@ void refuseRenamed(CLI::App& cmd, const std::string& old, const std::string& now
 void refuseRenamedValue(CLI::Option& option, const std::string& old, const std::string& now) {
   option.check(CLI::Validator(
       [old, now](std::string& s) -> std::string { return s == old ? "'" + old + "' is now '" + now + "'" : ""; }, ""));
+}
+
+void addOmplPhaseOptions(CLI::App& cmd, OmplPhases& phases) {
+  const auto add = [&](const char* name, std::uint64_t& checks, const char* phase) {
+    cmd.add_option(name, checks,
+                   std::string("With --generator ompl: the collision checks of each ") + phase +
+                       " phase. OMPL's solve() changes phase by time and makes 2.5 (easy) to 9.1 (alpha) growth "
+                       "checks per expansion check on this machine's built-ins; the defaults make 3 (docs/OMPL.md)")
+        ->check(wholeNumber())
+        ->check(CLI::Validator(
+            [](std::string& s) { return s.find_first_not_of('0') == std::string::npos ? "must be at least 1" : ""; },
+            ""))
+        ->capture_default_str();
+  };
+  add("--growth-checks", phases.growth_checks, "growth");
+  add("--expansion-checks", phases.expansion_checks, "expansion");
 }
 
 void addCertificatesOption(CLI::App& cmd, CertificateMode& mode) {

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
+#include "common/generation.h"
 #include "rsec/core/world/certificates.h"
 
 namespace rsec::app {
@@ -37,5 +38,8 @@ void refuseRenamedValue(CLI::Option& option, const std::string& old, const std::
 
 // --certificates auto|on|off, the same on every command that checks motions.
 void addCertificatesOption(CLI::App& cmd, CertificateMode& mode);
+// --growth-checks and --expansion-checks, OMPL's PRMstar's phase budgets
+// (rsec generate and rsec batch with --generator ompl).
+void addOmplPhaseOptions(CLI::App& cmd, OmplPhases& phases);
 
 }  // namespace rsec::app

@@ -4,6 +4,7 @@
 
 #include "common/json_records.h"
 #include "rsec/core/base/enum_names.h"
+#include "rsec/core/base/settings_error.h"
 #include "rsec/core/ompl/ompl_prm_star.h"
 
 namespace rsec::app {
@@ -12,11 +13,13 @@ namespace {
 
 constexpr NameTable<Generator, 2> kGeneratorNames{{{Generator::Rsec, "rsec"}, {Generator::OmplPrmStar, "ompl"}}};
 
-OmplPrmStarSettings omplSettingsOf(const PrmSettings& prm) {
+OmplPrmStarSettings omplSettingsOf(const PrmSettings& prm, const OmplPhases& phases) {
   OmplPrmStarSettings s;
   s.vertices = prm.vertices;
   s.seed = prm.seed;
   s.k = prm.k;
+  s.growth_checks = phases.growth_checks;
+  s.expansion_checks = phases.expansion_checks;
   return s;
 }
 
@@ -46,12 +49,13 @@ template BasicGenerated<JointRoadmap> rsecPrmStar(const RobotScenario&, const Pr
 namespace {
 
 template <class Sc>
-BasicGenerated<typename Sc::Roadmap> omplPrmStar(const Sc& scenario, const PrmSettings& prm, const ProgressFn& progress) {
+BasicGenerated<typename Sc::Roadmap> omplPrmStar(const Sc& scenario, const PrmSettings& prm, const OmplPhases& phases,
+                                                 const ProgressFn& progress) {
   OmplPrmStarStats st;
-  const auto settings = omplSettingsOf(prm);
-  BasicGenerated<typename Sc::Roadmap> out{omplPrmStarRoadmap(scenario, settings, &st, progress),
-                                           generatorAttribute(Generator::OmplPrmStar),
-                                           generatorParameters(Generator::OmplPrmStar, prm), 0, 0, 0, {}};
+  const auto settings = omplSettingsOf(prm, phases);
+  BasicGenerated<typename Sc::Roadmap> out{
+      omplPrmStarRoadmap(scenario, settings, &st, progress), generatorAttribute(Generator::OmplPrmStar),
+      generatorParameters(Generator::OmplPrmStar, prm, scenario.space.dimension(), phases), 0, 0, 0, {}};
   out.seconds = st.seconds, out.collision_checks = st.collision_checks;
   out.summary = std::string(settings.k ? "OMPL's og::PRM, k " + std::to_string(*settings.k) : "OMPL's og::PRMstar") +
                 ", " + std::to_string(st.expanded_vertices) + " vertices from its expansion phases";
@@ -64,9 +68,9 @@ std::string toString(Generator g) { return nameOf(kGeneratorNames, g); }
 Generator parseGenerator(const std::string& s) { return parseName(kGeneratorNames, s, "generator"); }
 std::vector<std::string> generatorNames() { return namesOf(kGeneratorNames); }
 
-nlohmann::json generatorParameters(Generator generator, const PrmSettings& prm, int dof) {
+nlohmann::json generatorParameters(Generator generator, const PrmSettings& prm, int dof, const OmplPhases& phases) {
   if (generator == Generator::Rsec) return toJson(prm, dof);
-  const auto s = omplSettingsOf(prm);
+  const auto s = omplSettingsOf(prm, phases);
   nlohmann::json j{{"planner", s.k ? "ompl-prm" : "ompl-prmstar"},
                    {"vertices", s.vertices},
                    {"seed", s.seed},
@@ -80,13 +84,19 @@ std::string generatorAttribute(Generator generator) { return generator == Genera
 
 template <class Sc>
 BasicGenerated<typename Sc::Roadmap> generateRoadmap(Generator generator, const Sc& scenario, const PrmSettings& prm,
-                                                     const Executor& executor, const ProgressFn& progress) {
+                                                     const Executor& executor, const ProgressFn& progress,
+                                                     const OmplPhases& phases) {
   prm.validate();
-  return generator == Generator::Rsec ? rsecPrmStar(scenario, prm, executor, progress) : omplPrmStar(scenario, prm, progress);
+  if (generator == Generator::Rsec && phases != OmplPhases{})
+    throw SettingsError("growth_checks, expansion_checks (--growth-checks, --expansion-checks): only with the ompl "
+                        "generator");
+  return generator == Generator::Rsec ? rsecPrmStar(scenario, prm, executor, progress)
+                                      : omplPrmStar(scenario, prm, phases, progress);
 }
 
-template Generated generateRoadmap(Generator, const Scenario&, const PrmSettings&, const Executor&, const ProgressFn&);
+template Generated generateRoadmap(Generator, const Scenario&, const PrmSettings&, const Executor&, const ProgressFn&,
+                                   const OmplPhases&);
 template BasicGenerated<JointRoadmap> generateRoadmap(Generator, const RobotScenario&, const PrmSettings&,
-                                                      const Executor&, const ProgressFn&);
+                                                      const Executor&, const ProgressFn&, const OmplPhases&);
 
 }  // namespace rsec::app

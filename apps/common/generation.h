@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rsec/core/base/executor.h"
+#include "rsec/core/ompl/ompl_prm_star.h"
 #include "rsec/core/prm/prm_star.h"
 #include "rsec/core/base/progress.h"
 
@@ -17,6 +18,16 @@ enum class Generator { Rsec, OmplPrmStar };
 std::string toString(Generator g);              // "rsec", "ompl" (--generator)
 Generator parseGenerator(const std::string& s);  // SettingsError listing the names
 std::vector<std::string> generatorNames();
+
+// How OMPL's PRMstar alternates growth and expansion here: by collision
+// checks rather than time, so that a seed fixes the roadmap. OMPL's timed
+// solve() makes 2.5 to 9.1 growth checks per expansion check, by scene
+// (docs/OMPL.md); the defaults make 3.
+struct OmplPhases {
+  std::uint64_t growth_checks = OmplPrmStarSettings{}.growth_checks;
+  std::uint64_t expansion_checks = OmplPrmStarSettings{}.expansion_checks;
+  bool operator==(const OmplPhases&) const = default;
+};
 
 template <class G>
 struct BasicGenerated {
@@ -30,18 +41,20 @@ struct BasicGenerated {
 using Generated = BasicGenerated<Roadmap>;
 
 // `prm`: vertices and seed for both; k, radius, connection and certificates
-// for rsec's own; for OMPL's a k given (not PRM*'s) makes it og::PRM with that k.
-// Sc: Scenario or RobotScenario.
+// for rsec's own; for OMPL's a k given (not PRM*'s) makes it og::PRM with
+// that k, and `phases` its phase budgets. Sc: Scenario or RobotScenario.
 template <class Sc>
 BasicGenerated<typename Sc::Roadmap> generateRoadmap(Generator generator, const Sc& scenario, const PrmSettings& prm,
-                                                     const Executor& executor, const ProgressFn& progress = {});
+                                                     const Executor& executor, const ProgressFn& progress = {},
+                                                     const OmplPhases& phases = {});
 // rsec's own PRM* alone.
 template <class Sc>
 BasicGenerated<typename Sc::Roadmap> rsecPrmStar(const Sc& scenario, const PrmSettings& settings,
                                                  const Executor& executor, const ProgressFn& progress = {});
 // What the file of such a roadmap records as its parameters (known before it
 // is built: the batch's cache checks it); `dof`: the space's, for PRM*'s k.
-nlohmann::json generatorParameters(Generator generator, const PrmSettings& prm, int dof = SE3Space::kDof);
+nlohmann::json generatorParameters(Generator generator, const PrmSettings& prm, int dof = SE3Space::kDof,
+                                   const OmplPhases& phases = {});
 // The generator attribute of its file.
 std::string generatorAttribute(Generator generator);
 

@@ -276,7 +276,10 @@ TEST_F(Cli, NonsenseParametersExitTwoAndWriteNothing) {
                                   "sparsify " + prm + " -o " + out + " --max-stretch 0.9",
                                   "generate -s easy --connect ompl --k 5 -o " + out,
                                   "generate -s easy --seed -1 -o " + out, "generate -s easy -n 1 -o " + out,
-                                  "generate -s easy --setting huge -o " + out}) {
+                                  "generate -s easy --setting huge -o " + out,
+                                  "generate -s easy --expansion-checks 100 -o " + out,
+                                  "generate -s easy --generator ompl --growth-checks 0 -o " + out,
+                                  "batch --scenarios easy --quick --expansion-checks 100 --out " + dir.file("b")}) {
     const Result r = rsec(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
     EXPECT_FALSE(std::filesystem::exists(out)) << args;

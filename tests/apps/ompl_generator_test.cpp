@@ -8,6 +8,7 @@
 #include "common/generation.h"
 #include "ompl_planners.h"
 #include "rsec/core/base/executor.h"
+#include "rsec/core/base/settings_error.h"
 #include "rsec/io/scenario_file.h"
 
 namespace rsec {
@@ -25,6 +26,26 @@ TEST(OmplGenerator, BuildsWhatOmplsSolveBuildsOnABuiltInMesh) {
   EXPECT_NEAR(static_cast<double>(ours.roadmap.edgeCount()) / static_cast<double>(theirs.edgeCount()), 1.0, 0.15)
       << ours.roadmap.edgeCount() << " against " << theirs.edgeCount();
   EXPECT_LT(test::degreeHistogramDistance(ours.roadmap, theirs), 0.15);
+}
+
+// Bugtrap's cheap checks make OMPL's timed solve() grow 6.4 checks per
+// expansion check where the defaults grow 3 (docs/OMPL.md): a smaller
+// expansion budget gives fewer chain vertices, hence a denser roadmap, and
+// the file records the budgets that made it.
+TEST(OmplGenerator, TheExpansionBudgetShapesTheRoadmapAndIsRecorded) {
+  const Scenario s = loadScenario("bugtrap");
+  PrmSettings prm;
+  prm.vertices = 1000;
+  const SerialExecutor serial;
+  const auto standard = app::generateRoadmap(app::Generator::OmplPrmStar, s, prm, serial);
+  const app::OmplPhases timed_like{60000, 7500};
+  const auto fewer = app::generateRoadmap(app::Generator::OmplPrmStar, s, prm, serial, {}, timed_like);
+  EXPECT_EQ(standard.parameters.at("expansion_checks"), 20000);
+  EXPECT_EQ(fewer.parameters.at("expansion_checks"), 7500);
+  EXPECT_EQ(fewer.parameters.at("growth_checks"), 60000);
+  EXPECT_GT(fewer.roadmap.edgeCount(), standard.roadmap.edgeCount() * 11 / 10)
+      << fewer.roadmap.edgeCount() << " against " << standard.roadmap.edgeCount();
+  EXPECT_THROW(app::generateRoadmap(app::Generator::Rsec, s, prm, serial, {}, timed_like), SettingsError);
 }
 
 }  // namespace
