@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
+#include <utility>
 
 #include "rsec/core/contraction/attempt_profile.h"
 #include "rsec/core/prm/prm_star.h"
@@ -139,6 +141,31 @@ TEST_P(RsecOnPrm, KeepsEveryGuarantee) {
   const auto problems = checkRoadmap(scenario, sparse, kSerial,
                                      {true, st.drift * scenario.diagonal()});
   EXPECT_TRUE(problems.empty()) << problems.front();
+}
+
+// A contraction joins p to every neighbour of u and v, so the sparse
+// roadmap's edges are the quotient of the original's under the partition its
+// vertices' ancestors make: two vertices are joined exactly when an
+// original edge joins an ancestor of one to an ancestor of the other
+// (docs/OMPL.md reads the edges per kept vertex from this).
+TEST_P(RsecOnPrm, TheEdgesAreTheQuotientOfTheOriginalsEdges) {
+  const auto [order, point] = GetParam();
+  const Roadmap original = prm();
+  RsecSettings st;
+  st.drift = 0.2;
+  st.order = order;
+  st.point = point;
+  const Roadmap sparse = Rsec(scenario, st, kSerial).run(original);
+  std::vector<VertexId> holder(original.vertexCount(), kNoVertex);
+  for (VertexId v : sparse.vertexIds())
+    for (VertexId a : sparse.ancestors(v)) holder[a] = v;
+  std::set<std::pair<VertexId, VertexId>> quotient, edges;
+  original.forEachEdge([&](VertexId a, VertexId b, double) {
+    if (holder[a] != holder[b]) quotient.emplace(std::minmax(holder[a], holder[b]));
+  });
+  sparse.forEachEdge([&](VertexId u, VertexId v, double) { edges.emplace(std::minmax(u, v)); });
+  EXPECT_LT(sparse.edgeCount(), original.edgeCount());
+  EXPECT_EQ(edges, quotient);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllOrdersAndPoints, RsecOnPrm,
