@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <set>
+#include <tuple>
 #include <utility>
 
 #include "rsec/core/contraction/attempt_profile.h"
@@ -120,15 +121,18 @@ class RsecOnPrm : public ::testing::TestWithParam<std::tuple<EdgeOrder, Contract
     st.vertices = n;
     return PrmStar(scenario, st, kSerial).build();
   }
+  // The parameter's order and point, at a drift that contracts most edges.
+  RsecSettings settings() const {
+    RsecSettings st;
+    st.drift = 0.2;
+    std::tie(st.order, st.point) = GetParam();
+    return st;
+  }
 };
 
 TEST_P(RsecOnPrm, KeepsEveryGuarantee) {
-  const auto [order, point] = GetParam();
   const Roadmap original = prm();
-  RsecSettings st;
-  st.drift = 0.2;
-  st.order = order;
-  st.point = point;
+  const RsecSettings st = settings();
   Rsec rsec(scenario, st, kSerial);
   const Roadmap sparse = rsec.run(original);
   EXPECT_LT(sparse.vertexCount(), original.vertexCount());
@@ -149,13 +153,8 @@ TEST_P(RsecOnPrm, KeepsEveryGuarantee) {
 // original edge joins an ancestor of one to an ancestor of the other
 // (docs/OMPL.md reads the edges per kept vertex from this).
 TEST_P(RsecOnPrm, TheEdgesAreTheQuotientOfTheOriginalsEdges) {
-  const auto [order, point] = GetParam();
   const Roadmap original = prm();
-  RsecSettings st;
-  st.drift = 0.2;
-  st.order = order;
-  st.point = point;
-  const Roadmap sparse = Rsec(scenario, st, kSerial).run(original);
+  const Roadmap sparse = Rsec(scenario, settings(), kSerial).run(original);
   std::vector<VertexId> holder(original.vertexCount(), kNoVertex);
   for (VertexId v : sparse.vertexIds())
     for (VertexId a : sparse.ancestors(v)) holder[a] = v;
