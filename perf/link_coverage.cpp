@@ -53,8 +53,8 @@ Links linksOf(const RobotModel& robot) {
   return l;
 }
 
-// The largest distance a point of `link` moves from pose a to pose b, both
-// seen from `frame_a` and `frame_b` (the identity for the world).
+// The largest distance a point of a link moves from pose a to pose b (both
+// in one frame: the world's, or the other link's of a pair).
 double moved(const std::vector<Eigen::Vector3d>& points, const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   double most = 0;
   for (const auto& x : points) most = std::max(most, (a * x - b * x).norm());
