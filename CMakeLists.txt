@@ -15,9 +15,11 @@ option(RSEC_FUZZ "Build the libFuzzer targets under tests/fuzz (clang; see scrip
 
 add_compile_options(-Wall -Wextra)
 # -g1: line tables, enough for the sanitizers' and fuzzers' stack traces, at
-# a fraction of full debug information's compile time.
+# a fraction of full debug information's compile time. -O1 (after the build
+# type's -O2, so it wins): the sanitizers' own advice, and GCC's UBSan at -O2
+# takes 1.7x its compile time (43 s against 26 s for one command's file).
 if(RSEC_SANITIZE)
-  add_compile_options(-fsanitize=${RSEC_SANITIZE} -fno-omit-frame-pointer -g1)
+  add_compile_options(-fsanitize=${RSEC_SANITIZE} -fno-omit-frame-pointer -g1 -O1)
   add_link_options(-fsanitize=${RSEC_SANITIZE})
 endif()
 if(RSEC_FUZZ)

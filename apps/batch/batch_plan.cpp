@@ -39,8 +39,7 @@ void BatchSettings::validate() const {
   if (scenarios.empty()) throw SettingsError("--scenarios: name at least one");
   PrmSettings::preset(setting);  // throws for an unknown one
   if (runs == 0) throw SettingsError("--runs: must be at least 1");
-  if (generator != Generator::OmplPrmStar && ompl_phases != OmplPhases{})
-    throw SettingsError("--growth-checks, --expansion-checks: only with --generator ompl");
+  ompl_phases.validate(generator);
   if (queries == 0) throw SettingsError("--queries: must be at least 1");
   if (!(rank_timeout > 0)) throw SettingsError("--rank-timeout: must be positive");
 }

@@ -36,9 +36,6 @@ void addOmplPhaseOptions(CLI::App& cmd, OmplPhases& phases) {
                        " phase. OMPL's solve() changes phase by time and makes 2.5 (easy) to 9.1 (alpha) growth "
                        "checks per expansion check on this machine's built-ins; the defaults make 3 (docs/OMPL.md)")
         ->check(wholeNumber())
-        ->check(CLI::Validator(
-            [](std::string& s) { return s.find_first_not_of('0') == std::string::npos ? "must be at least 1" : ""; },
-            ""))
         ->capture_default_str();
   };
   add("--growth-checks", phases.growth_checks, "growth");

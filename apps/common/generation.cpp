@@ -82,14 +82,20 @@ nlohmann::json generatorParameters(Generator generator, const PrmSettings& prm, 
 
 std::string generatorAttribute(Generator generator) { return generator == Generator::Rsec ? "prm_star" : "ompl_prmstar"; }
 
+void OmplPhases::validate(Generator generator) const {
+  if (generator != Generator::OmplPrmStar && *this != OmplPhases{})
+    throw SettingsError("growth_checks, expansion_checks (--growth-checks, --expansion-checks): only with the ompl "
+                        "generator");
+  if (growth_checks == 0) throw SettingsError("growth_checks (--growth-checks): must be at least 1");
+  if (expansion_checks == 0) throw SettingsError("expansion_checks (--expansion-checks): must be at least 1");
+}
+
 template <class Sc>
 BasicGenerated<typename Sc::Roadmap> generateRoadmap(Generator generator, const Sc& scenario, const PrmSettings& prm,
                                                      const Executor& executor, const ProgressFn& progress,
                                                      const OmplPhases& phases) {
   prm.validate();
-  if (generator == Generator::Rsec && phases != OmplPhases{})
-    throw SettingsError("growth_checks, expansion_checks (--growth-checks, --expansion-checks): only with the ompl "
-                        "generator");
+  phases.validate(generator);
   return generator == Generator::Rsec ? rsecPrmStar(scenario, prm, executor, progress)
                                       : omplPrmStar(scenario, prm, phases, progress);
 }

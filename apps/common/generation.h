@@ -27,6 +27,9 @@ struct OmplPhases {
   std::uint64_t growth_checks = OmplPrmStarSettings{}.growth_checks;
   std::uint64_t expansion_checks = OmplPrmStarSettings{}.expansion_checks;
   bool operator==(const OmplPhases&) const = default;
+  // SettingsError, naming the options, for a budget of 0 or for budgets
+  // given to a generator other than OMPL's.
+  void validate(Generator generator) const;
 };
 
 template <class G>

@@ -206,9 +206,13 @@ void refuseRenamed(const py::object& given, const std::string& old, const std::s
 
 PyRoadmap generate(const std::string& scenario_name, const py::int_& vertices, const py::int_& seed,
                    const std::optional<py::int_>& k, const std::string& generator_name, const Progress& progress,
-                   const py::object& planner) {
+                   const py::object& planner, const std::optional<py::int_>& growth_checks,
+                   const std::optional<py::int_>& expansion_checks) {
   refuseRenamed(planner, "planner", "generator (rsec or ompl), as `rsec generate --generator`");
   const Generator generator = app::parseGenerator(generator_name);
+  app::OmplPhases phases;
+  if (growth_checks) phases.growth_checks = whole<std::uint64_t>(*growth_checks, "growth_checks");
+  if (expansion_checks) phases.expansion_checks = whole<std::uint64_t>(*expansion_checks, "expansion_checks");
   PrmSettings prm = PrmSettings::preset("normal", whole<std::size_t>(vertices, "vertices"),
                                         k ? std::optional(whole<unsigned>(*k, "k")) : std::nullopt);
   prm.seed = whole<std::uint64_t>(seed, "seed");
@@ -216,7 +220,7 @@ PyRoadmap generate(const std::string& scenario_name, const py::int_& vertices, c
   return withScenarioNamed(scenario_name, [&](const auto& scenario) {
     py::gil_scoped_release released;
     const TbbExecutor executor;
-    auto out = app::generateRoadmap(generator, scenario, prm, executor, progressOf(progress));
+    auto out = app::generateRoadmap(generator, scenario, prm, executor, progressOf(progress), phases);
     return PyRoadmap{BasicStoredRoadmap<decltype(out.roadmap)>{
         std::move(out.roadmap), app::roadmapInfo(scenario_name, scenario, out.generator, out.parameters.dump(), prm.seed)}};
   });
@@ -423,9 +427,10 @@ PYBIND11_MODULE(rsec, m) {
         "collides, raises InputError, or with drop_invalid=True is left out");
   m.def("generate", &generate, py::arg("scenario"), py::arg("vertices") = 5000, py::arg("seed") = 1,
         py::arg("k") = py::none(), py::arg("generator") = "rsec", py::arg("progress") = py::none(),
-        py::arg("planner") = py::none(),
+        py::arg("planner") = py::none(), py::arg("growth_checks") = py::none(), py::arg("expansion_checks") = py::none(),
         "A PRM* roadmap of a scenario (a built-in name or a .cfg path): generator 'rsec' (parallel, k-nearest) or "
-        "'ompl' (OMPL's own PRMstar); progress(stage, done, total) is called as it runs");
+        "'ompl' (OMPL's own PRMstar, its phases budgeted by growth_checks and expansion_checks as "
+        "`rsec generate --growth-checks/--expansion-checks`); progress(stage, done, total) is called as it runs");
   m.def("sparsify", &sparsify, py::arg("roadmap"), py::arg("method") = "rsec", py::arg("progress") = py::none(),
         "Sparsify with a registered method (rsec, spanner, hybrid, relaxed, greedy_spanner, spars2); its settings "
         "as keywords, named as `rsec sparsify` takes them (drift=0.04, heuristic='deg_sum', k=3, ...)");

@@ -2,13 +2,36 @@
 # Table I on OMPL.app's own scenes (the paper's), roadmaps by OMPL's PRMstar.
 # The meshes are OMPL.app's (github.com/ompl/omplapp, resources/3D) and may
 # not be redistributed, so they are not in this repository: pass a checkout.
-# Usage: perf/experiments/omplapp_table1.sh OMPLAPP_CHECKOUT OUT [RUNS]   (results/omplapp: RUNS 5)
+# Usage: perf/experiments/omplapp_table1.sh OMPLAPP_CHECKOUT OUT [RUNS] [SPLIT] [SCENES...]
+#   RUNS: 5 (results/omplapp, results/phase-split).
+#   SPLIT: `checks` (one batch of every scene under --generator ompl's default
+#   phase budgets, 3 growth checks per expansion check: results/omplapp) or
+#   `timed` (a batch per scene, its expansion budget set so that it makes the
+#   growth checks per expansion check OMPL's timed solve() made there,
+#   results/phase-split/omplapp-ratios.md: results/phase-split/omplapp-SCENE).
+#   SCENES: cubicles bugtrap Easy alpha-1.0 (all four unless named).
 set -euo pipefail
 rsec=$(cd "$(dirname "$0")/../.." && pwd)/build/apps/rsec
-src=$1/resources/3D out=$2 runs=${3:-5}
+src=$1/resources/3D out=$2 runs=${3:-5} split=${4:-checks}
+shift $(($# < 4 ? $# : 4))
+scenes=("$@")
+((${#scenes[@]})) || scenes=(cubicles bugtrap Easy alpha-1.0)
+# 60,000 growth checks (the default) over the timed ratio of the ratios file.
+declare -A timed_expansion=([cubicles]=12200 [bugtrap]=6200 [Easy]=12000 [alpha-1.0]=4900)
+
 mkdir -p "$out/omplapp"
 cp "$src"/{cubicles,bugtrap,Easy,alpha-1.0}.cfg "$src"/{cubicles,bugtrap,Easy}_{env,robot}.dae \
   "$src"/alpha_env-1.0.dae "$src"/alpha_robot.dae "$out/omplapp/"
 cd "$out"
-"$rsec" batch --scenarios omplapp/cubicles.cfg omplapp/bugtrap.cfg omplapp/Easy.cfg omplapp/alpha-1.0.cfg \
-  --generator ompl --runs "$runs" --methods rsec --drifts 0.04,0.08,0.16 --out .
+scenes=("${scenes[@]/#/omplapp/}")
+batch=(batch --generator ompl --runs "$runs" --methods rsec --drifts 0.04,0.08,0.16)
+case $split in
+  checks) "$rsec" "${batch[@]}" --scenarios "${scenes[@]/%/.cfg}" --out . ;;
+  timed)
+    for scene in "${scenes[@]}"; do
+      name=${scene#omplapp/}
+      "$rsec" "${batch[@]}" --scenarios "$scene.cfg" --expansion-checks "${timed_expansion[$name]}" \
+        --out "omplapp-${name%-1.0}"
+    done ;;
+  *) echo "SPLIT: checks or timed, not '$split'" >&2; exit 2 ;;
+esac

@@ -279,7 +279,9 @@ TEST_F(Cli, NonsenseParametersExitTwoAndWriteNothing) {
                                   "generate -s easy --setting huge -o " + out,
                                   "generate -s easy --expansion-checks 100 -o " + out,
                                   "generate -s easy --generator ompl --growth-checks 0 -o " + out,
-                                  "batch --scenarios easy --quick --expansion-checks 100 --out " + dir.file("b")}) {
+                                  "batch --scenarios easy --quick --expansion-checks 100 --out " + dir.file("b"),
+                                  "batch --scenarios easy --quick --generator ompl --expansion-checks 0 --out " +
+                                      dir.file("b")}) {
     const Result r = rsec(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
     EXPECT_FALSE(std::filesystem::exists(out)) << args;

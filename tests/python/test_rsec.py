@@ -33,6 +33,20 @@ def test_the_same_roadmap_as_the_command_line(prm, tmp_path):
     assert np.array_equal(cli.states, prm.states) and np.array_equal(cli.edges, prm.edges)
 
 
+def test_ompls_phase_budgets_as_the_command_line_takes_them(tmp_path):
+    path = tmp_path / "ompl.h5"
+    subprocess.run([RSEC, "generate", "-s", "easy", "-n", "150", "--generator", "ompl", "--expansion-checks", "700",
+                    "-q", "-o", str(path)], check=True)
+    cli = rsec.load(str(path))
+    ours = rsec.generate("easy", vertices=150, generator="ompl", expansion_checks=700)
+    assert ours.parameters["expansion_checks"] == 700 and ours.parameters["growth_checks"] == 60000
+    assert np.array_equal(cli.states, ours.states) and np.array_equal(cli.edges, ours.edges)
+    with pytest.raises(rsec.SettingsError, match="only with the ompl generator"):
+        rsec.generate("easy", vertices=10, expansion_checks=700)
+    with pytest.raises(rsec.SettingsError, match="growth_checks .*: must be at least 1"):
+        rsec.generate("easy", vertices=10, generator="ompl", growth_checks=0)
+
+
 def test_hdf5_and_arrays_round_trip(prm, tmp_path):
     path = str(tmp_path / "p.h5")
     prm.save(path)
