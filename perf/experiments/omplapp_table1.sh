@@ -16,8 +16,9 @@ src=$1/resources/3D out=$2 runs=${3:-5} split=${4:-checks}
 shift $(($# < 4 ? $# : 4))
 scenes=("$@")
 ((${#scenes[@]})) || scenes=(cubicles bugtrap Easy alpha-1.0)
-# 60,000 growth checks (the default) over the timed ratio of the ratios file.
-declare -A timed_expansion=([cubicles]=12200 [bugtrap]=6200 [Easy]=12000 [alpha-1.0]=4900)
+# 60,000 growth checks (the default) over a timed ratio the ratios file
+# records (Easy 5.0, cubicles 4.25, bugtrap 9.7, alpha 12.2).
+declare -A timed_expansion=([cubicles]=14100 [bugtrap]=6200 [Easy]=12000 [alpha-1.0]=4900)
 
 mkdir -p "$out/omplapp"
 cp "$src"/{cubicles,bugtrap,Easy,alpha-1.0}.cfg "$src"/{cubicles,bugtrap,Easy}_{env,robot}.dae \

@@ -24,6 +24,8 @@ PAPER = {
     "alpha": {"path": [99.9, 99.3, 98.1, 97.1, 97.6], "compression": [1.09, 1.74, 3.23, 6.57, 16.3],
               "vertices": [92.1, 61.3, 28.3, 11.6, 4.1], "edges": [91.8, 56.8, 31.4, 15.8, 6.5]},
 }
+# The paper's original roadmaps (Table I's "original" column): vertices, edges.
+PAPER_ORIGINAL = {"easy": (5016, 48866), "cubicles": (5004, 45217), "bugtrap": (5011, 66053), "alpha": (5053, 62294)}
 PAPER_CONNECTIVITY = {"easy": (100, 100), "cubicles": (99.9, 97.2), "bugtrap": (100, 100), "alpha": (100, 100)}
 
 
