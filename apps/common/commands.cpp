@@ -34,7 +34,8 @@ void addOmplPhaseOptions(CLI::App& cmd, OmplPhases& phases) {
     cmd.add_option(name, checks,
                    std::string("With --generator ompl: the collision checks of each ") + phase +
                        " phase. OMPL's solve() changes phase by time and makes 2.5 (easy) to 9.1 (alpha) growth "
-                       "checks per expansion check on this machine's built-ins; the defaults make 3 (docs/OMPL.md)")
+                       "checks per expansion check on this machine's built-ins, 4.2 to 14.9 on OMPL.app's meshes; "
+                       "the defaults make 3 (docs/OMPL.md)")
         ->check(wholeNumber())
         ->capture_default_str();
   };

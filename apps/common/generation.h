@@ -21,8 +21,8 @@ std::vector<std::string> generatorNames();
 
 // How OMPL's PRMstar alternates growth and expansion here: by collision
 // checks rather than time, so that a seed fixes the roadmap. OMPL's timed
-// solve() makes 2.5 to 9.1 growth checks per expansion check, by scene
-// (docs/OMPL.md); the defaults make 3.
+// solve() makes 2.5 to 14.9 growth checks per expansion check, by scene,
+// run and machine (docs/OMPL.md); the defaults make 3.
 struct OmplPhases {
   std::uint64_t growth_checks = OmplPrmStarSettings{}.growth_checks;
   std::uint64_t expansion_checks = OmplPrmStarSettings{}.expansion_checks;
