@@ -8,6 +8,9 @@ the repository root:
   results/phase-split/omplapp_table.py --cells SCENARIO=CSV ...
       per cell of path and compression: the paper's, the runs', and which
       side of the runs' min-max the paper's lies on
+  results/phase-split/omplapp_table.py --by-degree SCENARIO CSV ...
+      path and compression (means) against the originals' mean degree, one
+      row per batch (one per phase split), below the paper's
 SCENARIO: easy, cubicles, bugtrap or alpha.
 """
 import collections
@@ -17,7 +20,7 @@ import statistics
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "builtins-ompl"))
-from side_by_side import DRIFTS, PAPER  # noqa: E402  (the paper's Table I, in one place)
+from side_by_side import DRIFTS, PAPER, PAPER_ORIGINAL  # noqa: E402  (the paper's Table I, in one place)
 from paper_compression import implied  # noqa: E402
 
 FIGURES = ["path", "compression", "vertices", "edges"]
@@ -75,8 +78,28 @@ def per_cell(pairs):
                   f"{spread(ratios)} | {verdict} |")
 
 
+def mean_degree(path, scenario):
+    rows = [r for r in csv.DictReader(open(path)) if r["kind"] == "original" and scenario in r["scenario"].lower()]
+    return statistics.mean(2 * float(r["edges"]) / float(r["vertices"]) for r in rows)
+
+
+def by_degree(scenario, paths):
+    v, e = PAPER_ORIGINAL[scenario]
+    print("| scenario | originals' degree | " + " | ".join(f"d={d}: path, compression" for d in SHOWN) + " |\n"
+          "|---|---|" + "---|" * len(SHOWN))
+    print(f"| {scenario} (paper) | {2 * e / v:.1f} | " +
+          " | ".join(f"{paper(scenario, 'path', d)}, {paper(scenario, 'compression', d)}" for d in SHOWN) + " |")
+    for path in sorted(paths, key=lambda p: mean_degree(p, scenario)):
+        runs = cells(path, scenario)
+        means = [f"{statistics.mean(x[0] for x in runs[d]):.1f}, {statistics.mean(x[1] for x in runs[d]):.2f}"
+                 for d in SHOWN]
+        print(f"| {scenario} | {mean_degree(path, scenario):.1f} | " + " | ".join(means) + " |")
+
+
 if __name__ == "__main__":
     if sys.argv[1] == "--cells":
         per_cell(sys.argv[2:])
+    elif sys.argv[1] == "--by-degree":
+        by_degree(sys.argv[2], sys.argv[3:])
     else:
         three_way(*sys.argv[1:4])
