@@ -14,6 +14,12 @@ namespace {
 // above kMinClearance: FCL's distance and collision tests then cannot disagree.
 constexpr double kCertificateMargin = 1e-6;
 constexpr double kMinClearance = 1e-6;
+
+// A clearance that certifies `segments` segments either side of its state
+// (certifiedSegments' inverse, with a segment to spare against rounding).
+double reach(int segments, double segment_displacement) {
+  return (segments + 1) * segment_displacement / (1.0 - kCertificateMargin);
+}
 }  // namespace
 
 template <class Sc>
@@ -23,9 +29,9 @@ bool BasicLocalPlanner<Sc>::isValid(const State& s) const {
 }
 
 template <class Sc>
-double BasicLocalPlanner<Sc>::clearance(const State& s) const {
+double BasicLocalPlanner<Sc>::clearance(const State& s, double enough) const {
   distances_.fetch_add(1, std::memory_order_relaxed);
-  return world_.clearanceLowerBound(s, certificates_.slack);
+  return world_.clearanceLowerBound(s, certificates_.slack, enough);
 }
 
 template <class Sc>
@@ -90,7 +96,9 @@ bool BasicLocalPlanner<Sc>::checkedValid(const State& a, const State& b, const I
     const State s = space_.interpolate(a, b, static_cast<double>(mid) / in.n);
     if (stretch > cutoff) {
       // A long uncertified stretch: a clearance at its middle settles more than one check.
-      const double c = space_.inBounds(s) ? clearance(s) : 0.0;
+      // It settles nothing beyond the stretch's ends (stretch / 2 states on the longer
+      // side), so no more is asked for.
+      const double c = space_.inBounds(s) ? clearance(s, reach(stretch / 2, in.step)) : 0.0;
       if (c <= kMinClearance && !isValid(s)) return -1;  // near contact: the plain check decides
       return certifiedSegments(c, in.step, in.n);
     }

@@ -93,17 +93,19 @@ std::string RobotCollisionWorld::whyInvalid(const JointState& q) const {
   return robot_.links()[a].name + " - " + (b < 0 ? objects_[-1 - b].name : robot_.links()[b].name);
 }
 
-double RobotCollisionWorld::clearanceLowerBound(const JointState& q, double rel_err) const {
+double RobotCollisionWorld::clearanceLowerBound(const JointState& q, double rel_err, double enough) const {
   const auto poses = robot_.linkPoses(q);
   const auto& links = models_->links;
-  double c = std::numeric_limits<double>::infinity();
+  // The least distance so far is all a pair must beat: each is asked only up to it.
+  double c = enough;
   for (const auto& [l, o] : object_pairs_)
     if (robot_.linkMoves(l))
-      c = std::min(c, detail::distanceLowerBound(*links[l], poses[l], *models_->objects[o], kIdentity, rel_err));
+      c = std::min(c, detail::distanceLowerBound(*links[l], poses[l], *models_->objects[o], kIdentity, rel_err, c));
   for (const auto& [a, b] : self_pairs_) {
     const int moving = robot_.linkMoves(a) + robot_.linkMoves(b);
     if (moving > 0)
-      c = std::min(c, detail::distanceLowerBound(*links[a], poses[a], *links[b], poses[b], rel_err) / moving);
+      c = std::min(c,
+                   detail::distanceLowerBound(*links[a], poses[a], *links[b], poses[b], rel_err, c * moving) / moving);
   }
   return c;
 }

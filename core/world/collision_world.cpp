@@ -52,9 +52,9 @@ std::string CollisionWorld::whyInvalid(const State& s) const {
 
 double CollisionWorld::clearance(const State& s) const { return clearanceLowerBound(s, 0.0); }
 
-double CollisionWorld::clearanceLowerBound(const State& s, double rel_err) const {
+double CollisionWorld::clearanceLowerBound(const State& s, double rel_err, double enough) const {
   return detail::distanceLowerBound(models_->robot, poseOf(s), models_->environment, fcl::Transform3d::Identity(),
-                                    rel_err);
+                                    rel_err, enough);
 }
 
 }  // namespace rsec

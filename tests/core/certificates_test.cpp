@@ -98,6 +98,24 @@ TEST_F(CertifiedMotions, TheCheapClearanceBoundIsWithinItsSlack) {
   }
 }
 
+// A query asked only up to `enough` (a mid-stretch clearance asks no more than
+// its stretch needs) is the clearance up to that bound, within the slack.
+TEST_F(CertifiedMotions, AClearanceAskedUpToABoundIsTheClearanceUpToIt) {
+  int capped = 0;
+  for (const State& x : validStates(200)) {
+    const double exact = s.world->clearance(x);
+    for (const double enough : {0.02, 0.2, 1.0, 5.0}) {
+      const double wanted = std::min(exact, enough);
+      capped += exact > enough;
+      EXPECT_EQ(s.world->clearanceLowerBound(x, 0.0, enough), wanted);
+      const double bound = s.world->clearanceLowerBound(x, kCertificateSlack, enough);
+      EXPECT_LE(bound, wanted);
+      EXPECT_GE(bound, wanted / (1 + kCertificateSlack) * (1 - 1e-12));
+    }
+  }
+  EXPECT_GT(capped, 100);
+}
+
 TEST_F(CertifiedMotions, EndsWithLargeClearancesCertifyAShortMotionOutright) {
   const LocalPlanner certified(s.space, *s.world, CertificatePolicy{true, 8.0, 1000});
   const State a = at(-6, 0, 0), b = at(-6, 0.5, 0);

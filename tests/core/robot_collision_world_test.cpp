@@ -46,5 +46,26 @@ TEST(RobotCollisionWorld, MotionsShorterThanTheClearanceAreValid) {
   EXPECT_GT(certified, 20);
 }
 
+// Each link pair is asked only up to the least distance found so far: the
+// clearance is the same, and a query asked up to a bound is it up to the bound.
+TEST(RobotCollisionWorld, AClearanceAskedUpToABoundIsTheClearanceUpToIt) {
+  const RobotCollisionWorld world(planarArm(), makeBox({1.2, -0.4, 0}, {1.4, 0.4, 0.3}), {});
+  Rng rng(6);
+  int capped = 0;
+  for (int n = 0; n < 200; ++n) {
+    const JointState q = world.limits().sampleUniform(rng);
+    const double exact = world.clearance(q);
+    for (const double enough : {0.01, 0.1, 1.0}) {
+      const double wanted = std::min(exact, enough);
+      capped += exact > enough;
+      EXPECT_EQ(world.clearanceLowerBound(q, 0.0, enough), wanted);
+      const double bound = world.clearanceLowerBound(q, 0.5, enough);
+      EXPECT_LE(bound, wanted);
+      EXPECT_GE(bound, wanted / 1.5 * (1 - 1e-12));
+    }
+  }
+  EXPECT_GT(capped, 50);
+}
+
 }  // namespace
 }  // namespace rsec

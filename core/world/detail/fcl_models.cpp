@@ -63,20 +63,23 @@ bool inContact(const BvhModel& a, const fcl::Transform3d& pose_a, const BvhModel
 }
 
 double distanceLowerBound(const BvhModel& a, const fcl::Transform3d& pose_a, const BvhModel& b,
-                          const fcl::Transform3d& pose_b, double rel_err) {
+                          const fcl::Transform3d& pose_b, double rel_err, double enough) {
   // fcl::distance copies the request into its traversal node but not the
   // node's own rel_err/abs_err (FCL 0.7, setupMeshDistanceOrientedNode), so the
   // node is driven here. It prunes a pair of volumes at distance c once
   // c >= best - abs_err and c * (1 + rel_err) >= best: with an unbounded
-  // abs_err every pruned pair is at least best / (1 + rel_err) away.
+  // abs_err every pruned pair is at least best / (1 + rel_err) away. A best
+  // started at enough * (1 + rel_err) prunes the far pairs from the first
+  // test on, and the bound stays sound: it is only a best not yet found.
   const fcl::DistanceRequestd request;
   fcl::DistanceResultd result;
+  if (enough < std::numeric_limits<double>::infinity()) result.min_distance = enough * (1.0 + rel_err);
   fcl::detail::MeshDistanceTraversalNodeOBBRSS<double> node;
   fcl::detail::initialize(node, a, pose_a, b, pose_b, request, result);
   node.rel_err = rel_err;
   node.abs_err = rel_err > 0 ? std::numeric_limits<double>::infinity() : 0.0;
   fcl::detail::distance(&node);
-  return std::max(0.0, result.min_distance) / (1.0 + rel_err);
+  return std::min(enough, std::max(0.0, result.min_distance) / (1.0 + rel_err));
 }
 
 Geometry::Geometry(const TriangleMesh& mesh, const std::vector<Shape>& shapes) {
@@ -98,9 +101,9 @@ bool inContact(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry
 }
 
 double distanceLowerBound(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b,
-                          const fcl::Transform3d& pose_b, double rel_err) {
-  double d = std::numeric_limits<double>::infinity();
-  if (a.mesh_ && b.mesh_) d = distanceLowerBound(*a.mesh_, pose_a, *b.mesh_, pose_b, rel_err);
+                          const fcl::Transform3d& pose_b, double rel_err, double enough) {
+  double d = enough;
+  if (a.mesh_ && b.mesh_) d = distanceLowerBound(*a.mesh_, pose_a, *b.mesh_, pose_b, rel_err, d);
   for (const auto& s : a.shapes_) {
     const fcl::Transform3d at = pose_a * s.pose;
     if (b.mesh_) d = std::min(d, distance(*s.geometry, at, *b.mesh_, pose_b, rel_err));

@@ -14,6 +14,7 @@
 // what it spent, even when several share one CollisionWorld.
 #include <atomic>
 #include <cstdint>
+#include <limits>
 
 #include "rsec/core/world/certificates.h"
 #include "rsec/core/motion/detail/stretch_cutoff_tuner.h"
@@ -39,9 +40,9 @@ class BasicLocalPlanner {
       : space_(space), world_(world), certificates_(certificates) {}
 
   // The world's answers, counted. Thread-safe. clearance() is a lower bound
-  // within the policy's slack (exact when it is 0).
+  // within the policy's slack (exact when it is 0), and at most `enough`.
   bool isValid(const State& s) const;
-  double clearance(const State& s) const;
+  double clearance(const State& s, double enough = std::numeric_limits<double>::infinity()) const;
 
   // True when every interior state is valid. `clearance_a` and `clearance_b`
   // are the ends' known clearances (0: unknown); with certificates on, states

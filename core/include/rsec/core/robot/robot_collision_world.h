@@ -6,6 +6,7 @@
 // object and no two links touch, except the pairs allowed (an SRDF's
 // disable_collisions and a planning scene's allowed collision matrix, and
 // always the links a joint joins).
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -65,9 +66,10 @@ class RobotCollisionWorld {
   // keep their distances. 0 in contact; infinite when nothing can meet.
   // Thread-safe.
   double clearance(const JointState& q) const { return clearanceLowerBound(q, 0.0); }
-  // A lower bound on clearance(q) within a factor 1 + rel_err of it (as
-  // CollisionWorld's). Thread-safe.
-  double clearanceLowerBound(const JointState& q, double rel_err) const;
+  // A lower bound on clearance(q) within a factor 1 + rel_err of it, and at
+  // most `enough` (as CollisionWorld's). Thread-safe.
+  double clearanceLowerBound(const JointState& q, double rel_err,
+                             double enough = std::numeric_limits<double>::infinity()) const;
   // At least the largest distance any link point travels along the
   // interpolated motion from a to b (RobotModel::displacementBound).
   double displacementBound(const JointState& a, const JointState& b) const {

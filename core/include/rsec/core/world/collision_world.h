@@ -4,6 +4,7 @@
 // mutable, so any number of threads check at once (counts are kept by each
 // LocalPlanner).
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -28,8 +29,11 @@ class CollisionWorld {
   double clearance(const State& s) const;
   // A lower bound on clearance(s) within a factor 1 + rel_err of it, found
   // with less BVH traversal (FCL prunes a pair of volumes once it cannot
-  // bring the distance below 1/(1 + rel_err) of the best found). Thread-safe.
-  double clearanceLowerBound(const State& s, double rel_err) const;
+  // bring the distance below 1/(1 + rel_err) of the best found). At most
+  // `enough`: a caller that needs no more is answered sooner where the robot
+  // is farther than that from everything. Thread-safe.
+  double clearanceLowerBound(const State& s, double rel_err,
+                             double enough = std::numeric_limits<double>::infinity()) const;
 
   // At least the largest distance any robot point travels along the
   // interpolated motion from a to b, and the lag of OMPL's interpolation

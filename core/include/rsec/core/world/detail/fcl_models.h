@@ -4,6 +4,7 @@
 // geometries: what the rigid-body and the robot collision worlds share.
 #include <fcl/geometry/bvh/BVH_model.h>
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -22,9 +23,13 @@ void buildBvh(BvhModel& model, const TriangleMesh& mesh);
 bool inContact(const BvhModel& a, const fcl::Transform3d& pose_a, const BvhModel& b, const fcl::Transform3d& pose_b);
 
 // A lower bound on the distance within a factor 1 + rel_err of it (0 in
-// contact); rel_err = 0 gives the distance.
+// contact); rel_err = 0 gives the distance. Nothing beyond `enough` is
+// proved: the result is at most `enough`, and volumes that far apart are
+// never opened, so a query whose answer only matters up to a point is cheap
+// where the bodies are farther apart than that.
 double distanceLowerBound(const BvhModel& a, const fcl::Transform3d& pose_a, const BvhModel& b,
-                          const fcl::Transform3d& pose_b, double rel_err);
+                          const fcl::Transform3d& pose_b, double rel_err,
+                          double enough = std::numeric_limits<double>::infinity());
 
 // A mesh and primitives in one frame, as one body; immutable once built.
 class Geometry {
@@ -37,7 +42,7 @@ class Geometry {
   // The smallest distance between their parts, as distanceLowerBound of two
   // meshes (a shape's distance is FCL's GJK distance, exact to its tolerance).
   friend double distanceLowerBound(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b,
-                                   const fcl::Transform3d& pose_b, double rel_err);
+                                   const fcl::Transform3d& pose_b, double rel_err, double enough);
 
  private:
   struct Part {
@@ -50,6 +55,7 @@ class Geometry {
 
 bool inContact(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b, const fcl::Transform3d& pose_b);
 double distanceLowerBound(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b,
-                          const fcl::Transform3d& pose_b, double rel_err);
+                          const fcl::Transform3d& pose_b, double rel_err,
+                          double enough = std::numeric_limits<double>::infinity());
 
 }  // namespace rsec::detail
