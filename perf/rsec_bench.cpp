@@ -1,5 +1,6 @@
 // RSEC throughput on real roadmaps of cubicles: is_contractible serially and
-// speculatively on a dense roadmap's neighbour sets, and whole
+// speculatively on a dense roadmap's neighbour sets, a clearance query
+// asked outright and bounded, and whole
 // sparsifications of a dense and a normal roadmap at 1 and all threads, with
 // safety certificates off and on. Each reports wall time, collision checks,
 // distance queries, peak memory and a per-attempt breakdown.
@@ -14,10 +15,12 @@
 #include <tbb/task_arena.h>
 
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include "rsec/core/prm/prm_star.h"
 #include "rsec/core/contraction/rsec.h"
+#include "rsec/core/world/certificates.h"
 #include "rsec/io/roadmap_h5.h"
 #include "rsec/io/scenario_file.h"
 #include "rsec/parallel/tbb_executor.h"
@@ -115,6 +118,25 @@ void BM_IsContractible(benchmark::State& state) {
   state.counters["threads"] = speculative ? tbb::info::default_concurrency() : 1;
 }
 BENCHMARK(BM_IsContractible)->ArgName("speculative")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A clearance at the certificates' slack, asked outright or only up to half
+// the edge's displacement bound (what a clearance at the middle of that
+// edge's motion can use), at the valid contraction points above.
+void BM_Clearance(benchmark::State& state) {
+  const bool bounded = state.range(0) != 0;
+  const CollisionWorld& world = *cubicles().world;
+  const Roadmap& g = dense();
+  std::vector<std::pair<State, double>> queries;
+  for (const auto& q : contractions())
+    if (world.isValid(q.p)) queries.emplace_back(q.p, world.displacementBound(g.state(q.u), g.state(q.v)) / 2);
+  const double unbounded = std::numeric_limits<double>::infinity();
+  double sum = 0;
+  for (auto _ : state)
+    for (const auto& [p, half] : queries) sum += world.clearanceLowerBound(p, kCertificateSlack, bounded ? half : unbounded);
+  state.counters["queries"] = static_cast<double>(queries.size());
+  state.counters["mean_clearance"] = sum / static_cast<double>(state.iterations() * queries.size());
+}
+BENCHMARK(BM_Clearance)->ArgName("bounded")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // A whole sparsification, or its start up to `target_compression`: args
 // (drift in thousandths, threads or 0 for all, certificates).
