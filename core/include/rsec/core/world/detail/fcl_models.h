@@ -40,7 +40,8 @@ class Geometry {
   friend bool inContact(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b,
                         const fcl::Transform3d& pose_b);
   // The smallest distance between their parts, as distanceLowerBound of two
-  // meshes (a shape's distance is FCL's GJK distance, exact to its tolerance).
+  // meshes (a shape's distance is FCL's GJK distance, exact to its tolerance,
+  // and asked whole: `enough` bounds only the result and the mesh pair).
   friend double distanceLowerBound(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b,
                                    const fcl::Transform3d& pose_b, double rel_err, double enough);
 
