@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 namespace rsec {
 namespace {
 
@@ -34,6 +36,52 @@ TEST(FclModels, AGeometryOfShapesIsSolid) {
   EXPECT_TRUE(detail::inContact(ball, shifted(0), solid, shifted(0)));
   EXPECT_NEAR(detail::distanceLowerBound(ball, shifted(3), solid, shifted(0), 0.0), 0.5, 1e-6);
   EXPECT_TRUE(detail::Geometry(TriangleMesh{}, {}).empty());
+}
+
+// Anywhere in [-3, 3]^3, any orientation: from overlapping to far apart.
+fcl::Transform3d randomPose(std::mt19937& rng) {
+  std::uniform_real_distribution<double> at(-3, 3);
+  std::normal_distribution<double> n;
+  fcl::Transform3d t = fcl::Transform3d::Identity();
+  t.linear() = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
+  t.translation() = Eigen::Vector3d(at(rng), at(rng), at(rng));
+  return t;
+}
+
+// The balls and boxes answer a pair only where FCL would have answered the
+// same: contact and distances are those of the bare meshes, to the bit at
+// rel_err 0, and the bound never exceeds a distance, shapes included.
+TEST(FclModels, TheBoundsAnswerOnlyAsFclWould) {
+  const TriangleMesh plank = makeBox({-2, -0.1, -0.3}, {2, 0.1, 0.3}), cube = makeBox({-1, -1, -1}, {1, 1, 1});
+  const Shape rod{Shape::Kind::kCylinder, {0.3, 3, 0}, Eigen::Isometry3d(Eigen::Translation3d(0.5, 0, 0))};
+  const detail::Geometry a(plank, {}), b(cube, {}), c(TriangleMesh{}, {rod});
+  detail::BvhModel bare_a, bare_b, enclosing_c;
+  detail::buildBvh(bare_a, plank);
+  detail::buildBvh(bare_b, cube);
+  detail::buildBvh(enclosing_c, rod.tessellated());
+  std::mt19937 rng(7);
+  int proved_apart = 0, touching = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const fcl::Transform3d pa = randomPose(rng), pb = randomPose(rng);
+    const bool contact = detail::inContact(bare_a, pa, bare_b, pb);
+    ASSERT_EQ(detail::inContact(a, pa, b, pb), contact) << i;
+    const double bound = detail::boundsApart(a, pa, b, pb);
+    ASSERT_LE(bound, detail::distanceLowerBound(bare_a, pa, bare_b, pb, 0.0) + 1e-9) << i;
+    ASSERT_LE(detail::boundsApart(c, pa, b, pb), detail::distanceLowerBound(enclosing_c, pa, bare_b, pb, 0.0) + 1e-9)
+        << i;
+    for (const double enough : {0.25, 1.0, std::numeric_limits<double>::infinity()}) {
+      ASSERT_EQ(detail::distanceLowerBound(a, pa, b, pb, 0.0, enough),
+                detail::distanceLowerBound(bare_a, pa, bare_b, pb, 0.0, enough)) << i;
+      ASSERT_DOUBLE_EQ(detail::distanceLowerBound(a, pa, b, pb, 0.5, enough),
+                       detail::distanceLowerBound(bare_a, pa, bare_b, pb, 0.5, enough)) << i;
+    }
+    proved_apart += bound > 1e-4;
+    touching += contact;
+  }
+  // Both kinds of pair were met, and the bounds left some apart pairs to FCL.
+  EXPECT_GT(proved_apart, 100);
+  EXPECT_GT(touching, 100);
+  EXPECT_LT(proved_apart + touching, 2000);
 }
 
 }  // namespace

@@ -25,6 +25,9 @@ void buildBvh(BvhModel& model, const TriangleMesh& mesh) {
 
 namespace {
 
+// Bounds this far apart are apart for FCL too: its GJK tolerance is 1e-6.
+constexpr double kApartMargin = 1e-4;
+
 bool collide(const fcl::CollisionGeometryd& a, const fcl::Transform3d& pose_a, const fcl::CollisionGeometryd& b,
              const fcl::Transform3d& pose_b) {
   const fcl::CollisionRequestd request;  // first contact is enough
@@ -82,12 +85,33 @@ double distanceLowerBound(const BvhModel& a, const fcl::Transform3d& pose_a, con
   return std::min(enough, std::max(0.0, result.min_distance) / (1.0 + rel_err));
 }
 
+// A shape's tessellation encloses it, so its points bound the shape too.
 Geometry::Geometry(const TriangleMesh& mesh, const std::vector<Shape>& shapes) {
-  if (!mesh.triangles.empty()) buildBvh(mesh_.emplace(), mesh);
-  for (const Shape& s : shapes) shapes_.push_back({fclShape(s), s.pose});
+  std::vector<Eigen::Vector3d> points;
+  if (!mesh.triangles.empty()) {
+    buildBvh(mesh_.emplace(), mesh);
+    points = mesh.vertices;
+  }
+  for (const Shape& s : shapes) {
+    shapes_.push_back({fclShape(s), s.pose});
+    const auto enclosing = s.tessellated().vertices;
+    points.insert(points.end(), enclosing.begin(), enclosing.end());
+  }
+  for (const auto& p : points) box_.extend(p);
+  ball_centre_ = box_.isEmpty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(box_.center());
+  for (const auto& p : points) ball_radius_ = std::max(ball_radius_, (p - ball_centre_).norm());
+}
+
+// The smaller ball against the other's box: one transform, and where one
+// body is much the smaller (a link before a shelf), much the tighter bound.
+double boundsApart(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b, const fcl::Transform3d& pose_b) {
+  if (b.ball_radius_ < a.ball_radius_) return boundsApart(b, pose_b, a, pose_a);
+  const Eigen::Vector3d centre = pose_b.inverse(Eigen::Isometry) * (pose_a * a.ball_centre_);
+  return b.box_.exteriorDistance(centre) - a.ball_radius_;
 }
 
 bool inContact(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b, const fcl::Transform3d& pose_b) {
+  if (boundsApart(a, pose_a, b, pose_b) > kApartMargin) return false;
   if (a.mesh_ && b.mesh_ && inContact(*a.mesh_, pose_a, *b.mesh_, pose_b)) return true;
   for (const auto& s : a.shapes_) {
     const fcl::Transform3d at = pose_a * s.pose;
@@ -102,6 +126,8 @@ bool inContact(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry
 
 double distanceLowerBound(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b,
                           const fcl::Transform3d& pose_b, double rel_err, double enough) {
+  // Where FCL could only confirm `enough`: the traversal below then returns it too.
+  if (boundsApart(a, pose_a, b, pose_b) > enough * (1.0 + rel_err) + kApartMargin) return enough;
   double d = enough;
   if (a.mesh_ && b.mesh_) d = distanceLowerBound(*a.mesh_, pose_a, *b.mesh_, pose_b, rel_err, d);
   for (const auto& s : a.shapes_) {

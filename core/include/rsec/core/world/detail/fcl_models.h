@@ -4,6 +4,7 @@
 // geometries: what the rigid-body and the robot collision worlds share.
 #include <fcl/geometry/bvh/BVH_model.h>
 
+#include <Eigen/Geometry>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -32,6 +33,8 @@ double distanceLowerBound(const BvhModel& a, const fcl::Transform3d& pose_a, con
                           double enough = std::numeric_limits<double>::infinity());
 
 // A mesh and primitives in one frame, as one body; immutable once built.
+// Its ball and box (in its own frame) answer most pairs of a robot's links
+// and a cell's objects before FCL is asked: such pairs are far apart.
 class Geometry {
  public:
   Geometry(const TriangleMesh& mesh, const std::vector<Shape>& shapes);
@@ -44,6 +47,10 @@ class Geometry {
   // and asked whole: `enough` bounds only the result and the mesh pair).
   friend double distanceLowerBound(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b,
                                    const fcl::Transform3d& pose_b, double rel_err, double enough);
+  // A lower bound on that distance from the balls and boxes alone (the
+  // smaller ball against the other's box); at most 0 where they overlap.
+  friend double boundsApart(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b,
+                            const fcl::Transform3d& pose_b);
 
  private:
   struct Part {
@@ -52,11 +59,16 @@ class Geometry {
   };
   std::optional<BvhModel> mesh_;
   std::vector<Part> shapes_;
+  Eigen::AlignedBox3d box_;        // every part's points
+  Eigen::Vector3d ball_centre_;    // the box's centre
+  double ball_radius_ = 0;         // its farthest point from it
 };
 
 bool inContact(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b, const fcl::Transform3d& pose_b);
 double distanceLowerBound(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b,
                           const fcl::Transform3d& pose_b, double rel_err,
                           double enough = std::numeric_limits<double>::infinity());
+double boundsApart(const Geometry& a, const fcl::Transform3d& pose_a, const Geometry& b,
+                   const fcl::Transform3d& pose_b);
 
 }  // namespace rsec::detail
