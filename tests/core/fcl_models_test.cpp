@@ -2,12 +2,11 @@
 // of a mesh with FCL's own shapes, in contact and apart.
 #include "rsec/core/world/detail/fcl_models.h"
 
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/detail/traversal/collision_node.h>
-#include <fcl/narrowphase/detail/traversal/distance/mesh_distance_traversal_node.h>
 #include <gtest/gtest.h>
 
 #include <random>
+
+#include "fcl_traversals.h"
 
 namespace rsec {
 namespace {
@@ -51,44 +50,19 @@ fcl::Transform3d randomPose(std::mt19937& rng) {
   return t;
 }
 
-// FCL's own distance traversal, its node driven with rel_err and a start
-// (as fcl::distance cannot be: it leaves the node's rel_err at 0).
-double fclNodeDistance(const detail::BvhModel& a, const fcl::Transform3d& pa, const detail::BvhModel& b,
-                       const fcl::Transform3d& pb, double rel_err, double enough) {
-  const fcl::DistanceRequestd request;
-  fcl::DistanceResultd result;
-  if (enough < std::numeric_limits<double>::infinity()) result.min_distance = enough * (1.0 + rel_err);
-  fcl::detail::MeshDistanceTraversalNodeOBBRSS<double> node;
-  fcl::detail::initialize(node, a, pa, b, pb, request, result);
-  node.rel_err = rel_err;
-  node.abs_err = rel_err > 0 ? std::numeric_limits<double>::infinity() : 0.0;
-  fcl::detail::distance(&node);
-  return std::min(enough, std::max(0.0, result.min_distance) / (1.0 + rel_err));
-}
-
 // rsec's own walks of two BVHs answer as FCL's traversals do, to the bit, on
 // meshes deep enough for the descent and pruning rules to matter.
 TEST(FclModels, TheMeshWalksAnswerAsFclsOwnTraversals) {
   const TriangleMesh ball = Shape{Shape::Kind::kSphere, {1.2, 0, 0}}.tessellated(),
                      rod = Shape{Shape::Kind::kCylinder, {0.4, 3, 0}}.tessellated();
-  auto a = std::make_shared<detail::BvhModel>(), b = std::make_shared<detail::BvhModel>();
-  detail::buildBvh(*a, ball);
-  detail::buildBvh(*b, rod);
-  ASSERT_GT(a->getNumBVs(), 63);
+  detail::BvhModel a, b;
+  detail::buildBvh(a, ball);
+  detail::buildBvh(b, rod);
+  ASSERT_GT(a.getNumBVs(), 63);
   std::mt19937 rng(11);
-  int touching = 0;
-  for (int i = 0; i < 1500; ++i) {
-    const fcl::Transform3d pa = randomPose(rng), pb = randomPose(rng);
-    fcl::CollisionResultd fcl_result;
-    fcl::collide(a.get(), pa, b.get(), pb, fcl::CollisionRequestd(), fcl_result);
-    ASSERT_EQ(detail::inContact(*a, pa, *b, pb), fcl_result.isCollision()) << i;
-    touching += fcl_result.isCollision();
-    for (const double rel_err : {0.0, 0.5})
-      for (const double enough : {0.25, 1.0, std::numeric_limits<double>::infinity()})
-        ASSERT_EQ(detail::distanceLowerBound(*a, pa, *b, pb, rel_err, enough),
-                  fclNodeDistance(*a, pa, *b, pb, rel_err, enough))
-            << i << " " << rel_err << " " << enough;
-  }
+  std::vector<std::pair<fcl::Transform3d, fcl::Transform3d>> poses;
+  for (int i = 0; i < 1500; ++i) poses.emplace_back(randomPose(rng), randomPose(rng));
+  const int touching = test::expectFclsAnswers(a, b, poses, {0.25, 1.0});
   EXPECT_GT(touching, 100);
   EXPECT_LT(touching, 1400);
 }
