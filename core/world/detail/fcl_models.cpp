@@ -61,8 +61,8 @@ std::shared_ptr<const fcl::CollisionGeometryd> fclShape(const Shape& s) {
 
 // FCL's mesh-mesh contact test (fcl::collide of two OBBRSS models: its
 // collisionRecurse over a MeshCollisionTraversalNodeOBBRSS, first contact
-// only) without the traversal node's virtual calls, a third of its time on a
-// free state: the same OBB tests in the same order, the same descent rule and
+// only) without the traversal node's virtual calls, which cost it about a
+// third of its time on a free state: the same OBB tests in the same order, the same descent rule and
 // the same triangle test, so the same answer to the bit.
 class MeshContact {
  public:
@@ -133,7 +133,7 @@ class MeshDistance {
     else
       j1 = n.leftChild(), j2 = n.rightChild();
     const double d1 = bound(i1, j1), d2 = bound(i2, j2);
-    if (d2 < d1) std::swap(i1, i2), std::swap(j1, j2);
+    if (d2 < d1) std::swap(i1, i2), std::swap(j1, j2);  // the nearer pair first, as FCL
     if (!canStop(std::min(d1, d2))) recurse(i1, j1);
     if (!canStop(std::max(d1, d2))) recurse(i2, j2);
   }
