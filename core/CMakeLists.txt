@@ -17,6 +17,13 @@ set_target_properties(rsec_core PROPERTIES EXPORT_NAME core)
 target_include_directories(rsec_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rsec_core PUBLIC Eigen3::Eigen fcl)
+# The mesh traversals (world/detail/mesh_traversals.cpp) are FCL's own, walked
+# here, and libfcl's copy runs uninstrumented: instrumented at the
+# sanitizers' -O1, their small Eigen products made the sanitized suites 2.5x
+# slower, so sanitizer and fuzz builds compile them as libfcl is compiled.
+if(RSEC_SANITIZE OR RSEC_FUZZ)
+  set_source_files_properties(world/detail/mesh_traversals.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all;-O2")
+endif()
 
 # What core does with OMPL (ompl/: its SPARS2, PRMstar and PathSimplifier on an rsec
 # scenario, and the state conversion the OMPL interop and the comparisons

@@ -5,6 +5,7 @@
 // lazily there (RRTConnect for the time left when it has no path), one at a
 // time so that times compare; a JSON per problem and a table per class and route.
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -12,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <atomic>
 #include <mutex>
-#include <regex>
+#include <string_view>
 #include <thread>
 
 #include "common/commands.h"
@@ -49,17 +50,23 @@ struct Problem {
   std::string set, id, scene, request;  // set: the class's folder name
 };
 
+// N of a file named sceneN.yaml, N digits; empty for any other name.
+std::string sceneNumber(std::string_view name) {
+  constexpr std::string_view kPrefix = "scene", kSuffix = ".yaml";
+  if (!name.starts_with(kPrefix) || !name.ends_with(kSuffix)) return {};
+  name = name.substr(kPrefix.size(), name.size() - kPrefix.size() - kSuffix.size());
+  return std::ranges::all_of(name, [](unsigned char c) { return std::isdigit(c); }) ? std::string(name) : "";
+}
+
 // The problems of one folder, by number: sceneN.yaml with requestN.yaml.
 std::vector<Problem> problemsIn(const fs::path& dir) {
-  static const std::regex kScene(R"(scene(\d+)\.yaml)");
   std::vector<Problem> out;
   for (const auto& e : fs::directory_iterator(dir)) {
-    std::smatch m;
-    const std::string name = e.path().filename().string();
-    if (!e.is_regular_file() || !std::regex_match(name, m, kScene)) continue;
-    const fs::path request = dir / ("request" + m[1].str() + ".yaml");
+    const std::string n = sceneNumber(e.path().filename().string());
+    if (!e.is_regular_file() || n.empty()) continue;
+    const fs::path request = dir / ("request" + n + ".yaml");
     if (!fs::exists(request)) throw InputError(e.path().string(), "", "no " + request.filename().string() + " beside it");
-    out.push_back({dir.filename().string(), m[1].str(), e.path().string(), request.string()});
+    out.push_back({dir.filename().string(), n, e.path().string(), request.string()});
   }
   return out;
 }
