@@ -1,3 +1,6 @@
+// FCL's mesh-mesh traversals walked without their nodes' virtual calls (the
+// BvhModel overloads of fcl_models.h). Sanitizer builds compile this file as
+// libfcl is compiled, optimised and uninstrumented (core/CMakeLists.txt).
 #include "rsec/core/world/detail/fcl_models.h"
 
 #include <fcl/narrowphase/detail/primitive_shape_algorithm/triangle_distance.h>
@@ -6,7 +9,6 @@
 #include <algorithm>
 #include <limits>
 
-// Built as libfcl is, not instrumented, in sanitizer builds (core/CMakeLists.txt).
 namespace rsec::detail {
 
 namespace {
@@ -14,8 +16,9 @@ namespace {
 // FCL's mesh-mesh contact test (fcl::collide of two OBBRSS models: its
 // collisionRecurse over a MeshCollisionTraversalNodeOBBRSS, first contact
 // only) without the traversal node's virtual calls, which cost it about a
-// third of its time on a free state: the same OBB tests in the same order, the same descent rule and
-// the same triangle test, so the same answer to the bit.
+// third of its time on a free state: the same OBB tests in the same order,
+// the same descent rule and the same triangle test, so the same answer to
+// the bit.
 class MeshContact {
  public:
   MeshContact(const BvhModel& a, const fcl::Transform3d& pose_a, const BvhModel& b, const fcl::Transform3d& pose_b)
