@@ -19,8 +19,9 @@ target_include_directories(rsec_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
 target_link_libraries(rsec_core PUBLIC Eigen3::Eigen fcl)
 # The mesh traversals (world/detail/mesh_traversals.cpp) are FCL's own, walked
 # here, and libfcl's copy runs uninstrumented: instrumented at the
-# sanitizers' -O1, their small Eigen products made the sanitized suites 2.5x
-# slower, so sanitizer and fuzz builds compile them as libfcl is compiled.
+# sanitizers' -O1, their small Eigen products made the collision-heavy ASan
+# tests 10-20x slower in one CI run, so sanitizer and fuzz builds compile
+# them as libfcl is compiled.
 if(RSEC_SANITIZE OR RSEC_FUZZ)
   set_source_files_properties(world/detail/mesh_traversals.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all;-O2")
 endif()

@@ -15,10 +15,10 @@ namespace {
 
 // FCL's mesh-mesh contact test (fcl::collide of two OBBRSS models: its
 // collisionRecurse over a MeshCollisionTraversalNodeOBBRSS, first contact
-// only) without the traversal node's virtual calls, which cost it about a
-// third of its time on a free state: the same OBB tests in the same order,
-// the same descent rule and the same triangle test, so the same answer to
-// the bit.
+// only) without the traversal node's virtual calls, about 30 % of its time
+// on a free state (results/throughput/README.md): the same OBB tests in the
+// same order, the same descent rule and the same triangle test, so the same
+// answer to the bit.
 class MeshContact {
  public:
   MeshContact(const BvhModel& a, const fcl::Transform3d& pose_a, const BvhModel& b, const fcl::Transform3d& pose_b)
