@@ -1,8 +1,10 @@
 #pragma once
 // The robot and its environment as immutable FCL BVH models, shared by all
-// threads. A check builds the robot's transform on the stack; nothing is
-// mutable, so any number of threads check at once (counts are kept by each
-// LocalPlanner).
+// threads. A check builds the robot's transform on the stack and asks a
+// distance grid of the environment first (detail::DistanceGrid: where the
+// robot's balls are all clear of it, FCL is not asked); the grid fills
+// itself on first use, deterministically, so any number of threads check at
+// once (counts are kept by each LocalPlanner).
 #include <cstdint>
 #include <limits>
 #include <memory>
