@@ -16,9 +16,9 @@ namespace {
 
 // The grid before FCL, in robot radii (R): balls of a 0.3 R cell hold the
 // robot, the grid's points lie half a cell apart (a lookup errs by at most
-// 0.13 R) and keep distances up to 3 R. Chosen by a sweep on one roadmap
-// (results/throughput/README.md): finer or coarser did no better. At most
-// kGridPoints points: a larger world gets a coarser grid.
+// their diagonal, 0.26 R) and keep distances up to 3 R. Chosen by a sweep
+// on one roadmap (results/throughput/README.md): finer or coarser did no
+// better. At most kGridPoints points: a larger world gets a coarser grid.
 constexpr double kBallCell = 0.3;
 constexpr double kGridSpacing = 0.5 * kBallCell;
 constexpr double kGridReach = 3;
@@ -67,11 +67,11 @@ CollisionWorld::CollisionWorld(const TriangleMesh& robot, const TriangleMesh& en
 }
 
 // The grid covers every ball centre of a robot in bounds. A robot of one
-// point has no balls: FCL alone answers for it.
+// point has no balls, and unbounded bounds no grid: FCL alone answers there.
 void CollisionWorld::Models::addGrid(const TriangleMesh& robot, const TriangleMesh& environment, const Bounds& bounds,
                                      double robot_radius) {
-  if (!(robot_radius > 0)) return;
   Eigen::AlignedBox3d region(bounds.min, bounds.max);
+  if (!(robot_radius > 0) || !std::isfinite(region.volume())) return;
   const double spacing = std::max(kGridSpacing * robot_radius, std::cbrt(region.volume() / kGridPoints));
   region.min().array() -= robot_radius + spacing;
   region.max().array() += robot_radius + spacing;

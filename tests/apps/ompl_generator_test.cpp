@@ -1,18 +1,40 @@
 // `--generator ompl` against OMPL's own timed solve() on the built-in
-// cubicles, whose mesh makes collision checks most of the time, so that
-// phases by checks (three to one) and by time (two to one) build alike:
-// the edge count within 15 % and the degree histogram close. Where the
-// checks are cheap the two part (docs/OMPL.md measures each built-in).
+// cubicles with FCL's own check of its meshes, as OMPL.app makes it, which
+// makes collision checks most of the time, so that phases by checks (three
+// to one) and by time (two to one) build alike: the edge count within 15 %
+// and the degree histogram close. Where the checks are cheap the two part
+// (docs/OMPL.md): rsec's own world answers most states from its distance
+// grid, so OMPL's timed solve() with it as the checker splits otherwise.
+#include <fcl/narrowphase/collision.h>
 #include <gtest/gtest.h>
 
 #include "common/generation.h"
 #include "ompl_planners.h"
 #include "rsec/core/base/executor.h"
 #include "rsec/core/base/settings_error.h"
+#include "rsec/core/world/detail/fcl_models.h"
 #include "rsec/io/scenario_file.h"
 
 namespace rsec {
 namespace {
+
+// fcl::collide of the scenario's robot and environment meshes, nothing before it.
+ompl::base::StateValidityCheckerFn fclsOwnCheck(const char* scenario) {
+  const ScenarioFile f = parseScenarioFile(resolveScenarioPath(scenario));
+  const ScenarioMeshes meshes = loadScenarioMeshes(f);
+  auto robot = std::make_shared<detail::BvhModel>(), environment = std::make_shared<detail::BvhModel>();
+  detail::buildBvh(*robot, meshes.robot);
+  detail::buildBvh(*environment, meshes.world);
+  return [robot, environment, volume = f.volume](const ompl::base::State* st) {
+    const State s = ompl_bridge::fromOmpl(st);
+    fcl::Transform3d pose = fcl::Transform3d::Identity();
+    pose.linear() = s.q.normalized().toRotationMatrix();
+    pose.translation() = s.t;
+    fcl::CollisionResultd contact;
+    fcl::collide(robot.get(), pose, environment.get(), fcl::Transform3d::Identity(), fcl::CollisionRequestd(), contact);
+    return volume.contains(s.t) && !contact.isCollision();
+  };
+}
 
 TEST(OmplGenerator, BuildsWhatOmplsSolveBuildsOnABuiltInMesh) {
   const Scenario s = loadScenario("cubicles");
@@ -20,7 +42,7 @@ TEST(OmplGenerator, BuildsWhatOmplsSolveBuildsOnABuiltInMesh) {
   prm.vertices = 1000;
   const SerialExecutor serial;
   const auto ours = app::generateRoadmap(app::Generator::OmplPrmStar, s, prm, serial);
-  const Roadmap theirs = test::omplsPrmStar(s, s.start, s.goal, 1000, 1, true);
+  const Roadmap theirs = test::omplsPrmStar(s, s.start, s.goal, 1000, 1, true, fclsOwnCheck("cubicles"));
   EXPECT_EQ(ours.generator, "ompl_prmstar");
   EXPECT_EQ(ours.parameters.at("planner"), "ompl-prmstar");
   EXPECT_NEAR(static_cast<double>(ours.roadmap.edgeCount()) / static_cast<double>(theirs.edgeCount()), 1.0, 0.15)

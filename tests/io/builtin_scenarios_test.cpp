@@ -1,7 +1,7 @@
 // Data validation of the built-in scenarios: each loads with valid start and
 // goal, and OMPL's own RRTConnect connects them well under a minute using our
 // collision world as its validity checker; on their meshes rsec's collision
-// and distance answers are FCL's own.
+// and distance answers are FCL's own, and its world's grid answers as FCL.
 #include <gtest/gtest.h>
 
 #include <ompl/geometric/SimpleSetup.h>
@@ -13,6 +13,7 @@
 
 #include "fcl_traversals.h"
 #include "rsec/core/ompl/ompl_bridge.h"
+#include "rsec/core/world/collision_world.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/scenario_file.h"
 
@@ -62,6 +63,50 @@ TEST_P(Builtin, TheMeshWalksAnswerAsFclOnItsMeshes) {
   const int touching = test::expectFclsAnswers(robot, world, poses, {diagonal / 100, diagonal / 20});
   EXPECT_GT(touching, 0);
   EXPECT_LT(touching, 400);
+}
+
+// The world's grid before FCL answers only as FCL would: every validity is
+// FCL's, and no clearance bound exceeds FCL's distance, at uniform states
+// and at states a hair's breadth from contact (bisected between a valid and
+// an invalid state, where the grid is least sure).
+TEST_P(Builtin, TheWorldAnswersAsFclNearContactAndFar) {
+  const ScenarioFile f = parseScenarioFile(resolveScenarioPath(GetParam()));
+  const ScenarioMeshes meshes = loadScenarioMeshes(f);
+  const CollisionWorld world(meshes.robot, meshes.world, f.volume);
+  detail::BvhModel robot, environment;
+  detail::buildBvh(robot, meshes.robot);
+  detail::buildBvh(environment, meshes.world);
+  const SE3Space space(f.volume);
+  Rng rng(9);
+  std::vector<State> states;
+  for (int i = 0; i < 300; ++i) states.push_back(space.sampleUniform(rng));
+  for (int i = 0; i + 1 < 300; ++i) {
+    State free = states[i], hit = states[i + 1];
+    if (world.isValid(free) == world.isValid(hit)) continue;
+    if (!world.isValid(free)) std::swap(free, hit);
+    for (int k = 0; k < 30; ++k) {
+      const State mid = SE3Space::interpolate(free, hit, 0.5);
+      (world.isValid(mid) ? free : hit) = mid;
+    }
+    states.push_back(free);
+    states.push_back(hit);
+  }
+  const double diagonal = f.volume.diagonal();
+  int near = 0;
+  for (const State& s : states) {
+    fcl::Transform3d pose = fcl::Transform3d::Identity();
+    pose.linear() = s.q.normalized().toRotationMatrix();
+    pose.translation() = s.t;
+    fcl::CollisionResultd contact;
+    fcl::collide(&robot, pose, &environment, fcl::Transform3d::Identity(), fcl::CollisionRequestd(), contact);
+    ASSERT_EQ(world.isValid(s), f.volume.contains(s.t) && !contact.isCollision());
+    const double exact = test::fclNodeDistance(robot, pose, environment, fcl::Transform3d::Identity(), 0.0,
+                                               std::numeric_limits<double>::infinity());
+    near += exact > 0 && exact < diagonal / 1000;
+    for (const double enough : {diagonal / 200, diagonal / 20, diagonal})
+      EXPECT_LE(world.clearanceLowerBound(s, 0.5, enough), exact);
+  }
+  EXPECT_GT(near, 20);
 }
 
 INSTANTIATE_TEST_SUITE_P(All, Builtin, ::testing::Values("easy", "cubicles", "bugtrap", "alpha"));

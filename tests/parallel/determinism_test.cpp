@@ -183,14 +183,27 @@ TEST(ParallelExecutor, FirstFailureIsTheSerialOne) {
   }
 }
 
+// The threads meet a fresh world, whose distance grid fills as they go.
 TEST_F(Parallel, ManyThreadsCheckingOneWorldAgreeWithOne) {
   std::vector<State> states(20000);
   Rng rng(11);
   for (auto& s : states) s = scenario().space.sampleUniform(rng);
   std::vector<char> serial(states.size()), parallel(states.size());
-  for (std::size_t i = 0; i < states.size(); ++i) serial[i] = scenario().world->isValid(states[i]);
-  withThreads(4, [&] { kTbb.forEach(states.size(), [&](std::size_t i) { parallel[i] = scenario().world->isValid(states[i]); }); });
+  std::vector<double> serial_clearance(states.size()), parallel_clearance(states.size());
+  const double enough = scenario().space.diagonal() / 50;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    serial[i] = scenario().world->isValid(states[i]);
+    serial_clearance[i] = scenario().world->clearanceLowerBound(states[i], 0.5, enough);
+  }
+  const Scenario fresh = loadScenario("cubicles");
+  withThreads(4, [&] {
+    kTbb.forEach(states.size(), [&](std::size_t i) {
+      parallel[i] = fresh.world->isValid(states[i]);
+      parallel_clearance[i] = fresh.world->clearanceLowerBound(states[i], 0.5, enough);
+    });
+  });
   EXPECT_EQ(serial, parallel);
+  EXPECT_EQ(serial_clearance, parallel_clearance);
 }
 
 TEST_F(Parallel, EvaluationIsTheSameAtAnyThreadCount) {

@@ -13,11 +13,13 @@ namespace rsec::test {
 
 // Until it has `vertices` milestones: its growth alone, or solve() (growth
 // and expansion in turn, by time). Start and goal are the given states.
+// `check`, when given, replaces the scenario's world as OMPL's validity checker.
 inline Roadmap omplsPrmStar(const Scenario& s, const State& start, const State& goal, unsigned vertices,
-                            std::uint64_t seed, bool solve) {
+                            std::uint64_t seed, bool solve, ompl::base::StateValidityCheckerFn check = nullptr) {
   const auto lock = ompl_bridge::reseedOmpl(seed);
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const auto si = ompl_bridge::omplSpaceFor(s);
+  if (check) si->setStateValidityChecker(check);
   ompl::geometric::PRMstar planner(si);
   auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
   ompl::base::ScopedState<> a(si), b(si);

@@ -66,8 +66,11 @@ DistanceGrid::DistanceGrid(const TriangleMesh& mesh, const Eigen::AlignedBox3d& 
       cap_(cap),
       blocks_((region.sizes().array() / (spacing * kBlock)).floor().cast<long>() + 1),
       block_(std::make_unique<std::atomic<const float*>[]>(blocks_.prod())) {
-  for (const auto& t : mesh.triangles)
+  for (const auto& t : mesh.triangles) {
     triangles_.push_back({mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]});
+    boxes_.emplace_back(mesh.vertices[t[0]]);
+    boxes_.back().extend(mesh.vertices[t[1]]).extend(mesh.vertices[t[2]]);
+  }
   for (long i = 0; i < blocks_.prod(); ++i) block_[i].store(nullptr, std::memory_order_relaxed);
 }
 
@@ -76,11 +79,14 @@ DistanceGrid::~DistanceGrid() {
 }
 
 double DistanceGrid::lowerBound(const Eigen::Vector3d& p) const {
-  const Index3 i = ((p - origin_).array() / spacing_).round().cast<long>();
-  const Index3 b = i / kBlock;
-  if ((i < 0).any() || (b >= blocks_).any()) return -std::numeric_limits<double>::infinity();
+  const Eigen::Array3d at = ((p - origin_).array() / spacing_).round();
+  // Compared before the cast, so a far or NaN point is outside too.
+  if (!((at >= 0).all() && (at < (blocks_ * kBlock).cast<double>()).all()))
+    return -std::numeric_limits<double>::infinity();
+  const Index3 i = at.cast<long>(), b = i / kBlock;
   const Index3 in = i - b * kBlock;
-  const float d = block((b.x() * blocks_.y() + b.y()) * blocks_.z() + b.z(), b * kBlock)[(in.x() * kBlock + in.y()) * kBlock + in.z()];
+  const float d = block((b.x() * blocks_.y() + b.y()) * blocks_.z() + b.z(),
+                        b * kBlock)[(in.x() * kBlock + in.y()) * kBlock + in.z()];
   return d - (p - (origin_ + (i.cast<double>() * spacing_).matrix())).norm();
 }
 
@@ -97,12 +103,9 @@ const float* DistanceGrid::block(long index, const Index3& first) const {
 std::unique_ptr<float[]> DistanceGrid::fill(const Index3& first) const {
   const Eigen::Vector3d lo = origin_ + (first.cast<double>() * spacing_).matrix();
   const Eigen::AlignedBox3d reach(lo.array() - cap_, lo.array() + (kBlock - 1) * spacing_ + cap_);
-  std::vector<const std::array<Eigen::Vector3d, 3>*> near;
-  for (const auto& t : triangles_) {
-    Eigen::AlignedBox3d tb(t[0]);
-    tb.extend(t[1]).extend(t[2]);
-    if (tb.intersects(reach)) near.push_back(&t);
-  }
+  std::vector<const std::array<Eigen::Vector3d, 3>*> near;  // a pass over all: the fill is O(triangles) a block
+  for (std::size_t t = 0; t < triangles_.size(); ++t)
+    if (boxes_[t].intersects(reach)) near.push_back(&triangles_[t]);
   const double slack = 1e-12 * (lo.cwiseAbs().maxCoeff() + kBlock * spacing_ + cap_);
   auto distance = std::make_unique<float[]>(kBlockPoints);
   for (long x = 0; x < kBlock; ++x)

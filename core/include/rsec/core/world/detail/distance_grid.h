@@ -48,6 +48,7 @@ class DistanceGrid {
   std::unique_ptr<float[]> fill(const Index3& first) const;
 
   std::vector<std::array<Eigen::Vector3d, 3>> triangles_;
+  std::vector<Eigen::AlignedBox3d> boxes_;  // each triangle's
   Eigen::Vector3d origin_;
   double spacing_;
   double cap_;
