@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -45,6 +46,24 @@ TEST(DistanceGrid, NeverAboveTheDistanceAndWithinItsSpacingOfIt) {
     near += exact < spacing;
   }
   EXPECT_GT(near, 200);  // the points near the surface, where the bound is tightest, were asked
+}
+
+// A triangle without area (its corners on a line) is its longest edge.
+TEST(DistanceGrid, ATriangleWithoutAreaIsItsEdges) {
+  TriangleMesh flat;
+  flat.vertices = {{-1, 0, 0}, {2, 0, 0}, {0.5, 0, 0}};
+  flat.triangles = {{0, 1, 2}};
+  const double spacing = 0.1;
+  const detail::DistanceGrid grid(flat, Eigen::AlignedBox3d(Eigen::Vector3d(-3, -2, -2), Eigen::Vector3d(4, 2, 2)),
+                                  spacing, 5);
+  std::mt19937 rng(4);
+  for (int i = 0; i < 5000; ++i) {
+    const Eigen::Vector3d p =
+        uniformIn(rng, Eigen::AlignedBox3d(Eigen::Vector3d(-3, -2, -2), Eigen::Vector3d(4, 2, 2)));
+    const double exact = (p - Eigen::Vector3d(std::clamp(p.x(), -1.0, 2.0), 0, 0)).norm();
+    EXPECT_LE(grid.lowerBound(p), exact + 1e-12) << p.transpose();
+    EXPECT_GE(grid.lowerBound(p), exact - spacing * std::sqrt(3.0) - 1e-6) << p.transpose();
+  }
 }
 
 TEST(DistanceGrid, KnowsNothingOutsideItsRegion) {

@@ -8,11 +8,21 @@ namespace rsec::detail {
 
 namespace {
 
+double squaredToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double length = ab.squaredNorm();
+  const double t = length > 0 ? std::clamp((p - a).dot(ab) / length, 0.0, 1.0) : 0.0;
+  return (p - a - t * ab).squaredNorm();
+}
+
 // Ericson's closest point on a triangle (Real-Time Collision Detection,
-// 5.1.5), as a squared distance; a triangle without area by its edges.
+// 5.1.5), as a squared distance. Its regions assume an area: a triangle
+// without one is its three edges.
 double squaredDistance(const Eigen::Vector3d& p, const std::array<Eigen::Vector3d, 3>& t) {
   const auto& [a, b, c] = t;
   const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a, bp = p - b, cp = p - c;
+  if (!(ab.cross(ac).squaredNorm() > 1e-20 * ab.squaredNorm() * ac.squaredNorm()))
+    return std::min({squaredToSegment(p, a, b), squaredToSegment(p, b, c), squaredToSegment(p, c, a)});
   const double d1 = ab.dot(ap), d2 = ac.dot(ap), d3 = ab.dot(bp), d4 = ac.dot(bp), d5 = ab.dot(cp), d6 = ac.dot(cp);
   if (d1 <= 0 && d2 <= 0) return ap.squaredNorm();
   if (d3 >= 0 && d4 <= d3) return bp.squaredNorm();
@@ -23,7 +33,6 @@ double squaredDistance(const Eigen::Vector3d& p, const std::array<Eigen::Vector3
   if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
     return (bp - (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b)).squaredNorm();
   const double area = va + vb + vc;
-  if (!(area > 0)) return std::numeric_limits<double>::infinity();  // no area: its edges answered above
   return (ap - ab * (vb / area) - ac * (vc / area)).squaredNorm();
 }
 
