@@ -22,8 +22,13 @@ target_link_libraries(rsec_core PUBLIC Eigen3::Eigen fcl)
 # sanitizers' -O1, their small Eigen products made the collision-heavy ASan
 # tests 10-20x slower in one CI run, so sanitizer and fuzz builds compile
 # them as libfcl is compiled.
+# The distance grid (world/detail/distance_grid.cpp) is rsec's own and stays
+# instrumented, but at -O2: at -O1 its fill, small Eigen products too, made
+# OMPL's RRTConnect on the built-in cubicles miss its 30 s under ASan in one
+# CI run (1 s in the plain build).
 if(RSEC_SANITIZE OR RSEC_FUZZ)
   set_source_files_properties(world/detail/mesh_traversals.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all;-O2")
+  set_source_files_properties(world/detail/distance_grid.cpp PROPERTIES COMPILE_OPTIONS "-O2")
 endif()
 
 # What core does with OMPL (ompl/: its SPARS2, PRMstar and PathSimplifier on an rsec
