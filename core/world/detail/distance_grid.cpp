@@ -111,10 +111,25 @@ const float* DistanceGrid::block(long index, const Index3& first) const {
 // the float just below it, less a margin for the rounding of the point.
 std::unique_ptr<float[]> DistanceGrid::fill(const Index3& first) const {
   const Eigen::Vector3d lo = origin_ + (first.cast<double>() * spacing_).matrix();
-  const Eigen::AlignedBox3d reach(lo.array() - cap_, lo.array() + (kBlock - 1) * spacing_ + cap_);
-  std::vector<const std::array<Eigen::Vector3d, 3>*> near;  // a pass over all: the fill is O(triangles) a block
-  for (std::size_t t = 0; t < triangles_.size(); ++t)
-    if (boxes_[t].intersects(reach)) near.push_back(&triangles_[t]);
+  const Eigen::AlignedBox3d block(lo, lo.array() + (kBlock - 1) * spacing_);
+  // A triangle can be a point's nearest only if its box comes within the
+  // least, over the triangles, of their farthest distance from the block
+  // (at a corner: distance to a triangle is convex). Those left give each
+  // point the same least distance as all would.
+  double farthest = cap_ * cap_;
+  std::vector<std::size_t> candidates;  // a pass over all: O(triangles) a block
+  for (std::size_t t = 0; t < triangles_.size(); ++t) {
+    if (!(boxes_[t].squaredExteriorDistance(block) <= farthest)) continue;
+    candidates.push_back(t);
+    double corners = 0;
+    for (int c = 0; c < 8; ++c)
+      corners = std::max(corners,
+                         squaredDistance(block.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)), triangles_[t]));
+    farthest = std::min(farthest, corners);
+  }
+  std::vector<const std::array<Eigen::Vector3d, 3>*> near;
+  for (const std::size_t t : candidates)
+    if (boxes_[t].squaredExteriorDistance(block) <= farthest) near.push_back(&triangles_[t]);
   const double slack = 1e-12 * (lo.cwiseAbs().maxCoeff() + kBlock * spacing_ + cap_);
   auto distance = std::make_unique<float[]>(kBlockPoints);
   for (long x = 0; x < kBlock; ++x)
