@@ -23,9 +23,9 @@ target_link_libraries(rsec_core PUBLIC Eigen3::Eigen fcl)
 # tests 10-20x slower in one CI run, so sanitizer and fuzz builds compile
 # them as libfcl is compiled.
 # The distance grid (world/detail/distance_grid.cpp) is rsec's own and stays
-# instrumented, but at -O2: at -O1 its fill, small Eigen products too, made
-# OMPL's RRTConnect on the built-in cubicles miss its 30 s under ASan in one
-# CI run (1 s in the plain build).
+# instrumented, but at -O2: its fill is small Eigen products too (before a
+# block asked only its candidate triangles, it made OMPL's RRTConnect on the
+# built-in cubicles miss its 30 s under ASan in one CI run).
 if(RSEC_SANITIZE OR RSEC_FUZZ)
   set_source_files_properties(world/detail/mesh_traversals.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all;-O2")
   set_source_files_properties(world/detail/distance_grid.cpp PROPERTIES COMPILE_OPTIONS "-O2")

@@ -129,7 +129,9 @@ TEST_F(ParallelRobot, CertifiedMotionsAnswerAsPlainOnes) {
 
 // The Panda's wrist links stay 2 cm apart while a segment moves a link 20 cm:
 // a clearance would certify no state, so auto leaves certificates off (on
-// where asked); on a rigid body a clearance covers several segments.
+// where asked); on a rigid body a clearance covers several segments, and
+// auto then goes by the measured cost alone (a timing: the distance grid
+// makes bugtrap's checks cheap enough that it may fall either side).
 TEST_F(ParallelRobot, AutoCertificatesNeedAClearanceThatCoversASegment) {
   const CertificatePolicy arm = calibrateCertificates(scenario(), CertificateMode::Auto);
   EXPECT_LT(arm.coverage, 0.2);
@@ -137,7 +139,7 @@ TEST_F(ParallelRobot, AutoCertificatesNeedAClearanceThatCoversASegment) {
   EXPECT_TRUE(calibrateCertificates(scenario(), CertificateMode::On).enabled);
   const CertificatePolicy body = calibrateCertificates(loadScenario("bugtrap"), CertificateMode::Auto);
   EXPECT_GT(body.coverage, kAutoMinCoverage);
-  EXPECT_TRUE(body.enabled);
+  EXPECT_EQ(body.enabled, body.cost_ratio <= kAutoMaxCostRatio);
 }
 
 TEST_F(ParallelRobot, TheSparseRoadmapAnswersQueriesAsTheOriginalDoes) {
