@@ -23,7 +23,7 @@ target_link_libraries(rsec_core PUBLIC Eigen3::Eigen fcl)
 # tests 10-20x slower in one CI run, so sanitizer and fuzz builds compile
 # them as libfcl is compiled.
 # The distance grid (world/detail/distance_grid.cpp) is rsec's own and stays
-# instrumented, but at -O2: its fill is small Eigen products too (before a
+# instrumented, but at -O2: its fill is millions of small products (before a
 # block asked only its candidate triangles, it made OMPL's RRTConnect on the
 # built-in cubicles miss its 30 s under ASan in one CI run).
 if(RSEC_SANITIZE OR RSEC_FUZZ)

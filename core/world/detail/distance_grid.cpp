@@ -8,32 +8,47 @@ namespace rsec::detail {
 
 namespace {
 
-double squaredToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double length = ab.squaredNorm();
-  const double t = length > 0 ? std::clamp((p - a).dot(ab) / length, 0.0, 1.0) : 0.0;
-  return (p - a - t * ab).squaredNorm();
+// Squared distances are found to far better than this relative error.
+constexpr double kBeyondRounding = 1 + 1e-9;
+
+// The fill's innermost routine in plain scalars rather than Eigen: the
+// sanitizers' checks on Eigen's small expressions made it some 20x slower
+// under ASan + UBSan. The operations, and so the rounding, are Eigen's.
+struct Vec {
+  double x, y, z;
+};
+Vec operator-(Vec a, Vec b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+Vec operator*(double s, Vec a) { return {s * a.x, s * a.y, s * a.z}; }
+double dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+double squared(Vec a) { return dot(a, a); }
+Vec cross(Vec a, Vec b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+Vec vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+double squaredToSegment(Vec p, Vec a, Vec b) {
+  const Vec ab = b - a, ap = p - a;
+  const double length = squared(ab);
+  const double t = length > 0 ? std::clamp(dot(ap, ab) / length, 0.0, 1.0) : 0.0;
+  return squared(ap - t * ab);
 }
 
 // Ericson's closest point on a triangle (Real-Time Collision Detection,
 // 5.1.5), as a squared distance. Its regions assume an area: a triangle
 // without one is its three edges.
-double squaredDistance(const Eigen::Vector3d& p, const std::array<Eigen::Vector3d, 3>& t) {
-  const auto& [a, b, c] = t;
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a, bp = p - b, cp = p - c;
-  if (!(ab.cross(ac).squaredNorm() > 1e-20 * ab.squaredNorm() * ac.squaredNorm()))
-    return std::min({squaredToSegment(p, a, b), squaredToSegment(p, b, c), squaredToSegment(p, c, a)});
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap), d3 = ab.dot(bp), d4 = ac.dot(bp), d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d1 <= 0 && d2 <= 0) return ap.squaredNorm();
-  if (d3 >= 0 && d4 <= d3) return bp.squaredNorm();
-  if (d6 >= 0 && d5 <= d6) return cp.squaredNorm();
+double squaredDistance(const Eigen::Vector3d& point, const std::array<Eigen::Vector3d, 3>& t) {
+  const Vec p = vec(point), a = vec(t[0]), b = vec(t[1]), c = vec(t[2]);
+  const Vec ab = b - a, ac = c - a, ap = p - a, bp = p - b, cp = p - c;
+  if (!(squared(cross(ab, ac)) > 1e-20 * squared(ab) * squared(ac)))
+    return std::min(std::min(squaredToSegment(p, a, b), squaredToSegment(p, b, c)), squaredToSegment(p, c, a));
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap), d3 = dot(ab, bp), d4 = dot(ac, bp), d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d1 <= 0 && d2 <= 0) return squared(ap);
+  if (d3 >= 0 && d4 <= d3) return squared(bp);
+  if (d6 >= 0 && d5 <= d6) return squared(cp);
   const double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (ap - d1 / (d1 - d3) * ab).squaredNorm();
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (ap - d2 / (d2 - d6) * ac).squaredNorm();
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
-    return (bp - (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b)).squaredNorm();
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return squared(ap - d1 / (d1 - d3) * ab);
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return squared(ap - d2 / (d2 - d6) * ac);
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return squared(bp - (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b));
   const double area = va + vb + vc;
-  return (ap - ab * (vb / area) - ac * (vc / area)).squaredNorm();
+  return squared(ap - (vb / area) * ab - (vc / area) * ac);
 }
 
 }  // namespace
@@ -127,9 +142,14 @@ std::unique_ptr<float[]> DistanceGrid::fill(const Index3& first) const {
                          squaredDistance(block.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)), triangles_[t]));
     farthest = std::min(farthest, corners);
   }
-  std::vector<const std::array<Eigen::Vector3d, 3>*> near;
+  struct Near {
+    double block;  // squared, from its box to the block's
+    std::size_t t;
+  };
+  std::vector<Near> near;
   for (const std::size_t t : candidates)
-    if (boxes_[t].squaredExteriorDistance(block) <= farthest) near.push_back(&triangles_[t]);
+    if (const double d = boxes_[t].squaredExteriorDistance(block); d <= farthest) near.push_back({d, t});
+  std::sort(near.begin(), near.end(), [](const Near& a, const Near& b) { return a.block < b.block; });
   const double slack = 1e-12 * (lo.cwiseAbs().maxCoeff() + kBlock * spacing_ + cap_);
   auto distance = std::make_unique<float[]>(kBlockPoints);
   for (long x = 0; x < kBlock; ++x)
@@ -137,7 +157,14 @@ std::unique_ptr<float[]> DistanceGrid::fill(const Index3& first) const {
       for (long z = 0; z < kBlock; ++z) {
         const Eigen::Vector3d p = lo + (Eigen::Array3d(x, y, z) * spacing_).matrix();
         double squared = cap_ * cap_;
-        for (const auto* t : near) squared = std::min(squared, squaredDistance(p, *t));
+        // A triangle is no nearer than its box: one whose box is beyond the
+        // least so far (by more than rounding) cannot lower it, nor can any
+        // after the first whose box is that far from the whole block.
+        for (const Near& n : near) {
+          if (n.block > squared * kBeyondRounding) break;
+          if (boxes_[n.t].squaredExteriorDistance(p) > squared * kBeyondRounding) continue;
+          squared = std::min(squared, squaredDistance(p, triangles_[n.t]));
+        }
         const double d = std::max(0.0, std::sqrt(squared) - slack);
         float kept = static_cast<float>(d);
         if (kept > d) kept = std::nextafter(kept, 0.0f);
