@@ -111,7 +111,8 @@ double CollisionWorld::clearance(const State& s) const { return clearanceLowerBo
 
 double CollisionWorld::clearanceLowerBound(const State& s, double rel_err, double enough) const {
   const fcl::Transform3d pose = poseOf(s);
-  if (models_->gridClearance(pose, enough + kGridMargin) > enough + kGridMargin) return enough;
+  // An exact clearance (enough infinite) is beyond what a grid can show.
+  if (std::isfinite(enough) && models_->gridClearance(pose, enough + kGridMargin) > enough + kGridMargin) return enough;
   return detail::distanceLowerBound(models_->robot, pose, models_->environment, fcl::Transform3d::Identity(),
                                     rel_err, enough);
 }

@@ -5,10 +5,10 @@
 // and the degree histogram close. Where the checks are cheap the two part
 // (docs/OMPL.md): rsec's own world answers most states from its distance
 // grid, so OMPL's timed solve() with it as the checker splits otherwise.
-#include <fcl/narrowphase/collision.h>
 #include <gtest/gtest.h>
 
 #include "common/generation.h"
+#include "fcl_traversals.h"
 #include "ompl_planners.h"
 #include "rsec/core/base/executor.h"
 #include "rsec/core/base/settings_error.h"
@@ -27,12 +27,7 @@ ompl::base::StateValidityCheckerFn fclsOwnCheck(const char* scenario) {
   detail::buildBvh(*environment, meshes.world);
   return [robot, environment, volume = f.volume](const ompl::base::State* st) {
     const State s = ompl_bridge::fromOmpl(st);
-    fcl::Transform3d pose = fcl::Transform3d::Identity();
-    pose.linear() = s.q.normalized().toRotationMatrix();
-    pose.translation() = s.t;
-    fcl::CollisionResultd contact;
-    fcl::collide(robot.get(), pose, environment.get(), fcl::Transform3d::Identity(), fcl::CollisionRequestd(), contact);
-    return volume.contains(s.t) && !contact.isCollision();
+    return volume.contains(s.t) && !test::fclInContact(*robot, test::poseOf(s), *environment, fcl::Transform3d::Identity());
   };
 }
 

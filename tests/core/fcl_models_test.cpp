@@ -42,12 +42,7 @@ TEST(FclModels, AGeometryOfShapesIsSolid) {
 
 // Anywhere in [-3, 3]^3, any orientation: from overlapping to far apart.
 fcl::Transform3d randomPose(std::mt19937& rng) {
-  std::uniform_real_distribution<double> at(-3, 3);
-  std::normal_distribution<double> n;
-  fcl::Transform3d t = fcl::Transform3d::Identity();
-  t.linear() = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
-  t.translation() = Eigen::Vector3d(at(rng), at(rng), at(rng));
-  return t;
+  return test::randomPose(rng, Eigen::Vector3d::Constant(-3), Eigen::Vector3d::Constant(3));
 }
 
 // rsec's own walks of two BVHs answer as FCL's traversals do, to the bit, on

@@ -9,11 +9,16 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <bit>
+#include <cstdint>
+#include <map>
 #include <random>
+#include <string>
 
 #include "fcl_traversals.h"
 #include "rsec/core/ompl/ompl_bridge.h"
 #include "rsec/core/world/collision_world.h"
+#include "rsec/core/world/detail/distance_grid.h"
 #include "rsec/io/errors.h"
 #include "rsec/io/scenario_file.h"
 
@@ -50,15 +55,9 @@ TEST_P(Builtin, TheMeshWalksAnswerAsFclOnItsMeshes) {
   detail::buildBvh(robot, meshes.robot);
   detail::buildBvh(world, meshes.world);
   std::mt19937 rng(5);
-  std::normal_distribution<double> n;
   std::vector<std::pair<fcl::Transform3d, fcl::Transform3d>> poses;
-  for (int i = 0; i < 400; ++i) {
-    fcl::Transform3d pose = fcl::Transform3d::Identity();
-    for (int k = 0; k < 3; ++k)
-      pose.translation()[k] = std::uniform_real_distribution<double>(f.volume.min[k], f.volume.max[k])(rng);
-    pose.linear() = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
-    poses.emplace_back(pose, fcl::Transform3d::Identity());
-  }
+  for (int i = 0; i < 400; ++i)
+    poses.emplace_back(test::randomPose(rng, f.volume.min, f.volume.max), fcl::Transform3d::Identity());
   const double diagonal = f.volume.diagonal();
   const int touching = test::expectFclsAnswers(robot, world, poses, {diagonal / 100, diagonal / 20});
   EXPECT_GT(touching, 0);
@@ -94,12 +93,9 @@ TEST_P(Builtin, TheWorldAnswersAsFclNearContactAndFar) {
   const double diagonal = f.volume.diagonal();
   int near = 0;
   for (const State& s : states) {
-    fcl::Transform3d pose = fcl::Transform3d::Identity();
-    pose.linear() = s.q.normalized().toRotationMatrix();
-    pose.translation() = s.t;
-    fcl::CollisionResultd contact;
-    fcl::collide(&robot, pose, &environment, fcl::Transform3d::Identity(), fcl::CollisionRequestd(), contact);
-    ASSERT_EQ(world.isValid(s), f.volume.contains(s.t) && !contact.isCollision());
+    const fcl::Transform3d pose = test::poseOf(s);
+    ASSERT_EQ(world.isValid(s),
+              f.volume.contains(s.t) && !test::fclInContact(robot, pose, environment, fcl::Transform3d::Identity()));
     const double exact = test::fclNodeDistance(robot, pose, environment, fcl::Transform3d::Identity(), 0.0,
                                                std::numeric_limits<double>::infinity());
     near += exact > 0 && exact < diagonal / 1000;
@@ -107,6 +103,33 @@ TEST_P(Builtin, TheWorldAnswersAsFclNearContactAndFar) {
       EXPECT_LE(world.clearanceLowerBound(s, 0.5, enough), exact);
   }
   EXPECT_GT(near, 20);
+}
+
+// The distance grid of each built-in's environment, at the world's spacing
+// and reach, holds the values recorded by its first fill (which measured
+// every point against every triangle within reach): a faster fill must
+// leave each bound as it was, to the bit. A hash of 20,000 lookups.
+TEST_P(Builtin, TheDistanceGridHoldsTheRecordedBounds) {
+  const ScenarioFile f = parseScenarioFile(resolveScenarioPath(GetParam()));
+  const ScenarioMeshes meshes = loadScenarioMeshes(f);
+  double radius = 0;
+  for (const auto& v : meshes.robot.vertices) radius = std::max(radius, v.norm());
+  Eigen::AlignedBox3d region(f.volume.min, f.volume.max);
+  region.min().array() -= radius;
+  region.max().array() += radius;
+  const detail::DistanceGrid grid(meshes.world, region, 0.15 * radius, 3 * radius);
+  std::mt19937_64 rng(1);
+  std::uint64_t hash = 1469598103934665603u;
+  for (int i = 0; i < 20000; ++i) {
+    Eigen::Vector3d p;
+    for (int k = 0; k < 3; ++k) p[k] = std::uniform_real_distribution<double>(region.min()[k], region.max()[k])(rng);
+    hash = (hash ^ std::bit_cast<std::uint64_t>(grid.lowerBound(p))) * 1099511628211u;
+  }
+  const std::map<std::string, std::uint64_t> recorded = {{"easy", 0x546a4782ce87ad99u},
+                                                         {"cubicles", 0x21af49dfe576b31bu},
+                                                         {"bugtrap", 0x842ca0466959daa8u},
+                                                         {"alpha", 0x62d982403bbba982u}};
+  EXPECT_EQ(hash, recorded.at(GetParam()));
 }
 
 INSTANTIATE_TEST_SUITE_P(All, Builtin, ::testing::Values("easy", "cubicles", "bugtrap", "alpha"));

@@ -10,12 +10,39 @@
 
 #include <algorithm>
 #include <limits>
+#include <random>
 #include <utility>
 #include <vector>
 
+#include "rsec/core/space/se3_space.h"
 #include "rsec/core/world/detail/fcl_models.h"
 
 namespace rsec::test {
+
+// A rigid body placed at a state, as CollisionWorld places its robot.
+inline fcl::Transform3d poseOf(const State& s) {
+  fcl::Transform3d pose = fcl::Transform3d::Identity();
+  pose.linear() = s.q.normalized().toRotationMatrix();
+  pose.translation() = s.t;
+  return pose;
+}
+
+// Uniform in [lo, hi], any orientation.
+inline fcl::Transform3d randomPose(std::mt19937& rng, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  std::normal_distribution<double> n;
+  fcl::Transform3d pose = fcl::Transform3d::Identity();
+  for (int k = 0; k < 3; ++k) pose.translation()[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
+  pose.linear() = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
+  return pose;
+}
+
+// fcl::collide's answer, nothing before it.
+inline bool fclInContact(const detail::BvhModel& a, const fcl::Transform3d& pa, const detail::BvhModel& b,
+                         const fcl::Transform3d& pb) {
+  fcl::CollisionResultd result;
+  fcl::collide(&a, pa, &b, pb, fcl::CollisionRequestd(), result);
+  return result.isCollision();
+}
 
 inline double fclNodeDistance(const detail::BvhModel& a, const fcl::Transform3d& pa, const detail::BvhModel& b,
                               const fcl::Transform3d& pb, double rel_err, double enough) {
@@ -40,10 +67,9 @@ inline int expectFclsAnswers(const detail::BvhModel& a, const detail::BvhModel& 
   int touching = 0;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const auto& [pa, pb] = poses[i];
-    fcl::CollisionResultd result;
-    fcl::collide(&a, pa, &b, pb, fcl::CollisionRequestd(), result);
-    EXPECT_EQ(detail::inContact(a, pa, b, pb), result.isCollision()) << "pose " << i;
-    touching += result.isCollision();
+    const bool contact = fclInContact(a, pa, b, pb);
+    EXPECT_EQ(detail::inContact(a, pa, b, pb), contact) << "pose " << i;
+    touching += contact;
     for (const double rel_err : {0.0, 0.5})
       for (const double enough : enoughs)
         EXPECT_EQ(detail::distanceLowerBound(a, pa, b, pb, rel_err, enough),
