@@ -258,7 +258,7 @@ ob::SpaceInformationPtr exportSpace(const Sc& s, bool moveit) {
 template <class Sc, typename Write>
 void exportWith(const std::string& path, const typename Sc::Roadmap& g, const Sc& s, Write write, bool moveit = false) {
   ob::PlannerData pd(exportSpace(s, moveit));
-  toPlannerData(g, pd, [moveit](const typename Sc::State& q, ob::State* out) {
+  toPlannerData(g, pd, [&](const typename Sc::State& q, ob::State* out) {
     if constexpr (std::is_same_v<Sc, RobotScenario>)
       if (moveit) {
         std::memcpy(out->as<MoveItLayoutSpace::StateType>()->values, q.data(), static_cast<std::size_t>(q.size()) * sizeof(double));
