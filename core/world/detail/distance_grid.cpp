@@ -156,16 +156,16 @@ std::unique_ptr<float[]> DistanceGrid::fill(const Index3& first) const {
     for (long y = 0; y < kBlock; ++y)
       for (long z = 0; z < kBlock; ++z) {
         const Eigen::Vector3d p = lo + (Eigen::Array3d(x, y, z) * spacing_).matrix();
-        double squared = cap_ * cap_;
+        double least = cap_ * cap_;  // squared
         // A triangle is no nearer than its box: one whose box is beyond the
         // least so far (by more than rounding) cannot lower it, nor can any
         // after the first whose box is that far from the whole block.
         for (const Near& n : near) {
-          if (n.block > squared * kBeyondRounding) break;
-          if (boxes_[n.t].squaredExteriorDistance(p) > squared * kBeyondRounding) continue;
-          squared = std::min(squared, squaredDistance(p, triangles_[n.t]));
+          if (n.block > least * kBeyondRounding) break;
+          if (boxes_[n.t].squaredExteriorDistance(p) > least * kBeyondRounding) continue;
+          least = std::min(least, squaredDistance(p, triangles_[n.t]));
         }
-        const double d = std::max(0.0, std::sqrt(squared) - slack);
+        const double d = std::max(0.0, std::sqrt(least) - slack);
         float kept = static_cast<float>(d);
         if (kept > d) kept = std::nextafter(kept, 0.0f);
         distance[(x * kBlock + y) * kBlock + z] = kept;
